@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(vkray VERSION 0.1.0 DESCRIPTION "Vulkan compute ray tracer" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(dependencies)
+include(warnings)
+include(shaders)
+
+# ---- Shaders: SPIR-V compiled at build time, embedded in the binary --------
+vkray_add_shader(whitted SOURCE shaders/whitted.comp)
+vkray_add_shader(debug SOURCE shaders/debug.comp)
+vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp DEFINES VKRAY_RNG_TEST=1)
+vkray_embed_shaders(vkray_shaders)
+
+# ---- The host library: everything but main() ---------------------------------
+file(GLOB_RECURSE VKRAY_HOST_SOURCES CONFIGURE_DEPENDS host/*.cpp)
+list(FILTER VKRAY_HOST_SOURCES EXCLUDE REGEX "host/app/main\\.cpp$")
+add_library(vkray_lib STATIC ${VKRAY_HOST_SOURCES})
+target_include_directories(vkray_lib PUBLIC host shaders ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(vkray_lib PUBLIC VKRAY_VERSION="${PROJECT_VERSION}"
+                                            GLM_FORCE_XYZW_ONLY)
+target_link_libraries(vkray_lib PUBLIC
+  vkray_shaders Vulkan::Vulkan glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+  CLI11::CLI11 spdlog::spdlog Threads::Threads)
+vkray_warnings(vkray_lib)
+
+add_executable(vkray host/app/main.cpp)
+target_link_libraries(vkray PRIVATE vkray_lib)
+vkray_warnings(vkray)
+
+# ---- Tests ----------------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,26 @@
+# Every dependency is a Debian 12 package (scripts/install-deps.sh); no
+# network access at configure time.
+find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
+# directories, which exists only with libopencv-dev; drop directories that do
+# not exist rather than install OpenCV.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    set(kept "")
+    foreach(d IN LISTS dirs)
+      if(EXISTS "${d}")
+        list(APPEND kept "${d}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
+  endif()
+endforeach()

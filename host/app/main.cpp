@@ -1,0 +1,73 @@
+// main.cpp — the `vkray` executable: the command line (CLI11) and exit codes.
+//   0 success, 1 runtime failure (no device, I/O), 2 bad input, 130 interrupted.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/render_command.h"
+#include "core/error.h"
+
+using namespace vkray;
+
+int main(int argc, char** argv) {
+  CLI::App app{"vkray: a ray tracer whose kernels are Vulkan compute shaders.\n"
+               "Renders on any Vulkan device, by default the best one found (lavapipe on a\n"
+               "machine without a GPU), or with the C++ reference tracer (--device cpu).",
+               "vkray"};
+  app.set_version_flag("--version", "vkray " VKRAY_VERSION);
+  app.require_subcommand(1);
+
+  // vkray render
+  app::RenderCommandOptions r;
+  CLI::App* render = app.add_subcommand("render", "Render a scene to an image file");
+  render->add_option("scene", r.scene, "Scene file (.json, see docs/scene-format.md)")->required();
+  render->add_option("-o,--output", r.output,
+                     "Output image: .png, .jpg, .exr (linear float) or .ppm; default SCENE-NAME.png");
+  auto* width = render->add_option("--width", r.width, "Image width in pixels (default: the scene's)");
+  auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
+  auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
+  auto* seed = render->add_option("--seed", r.seed, "Seed of the random numbers (default: the scene's, else 0)");
+  render->add_option("--integrator", r.integrator, "whitted | normals (default: the scene's)")
+      ->check(CLI::IsMember({"whitted", "normals"}));
+  render->add_option("--device", r.device,
+                     "auto | lavapipe | cpu | INDEX | NAME-SUBSTRING; auto picks a discrete GPU,\n"
+                     "then an integrated one, then lavapipe; cpu is the C++ reference tracer")
+      ->capture_default_str();
+  render->add_flag("--no-shadows", r.no_shadows, "Light every point as if nothing blocked the lights");
+  render->add_option("--time-limit", r.time_limit_s,
+                     "Stop after this many seconds and write the samples reached");
+  render->add_flag("--ppm-ascii", r.ppm_ascii, "Write .ppm as ASCII P3 instead of binary P6");
+  render->add_flag("--validate", r.validate,
+                   "Enable the Khronos validation layer; any message fails the render");
+  render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
+  render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
+
+  // vkray devices
+  bool devices_json = false;
+  CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices and which one auto picks");
+  devices->add_flag("--json", devices_json, "Print the list as JSON on stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : exit_bad_input;
+  }
+  r.has_width = width->count() > 0;
+  r.has_height = height->count() > 0;
+  r.has_spp = spp->count() > 0;
+  r.has_seed = seed->count() > 0;
+
+  try {
+    if (*render) return app::run_render(r);
+    if (*devices) return app::run_devices(devices_json);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "vkray: error: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vkray: error: %s\n", e.what());
+    return exit_runtime_failure;
+  }
+  return 0;
+}

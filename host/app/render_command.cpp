@@ -1,0 +1,141 @@
+// render_command.cpp — see render_command.h.
+#include "app/render_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "app/make_renderer.h"
+#include "app/progress.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "io/load_scene.h"
+#include "render/scene_buffers.h"
+
+namespace vkray::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// The scene's render settings with the command line's overrides.
+RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions& o) {
+  RenderSettings s = scene.settings;
+  if (o.has_width) s.width = o.width;
+  if (o.has_height) s.height = o.height;
+  if (o.has_spp) s.spp = o.spp;
+  if (o.has_seed) s.seed = o.seed;
+  if (!o.integrator.empty()) {
+    auto integrator = integrator_from_name(o.integrator);
+    if (!integrator) throw InputError("--integrator: unknown integrator '" + o.integrator + "'");
+    s.integrator = *integrator;
+  }
+  if (s.width == 0 || s.height == 0 || s.spp == 0)
+    throw InputError("--width, --height and --spp must be at least 1");
+  return s;
+}
+
+std::filesystem::path default_output(const std::string& scene) {
+  return std::filesystem::path(scene).stem().string() + ".png";
+}
+
+} // namespace
+
+int run_render(const RenderCommandOptions& o) {
+  auto start = Clock::now();
+  std::filesystem::path output =
+      o.output.empty() ? default_output(o.scene) : std::filesystem::path(o.output);
+  image_format_for(output, o.ppm_ascii); // a bad extension fails before the render
+
+  Scene scene = load_scene(o.scene);
+  RenderSettings settings = effective_settings(scene, o);
+  SceneBuffers buffers = compile_scene(scene, settings);
+  std::fprintf(stderr, "vkray: scene %s: %zu shapes (%zu triangles), %zu lights, %zu materials\n",
+               o.scene.c_str(), scene.shapes.size(), buffers.triangles.size(),
+               buffers.lights.size(), buffers.materials.size());
+
+  KernelOptions kernel;
+  kernel.shadows = !o.no_shadows;
+  auto renderer =
+      make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});
+  std::fprintf(stderr, "vkray: device %s\n", renderer->device_description().c_str());
+  std::fprintf(stderr, "vkray: %ux%u, %u spp, %s integrator\n", settings.width, settings.height,
+               settings.spp, integrator_name(settings.integrator));
+
+  // render in batches: each a fraction of a second, so progress, Ctrl-C and
+  // --time-limit are honoured between them
+  install_interrupt_handler();
+  Progress progress(settings.spp);
+  uint64_t pixels = uint64_t(settings.width) * settings.height;
+  uint32_t batch = uint32_t(std::clamp<uint64_t>((1u << 20) / pixels, 1, settings.spp));
+  uint32_t done = 0;
+  auto render_start = Clock::now();
+  bool stopped = false;
+  while (done < settings.spp) {
+    if (interrupted() || (o.time_limit_s > 0 && seconds_since(render_start) >= o.time_limit_s)) {
+      stopped = true;
+      break;
+    }
+    uint32_t n = std::min(batch, settings.spp - done);
+    auto batch_start = Clock::now();
+    renderer->render_samples(n);
+    done += n;
+    progress.update(done);
+    // aim for about half a second per batch
+    double took = seconds_since(batch_start);
+    if (took < 0.25) batch = std::min(batch * 2, settings.spp);
+    else if (took > 1.0 && batch > 1) batch = std::max(1u, batch / 2);
+  }
+  progress.finish();
+  double render_s = seconds_since(render_start);
+  if (stopped) {
+    std::fprintf(stderr, "vkray: %s after %u of %u spp; writing the image so far\n",
+                 interrupted() ? "interrupted" : "time limit reached", done, settings.spp);
+  }
+
+  Image image = renderer->film().resolve();
+  write_image(output, image, o.ppm_ascii);
+
+  RenderStats stats = renderer->stats();
+  double msamples = render_s > 0 ? double(stats.samples) / render_s / 1e6 : 0;
+  std::fprintf(stderr, "vkray: rendered %u spp in %.3f s (%.2f Msamples/s", done, render_s,
+               msamples);
+  if (stats.kernel_ms) std::fprintf(stderr, ", kernel %.3f s", *stats.kernel_ms / 1000);
+  std::fprintf(stderr, "), %.3f s in all\n", seconds_since(start));
+  std::fprintf(stderr, "vkray: wrote %s\n", output.string().c_str());
+
+  if (o.json) {
+    nlohmann::json summary = {
+        {"output", output.string()},
+        {"scene", o.scene},
+        {"device", renderer->device_description()},
+        {"integrator", integrator_name(settings.integrator)},
+        {"width", settings.width},
+        {"height", settings.height},
+        {"spp", done},
+        {"spp_requested", settings.spp},
+        {"interrupted", stopped},
+        {"render_seconds", render_s},
+        {"samples_per_second", render_s > 0 ? double(stats.samples) / render_s : 0.0},
+        {"kernel_seconds", stats.kernel_ms ? nlohmann::json(*stats.kernel_ms / 1000) : nullptr},
+        {"validation_messages", stats.validation_messages},
+    };
+    std::printf("%s\n", summary.dump().c_str());
+  }
+  if (stats.validation_messages > 0) {
+    std::fprintf(stderr, "vkray: error: %u Vulkan validation messages (see above)\n",
+                 stats.validation_messages);
+    return exit_runtime_failure;
+  }
+  return stopped && interrupted() ? 130 : 0;
+}
+
+} // namespace vkray::app

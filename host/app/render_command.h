@@ -1,0 +1,33 @@
+// render_command.h — `vkray render`: load, render with progress, write.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace vkray::app {
+
+/// Everything `vkray render` takes on the command line. Unset overrides
+/// (has_* false) leave the scene file's render settings alone.
+struct RenderCommandOptions {
+  std::string scene;
+  std::string output; ///< default: the scene's name with .png, in the working directory
+  uint32_t width = 0, height = 0, spp = 0, seed = 0;
+  bool has_width = false, has_height = false, has_spp = false, has_seed = false;
+  std::string integrator; ///< empty: the scene's
+  std::string device = "auto";
+  bool validate = false;
+  bool json = false;
+  bool ppm_ascii = false;
+  bool no_shadows = false;
+  bool verbose = false;
+  double time_limit_s = 0; ///< 0: none
+};
+
+/// Runs the command; returns the exit status. Throws InputError for bad
+/// input and RuntimeError (or any std::exception) for runtime failures.
+int run_render(const RenderCommandOptions& options);
+
+/// `vkray devices`: lists the Vulkan devices and which `--device auto` picks.
+int run_devices(bool json);
+
+} // namespace vkray::app

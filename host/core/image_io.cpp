@@ -1,0 +1,239 @@
+// image_io.cpp — PNG, JPEG, EXR and PPM output and input through OpenImageIO.
+//
+// OpenImageIO quirks handled here: ImageOutput::create() picks the plugin from
+// the name it is given, so the plugin is chosen by the final path's format and
+// then opened on the temporary path; errors are per object (out->geterror())
+// or global (OIIO::geterror()) and are always retrieved so that OIIO does not
+// print them itself; the PNM writer writes P3 only when "pnm:binary" is 0.
+#include "core/image_io.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/color.h"
+#include "core/error.h"
+
+namespace vkray {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+/// The OpenImageIO plugin name for a format.
+const char* oiio_format_name(ImageFormat format) {
+  switch (format) {
+  case ImageFormat::png: return "png";
+  case ImageFormat::jpeg: return "jpeg";
+  case ImageFormat::exr: return "openexr";
+  case ImageFormat::ppm_binary:
+  case ImageFormat::ppm_ascii: return "pnm";
+  }
+  return "";
+}
+
+/// One channel of linear colour as an 8-bit sRGB code value: clamped to
+/// [0, 1] (NaN to 0), encoded, rounded to nearest.
+uint8_t to_srgb8(float linear) {
+  if (!(linear > 0.0f))
+    return 0;
+  if (linear >= 1.0f)
+    return 255;
+  const float code = std::round(srgb_encode(linear) * 255.0f);
+  return uint8_t(std::clamp(code, 0.0f, 255.0f));
+}
+
+/// The pixels as tightly packed 8-bit sRGB RGB, top row first.
+std::vector<uint8_t> srgb8_rgb(const Image& image) {
+  std::vector<uint8_t> bytes(image.pixel_count() * 3);
+  for (size_t i = 0; i < image.pixel_count(); ++i) {
+    const glm::vec4& p = image.pixels[i];
+    bytes[3 * i + 0] = to_srgb8(p.x);
+    bytes[3 * i + 1] = to_srgb8(p.y);
+    bytes[3 * i + 2] = to_srgb8(p.z);
+  }
+  return bytes;
+}
+
+/// A fresh temporary name beside `path`: ".NAME.tmp-PID-N.EXT". The counter
+/// keeps concurrent writes from one process apart.
+fs::path temporary_path_for(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  std::string name = ".";
+  name += path.stem().string();
+  name += ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  name += path.extension().string();
+  return path.parent_path() / name;
+}
+
+// Appends rather than `"'" + s + "'"`, on which GCC 12 at -O2 gives a false
+// -Wrestrict warning.
+std::string quoted(const fs::path& path) {
+  std::string s = "'";
+  s += path.string();
+  s += '\'';
+  return s;
+}
+
+/// OpenImageIO's message, or a fallback when it left none.
+std::string or_unknown(std::string message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    message.pop_back();
+  return message.empty() ? "unknown OpenImageIO error" : message;
+}
+
+/// Writes `image` to `tmp` in `format`. Returns "" on success, else the error.
+std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat format) {
+  auto out = OIIO::ImageOutput::create(oiio_format_name(format));
+  if (!out)
+    return "no OpenImageIO writer for " + std::string(oiio_format_name(format)) + ": " +
+           or_unknown(OIIO::geterror());
+
+  const int w = int(image.width), h = int(image.height);
+  const bool is_exr = format == ImageFormat::exr;
+  const OIIO::TypeDesc type = is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(w, h, is_exr ? 4 : 3, type);
+  switch (format) {
+  case ImageFormat::exr: spec.attribute("compression", "zip"); break;
+  case ImageFormat::jpeg:
+    spec.attribute("Compression", "jpeg:95");
+    spec.attribute("jpeg:subsampling", "4:4:4");
+    break;
+  case ImageFormat::ppm_binary: spec.attribute("pnm:binary", 1); break;
+  case ImageFormat::ppm_ascii: spec.attribute("pnm:binary", 0); break;
+  case ImageFormat::png: break;
+  }
+  if (!is_exr)
+    spec.attribute("oiio:ColorSpace", "sRGB");
+
+  if (!out->open(tmp.string(), spec))
+    return or_unknown(out->geterror());
+  bool ok = false;
+  if (is_exr) {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+  } else {
+    const std::vector<uint8_t> bytes = srgb8_rgb(image);
+    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  if (!ok) {
+    std::string message = or_unknown(out->geterror());
+    out->close();
+    out->geterror();
+    return message;
+  }
+  if (!out->close())
+    return or_unknown(out->geterror());
+  return "";
+}
+
+} // namespace
+
+ImageFormat image_format_for(const fs::path& path, bool ppm_ascii) {
+  const std::string ext = lowercase(path.extension().string());
+  if (ext == ".png")
+    return ImageFormat::png;
+  if (ext == ".jpg" || ext == ".jpeg")
+    return ImageFormat::jpeg;
+  if (ext == ".exr")
+    return ImageFormat::exr;
+  if (ext == ".ppm")
+    return ppm_ascii ? ImageFormat::ppm_ascii : ImageFormat::ppm_binary;
+  if (ext.empty())
+    throw InputError("OUT: '" + path.string() +
+                     "' has no image extension (use .png, .jpg, .exr or .ppm)");
+  throw InputError("OUT: unsupported image extension '" + path.extension().string() +
+                   "' (use .png, .jpg, .exr or .ppm)");
+}
+
+void write_image(const fs::path& path, const Image& image, bool ppm_ascii) {
+  const ImageFormat format = image_format_for(path, ppm_ascii);
+  const std::string what = "cannot write image " + quoted(path) + ": ";
+  if (image.empty())
+    throw RuntimeError(what + "the image has no pixels (" + std::to_string(image.width) + " x " +
+                       std::to_string(image.height) + ")");
+  if (image.pixels.size() != image.pixel_count())
+    throw RuntimeError(what + "the image holds " + std::to_string(image.pixels.size()) +
+                       " pixels, not " + std::to_string(image.width) + " x " +
+                       std::to_string(image.height));
+  if (image.width > uint32_t(INT_MAX) || image.height > uint32_t(INT_MAX))
+    throw RuntimeError(what + "the image is too large");
+
+  std::error_code ec;
+  if (const fs::path parent = path.parent_path(); !parent.empty()) {
+    fs::create_directories(parent, ec);
+    if (ec)
+      throw RuntimeError(what + "cannot create directory " + quoted(parent) + ": " + ec.message());
+  }
+
+  const fs::path tmp = temporary_path_for(path);
+  std::string error;
+  try {
+    error = write_with_oiio(tmp, image, format);
+    if (error.empty()) {
+      fs::rename(tmp, path, ec);
+      if (ec)
+        error = "cannot rename " + quoted(tmp) + " onto it: " + ec.message();
+    }
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  if (!error.empty()) {
+    fs::remove(tmp, ec);
+    throw RuntimeError(what + error);
+  }
+}
+
+Image read_image(const fs::path& path) {
+  const std::string what = "cannot read image " + quoted(path) + ": ";
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(what + "no such file");
+  if (fs::is_directory(path, ec))
+    throw InputError(what + "it is a directory");
+
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in)
+    throw InputError(what + or_unknown(OIIO::geterror()));
+
+  const OIIO::ImageSpec& spec = in->spec();
+  const int channels = spec.nchannels;
+  if (spec.width <= 0 || spec.height <= 0 || channels <= 0 || spec.depth > 1)
+    throw InputError(what + "not a 2D image with pixels");
+  std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw InputError(what + or_unknown(in->geterror()));
+
+  // Integer files hold display-referred (sRGB) values unless they say otherwise.
+  const std::string colorspace = lowercase(spec.get_string_attribute("oiio:ColorSpace"));
+  const bool decode = !spec.format.is_floating_point() && colorspace != "linear";
+  const int alpha = spec.alpha_channel; // -1 when the file has none
+  const bool grey = channels < 3;
+
+  Image image(uint32_t(spec.width), uint32_t(spec.height));
+  for (size_t i = 0; i < image.pixel_count(); ++i) {
+    const float* p = &data[i * size_t(channels)];
+    glm::vec3 rgb = grey ? glm::vec3(p[0]) : glm::vec3(p[0], p[1], p[2]);
+    if (decode)
+      rgb = srgb_decode(rgb);
+    const float a = alpha >= 0 && alpha < channels ? p[alpha] : 1.0f;
+    image.pixels[i] = glm::vec4(rgb, a);
+  }
+  return image;
+}
+
+} // namespace vkray

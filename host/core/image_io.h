@@ -1,0 +1,48 @@
+// image_io.h — writing and reading images (PNG, JPEG, EXR, PPM) through
+// OpenImageIO.
+//
+// 8-bit formats (PNG, JPEG, PPM) hold sRGB-encoded RGB clamped to [0, 1];
+// EXR holds linear 32-bit float RGBA. Writes go to a temporary file in the
+// target's directory that is renamed onto the target, so a reader never sees
+// a half-written image.
+#pragma once
+
+#include <filesystem>
+
+#include "core/image.h"
+
+namespace vkray {
+
+/// The image file formats vkray writes.
+enum class ImageFormat {
+  png,        ///< .png: 8-bit sRGB RGB
+  jpeg,       ///< .jpg, .jpeg: 8-bit sRGB RGB, quality 95, 4:4:4
+  exr,        ///< .exr: linear 32-bit float RGBA, zip compressed
+  ppm_binary, ///< .ppm: P6, 8-bit sRGB RGB
+  ppm_ascii,  ///< .ppm with ppm_ascii set: P3, 8-bit sRGB RGB
+};
+
+/// The format for `path`, chosen by its extension (case-insensitive): .png,
+/// .jpg or .jpeg, .exr, .ppm (P6, or P3 when `ppm_ascii` is set).
+/// Throws InputError for any other extension or none, its message starting
+/// with "OUT: " (the CLI option that names the output file).
+ImageFormat image_format_for(const std::filesystem::path& path, bool ppm_ascii = false);
+
+/// Writes `image` to `path` in the format of its extension (image_format_for).
+/// PNG, JPEG and PPM get RGB clamped to [0, 1] (NaN to 0), sRGB-encoded and
+/// rounded to 8 bits; alpha is dropped. EXR gets linear float RGBA as is.
+/// Creates missing parent directories, writes a temporary file beside the
+/// target and renames it onto `path`, replacing any existing file.
+/// Throws InputError for an unsupported extension, RuntimeError (naming the
+/// file and OpenImageIO's or the file system's message) for a failed write,
+/// after removing the temporary file.
+void write_image(const std::filesystem::path& path, const Image& image, bool ppm_ascii = false);
+
+/// Reads the image at `path` (any format OpenImageIO reads) into linear RGBA
+/// float. Integer-valued files (PNG, JPEG, PPM ...) are taken as sRGB and
+/// decoded, unless the file declares itself linear; float files (EXR) are
+/// read as is. Grey files fill R, G and B; alpha is 1 when absent.
+/// Throws InputError naming the file when it is missing or unreadable.
+Image read_image(const std::filesystem::path& path);
+
+} // namespace vkray

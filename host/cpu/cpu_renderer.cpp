@@ -1,0 +1,67 @@
+// cpu_renderer.cpp — see cpu_renderer.h.
+#include "cpu/cpu_renderer.h"
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "cpu/sample_pixel.h"
+
+namespace vkray::cpu {
+
+namespace {
+
+IntegrateFn integrate_for(Integrator integrator) {
+  switch (integrator) {
+  case Integrator::whitted: return whitted;
+  case Integrator::normals: return debug;
+  }
+  return whitted;
+}
+
+} // namespace
+
+CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOptions options,
+                         uint32_t threads)
+    : scene_(std::move(scene)), integrator_(integrator), options_(options),
+      threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
+      film_(scene_.width(), scene_.height()) {}
+
+void CpuRenderer::render_samples(uint32_t count) {
+  auto start = std::chrono::steady_clock::now();
+  IntegrateFn integrate = integrate_for(integrator_);
+  uint32_t first = next_sample_;
+
+  // rows handed out through an atomic counter
+  std::atomic<uint32_t> next_row{0};
+  auto work = [&] {
+    for (uint32_t y; (y = next_row.fetch_add(1)) < film_.height;) {
+      for (uint32_t x = 0; x < film_.width; ++x) {
+        film_.sums[size_t(y) * film_.width + x] +=
+            sample_pixel(scene_, options_, integrate, {x, y}, first, count);
+      }
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (uint32_t i = 1; i < threads_; ++i) pool.emplace_back(work);
+  work();
+  pool.clear();
+
+  next_sample_ += count;
+  stats_.samples += uint64_t(count) * film_.width * film_.height;
+  stats_.wall_ms +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void CpuRenderer::reset() {
+  film_ = Film(film_.width, film_.height);
+  next_sample_ = 0;
+  stats_ = {};
+}
+
+std::string CpuRenderer::device_description() const {
+  return "cpu reference (" + std::to_string(threads_) + " threads)";
+}
+
+} // namespace vkray::cpu

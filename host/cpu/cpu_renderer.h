@@ -1,0 +1,35 @@
+// cpu_renderer.h — the C++ reference tracer behind the Renderer interface.
+#pragma once
+
+#include <memory>
+
+#include "cpu/integrators.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace vkray::cpu {
+
+/// Traces SceneBuffers exactly as the GPU kernels do, on host threads.
+class CpuRenderer final : public Renderer {
+public:
+  /// `threads` = 0 uses every hardware thread.
+  CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOptions options = {},
+              uint32_t threads = 0);
+
+  void render_samples(uint32_t count) override;
+  const Film& film() override { return film_; }
+  void reset() override;
+  std::string device_description() const override;
+  RenderStats stats() const override { return stats_; }
+
+private:
+  SceneBuffers scene_;
+  Integrator integrator_;
+  KernelOptions options_;
+  uint32_t threads_;
+  Film film_;
+  uint32_t next_sample_ = 0;
+  RenderStats stats_;
+};
+
+} // namespace vkray::cpu

@@ -1,0 +1,24 @@
+// ray.h — C++ twin of shaders/lib/ray.glsl.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace vkray::cpu {
+
+/// A ray; `direction` is always unit length.
+struct Ray {
+  glm::vec3 origin{0};
+  glm::vec3 direction{0, 0, 1};
+};
+
+/// The nearest hit found so far.
+struct Hit {
+  float t = 0;        ///< ray parameter of the hit
+  uint32_t shape = 0; ///< index into SceneBuffers::shapes
+};
+
+inline glm::vec3 ray_at(const Ray& ray, float t) { return ray.origin + t * ray.direction; }
+
+} // namespace vkray::cpu

@@ -1,0 +1,172 @@
+// compute_pipeline.cpp — shader module, layouts, pipeline, descriptor set, dispatch.
+#include "gpu/compute_pipeline.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "gpu/vk_check.h"
+
+namespace vkray::gpu {
+
+namespace {
+
+constexpr uint32_t spirv_magic = 0x07230203;
+
+template <typename T> uint64_t handle_bits(T handle) { return reinterpret_cast<uint64_t>(handle); }
+
+} // namespace
+
+// ---- Creation ------------------------------------------------------------------------
+
+ComputePipeline::ComputePipeline(Context& ctx, const ComputePipelineDesc& desc)
+    : ctx_(&ctx), name_(desc.name), buffer_count_(desc.buffer_count),
+      push_constant_size_(desc.push_constant_size) {
+  const VkDevice device = ctx.device();
+  const std::string what = "compute pipeline '" + name_ + "'";
+  if (desc.spirv.empty() || desc.spirv[0] != spirv_magic)
+    throw RuntimeError(what + ": the code is not SPIR-V (" + std::to_string(desc.spirv.size()) +
+                       " words, no SPIR-V magic number); was the shader compiled and embedded?");
+  const uint32_t max_push = ctx.properties().limits.maxPushConstantsSize;
+  if (push_constant_size_ % 4 != 0 || push_constant_size_ > max_push)
+    throw RuntimeError(what + ": push constants of " + std::to_string(push_constant_size_) +
+                       " bytes; they must be a multiple of 4 and at most " +
+                       std::to_string(max_push) + " on " + ctx.device_name());
+
+  // Shader module.
+  VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  module_info.codeSize = desc.spirv.size_bytes();
+  module_info.pCode = desc.spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
+  module_ = Handle<VkShaderModule>(device, module);
+  ctx.set_debug_name(VK_OBJECT_TYPE_SHADER_MODULE, handle_bits(module), name_);
+
+  // Set 0: buffer_count storage buffers.
+  std::vector<VkDescriptorSetLayoutBinding> bindings(buffer_count_);
+  for (uint32_t i = 0; i < buffer_count_; ++i)
+    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set_layout_info{
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_layout_info.bindingCount = buffer_count_;
+  set_layout_info.pBindings = bindings.data();
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &set_layout_info, nullptr, &set_layout));
+  set_layout_ = Handle<VkDescriptorSetLayout>(device, set_layout);
+
+  // Pipeline layout: set 0 and the push-constant range.
+  const VkPushConstantRange push_range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_size_};
+  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout_info.setLayoutCount = 1;
+  layout_info.pSetLayouts = &set_layout;
+  layout_info.pushConstantRangeCount = push_constant_size_ > 0 ? 1 : 0;
+  layout_info.pPushConstantRanges = &push_range;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout));
+  layout_ = Handle<VkPipelineLayout>(device, layout);
+
+  // Specialization constants, 4 bytes each.
+  std::vector<VkSpecializationMapEntry> entries;
+  std::vector<uint32_t> values;
+  for (const SpecConstant& constant : desc.specialization) {
+    entries.push_back(
+        {constant.id, static_cast<uint32_t>(values.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+    values.push_back(constant.value);
+  }
+  const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
+                                            values.size() * sizeof(uint32_t), values.data()};
+
+  // The pipeline; on lavapipe this is where LLVM compiles the kernel.
+  VkComputePipelineCreateInfo pipeline_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  pipeline_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  pipeline_info.stage.module = module;
+  pipeline_info.stage.pName = desc.entry_point.c_str();
+  pipeline_info.stage.pSpecializationInfo = entries.empty() ? nullptr : &specialization;
+  pipeline_info.layout = layout;
+  const auto start = std::chrono::steady_clock::now();
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  if (const VkResult result =
+          vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline);
+      result != VK_SUCCESS)
+    throw RuntimeError(what + ": vkCreateComputePipelines failed with " + vk_result_name(result));
+  creation_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  pipeline_ = Handle<VkPipeline>(device, pipeline);
+  ctx.set_debug_name(VK_OBJECT_TYPE_PIPELINE, handle_bits(pipeline), name_);
+
+  // One descriptor set, from a pool of its own.
+  if (buffer_count_ == 0) return;
+  const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer_count_};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &pool_size;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool));
+  pool_ = Handle<VkDescriptorPool>(device, pool);
+
+  VkDescriptorSetAllocateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  set_info.descriptorPool = pool;
+  set_info.descriptorSetCount = 1;
+  set_info.pSetLayouts = &set_layout;
+  VK_CHECK(vkAllocateDescriptorSets(device, &set_info, &set_));
+  ctx.set_debug_name(VK_OBJECT_TYPE_DESCRIPTOR_SET, handle_bits(set_), name_);
+}
+
+// ---- Use ------------------------------------------------------------------------------
+
+void ComputePipeline::bind_buffers(std::span<const Buffer* const> buffers) {
+  if (!pipeline_) throw RuntimeError("bind_buffers on an empty (moved-from) compute pipeline");
+  if (buffers.size() != buffer_count_)
+    throw RuntimeError("compute pipeline '" + name_ + "' has " + std::to_string(buffer_count_) +
+                       " buffer bindings but " + std::to_string(buffers.size()) +
+                       " buffers were given");
+  std::vector<VkDescriptorBufferInfo> infos(buffers.size());
+  std::vector<VkWriteDescriptorSet> writes(buffers.size());
+  for (uint32_t i = 0; i < buffer_count_; ++i) {
+    if (buffers[i] == nullptr || buffers[i]->handle() == VK_NULL_HANDLE)
+      throw RuntimeError("compute pipeline '" + name_ + "': no buffer for binding " +
+                         std::to_string(i));
+    infos[i] = buffers[i]->descriptor_info();
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set_;
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  if (!writes.empty())
+    vkUpdateDescriptorSets(ctx_->device(), static_cast<uint32_t>(writes.size()), writes.data(), 0,
+                           nullptr);
+  buffers_bound_ = true;
+}
+
+void ComputePipeline::record_dispatch(VkCommandBuffer cmd, const void* push_constants,
+                                      uint32_t push_size, uint32_t groups_x, uint32_t groups_y,
+                                      uint32_t groups_z) const {
+  const std::string what = "dispatch of compute pipeline '" + name_ + "'";
+  if (!pipeline_) throw RuntimeError(what + ": the pipeline is empty (moved from)");
+  if (buffer_count_ > 0 && !buffers_bound_)
+    throw RuntimeError(what + ": bind_buffers was not called");
+  if (push_size != push_constant_size_ || (push_size > 0 && push_constants == nullptr))
+    throw RuntimeError(what + ": " + std::to_string(push_size) +
+                       " bytes of push constants given, the pipeline takes " +
+                       std::to_string(push_constant_size_));
+  const uint32_t* max = ctx_->properties().limits.maxComputeWorkGroupCount;
+  if (groups_x > max[0] || groups_y > max[1] || groups_z > max[2])
+    throw RuntimeError(what + ": " + std::to_string(groups_x) + " x " + std::to_string(groups_y) +
+                       " x " + std::to_string(groups_z) +
+                       " workgroups exceed maxComputeWorkGroupCount (" + std::to_string(max[0]) +
+                       " x " + std::to_string(max[1]) + " x " + std::to_string(max[2]) + ")");
+
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+  if (set_ != VK_NULL_HANDLE)
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set_, 0,
+                            nullptr);
+  if (push_size > 0)
+    vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size,
+                       push_constants);
+  vkCmdDispatch(cmd, groups_x, groups_y, groups_z);
+}
+
+} // namespace vkray::gpu

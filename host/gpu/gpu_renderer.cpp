@@ -1,0 +1,149 @@
+// gpu_renderer.cpp — see gpu_renderer.h.
+#include "gpu/gpu_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/error.h"
+#include "gpu/shader_registry.h"
+
+namespace vkray::gpu {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+std::unique_ptr<Context> make_context(const ContextOptions& options) {
+  return std::make_unique<Context>(options);
+}
+
+/// The kernel of an integrator and its specialization constants.
+ComputePipelineDesc pipeline_desc(Integrator integrator, const KernelOptions& kernel) {
+  ComputePipelineDesc desc;
+  desc.buffer_count = BINDING_COUNT;
+  desc.push_constant_size = sizeof(PushConstants);
+  switch (integrator) {
+  case Integrator::whitted:
+    desc.name = "whitted";
+    desc.specialization = {{SPEC_SHADOWS, kernel.shadows ? 1u : 0u}};
+    break;
+  case Integrator::normals:
+    desc.name = "debug";
+    desc.specialization = {{SPEC_DEBUG_MODE, kernel.debug_mode}};
+    break;
+  }
+  desc.spirv = shader_spirv(desc.name);
+  if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
+  return desc;
+}
+
+/// One dispatch: a tile and a range of samples.
+struct WorkItem {
+  PushConstants push;
+  uint32_t groups_x, groups_y;
+};
+
+} // namespace
+
+GpuRenderer::GpuRenderer(const SceneBuffers& scene, Integrator integrator,
+                         const KernelOptions& kernel, const ContextOptions& options)
+    : context_(make_context(options)), width_(scene.width()), height_(scene.height()),
+      globals_(Buffer::from_vector(*context_, "globals", std::vector<SceneGlobals>{scene.globals})),
+      materials_(Buffer::from_vector(*context_, "materials", scene.materials)),
+      lights_(Buffer::from_vector(*context_, "lights", scene.lights)),
+      shapes_(Buffer::from_vector(*context_, "shapes", scene.shapes)),
+      triangles_(Buffer::from_vector(*context_, "triangles", scene.triangles)),
+      film_buffer_(*context_, "film", size_t(width_) * height_ * sizeof(glm::vec4)),
+      pipeline_(*context_, pipeline_desc(integrator, kernel)), timer_(*context_),
+      film_(width_, height_) {
+  auto start = Clock::now();
+  pipeline_.bind_buffers(
+      {&globals_, &materials_, &lights_, &shapes_, &triangles_, &film_buffer_});
+  film_buffer_.fill_zero();
+  stats_.setup_ms = pipeline_.creation_ms() + ms_since(start);
+}
+
+void GpuRenderer::render_samples(uint32_t count) {
+  auto start = Clock::now();
+
+  // dispatches: for each run of samples, every tile of the image; a run is
+  // as many samples as keep one tile's dispatch within a submit's budget
+  const uint32_t tile_pixels = TILE_SIZE * TILE_SIZE;
+  const uint32_t run = uint32_t(std::clamp<uint64_t>(max_samples_per_submit / tile_pixels, 1, count));
+  std::vector<WorkItem> items;
+  for (uint32_t first = 0; first < count; first += run) {
+    uint32_t n = std::min(run, count - first);
+    for (uint32_t y = 0; y < height_; y += TILE_SIZE) {
+      for (uint32_t x = 0; x < width_; x += TILE_SIZE) {
+        uint32_t w = std::min(TILE_SIZE, width_ - x), h = std::min(TILE_SIZE, height_ - y);
+        WorkItem item;
+        item.push.tile = uvec4(x, y, w, h);
+        item.push.samples = uvec4(next_sample_ + first, n, 0, 0);
+        item.groups_x = (w + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
+        item.groups_y = (h + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
+        items.push_back(item);
+      }
+    }
+  }
+
+  // submits, each tracing at most max_samples_per_submit samples
+  double kernel_ms = 0;
+  bool timed = timer_.supported();
+  for (size_t begin = 0; begin < items.size();) {
+    size_t end = begin;
+    uint64_t samples = 0;
+    while (end < items.size()) {
+      const PushConstants& p = items[end].push;
+      uint64_t s = uint64_t(p.tile.z) * p.tile.w * p.samples.y;
+      if (end > begin && samples + s > max_samples_per_submit) break;
+      samples += s;
+      ++end;
+    }
+    context_->submit_and_wait([&](VkCommandBuffer cmd) {
+      if (timed) timer_.begin(cmd);
+      for (size_t i = begin; i < end; ++i) {
+        // dispatches accumulate into the one film buffer: order them
+        if (i > begin) compute_barrier(cmd);
+        pipeline_.record_dispatch(cmd, items[i].push, items[i].groups_x, items[i].groups_y, 1);
+      }
+      if (timed) timer_.end(cmd);
+    });
+    if (auto ms = timer_.elapsed_ms()) kernel_ms += *ms;
+    else timed = false;
+    begin = end;
+  }
+
+  next_sample_ += count;
+  film_stale_ = true;
+  stats_.samples += uint64_t(count) * width_ * height_;
+  stats_.wall_ms += ms_since(start);
+  if (timed) stats_.kernel_ms = stats_.kernel_ms.value_or(0) + kernel_ms;
+}
+
+const Film& GpuRenderer::film() {
+  if (film_stale_) {
+    film_buffer_.download(film_.sums.data(), film_.sums.size() * sizeof(glm::vec4));
+    film_stale_ = false;
+  }
+  return film_;
+}
+
+void GpuRenderer::reset() {
+  film_buffer_.fill_zero();
+  film_ = Film(width_, height_);
+  film_stale_ = false;
+  next_sample_ = 0;
+  stats_ = RenderStats{.setup_ms = stats_.setup_ms};
+}
+
+RenderStats GpuRenderer::stats() const {
+  RenderStats s = stats_;
+  s.validation_messages = context_->validation_message_count();
+  return s;
+}
+
+} // namespace vkray::gpu

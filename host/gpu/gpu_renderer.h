@@ -1,0 +1,48 @@
+// gpu_renderer.h — the Vulkan back end behind the Renderer interface.
+#pragma once
+
+#include <memory>
+
+#include "gpu/buffer.h"
+#include "gpu/compute_pipeline.h"
+#include "gpu/context.h"
+#include "gpu/timer.h"
+#include "render/kernel_options.h"
+#include "render/renderer.h"
+#include "render/scene_buffers.h"
+#include "scene/scene.h"
+
+namespace vkray::gpu {
+
+/// Uploads SceneBuffers to storage buffers once, then dispatches the
+/// integrator's kernel over tiles of the image in bounded submits.
+class GpuRenderer final : public Renderer {
+public:
+  GpuRenderer(const SceneBuffers& scene, Integrator integrator, const KernelOptions& kernel,
+              const ContextOptions& options);
+
+  void render_samples(uint32_t count) override;
+  const Film& film() override;
+  void reset() override;
+  std::string device_description() const override { return context_->describe(); }
+  RenderStats stats() const override;
+
+  Context& context() { return *context_; }
+
+  /// Most pixel samples one submit may trace: a bound on each submit's time,
+  /// for progress reports and a real GPU's watchdog.
+  static constexpr uint64_t max_samples_per_submit = uint64_t(1) << 22;
+
+private:
+  std::unique_ptr<Context> context_; // first: destroyed last
+  uint32_t width_, height_;
+  Buffer globals_, materials_, lights_, shapes_, triangles_, film_buffer_;
+  ComputePipeline pipeline_;
+  GpuTimer timer_;
+  Film film_;
+  bool film_stale_ = false;
+  uint32_t next_sample_ = 0;
+  RenderStats stats_;
+};
+
+} // namespace vkray::gpu

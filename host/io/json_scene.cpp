@@ -1,0 +1,353 @@
+// json_scene.cpp — the native JSON scene format v1 (docs/scene-format.md)
+// read into a Scene, checking every field.
+#include "io/json_scene.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "io/json_reader.h"
+
+namespace vkray {
+
+namespace {
+
+constexpr const char* format_name = "vkray-scene";
+constexpr uint32_t format_version = 1;
+constexpr const char* default_material_name = "default";
+
+std::string format_vec3(glm::vec3 v) {
+  // Appends rather than "[" + ...: GCC 12 warns falsely (-Wrestrict) on that at -O2.
+  std::string text = "[";
+  for (int i = 0; i < 3; ++i)
+    text.append(i ? ", " : "").append(format_number(v[i]));
+  return text.append("]");
+}
+
+float positive_float(const JsonReader& reader) {
+  float value = reader.as_float();
+  if (!(value > 0)) reader.fail("must be > 0, got " + format_number(value));
+  return value;
+}
+
+// ---- Header -------------------------------------------------------------------
+
+void read_header(const JsonReader& root) {
+  root.expect_object();
+  if (!root.has("format"))
+    throw_input_error(root.filename(), "format",
+                      "missing required field (a vkray scene starts with \"format\": \"" +
+                          std::string(format_name) + "\", \"version\": 1)");
+  JsonReader format = root.required("format");
+  if (!format.json().is_string() || format.json().get<std::string>() != format_name)
+    format.fail("expected \"" + std::string(format_name) + "\", got " +
+                describe_json(format.json()));
+  JsonReader version = root.required("version");
+  uint32_t number = version.as_uint32();
+  if (number != format_version)
+    version.fail("unsupported version " + std::to_string(number) + " (this vkray reads version " +
+                 std::to_string(format_version) + ")");
+  root.expect_keys({"$schema", "format", "version", "camera", "background", "ambient_light",
+                    "materials", "lights", "shapes", "render"});
+  if (auto schema = root.optional("$schema")) schema->as_string();
+}
+
+// ---- Camera -------------------------------------------------------------------
+
+Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
+  reader.expect_keys({"position", "look_at", "direction", "up", "fov", "focal_length_mm",
+                      "sensor_width_mm", "sensor_fit", "resolution"});
+  Camera camera;
+  camera.position = reader.required("position").as_vec3();
+
+  auto look_at = reader.optional("look_at");
+  auto direction = reader.optional("direction");
+  if (look_at && direction) reader.fail("give either look_at or direction, not both");
+  if (!look_at && !direction) reader.fail("missing look_at or direction (give exactly one)");
+  glm::vec3 forward = look_at ? look_at->as_vec3() - camera.position : direction->as_vec3();
+  float length = glm::length(forward);
+  const JsonReader& view = look_at ? *look_at : *direction;
+  if (!(length > 0)) view.fail(look_at ? "must differ from camera.position" : "must be nonzero");
+  if (!std::isfinite(length)) view.fail("is too far away to represent in single precision");
+  camera.forward = forward / length;
+
+  auto up = reader.optional("up");
+  if (up) {
+    glm::vec3 value = up->as_vec3();
+    float up_length = glm::length(value);
+    if (!(up_length > 0) || !std::isfinite(up_length)) up->fail("must be nonzero");
+    camera.up = value / up_length;
+  }
+  if (glm::length(glm::cross(camera.up, camera.forward)) < 1e-5f)
+    throw_input_error(reader.filename(), reader.member_path("up"),
+                      std::string(up ? "must not be" : "the default [0, 1, 0] is") +
+                          " parallel to the view direction " + format_vec3(camera.forward) +
+                          (up ? "" : "; give an up vector"));
+
+  auto fov = reader.optional("fov");
+  auto focal_length = reader.optional("focal_length_mm");
+  if (fov && focal_length) reader.fail("give either fov or focal_length_mm, not both");
+  if (fov) {
+    camera.model = CameraModel::fov;
+    camera.fov_y_degrees = fov->as_float();
+    if (!(camera.fov_y_degrees > 0 && camera.fov_y_degrees < 180))
+      fov->fail("must be in (0, 180) degrees, got " + format_number(camera.fov_y_degrees));
+  }
+  if (focal_length) {
+    camera.model = CameraModel::focal_length;
+    camera.focal_length_mm = positive_float(*focal_length);
+    if (auto sensor_width = reader.optional("sensor_width_mm"))
+      camera.sensor_width_mm = positive_float(*sensor_width);
+    if (auto fit = reader.optional("sensor_fit")) {
+      std::string name = fit->as_enum({"auto", "horizontal", "vertical"});
+      camera.sensor_fit = name == "auto"         ? SensorFit::automatic
+                          : name == "horizontal" ? SensorFit::horizontal
+                                                 : SensorFit::vertical;
+    }
+  } else {
+    for (std::string_view key : {"sensor_width_mm", "sensor_fit"})
+      if (reader.has(key))
+        throw_input_error(reader.filename(), reader.member_path(key),
+                          "only allowed together with focal_length_mm");
+  }
+
+  if (auto resolution = reader.optional("resolution")) {
+    resolution->expect_array_of(2, "integers (width, height)");
+    settings.width = resolution->element(0).as_uint32(1);
+    settings.height = resolution->element(1).as_uint32(1);
+  }
+  return camera;
+}
+
+// ---- Background, materials, lights ---------------------------------------------
+
+Background read_background(const JsonReader& reader) {
+  Background background;
+  if (reader.json().is_array()) {
+    background.color = reader.as_color();
+    return background;
+  }
+  if (!reader.json().is_object())
+    reader.fail("expected an array of 3 numbers or an object, got " + describe_json(reader.json()));
+  std::string type = reader.required("type").as_enum({"constant", "gradient"});
+  if (type == "constant") {
+    reader.expect_keys({"type", "color"});
+    background.type = BackgroundType::constant;
+    background.color = reader.required("color").as_color();
+  } else {
+    reader.expect_keys({"type", "top", "bottom"});
+    background.type = BackgroundType::gradient;
+    background.top = reader.required("top").as_color();
+    background.bottom = reader.required("bottom").as_color();
+  }
+  return background;
+}
+
+Material read_material(const std::string& name, const JsonReader& reader) {
+  if (name.empty()) reader.fail("a material name must not be empty");
+  reader.expect_keys({"ambient", "diffuse", "specular", "shininess"});
+  Material material;
+  material.name = name;
+  material.ambient = reader.optional_color("ambient", material.ambient);
+  material.diffuse = reader.optional_color("diffuse", material.diffuse);
+  material.specular = reader.optional_color("specular", material.specular);
+  if (auto shininess = reader.optional("shininess"))
+    material.shininess = positive_float(*shininess);
+  return material;
+}
+
+PointLight read_light(const JsonReader& reader) {
+  reader.expect_object();
+  reader.required("type").as_enum({"point"});
+  reader.expect_keys({"type", "position", "intensity", "attenuation"});
+  PointLight light;
+  light.position = reader.required("position").as_vec3();
+  light.intensity = reader.required("intensity").as_color();
+  if (auto attenuation = reader.optional("attenuation")) {
+    light.attenuation = attenuation->as_color();
+    if (light.attenuation == glm::vec3(0))
+      attenuation->fail("must not be all zero (the light would be infinitely bright)");
+  }
+  return light;
+}
+
+/// Material names to indices; adds the built-in "default" material on first use.
+class MaterialTable {
+public:
+  explicit MaterialTable(std::vector<Material>& materials) : materials_(materials) {
+    for (std::size_t i = 0; i < materials.size(); ++i)
+      indices_.emplace(materials[i].name, static_cast<int32_t>(i));
+  }
+
+  /// The index of the material named by `reference` (a shape's "material"),
+  /// or of the default material when there is none.
+  int32_t resolve(const std::optional<JsonReader>& reference) {
+    std::string name = reference ? reference->as_string() : default_material_name;
+    if (auto it = indices_.find(name); it != indices_.end()) return it->second;
+    if (name == default_material_name) {
+      Material material;
+      material.name = name;
+      materials_.push_back(material);
+      return indices_[name] = static_cast<int32_t>(materials_.size() - 1);
+    }
+    std::string defined;
+    for (const Material& material : materials_)
+      defined += (defined.empty() ? "" : ", ") + material.name;
+    reference->fail("unknown material \"" + name + "\" (" +
+                    (defined.empty() ? "no materials are defined" : "defined: " + defined) + ")");
+  }
+
+private:
+  std::vector<Material>& materials_;
+  std::unordered_map<std::string, int32_t> indices_;
+};
+
+// ---- Shapes -------------------------------------------------------------------
+
+Mesh read_mesh(const JsonReader& reader) {
+  Mesh mesh;
+  JsonReader vertices = reader.required("vertices");
+  vertices.expect_array();
+  if (vertices.size() == 0) vertices.fail("must contain at least one vertex");
+  mesh.positions.reserve(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    mesh.positions.push_back(vertices.element(i).as_vec3());
+
+  JsonReader indices = reader.required("indices");
+  indices.expect_array();
+  if (indices.size() == 0) indices.fail("must contain at least one triangle");
+  mesh.triangles.reserve(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    JsonReader triangle = indices.element(i);
+    triangle.expect_array_of(3, "vertex indices");
+    glm::uvec3 t;
+    for (int k = 0; k < 3; ++k) {
+      JsonReader index = triangle.element(k);
+      t[k] = index.as_uint32();
+      if (t[k] >= mesh.positions.size())
+        index.fail("vertex index " + std::to_string(t[k]) + " out of range (the mesh has " +
+                   std::to_string(mesh.positions.size()) + " vertices; indices are 0-based)");
+    }
+    mesh.triangles.push_back(t);
+  }
+  return mesh;
+}
+
+Shape read_shape(const JsonReader& reader, Scene& scene, MaterialTable& materials) {
+  reader.expect_object();
+  std::string type = reader.required("type").as_enum({"sphere", "box", "quad", "mesh"});
+  Shape shape;
+  if (type == "sphere") {
+    reader.expect_keys({"type", "center", "radius", "material"});
+    shape.type = ShapeType::sphere;
+    shape.center = reader.required("center").as_vec3();
+    shape.radius = positive_float(reader.required("radius"));
+  } else if (type == "box") {
+    reader.expect_keys({"type", "min", "max", "material"});
+    shape.type = ShapeType::box;
+    shape.min = reader.required("min").as_vec3();
+    JsonReader max = reader.required("max");
+    shape.max = max.as_vec3();
+    const char* axes = "xyz";
+    for (int i = 0; i < 3; ++i)
+      if (!(shape.min[i] < shape.max[i]))
+        max.fail(std::string("must exceed min on every axis (") + axes[i] + ": min " +
+                 format_number(shape.min[i]) + ", max " + format_number(shape.max[i]) + ")");
+  } else if (type == "quad") {
+    reader.expect_keys({"type", "corner", "edge_u", "edge_v", "material"});
+    shape.type = ShapeType::quad;
+    shape.corner = reader.required("corner").as_vec3();
+    shape.edge_u = reader.required("edge_u").as_vec3();
+    JsonReader edge_v = reader.required("edge_v");
+    shape.edge_v = edge_v.as_vec3();
+    float area = glm::length(glm::cross(shape.edge_u, shape.edge_v));
+    float scale = glm::length(shape.edge_u) * glm::length(shape.edge_v);
+    if (!(area > 1e-6f * scale) || !std::isfinite(area))
+      edge_v.fail("must be nonzero and not parallel to edge_u (the quad has no area)");
+  } else {
+    reader.expect_keys({"type", "vertices", "indices", "material"});
+    shape.type = ShapeType::mesh;
+    shape.mesh = static_cast<int32_t>(scene.meshes.size());
+    scene.meshes.push_back(read_mesh(reader));
+  }
+  shape.material = materials.resolve(reader.optional("material"));
+  return shape;
+}
+
+// ---- Render settings ------------------------------------------------------------
+
+void read_render(const JsonReader& reader, RenderSettings& settings) {
+  reader.expect_keys(
+      {"width", "height", "spp", "max_depth", "integrator", "seed", "shadow_epsilon"});
+  settings.width = reader.optional_uint32("width", settings.width, 1);
+  settings.height = reader.optional_uint32("height", settings.height, 1);
+  settings.spp = reader.optional_uint32("spp", settings.spp, 1);
+  settings.max_depth = reader.optional_uint32("max_depth", settings.max_depth, 1);
+  settings.seed = reader.optional_uint32("seed", settings.seed);
+  if (auto integrator = reader.optional("integrator")) {
+    std::string name = integrator->as_string();
+    auto value = integrator_from_name(name);
+    if (!value)
+      integrator->fail("unknown integrator \"" + name +
+                       "\" (expected one of: " + integrator_name(Integrator::whitted) + ", " +
+                       integrator_name(Integrator::normals) + ")");
+    settings.integrator = *value;
+  }
+  if (auto epsilon = reader.optional("shadow_epsilon")) {
+    settings.shadow_epsilon = epsilon->as_float();
+    if (settings.shadow_epsilon < 0)
+      epsilon->fail("must be >= 0, got " + format_number(settings.shadow_epsilon));
+  }
+}
+
+} // namespace
+
+Scene parse_json_scene(std::string_view text, const std::string& filename) {
+  Json document = parse_json_document(text, filename);
+  JsonReader root(document, filename);
+  read_header(root);
+
+  Scene scene;
+  scene.camera = read_camera(root.required("camera"), scene.settings);
+  if (auto background = root.optional("background"))
+    scene.background = read_background(*background);
+  scene.ambient_light = root.optional_color("ambient_light", scene.ambient_light);
+  if (auto materials = root.optional("materials"))
+    for (const auto& [name, material] : materials->members())
+      scene.materials.push_back(read_material(name, material));
+  if (auto lights = root.optional("lights")) {
+    lights->expect_array();
+    for (std::size_t i = 0; i < lights->size(); ++i)
+      scene.lights.push_back(read_light(lights->element(i)));
+  }
+  if (auto shapes = root.optional("shapes")) {
+    shapes->expect_array();
+    MaterialTable materials(scene.materials);
+    for (std::size_t i = 0; i < shapes->size(); ++i)
+      scene.shapes.push_back(read_shape(shapes->element(i), scene, materials));
+  }
+  if (auto render = root.optional("render")) read_render(*render, scene.settings);
+  return scene;
+}
+
+Scene load_json_scene(const std::filesystem::path& path) {
+  const std::string filename = path.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(filename + ": cannot open file: it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::string reason = errno != 0 ? std::string(": ") + std::strerror(errno) : "";
+    throw InputError(filename + ": cannot open file" + reason);
+  }
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError(filename + ": cannot read file");
+  return parse_json_scene(text, filename);
+}
+
+} // namespace vkray

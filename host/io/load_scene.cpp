@@ -1,0 +1,27 @@
+// load_scene.cpp — picks the importer for a scene file by its extension.
+#include "io/load_scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "core/error.h"
+#include "io/json_scene.h"
+
+namespace vkray {
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".json") return load_json_scene(path);
+  const std::string supported = "supported: .json";
+  if (extension.empty())
+    throw InputError(path.string() +
+                     ": unsupported scene format: the file name has no extension (" + supported +
+                     ")");
+  throw InputError(path.string() + ": unsupported scene format '" + path.extension().string() +
+                   "' (" + supported + ")");
+}
+
+} // namespace vkray

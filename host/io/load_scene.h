@@ -1,0 +1,15 @@
+// load_scene.h — loads a scene file of any supported format.
+#pragma once
+
+#include <filesystem>
+
+#include "scene/scene.h"
+
+namespace vkray {
+
+/// Loads the scene at `path`, choosing the importer by the file's extension
+/// (case-insensitive): .json → load_json_scene(). Any other extension throws
+/// InputError "FILE: unsupported scene format '.xyz' (supported: .json)".
+Scene load_scene(const std::filesystem::path& path);
+
+} // namespace vkray

@@ -1,0 +1,119 @@
+// scene.h — the scene model every importer fills and every back end reads.
+//
+// Flat structs in vectors, linked by int32 indices (-1 = none), after
+// yocto-gl's scene. Nothing here knows which file format a scene came from.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace vkray {
+
+inline constexpr int32_t invalid_id = -1;
+
+// ---- Camera ----------------------------------------------------------------
+
+enum class CameraModel { fov, focal_length };
+/// Which film axis sensor_width_mm spans, as Blender's "sensor fit".
+enum class SensorFit { automatic, horizontal, vertical };
+
+/// A pinhole camera looking along `forward`.
+struct Camera {
+  glm::vec3 position{0, 0, 0};
+  glm::vec3 forward{0, 0, -1}; ///< unit
+  glm::vec3 up{0, 1, 0};       ///< need not be orthogonal to forward
+  CameraModel model = CameraModel::fov;
+  float fov_y_degrees = 45;   ///< CameraModel::fov: vertical field of view
+  float focal_length_mm = 50; ///< CameraModel::focal_length
+  float sensor_width_mm = 36; ///< CameraModel::focal_length
+  SensorFit sensor_fit = SensorFit::automatic;
+};
+
+// ---- Appearance --------------------------------------------------------------
+
+/// Blinn–Phong material (Whitted integrator).
+struct Material {
+  std::string name;
+  glm::vec3 ambient{0, 0, 0};  ///< multiplies the scene's ambient light
+  glm::vec3 diffuse{0.8f, 0.8f, 0.8f};
+  glm::vec3 specular{0, 0, 0};
+  float shininess = 32;
+};
+
+struct PointLight {
+  glm::vec3 position{0, 0, 0};
+  glm::vec3 intensity{1, 1, 1};
+  glm::vec3 attenuation{0, 0, 1}; ///< c0, c1, c2; default inverse square
+};
+
+enum class BackgroundType { constant, gradient };
+struct Background {
+  BackgroundType type = BackgroundType::constant;
+  glm::vec3 color{0, 0, 0};  ///< constant colour
+  glm::vec3 top{0, 0, 0};    ///< gradient: colour looking straight up (+y)
+  glm::vec3 bottom{0, 0, 0}; ///< gradient: colour looking straight down
+};
+
+// ---- Geometry ----------------------------------------------------------------
+
+enum class ShapeType { sphere, box, quad, mesh };
+
+/// One shape; which fields count depends on `type`.
+struct Shape {
+  ShapeType type = ShapeType::sphere;
+  int32_t material = invalid_id; ///< index into Scene::materials
+  // sphere
+  glm::vec3 center{0, 0, 0};
+  float radius = 1;
+  // box
+  glm::vec3 min{0, 0, 0}, max{0, 0, 0};
+  // quad: corner + s * edge_u + t * edge_v, s, t in [0, 1]; normal along edge_u x edge_v
+  glm::vec3 corner{0, 0, 0}, edge_u{1, 0, 0}, edge_v{0, 1, 0};
+  // mesh
+  int32_t mesh = invalid_id; ///< index into Scene::meshes
+};
+
+/// An indexed triangle mesh.
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles; ///< indices into positions, checked on load
+};
+
+// ---- Render settings -----------------------------------------------------------
+
+enum class Integrator { whitted, normals };
+
+struct RenderSettings {
+  uint32_t width = 512;
+  uint32_t height = 512;
+  uint32_t spp = 1;        ///< samples per pixel; 1 samples pixel centres
+  uint32_t max_depth = 5;  ///< ray depth (used by recursive integrators)
+  Integrator integrator = Integrator::whitted;
+  uint32_t seed = 0;
+  float shadow_epsilon = 1e-4f; ///< shadow rays start this far along the normal
+};
+
+// ---- Scene -------------------------------------------------------------------
+
+struct Scene {
+  Camera camera;
+  Background background;
+  glm::vec3 ambient_light{1, 1, 1};
+  std::vector<Material> materials;
+  std::vector<PointLight> lights;
+  std::vector<Shape> shapes;
+  std::vector<Mesh> meshes;
+  RenderSettings settings;
+};
+
+/// Names used in files and on the command line.
+const char* integrator_name(Integrator integrator);
+/// The integrator called `name` ("whitted", "normals"), or nullopt if none is.
+std::optional<Integrator> integrator_from_name(std::string_view name);
+
+} // namespace vkray

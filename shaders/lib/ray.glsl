@@ -1,0 +1,19 @@
+// ray.glsl — the ray and hit records. C++ twin: host/cpu/ray.h.
+#ifndef VKRAY_LIB_RAY_GLSL
+#define VKRAY_LIB_RAY_GLSL
+
+/// A ray; `direction` is always unit length.
+struct Ray {
+  vec3 origin;
+  vec3 direction;
+};
+
+/// The nearest hit found so far.
+struct Hit {
+  float t;     ///< ray parameter of the hit
+  uint shape;  ///< index into shapes[]
+};
+
+vec3 ray_at(Ray ray, float t) { return ray.origin + t * ray.direction; }
+
+#endif

@@ -1,0 +1,31 @@
+# Two GoogleTest binaries discovered by CTest:
+#   vkray_unit_tests  (label "unit")  everything that needs no Vulkan device
+#   vkray_gpu_tests   (label "gpu")   tests/gpu/ and tests/parity/: lavapipe, validation layer on
+include(GoogleTest)
+
+file(GLOB_RECURSE ALL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(GPU_TESTS ${ALL_TESTS})
+list(FILTER GPU_TESTS INCLUDE REGEX "/tests/(gpu|parity)/")
+set(UNIT_TESTS ${ALL_TESTS})
+list(FILTER UNIT_TESTS EXCLUDE REGEX "/tests/(gpu|parity)/")
+
+set(TEST_ENV
+  "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache"
+  "VKRAY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+
+function(vkray_test_binary name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vkray_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    VKRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VKRAY_EXECUTABLE="$<TARGET_FILE:vkray>")
+  add_dependencies(${name} vkray)
+  vkray_warnings(${name})
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${label} ENVIRONMENT "${TEST_ENV}")
+endfunction()
+
+vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
+vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)

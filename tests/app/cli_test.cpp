@@ -1,0 +1,137 @@
+// cli_test.cpp — the `vkray` executable as a user runs it: exit codes,
+// messages, and the files it writes (or does not write). Renders use
+// --device cpu so that this binary needs no Vulkan device.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/image_io.h"
+
+#ifndef VKRAY_EXECUTABLE
+#error "VKRAY_EXECUTABLE must name the vkray binary"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out; ///< stdout
+  std::string err; ///< stderr
+};
+
+/// Runs vkray with `args` (shell words), capturing stdout and stderr.
+CliRun run_vkray(const std::string& args) {
+  fs::path err_file = fs::temp_directory_path() / ("vkray-cli-test-" + std::to_string(::getpid()) + ".err");
+  std::string command = std::string(VKRAY_EXECUTABLE) + " " + args + " 2>" + err_file.string();
+  CliRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.out.append(buffer.data(), n);
+  int raw = ::pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  if (FILE* f = std::fopen(err_file.c_str(), "r")) {
+    for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;) run.err.append(buffer.data(), n);
+    std::fclose(f);
+  }
+  fs::remove(err_file);
+  return run;
+}
+
+class Cli : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vkray-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+const std::string scenes = VKRAY_SOURCE_DIR "/scenes/";
+
+} // namespace
+
+TEST_F(Cli, HelpAndVersion) {
+  CliRun help = run_vkray("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("render"), std::string::npos);
+  CliRun render_help = run_vkray("render --help");
+  EXPECT_EQ(render_help.status, 0);
+  for (const char* option : {"--output", "--width", "--height", "--spp", "--integrator", "--device",
+                             "--seed", "--validate", "--json", "--time-limit", "--no-shadows"})
+    EXPECT_NE(render_help.out.find(option), std::string::npos) << option;
+  CliRun version = run_vkray("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.out.find("vkray " VKRAY_VERSION), std::string::npos);
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_vkray("").status, 2);
+  EXPECT_EQ(run_vkray("render").status, 2);
+  EXPECT_EQ(run_vkray("render " + scenes + "spheres.json --integrator bogus").status, 2);
+  CliRun ext = run_vkray("render " + scenes + "spheres.json --device cpu -o " + (dir_ / "x.tga").string());
+  EXPECT_EQ(ext.status, 2);
+  EXPECT_NE(ext.err.find("unsupported image extension '.tga'"), std::string::npos) << ext.err;
+  CliRun missing = run_vkray("render " + (dir_ / "nope.json").string() + " --device cpu");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("nope.json"), std::string::npos) << missing.err;
+}
+
+TEST_F(Cli, EveryBadSceneExitsTwoNamingItsFileAndWritesNothing) {
+  size_t checked = 0;
+  for (const auto& entry : fs::directory_iterator(scenes + "bad")) {
+    if (entry.path().extension() != ".json") continue;
+    fs::path out = dir_ / (entry.path().stem().string() + ".png");
+    CliRun run = run_vkray("render " + entry.path().string() + " --device cpu -o " + out.string());
+    EXPECT_EQ(run.status, 2) << entry.path() << ": " << run.err;
+    EXPECT_NE(run.err.find(entry.path().filename().string()), std::string::npos)
+        << "the message must name the file: " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one message: " << run.err;
+    EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
+    ++checked;
+  }
+  EXPECT_GE(checked, 10u);
+}
+
+TEST_F(Cli, RendersEachFormatAndPrintsJson) {
+  for (const char* ext : {".png", ".jpg", ".exr", ".ppm"}) {
+    fs::path out = dir_ / (std::string("spheres") + ext);
+    CliRun run = run_vkray("render " + scenes + "spheres.json --device cpu --width 40 --height 30 --spp 2 --json -o " +
+                        out.string());
+    ASSERT_EQ(run.status, 0) << run.err;
+    vkray::Image image = vkray::read_image(out);
+    EXPECT_EQ(image.width, 40u);
+    EXPECT_EQ(image.height, 30u);
+    nlohmann::json summary = nlohmann::json::parse(run.out);
+    EXPECT_EQ(summary["output"], out.string());
+    EXPECT_EQ(summary["spp"], 2);
+    EXPECT_EQ(summary["width"], 40);
+    EXPECT_NE(run.err.find("device cpu reference"), std::string::npos) << run.err;
+  }
+  // no temporary files are left beside the outputs
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
+}
+
+TEST_F(Cli, TimeLimitWritesTheImageReached) {
+  fs::path out = dir_ / "partial.exr";
+  CliRun run = run_vkray("render " + scenes + "cornell-box.json --device cpu --spp 100000 --time-limit 0.5 --json -o " +
+                      out.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  nlohmann::json summary = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(summary["interrupted"].get<bool>());
+  EXPECT_LT(summary["spp"].get<int>(), 100000);
+  EXPECT_GE(summary["spp"].get<int>(), 1);
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(run.err.find("time limit reached"), std::string::npos) << run.err;
+}

@@ -1,0 +1,58 @@
+// rng_test.cpp — the GLSL rng (shaders/lib/rng.glsl, run in
+// tests/shaders/rng_test.comp on lavapipe) equals its C++ twin
+// (host/cpu/rng.h) value for value, bits and floats.
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "cpu/rng.h"
+#include "gpu/buffer.h"
+#include "gpu/compute_pipeline.h"
+#include "gpu/context.h"
+#include "gpu/shader_registry.h"
+
+using namespace vkray;
+
+namespace {
+struct RngPush {
+  glm::uvec4 params; // sample, first dimension, dimensions per pixel, seed
+  glm::uvec4 count;  // pixels
+};
+} // namespace
+
+TEST(GpuRng, MatchesCppValueForValue) {
+  gpu::Context ctx({.device = "lavapipe", .validate = true});
+  const uint32_t pixels = 4096, dims = 8;
+  gpu::Buffer out(ctx, "rng values", size_t(pixels) * dims * sizeof(glm::uvec4));
+  gpu::ComputePipeline pipeline(ctx, {.name = "rng_test",
+                                      .spirv = shader_spirv("rng_test"),
+                                      .buffer_count = 1,
+                                      .push_constant_size = sizeof(RngPush)});
+  pipeline.bind_buffers({&out});
+
+  size_t compared = 0;
+  for (glm::uvec2 sample_seed : {glm::uvec2(0, 0), glm::uvec2(7, 0), glm::uvec2(123456, 42),
+                                 glm::uvec2(0xFFFFFFFFu, 0xDEADBEEFu)}) {
+    RngPush push{{sample_seed.x, 3, dims, sample_seed.y}, {pixels, 0, 0, 0}};
+    ctx.submit_and_wait(
+        [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, push, pixels / 64, 1, 1); });
+    std::vector<glm::uvec4> values = out.download_vector<glm::uvec4>();
+    for (uint32_t p = 0; p < pixels; ++p) {
+      for (uint32_t k = 0; k < dims; ++k) {
+        const glm::uvec4& v = values[size_t(p) * dims + k];
+        uint32_t dim = 3 + k;
+        ASSERT_EQ(v.z, p);
+        ASSERT_EQ(v.w, dim);
+        ASSERT_EQ(v.x, cpu::rng_bits(p, sample_seed.x, dim, sample_seed.y))
+            << "pixel " << p << " dimension " << dim;
+        float expected = cpu::rng(p, sample_seed.x, dim, sample_seed.y);
+        uint32_t expected_bits;
+        std::memcpy(&expected_bits, &expected, 4);
+        ASSERT_EQ(v.y, expected_bits) << "pixel " << p << " dimension " << dim;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, size_t(4) * pixels * dims);
+  EXPECT_EQ(ctx.validation_message_count(), 0u);
+}

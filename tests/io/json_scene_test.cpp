@@ -1,0 +1,504 @@
+// json_scene_test.cpp — the native JSON scene format v1: the shipped scenes
+// load, every field's default, and every file in scenes/bad/ fails with the
+// message it is meant to give.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "io/json_scene.h"
+#include "io/load_scene.h"
+#include "scene/scene.h"
+
+#ifndef VKRAY_SOURCE_DIR
+#error "VKRAY_SOURCE_DIR (the repository root, a string) must be defined for this test"
+#endif
+
+namespace vkray {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path source_dir = VKRAY_SOURCE_DIR;
+
+/// A valid scene with `extra` spliced in after the camera (",\"key\": value ...").
+std::string
+scene_text(const std::string& extra = "",
+           const std::string& camera = R"({"position": [0, 0, 0], "look_at": [0, 0, -1]})") {
+  return R"({"format": "vkray-scene", "version": 1, "camera": )" + camera + extra + "}";
+}
+
+/// The message of the InputError that parsing `text` throws ("" if none).
+std::string parse_error(const std::string& text) {
+  try {
+    parse_json_scene(text, "x.json");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+void expect_vec3(glm::vec3 actual, glm::vec3 expected) {
+  EXPECT_FLOAT_EQ(actual.x, expected.x);
+  EXPECT_FLOAT_EQ(actual.y, expected.y);
+  EXPECT_FLOAT_EQ(actual.z, expected.z);
+}
+
+// ---- Shipped scenes --------------------------------------------------------------
+
+TEST(JsonSceneShipped, EverySceneLoads) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(source_dir / "scenes")) {
+    if (entry.path().extension() != ".json" || entry.path().filename() == "schema.json") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(load_scene(entry.path()));
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
+TEST(JsonSceneShipped, Spheres) {
+  Scene scene = load_json_scene(source_dir / "scenes/spheres.json");
+  EXPECT_EQ(scene.settings.width, 320u);
+  EXPECT_EQ(scene.settings.height, 240u);
+  EXPECT_EQ(scene.settings.spp, 8u);
+  EXPECT_EQ(scene.settings.integrator, Integrator::whitted);
+  EXPECT_EQ(scene.camera.model, CameraModel::fov);
+  EXPECT_FLOAT_EQ(scene.camera.fov_y_degrees, 40);
+  EXPECT_NEAR(glm::length(scene.camera.forward), 1, 1e-6);
+  EXPECT_EQ(scene.background.type, BackgroundType::gradient);
+  expect_vec3(scene.background.top, {0.25f, 0.45f, 0.85f});
+  ASSERT_EQ(scene.lights.size(), 2u);
+  expect_vec3(scene.lights[0].intensity, {60, 58, 55});
+  expect_vec3(scene.lights[0].attenuation, {0, 0, 1});
+
+  // five named materials in file order, then the built-in default for the mesh
+  ASSERT_EQ(scene.materials.size(), 6u);
+  EXPECT_EQ(scene.materials[0].name, "ground");
+  EXPECT_EQ(scene.materials[1].name, "red");
+  EXPECT_FLOAT_EQ(scene.materials[1].shininess, 64);
+  EXPECT_EQ(scene.materials[5].name, "default");
+
+  ASSERT_EQ(scene.shapes.size(), 6u);
+  std::set<ShapeType> types;
+  for (const Shape& shape : scene.shapes)
+    types.insert(shape.type);
+  EXPECT_EQ(types.size(), 4u) << "every shape type appears";
+  EXPECT_EQ(scene.shapes[0].type, ShapeType::quad);
+  EXPECT_EQ(scene.shapes[1].type, ShapeType::sphere);
+  EXPECT_EQ(scene.shapes[1].material, 1);
+  EXPECT_FLOAT_EQ(scene.shapes[1].radius, 0.7f);
+  const Shape& mesh_shape = scene.shapes[5];
+  EXPECT_EQ(mesh_shape.type, ShapeType::mesh);
+  EXPECT_EQ(mesh_shape.material, 5);
+  ASSERT_EQ(mesh_shape.mesh, 0);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.meshes[0].positions.size(), 5u);
+  ASSERT_EQ(scene.meshes[0].triangles.size(), 6u);
+  EXPECT_EQ(scene.meshes[0].triangles[0], glm::uvec3(0, 1, 4));
+}
+
+TEST(JsonSceneShipped, Shadows) {
+  Scene scene = load_json_scene(source_dir / "scenes/shadows.json");
+  EXPECT_EQ(scene.settings.width, 256u);
+  EXPECT_EQ(scene.settings.height, 256u);
+  EXPECT_EQ(scene.settings.spp, 4u);
+  EXPECT_EQ(scene.camera.model, CameraModel::focal_length);
+  EXPECT_FLOAT_EQ(scene.camera.focal_length_mm, 30);
+  EXPECT_FLOAT_EQ(scene.camera.sensor_width_mm, 36);
+  EXPECT_EQ(scene.camera.sensor_fit, SensorFit::automatic);
+  expect_vec3(scene.camera.forward, glm::normalize(glm::vec3(0, -0.6f, -1)));
+  EXPECT_EQ(scene.background.type, BackgroundType::constant);
+  expect_vec3(scene.background.color, {0.08f, 0.08f, 0.1f});
+  expect_vec3(scene.ambient_light, {0.2f, 0.2f, 0.2f});
+  EXPECT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.materials.size(), 3u) << "every shape names a material: no default added";
+  EXPECT_EQ(scene.shapes.size(), 4u);
+}
+
+TEST(JsonSceneShipped, DocumentationExampleLoads) {
+  std::ifstream in(source_dir / "docs/scene-format.md");
+  ASSERT_TRUE(in) << "docs/scene-format.md is missing";
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::string heading = "## A complete example";
+  std::size_t start = text.find("```json\n", text.find(heading));
+  ASSERT_NE(text.find(heading), std::string::npos);
+  ASSERT_NE(start, std::string::npos);
+  start += 8;
+  std::size_t end = text.find("```", start);
+  ASSERT_NE(end, std::string::npos);
+  Scene scene = parse_json_scene(text.substr(start, end - start), "docs/scene-format.md");
+  EXPECT_EQ(scene.shapes.size(), 4u);
+  EXPECT_EQ(scene.settings.width, 640u);
+  EXPECT_EQ(scene.materials.back().name, "default");
+}
+
+// ---- Defaults --------------------------------------------------------------------
+
+TEST(JsonSceneDefaults, MinimalScene) {
+  Scene scene = parse_json_scene(scene_text(), "x.json");
+  const Camera camera;
+  const RenderSettings settings;
+  expect_vec3(scene.camera.position, {0, 0, 0});
+  expect_vec3(scene.camera.forward, {0, 0, -1});
+  expect_vec3(scene.camera.up, {0, 1, 0});
+  EXPECT_EQ(scene.camera.model, CameraModel::fov);
+  EXPECT_FLOAT_EQ(scene.camera.fov_y_degrees, 45);
+  EXPECT_EQ(scene.background.type, BackgroundType::constant);
+  expect_vec3(scene.background.color, {0, 0, 0});
+  expect_vec3(scene.ambient_light, {1, 1, 1});
+  EXPECT_TRUE(scene.materials.empty());
+  EXPECT_TRUE(scene.lights.empty());
+  EXPECT_TRUE(scene.shapes.empty());
+  EXPECT_TRUE(scene.meshes.empty());
+  EXPECT_EQ(scene.settings.width, settings.width);
+  EXPECT_EQ(scene.settings.height, settings.height);
+  EXPECT_EQ(scene.settings.spp, settings.spp);
+  EXPECT_EQ(scene.settings.max_depth, settings.max_depth);
+  EXPECT_EQ(scene.settings.integrator, settings.integrator);
+  EXPECT_EQ(scene.settings.seed, settings.seed);
+  EXPECT_FLOAT_EQ(scene.settings.shadow_epsilon, settings.shadow_epsilon);
+  EXPECT_FLOAT_EQ(scene.camera.focal_length_mm, camera.focal_length_mm);
+}
+
+TEST(JsonSceneDefaults, CameraDirectionIsNormalized) {
+  Scene scene = parse_json_scene(
+      scene_text("", R"({"position": [1, 2, 3], "direction": [0, 0, -4], "up": [0, 2, 0]})"),
+      "x.json");
+  expect_vec3(scene.camera.position, {1, 2, 3});
+  expect_vec3(scene.camera.forward, {0, 0, -1});
+  expect_vec3(scene.camera.up, {0, 1, 0});
+}
+
+TEST(JsonSceneDefaults, FocalLength) {
+  Scene scene = parse_json_scene(
+      scene_text("", R"({"position": [0, 0, 0], "look_at": [0, 0, -1], "focal_length_mm": 35})"),
+      "x.json");
+  EXPECT_EQ(scene.camera.model, CameraModel::focal_length);
+  EXPECT_FLOAT_EQ(scene.camera.focal_length_mm, 35);
+  EXPECT_FLOAT_EQ(scene.camera.sensor_width_mm, 36);
+  EXPECT_EQ(scene.camera.sensor_fit, SensorFit::automatic);
+  for (auto [name, fit] : {std::pair{"horizontal", SensorFit::horizontal},
+                           std::pair{"vertical", SensorFit::vertical}}) {
+    std::string camera = R"({"position": [0, 0, 0], "look_at": [0, 0, -1], "focal_length_mm": 35,)"
+                         R"( "sensor_width_mm": 24, "sensor_fit": ")" +
+                         std::string(name) + "\"}";
+    Scene s = parse_json_scene(scene_text("", camera), "x.json");
+    EXPECT_EQ(s.camera.sensor_fit, fit);
+    EXPECT_FLOAT_EQ(s.camera.sensor_width_mm, 24);
+  }
+}
+
+TEST(JsonSceneDefaults, ResolutionThenRenderOverrides) {
+  std::string camera =
+      R"({"position": [0, 0, 0], "look_at": [0, 0, -1], "resolution": [640, 480]})";
+  Scene scene = parse_json_scene(scene_text("", camera), "x.json");
+  EXPECT_EQ(scene.settings.width, 640u);
+  EXPECT_EQ(scene.settings.height, 480u);
+  scene = parse_json_scene(scene_text(R"(, "render": {"height": 100})", camera), "x.json");
+  EXPECT_EQ(scene.settings.width, 640u);
+  EXPECT_EQ(scene.settings.height, 100u);
+}
+
+TEST(JsonSceneDefaults, Render) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "render": {"width": 2.0, "height": 3, "spp": 16, "max_depth": 2,)"
+                 R"( "integrator": "normals", "seed": 7, "shadow_epsilon": 0.01})"),
+      "x.json");
+  EXPECT_EQ(scene.settings.width, 2u) << "2.0 is an integer";
+  EXPECT_EQ(scene.settings.height, 3u);
+  EXPECT_EQ(scene.settings.spp, 16u);
+  EXPECT_EQ(scene.settings.max_depth, 2u);
+  EXPECT_EQ(scene.settings.integrator, Integrator::normals);
+  EXPECT_EQ(scene.settings.seed, 7u);
+  EXPECT_FLOAT_EQ(scene.settings.shadow_epsilon, 0.01f);
+}
+
+TEST(JsonSceneDefaults, Backgrounds) {
+  Scene scene = parse_json_scene(scene_text(R"(, "background": [0.1, 0.2, 0.3])"), "x.json");
+  EXPECT_EQ(scene.background.type, BackgroundType::constant);
+  expect_vec3(scene.background.color, {0.1f, 0.2f, 0.3f});
+  scene = parse_json_scene(
+      scene_text(R"(, "background": {"type": "constant", "color": [1, 2, 3]})"), "x.json");
+  expect_vec3(scene.background.color, {1, 2, 3});
+  scene = parse_json_scene(
+      scene_text(R"(, "background": {"type": "gradient", "top": [0, 0, 1], "bottom": [1, 1, 1]})"),
+      "x.json");
+  EXPECT_EQ(scene.background.type, BackgroundType::gradient);
+  expect_vec3(scene.background.top, {0, 0, 1});
+  expect_vec3(scene.background.bottom, {1, 1, 1});
+}
+
+TEST(JsonSceneDefaults, MaterialAndLight) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "materials": {"m": {}}, "lights": [{"type": "point", "position": [1, 2, 3],)"
+                 R"( "intensity": [4, 5, 6]}])"),
+      "x.json");
+  const Material defaults;
+  ASSERT_EQ(scene.materials.size(), 1u);
+  EXPECT_EQ(scene.materials[0].name, "m");
+  expect_vec3(scene.materials[0].ambient, defaults.ambient);
+  expect_vec3(scene.materials[0].diffuse, {0.8f, 0.8f, 0.8f});
+  expect_vec3(scene.materials[0].specular, defaults.specular);
+  EXPECT_FLOAT_EQ(scene.materials[0].shininess, 32);
+  ASSERT_EQ(scene.lights.size(), 1u);
+  expect_vec3(scene.lights[0].position, {1, 2, 3});
+  expect_vec3(scene.lights[0].intensity, {4, 5, 6});
+  expect_vec3(scene.lights[0].attenuation, {0, 0, 1});
+}
+
+TEST(JsonSceneDefaults, DefaultMaterialAddedOnceWhenUsed) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "materials": {"red": {"diffuse": [1, 0, 0]}}, "shapes": [)"
+                 R"({"type": "sphere", "center": [0, 0, 0], "radius": 1},)"
+                 R"({"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "red"},)"
+                 R"({"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "default"}])"),
+      "x.json");
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_EQ(scene.materials[1].name, "default");
+  expect_vec3(scene.materials[1].diffuse, Material{}.diffuse);
+  EXPECT_EQ(scene.shapes[0].material, 1);
+  EXPECT_EQ(scene.shapes[1].material, 0);
+  EXPECT_EQ(scene.shapes[2].material, 1);
+}
+
+TEST(JsonSceneDefaults, UserDefinedDefaultMaterialIsUsed) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "materials": {"a": {}, "default": {"diffuse": [0, 1, 0]}}, "shapes": [)"
+                 R"({"type": "box", "min": [0, 0, 0], "max": [1, 1, 1]}])"),
+      "x.json");
+  ASSERT_EQ(scene.materials.size(), 2u);
+  EXPECT_EQ(scene.shapes[0].material, 1);
+}
+
+TEST(JsonSceneDefaults, ShapesAndMeshes) {
+  Scene scene = parse_json_scene(
+      scene_text(
+          R"(, "shapes": [)"
+          R"({"type": "quad", "corner": [0, 0, 0], "edge_u": [2, 0, 0], "edge_v": [0, 3, 0]},)"
+          R"({"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 2]]},)"
+          R"({"type": "box", "min": [-1, -2, -3], "max": [1, 2, 3]},)"
+          R"({"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]],)"
+          R"( "indices": [[0, 1, 2], [2, 1, 3]]}])"),
+      "x.json");
+  ASSERT_EQ(scene.shapes.size(), 4u);
+  EXPECT_EQ(scene.shapes[0].type, ShapeType::quad);
+  expect_vec3(scene.shapes[0].edge_v, {0, 3, 0});
+  EXPECT_EQ(scene.shapes[0].mesh, invalid_id);
+  EXPECT_EQ(scene.shapes[1].mesh, 0);
+  expect_vec3(scene.shapes[2].min, {-1, -2, -3});
+  expect_vec3(scene.shapes[2].max, {1, 2, 3});
+  EXPECT_EQ(scene.shapes[3].mesh, 1);
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  EXPECT_EQ(scene.meshes[1].triangles[1], glm::uvec3(2, 1, 3));
+  EXPECT_EQ(scene.materials.size(), 1u);
+}
+
+TEST(JsonSceneDefaults, SchemaKeyIsAccepted) {
+  EXPECT_EQ(parse_error(R"({"$schema": "schema.json", )" + scene_text().substr(1)), "");
+}
+
+// ---- Errors not covered by scenes/bad/ ----------------------------------------------
+
+TEST(JsonSceneErrors, Inline) {
+  const std::string camera_up =
+      R"({"position": [0, 0, 0], "direction": [0, 1, 0], "up": [0, -3, 0]})";
+  const std::map<std::string, std::string> cases = {
+      {"[]", "x.json: (root): expected an object, got an empty array"},
+      {"", "x.json:1:1: malformed JSON: "},
+      {R"({"format": "vkray-scene", "version": 1})", "x.json: camera: missing required field"},
+      {R"({"format": "vkray-scene", "version": "1"})",
+       R"(x.json: version: expected an integer, got string "1")"},
+      {scene_text("", R"({"position": [0, 0, 0]})"),
+       "x.json: camera: missing look_at or direction"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 0]})"),
+       "x.json: camera.direction: must be nonzero"},
+      {scene_text("", camera_up), "x.json: camera.up: must not be parallel to the view direction"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "sensor_fit": "auto"})"),
+       "x.json: camera.sensor_fit: only allowed together with focal_length_mm"},
+      {scene_text(
+           "",
+           R"({"position": [0, 0, 0], "direction": [0, 0, 1], "focal_length_mm": 50, "sensor_fit": "fill"})"),
+       R"(x.json: camera.sensor_fit: unknown value "fill" (expected one of: auto, horizontal, vertical))"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "resolution": [640]})"),
+       "x.json: camera.resolution: expected an array of 2 integers (width, height), got an array "
+       "of 1 element"},
+      {scene_text(R"(, "background": "white")"),
+       R"(x.json: background: expected an array of 3 numbers or an object, got string "white")"},
+      {scene_text(R"(, "background": {"type": "gradient", "top": [1, 1, 1], "color": [0, 0, 0]})"),
+       "x.json: background.color: unknown key (expected one of: type, top, bottom)"},
+      {scene_text(R"(, "materials": {"a b": {"shininess": 0}})"),
+       R"(x.json: materials["a b"].shininess: must be > 0, got 0)"},
+      {scene_text(R"(, "materials": [])"),
+       "x.json: materials: expected an object, got an empty array"},
+      {scene_text(R"(, "lights": [{"type": "spot"}])"),
+       R"(x.json: lights[0].type: unknown value "spot" (expected one of: point))"},
+      {scene_text(
+           R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}])"),
+       R"(x.json: shapes[0].material: unknown material "m" (no materials are defined))"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "center": [0, 0, 1e39], "radius": 1}])"),
+       "x.json: shapes[0].center[2]: number too large for single precision, got 1e+39"},
+      {scene_text(R"(, "shapes": [{"center": [0, 0, 0]}])"),
+       "x.json: shapes[0].type: missing required field"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": -0.3}])"),
+       "x.json: shapes[0].radius: must be > 0, got -0.3"},
+      {scene_text(R"(, "shapes": [{"type": "mesh", "vertices": [], "indices": []}])"),
+       "x.json: shapes[0].vertices: must contain at least one vertex"},
+      {scene_text(R"(, "render": {"seed": 4294967296})"),
+       "x.json: render.seed: must be <= 4294967295, got 4294967296"},
+      {scene_text(R"(, "render": {"shadow_epsilon": -1})"),
+       "x.json: render.shadow_epsilon: must be >= 0, got -1"},
+      {scene_text(R"(, "render": {"max_depth": 0})"),
+       "x.json: render.max_depth: must be >= 1, got 0"},
+      {scene_text(R"(, "render": {"spp": true})"),
+       "x.json: render.spp: expected an integer, got boolean true"},
+      {scene_text(
+           R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}, [1, {"a": 1, "a": 2}]])"),
+       "x.json: shapes[1][1].a: duplicate key"},
+      {"{\n  \"a\": [1,\n        2,,\n]}",
+       "x.json:3:11: malformed JSON: syntax error while parsing value"},
+  };
+  for (const auto& [text, expected] : cases) {
+    SCOPED_TRACE(text);
+    std::string message = parse_error(text);
+    EXPECT_NE(message.find(expected), std::string::npos) << "message: " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+  }
+}
+
+TEST(JsonSceneErrors, MissingFile) {
+  fs::path path = source_dir / "scenes/no-such-scene.json";
+  try {
+    load_json_scene(path);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": cannot open file", 0), 0u)
+        << error.what();
+  }
+}
+
+TEST(JsonSceneErrors, LoadSceneDispatchesOnExtension) {
+  try {
+    load_scene("scene.xyz");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "scene.xyz: unsupported scene format '.xyz' (supported: .json)");
+  }
+  EXPECT_THROW(load_scene("scene"), InputError);
+
+  fs::path path = fs::path(testing::TempDir()) / "vkray_json_scene_test_upper.JSON";
+  {
+    std::ofstream out(path);
+    out << scene_text();
+  }
+  EXPECT_NO_THROW(load_scene(path)) << "the extension is case-insensitive";
+  fs::remove(path);
+}
+
+// ---- scenes/bad/ -------------------------------------------------------------------
+
+/// Each bad scene and the part of its message after "FILE" that names the
+/// JSON path (or line:column) and the problem.
+const std::map<std::string, std::string> bad_scenes = {
+    {"attenuation-all-zero.json", ": lights[0].attenuation: must not be all zero"},
+    {"bad-format.json", R"(: format: expected "vkray-scene", got string "vkray")"},
+    {"bad-version.json", ": version: unsupported version 2 (this vkray reads version 1)"},
+    {"box-min-not-below-max.json",
+     ": shapes[2].max: must exceed min on every axis (y: min 0, max 0)"},
+    {"degenerate-quad.json", ": shapes[0].edge_v: must be nonzero and not parallel to edge_u"},
+    {"duplicate-key.json", ": materials.red: duplicate key"},
+    {"empty-mesh.json", ": shapes[2].indices: must contain at least one triangle"},
+    {"fov-and-focal-length.json", ": camera: give either fov or focal_length_mm, not both"},
+    {"fov-out-of-range.json", ": camera.fov: must be in (0, 180) degrees, got 180"},
+    {"fractional-spp.json", ": render.spp: must be an integer, got 1.5"},
+    {"look-at-and-direction.json", ": camera: give either look_at or direction, not both"},
+    {"look-at-equals-position.json", ": camera.look_at: must differ from camera.position"},
+    {"malformed-json.json", ":4:10: malformed JSON: syntax error while parsing object"},
+    {"mesh-index-out-of-range.json",
+     ": shapes[2].indices[1][2]: vertex index 3 out of range (the mesh has 3 vertices"},
+    {"mesh-indices-wrong-length.json",
+     ": shapes[2].indices[1]: expected an array of 3 vertex indices, got an array of 2 elements"},
+    {"mesh-negative-index.json", ": shapes[2].indices[0][1]: must be >= 0, got -1"},
+    {"missing-format.json", ": format: missing required field"},
+    {"missing-required-field.json", ": camera.position: missing required field"},
+    {"mistyped-field.json", R"(: shapes[1].radius: expected a number, got string "0.5")"},
+    {"nan-string.json", R"(: camera.fov: expected a number, got string "NaN")"},
+    {"negative-color.json", ": materials.red.diffuse[0]: must be >= 0, got -0.5"},
+    {"negative-light-intensity.json", ": lights[0].intensity[1]: must be >= 0, got -5"},
+    {"negative-radius.json", ": shapes[2].radius: must be > 0, got -1"},
+    {"number-overflow.json", ":5:66: malformed JSON: number overflow parsing '1e999'"},
+    {"unknown-integrator.json",
+     R"(: render.integrator: unknown integrator "path" (expected one of: whitted, normals))"},
+    {"unknown-key-nested.json",
+     ": shapes[1].radiuss: unknown key (expected one of: type, center, radius, material)"},
+    {"unknown-key-top-level.json", ": lightz: unknown key (expected one of: $schema, format,"},
+    {"unknown-material-key.json",
+     ": materials.red.kd: unknown key (expected one of: ambient, diffuse, specular, shininess)"},
+    {"unknown-material.json",
+     R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
+    {"unknown-shape-type.json",
+     R"(: shapes[1].type: unknown value "cylinder" (expected one of: sphere, box, quad, mesh))"},
+    {"up-parallel-to-view.json",
+     ": camera.up: the default [0, 1, 0] is parallel to the view direction"},
+    {"wrong-vector-length.json",
+     ": camera.position: expected an array of 3 numbers, got an array of 2 elements"},
+    {"zero-radius.json", ": shapes[1].radius: must be > 0, got 0"},
+    {"zero-width.json", ": render.width: must be >= 1, got 0"},
+};
+
+TEST(JsonSceneBad, EveryFileFailsWithItsMessage) {
+  std::set<std::string> seen;
+  for (const auto& entry : fs::directory_iterator(source_dir / "scenes/bad")) {
+    if (entry.path().extension() != ".json") continue;
+    std::string name = entry.path().filename().string();
+    SCOPED_TRACE(name);
+    seen.insert(name);
+    auto expected = bad_scenes.find(name);
+    if (expected == bad_scenes.end()) {
+      ADD_FAILURE() << "scenes/bad/" << name << " has no expected message in bad_scenes";
+      continue;
+    }
+    try {
+      load_scene(entry.path());
+      ADD_FAILURE() << "loaded without error";
+    } catch (const InputError& error) {
+      std::string message = error.what();
+      EXPECT_EQ(message.rfind(entry.path().string() + expected->second, 0), 0u)
+          << "message:  " << message << "\nexpected: " << entry.path().string() << expected->second;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    }
+  }
+  for (const auto& [name, message] : bad_scenes)
+    EXPECT_TRUE(seen.count(name)) << "bad_scenes lists " << name << ", which scenes/bad/ lacks";
+}
+
+TEST(JsonSceneBad, ReadmeListsEveryFile) {
+  std::ifstream in(source_dir / "scenes/bad/README.md");
+  ASSERT_TRUE(in) << "scenes/bad/README.md is missing";
+  std::stringstream readme;
+  readme << in.rdbuf();
+  for (const auto& [name, message] : bad_scenes)
+    EXPECT_NE(readme.str().find(name), std::string::npos) << "README.md does not list " << name;
+}
+
+// ---- Integrator names ---------------------------------------------------------------
+
+TEST(SceneNames, IntegratorRoundTrip) {
+  for (Integrator integrator : {Integrator::whitted, Integrator::normals})
+    EXPECT_EQ(integrator_from_name(integrator_name(integrator)), integrator);
+  EXPECT_STREQ(integrator_name(Integrator::whitted), "whitted");
+  EXPECT_STREQ(integrator_name(Integrator::normals), "normals");
+  EXPECT_EQ(integrator_from_name("path"), std::nullopt);
+  EXPECT_EQ(integrator_from_name("Whitted"), std::nullopt);
+}
+
+} // namespace
+} // namespace vkray

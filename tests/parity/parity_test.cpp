@@ -1,0 +1,96 @@
+// parity_test.cpp — every scene in scenes/ rendered on lavapipe and by the
+// CPU reference from the same samples (DESIGN.md, parity rule 1), at 1 and
+// 16 spp, with the scene's integrator and with `normals`. A failure prints
+// how many pixels differ and where, and writes both images and their
+// difference into the build folder.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/make_renderer.h"
+#include "io/load_scene.h"
+#include "parity/image_compare.h"
+#include "render/scene_buffers.h"
+
+#ifndef VKRAY_SOURCE_DIR
+#error "VKRAY_SOURCE_DIR must name the source tree"
+#endif
+
+using namespace vkray;
+
+namespace {
+
+struct ParityCase {
+  std::string scene; ///< file name in scenes/
+  uint32_t spp;
+  bool normals;      ///< the normals integrator instead of the scene's
+  std::string name() const {
+    std::string n = std::filesystem::path(scene).stem().string() + "_spp" + std::to_string(spp) +
+                    (normals ? "_normals" : "");
+    std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum((unsigned char)c); }, '_');
+    return n;
+  }
+};
+
+std::vector<ParityCase> parity_cases() {
+  std::vector<std::string> scenes;
+  for (const auto& entry : std::filesystem::directory_iterator(VKRAY_SOURCE_DIR "/scenes"))
+    if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
+      scenes.push_back(entry.path().filename().string());
+  std::sort(scenes.begin(), scenes.end());
+  std::vector<ParityCase> cases;
+  for (const std::string& s : scenes)
+    for (uint32_t spp : {1u, 16u})
+      for (bool normals : {false, true}) cases.push_back({s, spp, normals});
+  return cases;
+}
+
+/// The scene's own settings, scaled to at most 128 pixels on a side.
+RenderSettings test_settings(const Scene& scene, const ParityCase& c) {
+  RenderSettings s = scene.settings;
+  float scale = std::min(1.0f, 128.0f / float(std::max(s.width, s.height)));
+  s.width = std::max(1u, uint32_t(float(s.width) * scale));
+  s.height = std::max(1u, uint32_t(float(s.height) * scale));
+  s.spp = c.spp;
+  if (c.normals) s.integrator = Integrator::normals;
+  return s;
+}
+
+class Parity : public ::testing::TestWithParam<ParityCase> {};
+
+} // namespace
+
+TEST_P(Parity, SameSamples) {
+  const ParityCase& c = GetParam();
+  Scene scene = load_scene(std::string(VKRAY_SOURCE_DIR "/scenes/") + c.scene);
+  RenderSettings settings = test_settings(scene, c);
+  SceneBuffers buffers = compile_scene(scene, settings);
+
+  auto gpu = app::make_renderer(buffers, settings.integrator, {}, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+  // the GPU in two batches, the CPU in one: counter-based samples make them equal
+  gpu->render_samples(c.spp / 2 + c.spp % 2);
+  if (c.spp > 1) gpu->render_samples(c.spp / 2);
+  cpu->render_samples(c.spp);
+  Image gi = gpu->film().resolve(), ci = cpu->film().resolve();
+
+  EXPECT_EQ(gpu->film().min_samples(), c.spp);
+  EXPECT_GT(test::mean_value(ci), 0.01) << "the reference image is black: the test would prove nothing";
+  test::SameSamplesResult result = test::compare_same_samples(gi, ci);
+  if (!result.passes()) {
+    std::string dir = test::write_parity_artifacts(c.name(), gi, ci);
+    ADD_FAILURE() << c.scene << " at " << c.spp << " spp: " << result.summary()
+                  << "\n  images and difference written to " << dir;
+  } else if (result.differing > 0) {
+    std::printf("%s: %s (within the 0.5%% allowed)\n", c.name().c_str(), result.summary().c_str());
+  }
+  EXPECT_EQ(gpu->stats().validation_messages, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Parity, ::testing::ValuesIn(parity_cases()),
+                         [](const ::testing::TestParamInfo<ParityCase>& param_info) {
+                           return param_info.param.name();
+                         });
