@@ -29,3 +29,9 @@ endfunction()
 
 vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
 vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
+
+# The JSON Schema agrees with the loader on the shipped scenes (Debian's
+# python3 with python3-jsonschema, installed by scripts/install-deps.sh).
+add_test(NAME SceneSchema.ShippedScenesValidate
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)

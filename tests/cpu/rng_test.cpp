@@ -7,16 +7,23 @@
 using namespace vkray;
 
 TEST(CpuRng, IsUniformAndInRange) {
-  // a coarse check that the hash spreads: 16 bins of 64k draws within 3%
-  uint32_t bins[16] = {};
-  const uint32_t n = 1 << 16;
-  for (uint32_t i = 0; i < n; ++i) {
-    float u = cpu::rng(i, 0, 0, 0);
-    ASSERT_GE(u, 0.0f);
-    ASSERT_LT(u, 1.0f);
-    ++bins[uint32_t(u * 16)];
+  // chi-square over 64 bins of 2^16 draws along each counter; 63 degrees of
+  // freedom, critical value 103.4 at alpha = 0.001
+  for (int counter = 0; counter < 4; ++counter) {
+    uint32_t bins[64] = {};
+    const uint32_t n = 1 << 16;
+    for (uint32_t i = 0; i < n; ++i) {
+      glm::uvec4 c(5, 6, 7, 8);
+      c[counter] = i;
+      float u = cpu::rng(c.x, c.y, c.z, c.w);
+      ASSERT_GE(u, 0.0f);
+      ASSERT_LT(u, 1.0f);
+      ++bins[uint32_t(u * 64)];
+    }
+    double expected = n / 64.0, chi2 = 0;
+    for (uint32_t b : bins) chi2 += (b - expected) * (b - expected) / expected;
+    EXPECT_LT(chi2, 103.4) << "counter " << counter;
   }
-  for (uint32_t b : bins) EXPECT_NEAR(double(b), n / 16.0, n / 16.0 * 0.03);
 }
 
 TEST(CpuRng, EachCounterChangesTheValue) {
