@@ -17,7 +17,10 @@ include(shaders)
 # ---- Shaders: SPIR-V compiled at build time, embedded in the binary --------
 vkray_add_shader(whitted SOURCE shaders/whitted.comp)
 vkray_add_shader(debug SOURCE shaders/debug.comp)
-vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp DEFINES VKRAY_RNG_TEST=1)
+# a -D variant: the test kernel's workgroup size, shared with the test (tests/CMakeLists.txt)
+set(VKRAY_RNG_TEST_GROUP_SIZE 32)
+vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp
+                 DEFINES RNG_TEST_GROUP_SIZE=${VKRAY_RNG_TEST_GROUP_SIZE})
 vkray_embed_shaders(vkray_shaders)
 
 # ---- The host library: everything but main() ---------------------------------

@@ -14,6 +14,8 @@
 using namespace vkray;
 
 namespace {
+/// The -DRNG_TEST_GROUP_SIZE the kernel was built with (CMakeLists.txt).
+constexpr uint32_t rng_test_group_size = RNG_TEST_GROUP_SIZE;
 struct RngPush {
   glm::uvec4 params; // sample, first dimension, dimensions per pixel, seed
   glm::uvec4 count;  // pixels
@@ -35,7 +37,7 @@ TEST(GpuRng, MatchesCppValueForValue) {
                                  glm::uvec2(0xFFFFFFFFu, 0xDEADBEEFu)}) {
     RngPush push{{sample_seed.x, 3, dims, sample_seed.y}, {pixels, 0, 0, 0}};
     ctx.submit_and_wait(
-        [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, push, pixels / 64, 1, 1); });
+        [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, push, pixels / rng_test_group_size, 1, 1); });
     std::vector<glm::uvec4> values = out.download_vector<glm::uvec4>();
     for (uint32_t p = 0; p < pixels; ++p) {
       for (uint32_t k = 0; k < dims; ++k) {
