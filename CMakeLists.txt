@@ -21,6 +21,7 @@ vkray_add_shader(debug SOURCE shaders/debug.comp)
 set(VKRAY_RNG_TEST_GROUP_SIZE 32)
 vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp
                  DEFINES RNG_TEST_GROUP_SIZE=${VKRAY_RNG_TEST_GROUP_SIZE})
+vkray_add_shader(primitives_test SOURCE tests/shaders/primitives_test.comp)
 vkray_embed_shaders(vkray_shaders)
 
 # ---- The host library: everything but main() ---------------------------------
@@ -32,7 +33,7 @@ target_compile_definitions(vkray_lib PUBLIC VKRAY_VERSION="${PROJECT_VERSION}"
                                             GLM_FORCE_XYZW_ONLY)
 target_link_libraries(vkray_lib PUBLIC
   vkray_shaders Vulkan::Vulkan glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-  CLI11::CLI11 spdlog::spdlog Threads::Threads)
+  CLI11::CLI11 spdlog::spdlog Threads::Threads assimp::assimp)
 vkray_warnings(vkray_lib)
 
 add_executable(vkray host/app/main.cpp)

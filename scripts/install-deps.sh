@@ -23,7 +23,7 @@ PACKAGES=(
   libvulkan-dev vulkan-tools vulkan-validationlayers glslang-tools spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  liblua5.4-dev libpugixml-dev libtinyobjloader-dev
+  liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
 )
 # Packages taken from bookworm-backports (Mesa >= 24 lavapipe).

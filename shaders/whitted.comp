@@ -14,17 +14,19 @@ layout(constant_id = SPEC_SHADOWS) const uint shadows_enabled = 1u;
 #include "lib/background.glsl"
 #include "lib/lights.glsl"
 #include "lib/scene_intersect.glsl"
+#include "lib/surface.glsl"
 
 vec3 integrate(Ray ray, uint pixel_index, uint sample_index) {
   // intersect next point
   Hit hit;
   if (!intersect_scene(ray, 0.0, 1e30, hit)) return background(ray.direction);
 
-  // shading frame: the geometric normal, turned to face the viewer
-  vec3 p = ray_at(ray, hit.t);
-  vec3 n = shape_normal(hit.shape, p);
-  if (dot(n, ray.direction) > 0.0) n = -n;
-  MaterialData m = materials[shapes[hit.shape].info.y];
+  // shading frame, turned to face the viewer
+  SurfaceHit surface = surface_at(ray, hit);
+  face_forward(surface, ray.direction);
+  vec3 p = surface.position;
+  vec3 n = surface.shading_normal;
+  MaterialData m = materials[surface.material];
 
   // ambient, then each visible light
   vec3 radiance = m.ambient.rgb * globals.ambient_light.rgb;
@@ -36,7 +38,7 @@ vec3 integrate(Ray ray, uint pixel_index, uint sample_index) {
     vec3 l = to_light / distance;
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0) continue;
-    if (shadows_enabled != 0u && light_occluded(p, n, light.position.xyz)) continue;
+    if (shadows_enabled != 0u && light_occluded(p, surface.normal, light.position.xyz)) continue;
     radiance += light.intensity.rgb * light_attenuation(light, distance) *
                 blinn_phong(m, n, l, -ray.direction);
   }

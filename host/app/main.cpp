@@ -28,8 +28,13 @@ int main(int argc, char** argv) {
   auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
   auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
   auto* seed = render->add_option("--seed", r.seed, "Seed of the random numbers (default: the scene's, else 0)");
-  render->add_option("--integrator", r.integrator, "whitted | normals (default: the scene's)")
-      ->check(CLI::IsMember({"whitted", "normals"}));
+  render->add_option("--integrator", r.integrator,
+                     "whitted | normals | heatmap (BVH nodes visited) | bounds (meshes as their\n"
+                     "bounding boxes); default: the scene's")
+      ->check(CLI::IsMember({"whitted", "normals", "heatmap", "bounds"}));
+  render->add_option("--accel", r.accel, "bvh | none (brute force, for comparisons)")
+      ->check(CLI::IsMember({"bvh", "none"}))
+      ->capture_default_str();
   render->add_option("--device", r.device,
                      "auto | lavapipe | cpu | INDEX | NAME-SUBSTRING; auto picks a discrete GPU,\n"
                      "then an integrated one, then lavapipe; cpu is the C++ reference tracer")
@@ -48,6 +53,17 @@ int main(int argc, char** argv) {
   CLI::App* devices = app.add_subcommand("devices", "List the Vulkan devices and which one auto picks");
   devices->add_flag("--json", devices_json, "Print the list as JSON on stdout");
 
+  // vkray info
+  std::string info_scene;
+  uint32_t info_leaf_size = 4;
+  bool info_json = false;
+  CLI::App* info = app.add_subcommand("info", "Print what a scene holds and what its BVHs look like");
+  info->add_option("scene", info_scene, "Scene file")->required();
+  info->add_option("--leaf-size", info_leaf_size, "Most triangles per BLAS leaf")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  info->add_flag("--json", info_json, "Print the figures as JSON on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +78,7 @@ int main(int argc, char** argv) {
   try {
     if (*render) return app::run_render(r);
     if (*devices) return app::run_devices(devices_json);
+    if (*info) return app::run_info(info_scene, info_leaf_size, info_json);
   } catch (const InputError& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_bad_input;

@@ -58,15 +58,26 @@ int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
   SceneBuffers buffers = compile_scene(scene, settings);
-  std::fprintf(stderr, "vkray: scene %s: %zu shapes (%zu triangles), %zu lights, %zu materials\n",
-               o.scene.c_str(), scene.shapes.size(), buffers.triangles.size(),
-               buffers.lights.size(), buffers.materials.size());
+  std::fprintf(stderr,
+               "vkray: scene %s: %zu instances, %zu meshes (%zu triangles), %zu lights, %zu "
+               "materials; BVH built in %.1f ms\n",
+               o.scene.c_str(), buffers.instances.size(), buffers.meshes.size(),
+               buffers.triangles.size(), buffers.lights.size(), buffers.materials.size(),
+               buffers.tlas_stats.build_ms + buffers.blas_stats.build_ms);
+  if (settings.integrator == Integrator::heatmap)
+    std::fprintf(stderr, "vkray: heatmap: black 0 nodes visited, blue %.0f, green %.0f, red %.0f, white %.0f or more\n",
+                 buffers.globals.params.y / 6, buffers.globals.params.y / 2,
+                 buffers.globals.params.y * 5 / 6, buffers.globals.params.y);
 
   KernelOptions kernel;
   kernel.shadows = !o.no_shadows;
+  if (o.accel != "bvh" && o.accel != "none")
+    throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
+  kernel.use_bvh = o.accel == "bvh";
   auto renderer =
       make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});
-  std::fprintf(stderr, "vkray: device %s\n", renderer->device_description().c_str());
+  std::fprintf(stderr, "vkray: device %s (set up in %.0f ms)\n",
+               renderer->device_description().c_str(), renderer->stats().setup_ms);
   std::fprintf(stderr, "vkray: %ux%u, %u spp, %s integrator\n", settings.width, settings.height,
                settings.spp, integrator_name(settings.integrator));
 

@@ -14,6 +14,7 @@ struct RenderCommandOptions {
   uint32_t width = 0, height = 0, spp = 0, seed = 0;
   bool has_width = false, has_height = false, has_spp = false, has_seed = false;
   std::string integrator; ///< empty: the scene's
+  std::string accel = "bvh"; ///< bvh | none
   std::string device = "auto";
   bool validate = false;
   bool json = false;
@@ -29,5 +30,8 @@ int run_render(const RenderCommandOptions& options);
 
 /// `vkray devices`: lists the Vulkan devices and which `--device auto` picks.
 int run_devices(bool json);
+
+/// `vkray info`: what a scene holds and what its BVHs look like.
+int run_info(const std::string& scene, uint32_t leaf_size, bool json);
 
 } // namespace vkray::app

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -12,12 +13,8 @@ namespace vkray::cpu {
 
 namespace {
 
-IntegrateFn integrate_for(Integrator integrator) {
-  switch (integrator) {
-  case Integrator::whitted: return whitted;
-  case Integrator::normals: return debug;
-  }
-  return whitted;
+IntegrateFn integrate_for(const KernelSpec& spec) {
+  return std::string_view(spec.kernel) == "debug" ? debug : whitted;
 }
 
 } // namespace
@@ -30,7 +27,8 @@ CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOption
 
 void CpuRenderer::render_samples(uint32_t count) {
   auto start = std::chrono::steady_clock::now();
-  IntegrateFn integrate = integrate_for(integrator_);
+  Kernel kernel{scene_, options_, kernel_spec(integrator_)};
+  IntegrateFn integrate = integrate_for(kernel.spec);
   uint32_t first = next_sample_;
 
   // rows handed out through an atomic counter
@@ -39,7 +37,7 @@ void CpuRenderer::render_samples(uint32_t count) {
     for (uint32_t y; (y = next_row.fetch_add(1)) < film_.height;) {
       for (uint32_t x = 0; x < film_.width; ++x) {
         film_.sums[size_t(y) * film_.width + x] +=
-            sample_pixel(scene_, options_, integrate, {x, y}, first, count);
+            sample_pixel(kernel, integrate, {x, y}, first, count);
       }
     }
   };

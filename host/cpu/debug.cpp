@@ -1,16 +1,23 @@
 // debug.cpp — C++ twin of shaders/debug.comp.
+#include "cpu/heatmap.h"
 #include "cpu/integrators.h"
-#include "cpu/scene_intersect.h"
+#include "cpu/surface.h"
 
 namespace vkray::cpu {
 
-glm::vec3 debug(const SceneBuffers& scene, const KernelOptions& /*options*/, const Ray& ray,
-                uint32_t /*pixel_index*/, uint32_t /*sample_index*/) {
+glm::vec3 debug(const Kernel& kernel, const Ray& ray, uint32_t /*pixel_index*/,
+                uint32_t /*sample_index*/) {
+  const SceneBuffers& scene = kernel.scene;
   Hit hit;
-  if (!intersect_scene(scene, ray, 0.0f, 1e30f, hit)) return glm::vec3(0);
-  glm::vec3 n = shape_normal(scene, hit.shape, ray_at(ray, hit.t));
-  if (glm::dot(n, ray.direction) > 0) n = -n;
-  return 0.5f * n + 0.5f;
+  uint32_t visited;
+  bool found =
+      intersect_scene_counted(scene, kernel.traversal(), ray, 0.0f, 1e30f, hit, visited);
+  if (kernel.spec.debug_mode == DEBUG_HEATMAP)
+    return heatmap(float(visited) / scene.globals.params.y);
+  if (!found) return glm::vec3(0);
+  SurfaceHit surface = surface_at(scene, kernel.spec.mesh_bounds, ray, hit);
+  face_forward(surface, ray.direction);
+  return 0.5f * surface.shading_normal + 0.5f;
 }
 
 } // namespace vkray::cpu

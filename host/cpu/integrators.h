@@ -3,16 +3,25 @@
 #pragma once
 
 #include "cpu/ray.h"
+#include "cpu/scene_intersect.h"
 #include "render/kernel_options.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
 
+/// What a kernel sees: the scene's buffers and its specialization constants.
+struct Kernel {
+  const SceneBuffers& scene;
+  KernelOptions options;
+  KernelSpec spec;
+  TraversalOptions traversal() const { return {options.use_bvh, spec.mesh_bounds}; }
+};
+
 /// Direct lighting: ambient + Blinn–Phong from each point light, hard shadows.
-glm::vec3 whitted(const SceneBuffers& scene, const KernelOptions& options, const Ray& ray,
-                  uint32_t pixel_index, uint32_t sample_index);
-/// 0.5 n + 0.5 of the normal facing the viewer; black for misses.
-glm::vec3 debug(const SceneBuffers& scene, const KernelOptions& options, const Ray& ray,
-                uint32_t pixel_index, uint32_t sample_index);
+glm::vec3 whitted(const Kernel& kernel, const Ray& ray, uint32_t pixel_index,
+                  uint32_t sample_index);
+/// Debug views: shading normals, or BVH nodes visited as a heatmap.
+glm::vec3 debug(const Kernel& kernel, const Ray& ray, uint32_t pixel_index,
+                uint32_t sample_index);
 
 } // namespace vkray::cpu

@@ -19,14 +19,14 @@ glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3
   return glm::vec3(m.diffuse) * glm::dot(n, l) + glm::vec3(m.specular) * specular;
 }
 
-bool light_occluded(const SceneBuffers& scene, glm::vec3 p, glm::vec3 n,
-                    glm::vec3 light_position) {
+bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
+                    glm::vec3 n, glm::vec3 light_position) {
   Ray shadow;
   shadow.origin = p + scene.globals.params.x * n;
   glm::vec3 to_light = light_position - shadow.origin;
   float distance = glm::length(to_light);
   shadow.direction = to_light / distance;
-  return occluded(scene, shadow, 0.0f, distance);
+  return occluded(scene, traversal, shadow, 0.0f, distance);
 }
 
 } // namespace vkray::cpu

@@ -15,8 +15,9 @@ struct Ray {
 
 /// The nearest hit found so far.
 struct Hit {
-  float t = 0;        ///< ray parameter of the hit
-  uint32_t shape = 0; ///< index into SceneBuffers::shapes
+  float t = 0;            ///< parameter of the world-space ray
+  uint32_t instance = 0;  ///< index into SceneBuffers::instances
+  uint32_t primitive = 0; ///< index into triangles for a mesh instance; 0 for a shape
 };
 
 inline glm::vec3 ray_at(const Ray& ray, float t) { return ray.origin + t * ray.direction; }

@@ -7,15 +7,15 @@
 namespace vkray::cpu {
 
 /// One integrator's integrate(): radiance along a camera ray.
-using IntegrateFn = glm::vec3 (*)(const SceneBuffers&, const KernelOptions&, const Ray&,
-                                  uint32_t pixel_index, uint32_t sample_index);
+using IntegrateFn = glm::vec3 (*)(const Kernel&, const Ray&, uint32_t pixel_index,
+                                  uint32_t sample_index);
 
 /// Film position of a sample: the pixel centre at 1 spp, else a jitter.
 glm::vec2 film_sample(const SceneBuffers& scene, glm::uvec2 pixel, uint32_t pixel_index,
                       uint32_t sample_index);
 
 /// Sum of samples [first, first + count) of one pixel, and count in alpha.
-glm::vec4 sample_pixel(const SceneBuffers& scene, const KernelOptions& options,
-                       IntegrateFn integrate, glm::uvec2 pixel, uint32_t first, uint32_t count);
+glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
+                       uint32_t first, uint32_t count);
 
 } // namespace vkray::cpu

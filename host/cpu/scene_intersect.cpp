@@ -1,9 +1,165 @@
-// scene_intersect.cpp — see scene_intersect.h.
+// scene_intersect.cpp — see scene_intersect.h; follows
+// shaders/lib/scene_intersect.glsl step by step.
 #include "cpu/scene_intersect.h"
 
+#include <bit>
+
+#include "cpu/bvh.h"
 #include "cpu/intersect.h"
+#include "cpu/intersect_quadrics.h"
+#include "cpu/intersect_torus.h"
+#include "cpu/transform.h"
 
 namespace vkray::cpu {
+
+namespace {
+
+uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
+
+/// Instance i as one surface: its shape, or (bounds view) its mesh's box.
+bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& world,
+                              float t_min, Hit& hit) {
+  const InstanceData& inst = scene.instances[i];
+  float scale;
+  Ray local = transform_ray(inst.world_to_object, world, scale);
+  float t;
+  bool found;
+  if (inst.info.x == INSTANCE_SHAPE) {
+    found = intersect_shape(scene, inst.info.y, local, t_min * scale, hit.t * scale, t);
+  } else {
+    const MeshData& m = scene.meshes[inst.info.y];
+    found = intersect_box(local, m.bounds_min, m.bounds_max, t_min * scale, hit.t * scale, t);
+  }
+  if (!found) return false;
+  hit.t = t / scale;
+  hit.instance = i;
+  hit.primitive = 0;
+  return true;
+}
+
+bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t count,
+                         uint32_t instance, const Ray& local, float scale, float t_min,
+                         bool any_hit, Hit& hit) {
+  bool found = false;
+  for (uint32_t k = first; k < first + count; ++k) {
+    const TriangleData& tri = scene.triangles[k];
+    float t;
+    if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale, hit.t * scale, t)) {
+      hit.t = t / scale;
+      hit.instance = instance;
+      hit.primitive = k;
+      found = true;
+      if (any_hit) return true;
+    }
+  }
+  return found;
+}
+
+bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, const Ray& world,
+                  float t_min, bool any_hit, Hit& hit, uint32_t& visited) {
+  if (scene.globals.counts.x == 0) return false;
+  uint32_t stack[MAX_STACK_SIZE];
+  uint32_t sp = 0;
+  bool found = false;
+  bool in_blas = false;
+  uint32_t blas_base = 0, instance = 0;
+  Ray ray = world;
+  float scale = 1.0f;
+  glm::vec3 inv_d = 1.0f / ray.direction;
+  uint32_t node = 0;
+  while (true) {
+    const BvhNode& n = in_blas ? scene.blas[node] : scene.tlas[node];
+    ++visited;
+    float t_left, t_right;
+    bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min * scale,
+                              hit.t * scale, t_left);
+    bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d, t_min * scale,
+                               hit.t * scale, t_right);
+    uint32_t left = bits(n.left_min.w), left_count = bits(n.left_max.w);
+    uint32_t right = bits(n.right_min.w), right_count = bits(n.right_max.w);
+
+    // leaves now: triangles, shapes; mesh instances onto the stack
+    for (int side = 0; side < 2; ++side) {
+      bool hit_child = side == 0 ? hit_left : hit_right;
+      uint32_t count = side == 0 ? left_count : right_count;
+      if (!hit_child || count == 0) continue;
+      uint32_t first = side == 0 ? left : right;
+      if (in_blas) {
+        if (intersect_triangles(scene, first, count, instance, ray, scale, t_min, any_hit, hit)) {
+          found = true;
+          if (any_hit) return true;
+        }
+      } else if (scene.instances[first].info.x == INSTANCE_SHAPE || options.mesh_bounds) {
+        if (intersect_instance_shape(scene, first, world, t_min, hit)) {
+          found = true;
+          if (any_hit) return true;
+        }
+      } else {
+        stack[sp++] = first | STACK_INSTANCE_BIT;
+      }
+    }
+
+    // inner children, nearer first, unless a hit found above is nearer
+    bool go_left = hit_left && left_count == 0 && t_left <= hit.t * scale;
+    bool go_right = hit_right && right_count == 0 && t_right <= hit.t * scale;
+    if (go_left && go_right) {
+      bool left_first = t_left <= t_right;
+      node = left_first ? left : right;
+      stack[sp++] = left_first ? right : left;
+      continue;
+    }
+    if (go_left || go_right) {
+      node = go_left ? left : right;
+      continue;
+    }
+
+    // pop: leave a finished BLAS, enter a pending mesh instance
+    if (in_blas && sp == blas_base) {
+      in_blas = false;
+      ray = world;
+      scale = 1.0f;
+      inv_d = 1.0f / ray.direction;
+    }
+    if (sp == 0) return found;
+    uint32_t entry = stack[--sp];
+    if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0) {
+      instance = entry & ~STACK_INSTANCE_BIT;
+      const InstanceData& inst = scene.instances[instance];
+      ray = transform_ray(inst.world_to_object, world, scale);
+      inv_d = 1.0f / ray.direction;
+      in_blas = true;
+      blas_base = sp;
+      node = scene.meshes[inst.info.y].info.x;
+    } else {
+      node = entry;
+    }
+  }
+}
+
+bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& options,
+                          const Ray& world, float t_min, bool any_hit, Hit& hit) {
+  bool found = false;
+  uint32_t count = scene.globals.counts.x;
+  for (uint32_t i = 0; i < count; ++i) {
+    const InstanceData& inst = scene.instances[i];
+    bool hit_now;
+    if (inst.info.x == INSTANCE_SHAPE || options.mesh_bounds) {
+      hit_now = intersect_instance_shape(scene, i, world, t_min, hit);
+    } else {
+      float scale;
+      Ray local = transform_ray(inst.world_to_object, world, scale);
+      const MeshData& m = scene.meshes[inst.info.y];
+      hit_now = intersect_triangles(scene, m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
+    }
+    if (hit_now) {
+      found = true;
+      if (any_hit) return true;
+    }
+  }
+  return found;
+}
+
+} // namespace
 
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t) {
@@ -12,53 +168,36 @@ bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, 
   case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
   case SHAPE_BOX: return intersect_box(ray, s.p0, s.p1, t_min, t_max, t);
   case SHAPE_QUAD: return intersect_quad(ray, s.p0, s.p1, s.p2, t_min, t_max, t);
-  case SHAPE_TRIANGLE: {
-    const TriangleData& tri = scene.triangles[s.info.z];
-    return intersect_triangle(ray, tri.v0, tri.v1, tri.v2, t_min, t_max, t);
-  }
+  case SHAPE_DISK: return intersect_disk(ray, s.p0, t_min, t_max, t);
+  case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
+  case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
+  case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
   }
   t = 0;
   return false;
 }
 
-bool intersect_scene(const SceneBuffers& scene, const Ray& ray, float t_min, float t_max,
-                     Hit& hit) {
-  hit.t = t_max;
-  hit.shape = 0;
-  bool found = false;
-  uint32_t count = scene.globals.counts.x;
-  for (uint32_t i = 0; i < count; ++i) {
-    float t;
-    if (intersect_shape(scene, i, ray, t_min, hit.t, t)) {
-      hit.t = t;
-      hit.shape = i;
-      found = true;
-    }
-  }
-  return found;
+bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
+                             const Ray& ray, float t_min, float t_max, Hit& hit,
+                             uint32_t& visited) {
+  hit = Hit{t_max, 0, 0};
+  visited = 0;
+  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, false, hit, visited);
+  return traverse_brute_force(scene, options, ray, t_min, false, hit);
 }
 
-bool occluded(const SceneBuffers& scene, const Ray& ray, float t_min, float t_max) {
-  uint32_t count = scene.globals.counts.x;
-  for (uint32_t i = 0; i < count; ++i) {
-    float t;
-    if (intersect_shape(scene, i, ray, t_min, t_max, t)) return true;
-  }
-  return false;
+bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+                     float t_min, float t_max, Hit& hit) {
+  uint32_t visited;
+  return intersect_scene_counted(scene, options, ray, t_min, t_max, hit, visited);
 }
 
-glm::vec3 shape_normal(const SceneBuffers& scene, uint32_t index, glm::vec3 p) {
-  const ShapeData& s = scene.shapes[index];
-  switch (s.info.x) {
-  case SHAPE_SPHERE: return glm::normalize(p - glm::vec3(s.p0));
-  case SHAPE_BOX: return box_normal(s.p0, s.p1, p);
-  case SHAPE_QUAD: return glm::normalize(glm::cross(glm::vec3(s.p1), glm::vec3(s.p2)));
-  case SHAPE_TRIANGLE: {
-    const TriangleData& tri = scene.triangles[s.info.z];
-    return glm::normalize(glm::cross(glm::vec3(tri.v1 - tri.v0), glm::vec3(tri.v2 - tri.v0)));
-  }
-  }
-  return {0, 0, 1};
+bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+              float t_min, float t_max) {
+  Hit hit{t_max, 0, 0};
+  uint32_t visited = 0;
+  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, true, hit, visited);
+  return traverse_brute_force(scene, options, ray, t_min, true, hit);
 }
 
 } // namespace vkray::cpu

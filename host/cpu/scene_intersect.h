@@ -1,5 +1,5 @@
 // scene_intersect.h — C++ twin of shaders/lib/scene_intersect.glsl: the
-// nearest-hit and shadow queries, brute force behind intersect_scene().
+// nearest-hit and shadow queries over the two-level BVH (or brute force).
 #pragma once
 
 #include "cpu/ray.h"
@@ -7,15 +7,24 @@
 
 namespace vkray::cpu {
 
-/// Intersects one shape (by its type tag).
+/// The specialization constants of the traversal.
+struct TraversalOptions {
+  bool use_bvh = true;      ///< SPEC_USE_BVH
+  bool mesh_bounds = false; ///< SPEC_MESH_BOUNDS
+};
+
+/// One analytic shape in its object space (by its type tag).
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t);
+/// The nearest hit with t_min < t < t_max, counting BVH nodes visited.
+bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
+                             const Ray& ray, float t_min, float t_max, Hit& hit,
+                             uint32_t& visited);
 /// The nearest hit with t_min < t < t_max.
-bool intersect_scene(const SceneBuffers& scene, const Ray& ray, float t_min, float t_max,
-                     Hit& hit);
+bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+                     float t_min, float t_max, Hit& hit);
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
-bool occluded(const SceneBuffers& scene, const Ray& ray, float t_min, float t_max);
-/// Unit geometric normal of a shape at point p (not yet facing the ray).
-glm::vec3 shape_normal(const SceneBuffers& scene, uint32_t index, glm::vec3 p);
+bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+              float t_min, float t_max);
 
 } // namespace vkray::cpu

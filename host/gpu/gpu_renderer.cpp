@@ -22,20 +22,18 @@ std::unique_ptr<Context> make_context(const ContextOptions& options) {
 }
 
 /// The kernel of an integrator and its specialization constants.
-ComputePipelineDesc pipeline_desc(Integrator integrator, const KernelOptions& kernel) {
+ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrator,
+                                  const KernelOptions& options) {
+  KernelSpec spec = kernel_spec(integrator);
   ComputePipelineDesc desc;
+  desc.name = spec.kernel;
   desc.buffer_count = BINDING_COUNT;
   desc.push_constant_size = sizeof(PushConstants);
-  switch (integrator) {
-  case Integrator::whitted:
-    desc.name = "whitted";
-    desc.specialization = {{SPEC_SHADOWS, kernel.shadows ? 1u : 0u}};
-    break;
-  case Integrator::normals:
-    desc.name = "debug";
-    desc.specialization = {{SPEC_DEBUG_MODE, kernel.debug_mode}};
-    break;
-  }
+  desc.specialization = {{SPEC_SHADOWS, options.shadows ? 1u : 0u},
+                         {SPEC_USE_BVH, options.use_bvh ? 1u : 0u},
+                         {SPEC_STACK_SIZE, scene.stack_size},
+                         {SPEC_MESH_BOUNDS, spec.mesh_bounds ? 1u : 0u},
+                         {SPEC_DEBUG_MODE, spec.debug_mode}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;
@@ -55,15 +53,27 @@ GpuRenderer::GpuRenderer(const SceneBuffers& scene, Integrator integrator,
       globals_(Buffer::from_vector(*context_, "globals", std::vector<SceneGlobals>{scene.globals})),
       materials_(Buffer::from_vector(*context_, "materials", scene.materials)),
       lights_(Buffer::from_vector(*context_, "lights", scene.lights)),
+      instances_(Buffer::from_vector(*context_, "instances", scene.instances)),
       shapes_(Buffer::from_vector(*context_, "shapes", scene.shapes)),
+      meshes_(Buffer::from_vector(*context_, "meshes", scene.meshes)),
+      tlas_(Buffer::from_vector(*context_, "tlas", scene.tlas)),
+      blas_(Buffer::from_vector(*context_, "blas", scene.blas)),
       triangles_(Buffer::from_vector(*context_, "triangles", scene.triangles)),
+      attributes_(Buffer::from_vector(*context_, "triangle attributes", scene.attributes)),
       film_buffer_(*context_, "film", size_t(width_) * height_ * sizeof(glm::vec4)),
-      pipeline_(*context_, pipeline_desc(integrator, kernel)), timer_(*context_),
+      pipeline_(*context_, pipeline_desc(scene, integrator, kernel)), timer_(*context_),
       film_(width_, height_) {
   auto start = Clock::now();
-  pipeline_.bind_buffers(
-      {&globals_, &materials_, &lights_, &shapes_, &triangles_, &film_buffer_});
+  // in BINDING_* order
+  pipeline_.bind_buffers({&globals_, &materials_, &lights_, &instances_, &shapes_, &meshes_, &tlas_,
+                          &blas_, &triangles_, &attributes_, &film_buffer_});
   film_buffer_.fill_zero();
+  // lavapipe compiles the kernel with LLVM at its first dispatch: do that
+  // now, with no samples, so that setup and render times say what they are
+  context_->submit_and_wait([&](VkCommandBuffer cmd) {
+    PushConstants push{uvec4(0, 0, 1, 1), uvec4(0, 0, 0, 0)};
+    pipeline_.record_dispatch(cmd, push, 1, 1, 1);
+  });
   stats_.setup_ms = pipeline_.creation_ms() + ms_since(start);
 }
 

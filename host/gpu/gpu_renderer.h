@@ -36,7 +36,8 @@ public:
 private:
   std::unique_ptr<Context> context_; // first: destroyed last
   uint32_t width_, height_;
-  Buffer globals_, materials_, lights_, shapes_, triangles_, film_buffer_;
+  Buffer globals_, materials_, lights_, instances_, shapes_, meshes_, tlas_, blas_, triangles_,
+      attributes_, film_buffer_;
   ComputePipeline pipeline_;
   GpuTimer timer_;
   Film film_;

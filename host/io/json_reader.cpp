@@ -306,7 +306,7 @@ JsonReader JsonReader::element(std::size_t i) const {
   return JsonReader((*value_)[i], *filename_, append_index(path_, i));
 }
 
-void JsonReader::expect_keys(std::initializer_list<std::string_view> allowed) const {
+void JsonReader::expect_keys(std::span<const std::string_view> allowed) const {
   expect_object();
   for (const auto& [key, value] : value_->items()) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
@@ -364,5 +364,11 @@ glm::vec3 JsonReader::optional_color(std::string_view key, glm::vec3 fallback) c
 }
 
 std::string JsonReader::member_path(std::string_view key) const { return append_key(path_, key); }
+
+float positive_float(const JsonReader& reader) {
+  float value = reader.as_float();
+  if (!(value > 0)) reader.fail("must be > 0, got " + format_number(value));
+  return value;
+}
 
 } // namespace vkray

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -86,7 +87,10 @@ public:
 
   /// Fails unless this is an object whose keys are all in `allowed`; the
   /// message names the first unknown key and lists the allowed ones.
-  void expect_keys(std::initializer_list<std::string_view> allowed) const;
+  void expect_keys(std::span<const std::string_view> allowed) const;
+  void expect_keys(std::initializer_list<std::string_view> allowed) const {
+    expect_keys(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+  }
   /// Does this object have `key`?
   bool has(std::string_view key) const;
   /// Member `key`, which must exist: "PATH.key: missing required field".
@@ -120,5 +124,8 @@ private:
 
 /// A short description of a value for messages: `string "NaN"`, `number 1.5`, `an array`.
 std::string describe_json(const Json& value);
+
+/// The number at `reader`, which must be > 0.
+float positive_float(const JsonReader& reader);
 
 } // namespace vkray

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "io/json_reader.h"
+#include "io/json_shapes.h"
 
 namespace vkray {
 
@@ -18,7 +19,6 @@ namespace {
 
 constexpr const char* format_name = "vkray-scene";
 constexpr uint32_t format_version = 1;
-constexpr const char* default_material_name = "default";
 
 std::string format_vec3(glm::vec3 v) {
   // Appends rather than "[" + ...: GCC 12 warns falsely (-Wrestrict) on that at -O2.
@@ -26,12 +26,6 @@ std::string format_vec3(glm::vec3 v) {
   for (int i = 0; i < 3; ++i)
     text.append(i ? ", " : "").append(format_number(v[i]));
   return text.append("]");
-}
-
-float positive_float(const JsonReader& reader) {
-  float value = reader.as_float();
-  if (!(value > 0)) reader.fail("must be > 0, got " + format_number(value));
-  return value;
 }
 
 // ---- Header -------------------------------------------------------------------
@@ -52,7 +46,7 @@ void read_header(const JsonReader& root) {
     version.fail("unsupported version " + std::to_string(number) + " (this vkray reads version " +
                  std::to_string(format_version) + ")");
   root.expect_keys({"$schema", "format", "version", "camera", "background", "ambient_light",
-                    "materials", "lights", "shapes", "render"});
+                    "materials", "lights", "meshes", "shapes", "nodes", "render"});
   if (auto schema = root.optional("$schema")) schema->as_string();
 }
 
@@ -175,109 +169,6 @@ PointLight read_light(const JsonReader& reader) {
   return light;
 }
 
-/// Material names to indices; adds the built-in "default" material on first use.
-class MaterialTable {
-public:
-  explicit MaterialTable(std::vector<Material>& materials) : materials_(materials) {
-    for (std::size_t i = 0; i < materials.size(); ++i)
-      indices_.emplace(materials[i].name, static_cast<int32_t>(i));
-  }
-
-  /// The index of the material named by `reference` (a shape's "material"),
-  /// or of the default material when there is none.
-  int32_t resolve(const std::optional<JsonReader>& reference) {
-    std::string name = reference ? reference->as_string() : default_material_name;
-    if (auto it = indices_.find(name); it != indices_.end()) return it->second;
-    if (name == default_material_name) {
-      Material material;
-      material.name = name;
-      materials_.push_back(material);
-      return indices_[name] = static_cast<int32_t>(materials_.size() - 1);
-    }
-    std::string defined;
-    for (const Material& material : materials_)
-      defined += (defined.empty() ? "" : ", ") + material.name;
-    reference->fail("unknown material \"" + name + "\" (" +
-                    (defined.empty() ? "no materials are defined" : "defined: " + defined) + ")");
-  }
-
-private:
-  std::vector<Material>& materials_;
-  std::unordered_map<std::string, int32_t> indices_;
-};
-
-// ---- Shapes -------------------------------------------------------------------
-
-Mesh read_mesh(const JsonReader& reader) {
-  Mesh mesh;
-  JsonReader vertices = reader.required("vertices");
-  vertices.expect_array();
-  if (vertices.size() == 0) vertices.fail("must contain at least one vertex");
-  mesh.positions.reserve(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-    mesh.positions.push_back(vertices.element(i).as_vec3());
-
-  JsonReader indices = reader.required("indices");
-  indices.expect_array();
-  if (indices.size() == 0) indices.fail("must contain at least one triangle");
-  mesh.triangles.reserve(indices.size());
-  for (std::size_t i = 0; i < indices.size(); ++i) {
-    JsonReader triangle = indices.element(i);
-    triangle.expect_array_of(3, "vertex indices");
-    glm::uvec3 t;
-    for (int k = 0; k < 3; ++k) {
-      JsonReader index = triangle.element(k);
-      t[k] = index.as_uint32();
-      if (t[k] >= mesh.positions.size())
-        index.fail("vertex index " + std::to_string(t[k]) + " out of range (the mesh has " +
-                   std::to_string(mesh.positions.size()) + " vertices; indices are 0-based)");
-    }
-    mesh.triangles.push_back(t);
-  }
-  return mesh;
-}
-
-Shape read_shape(const JsonReader& reader, Scene& scene, MaterialTable& materials) {
-  reader.expect_object();
-  std::string type = reader.required("type").as_enum({"sphere", "box", "quad", "mesh"});
-  Shape shape;
-  if (type == "sphere") {
-    reader.expect_keys({"type", "center", "radius", "material"});
-    shape.type = ShapeType::sphere;
-    shape.center = reader.required("center").as_vec3();
-    shape.radius = positive_float(reader.required("radius"));
-  } else if (type == "box") {
-    reader.expect_keys({"type", "min", "max", "material"});
-    shape.type = ShapeType::box;
-    shape.min = reader.required("min").as_vec3();
-    JsonReader max = reader.required("max");
-    shape.max = max.as_vec3();
-    const char* axes = "xyz";
-    for (int i = 0; i < 3; ++i)
-      if (!(shape.min[i] < shape.max[i]))
-        max.fail(std::string("must exceed min on every axis (") + axes[i] + ": min " +
-                 format_number(shape.min[i]) + ", max " + format_number(shape.max[i]) + ")");
-  } else if (type == "quad") {
-    reader.expect_keys({"type", "corner", "edge_u", "edge_v", "material"});
-    shape.type = ShapeType::quad;
-    shape.corner = reader.required("corner").as_vec3();
-    shape.edge_u = reader.required("edge_u").as_vec3();
-    JsonReader edge_v = reader.required("edge_v");
-    shape.edge_v = edge_v.as_vec3();
-    float area = glm::length(glm::cross(shape.edge_u, shape.edge_v));
-    float scale = glm::length(shape.edge_u) * glm::length(shape.edge_v);
-    if (!(area > 1e-6f * scale) || !std::isfinite(area))
-      edge_v.fail("must be nonzero and not parallel to edge_u (the quad has no area)");
-  } else {
-    reader.expect_keys({"type", "vertices", "indices", "material"});
-    shape.type = ShapeType::mesh;
-    shape.mesh = static_cast<int32_t>(scene.meshes.size());
-    scene.meshes.push_back(read_mesh(reader));
-  }
-  shape.material = materials.resolve(reader.optional("material"));
-  return shape;
-}
-
 // ---- Render settings ------------------------------------------------------------
 
 void read_render(const JsonReader& reader, RenderSettings& settings) {
@@ -293,8 +184,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
     auto value = integrator_from_name(name);
     if (!value)
       integrator->fail("unknown integrator \"" + name +
-                       "\" (expected one of: " + integrator_name(Integrator::whitted) + ", " +
-                       integrator_name(Integrator::normals) + ")");
+                       "\" (expected one of: whitted, normals, heatmap, bounds)");
     settings.integrator = *value;
   }
   if (auto epsilon = reader.optional("shadow_epsilon")) {
@@ -324,12 +214,7 @@ Scene parse_json_scene(std::string_view text, const std::string& filename) {
     for (std::size_t i = 0; i < lights->size(); ++i)
       scene.lights.push_back(read_light(lights->element(i)));
   }
-  if (auto shapes = root.optional("shapes")) {
-    shapes->expect_array();
-    MaterialTable materials(scene.materials);
-    for (std::size_t i = 0; i < shapes->size(); ++i)
-      scene.shapes.push_back(read_shape(shapes->element(i), scene, materials));
-  }
+  read_geometry(root, std::filesystem::path(filename).parent_path(), scene);
   if (auto render = root.optional("render")) read_render(*render, scene.settings);
   return scene;
 }

@@ -1,9 +1,15 @@
 // scene_buffers.cpp — Scene -> SceneBuffers.
 #include "render/scene_buffers.h"
 
+#include <algorithm>
+#include <bit>
+#include <chrono>
 #include <cmath>
 
-#include <glm/gtc/constants.hpp>
+#include "bvh/build.h"
+#include "bvh/gpu_layout.h"
+#include "core/error.h"
+#include "cpu/shape_bounds.h"
 
 namespace vkray {
 
@@ -12,13 +18,23 @@ static_assert(sizeof(CameraData) == 64 && alignof(CameraData) == 4);
 static_assert(sizeof(MaterialData) == 48);
 static_assert(sizeof(LightData) == 48);
 static_assert(sizeof(ShapeData) == 64);
+static_assert(sizeof(InstanceData) == 112);
+static_assert(sizeof(MeshData) == 48);
+static_assert(sizeof(BvhNode) == 64);
 static_assert(sizeof(TriangleData) == 48);
+static_assert(sizeof(TriangleAttributes) == 64);
 static_assert(sizeof(SceneGlobals) == 64 + 6 * 16 + 16);
 static_assert(sizeof(PushConstants) == 32);
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 vec4 v4(glm::vec3 v, float w = 0) { return vec4(v, w); }
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 /// tan(fov / 2) of the horizontal and vertical axes.
 glm::vec2 tan_half_fov(const Camera& camera, float aspect) {
@@ -31,6 +47,86 @@ glm::vec2 tan_half_fov(const Camera& camera, float aspect) {
   bool horizontal = camera.sensor_fit == SensorFit::horizontal ||
                     (camera.sensor_fit == SensorFit::automatic && aspect >= 1);
   return horizontal ? glm::vec2(t, t / aspect) : glm::vec2(t * aspect, t);
+}
+
+/// An analytic shape's parameters in the GPU layout.
+ShapeData shape_data(const Shape& s) {
+  switch (s.type) {
+  case ShapeType::sphere: return {uvec4(SHAPE_SPHERE, 0, 0, 0), v4(s.center, s.radius), {}, {}};
+  case ShapeType::box: return {uvec4(SHAPE_BOX, 0, 0, 0), v4(s.min), v4(s.max), {}};
+  case ShapeType::quad:
+    return {uvec4(SHAPE_QUAD, 0, 0, 0), v4(s.corner), v4(s.edge_u), v4(s.edge_v)};
+  case ShapeType::disk:
+    return {uvec4(SHAPE_DISK, 0, 0, 0), vec4(s.radius, s.inner_radius, 0, 0), {}, {}};
+  case ShapeType::cylinder:
+    return {uvec4(SHAPE_CYLINDER, 0, 0, 0), vec4(s.radius, s.height, s.capped ? 1 : 0, 0), {}, {}};
+  case ShapeType::cone:
+    return {uvec4(SHAPE_CONE, 0, 0, 0),
+            vec4(s.radius, s.height, s.top_radius, s.capped ? 1 : 0), {}, {}};
+  case ShapeType::torus:
+    return {uvec4(SHAPE_TORUS, 0, 0, 0), vec4(s.major_radius, s.minor_radius, 0, 0), {}, {}};
+  case ShapeType::mesh: break;
+  }
+  throw RuntimeError("shape_data: not an analytic shape");
+}
+
+/// Rows of the 3x4 part of an affine matrix.
+void store_rows(const glm::mat4& m, vec4 rows[3]) {
+  for (int r = 0; r < 3; ++r) rows[r] = vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+}
+
+void add_stats(AccelStats& into, const bvh::Bvh& tree, size_t gpu_nodes) {
+  into.nodes += uint32_t(gpu_nodes);
+  into.depth = std::max(into.depth, tree.depth);
+  into.sah_cost += bvh::sah_cost(tree);
+  std::vector<uint32_t> h = bvh::leaf_size_histogram(tree);
+  if (into.leaf_sizes.size() < h.size()) into.leaf_sizes.resize(h.size(), 0);
+  for (size_t i = 0; i < h.size(); ++i) into.leaf_sizes[i] += h[i];
+}
+
+/// Appends mesh m's BLAS and its triangles in leaf order.
+MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers& out) {
+  std::vector<bvh::Bounds3> bounds(mesh.triangles.size());
+  bvh::Bounds3 all;
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) bounds[i].grow(mesh.positions[mesh.triangles[i][k]]);
+    all.grow(bounds[i]);
+  }
+  bvh::Bvh tree = bvh::build_bvh(bounds, {.max_leaf_size = accel.blas_leaf_size,
+                                          .threads = accel.threads});
+  auto first_node = uint32_t(out.blas.size());
+  auto first_triangle = uint32_t(out.triangles.size());
+  bool has_normals = !mesh.normals.empty();
+  bool has_uvs = !mesh.uvs.empty();
+  for (uint32_t t : tree.order) {
+    glm::uvec3 tri = mesh.triangles[t];
+    out.triangles.push_back({v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
+                             v4(mesh.positions[tri.z])});
+    glm::vec3 n[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
+    glm::vec2 uv[3] = {glm::vec2(0), glm::vec2(0), glm::vec2(0)};
+    for (int k = 0; k < 3; ++k) {
+      if (has_normals) n[k] = mesh.normals[tri[k]];
+      if (has_uvs) uv[k] = mesh.uvs[tri[k]];
+    }
+    out.attributes.push_back({v4(n[0], uv[0].x), v4(n[1], uv[0].y), v4(n[2], uv[1].x),
+                              vec4(uv[1].y, uv[2].x, uv[2].y, 0)});
+  }
+  std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
+  add_stats(out.blas_stats, tree, nodes.size());
+  // make the tree's indices global: inner nodes by first_node, leaves by first_triangle
+  for (BvhNode& node : nodes) {
+    for (vec4* slot : {&node.left_min, &node.right_min}) {
+      bool leaf = std::bit_cast<uint32_t>((slot == &node.left_min ? node.left_max : node.right_max).w) > 0;
+      uint32_t index = std::bit_cast<uint32_t>(slot->w) + (leaf ? first_triangle : first_node);
+      slot->w = std::bit_cast<float>(index);
+    }
+  }
+  out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
+  MeshData data{};
+  data.info = uvec4(first_node, first_triangle, uint32_t(mesh.triangles.size()), has_normals ? 1 : 0);
+  data.bounds_min = v4(all.min);
+  data.bounds_max = v4(all.max);
+  return data;
 }
 
 } // namespace
@@ -49,43 +145,61 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
   return data;
 }
 
-SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings) {
+SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
+                           const AccelOptions& accel) {
   SceneBuffers out;
-
-  for (const Material& m : scene.materials) {
+  for (const Material& m : scene.materials)
     out.materials.push_back({v4(m.ambient), v4(m.diffuse), v4(m.specular, m.shininess)});
-  }
-  for (const PointLight& l : scene.lights) {
-    out.lights.push_back(
-        {v4(l.position, float(LIGHT_POINT)), v4(l.intensity), v4(l.attenuation)});
+  for (const PointLight& l : scene.lights)
+    out.lights.push_back({v4(l.position, float(LIGHT_POINT)), v4(l.intensity), v4(l.attenuation)});
+
+  // one BLAS per mesh
+  auto start = Clock::now();
+  for (const Mesh& mesh : scene.meshes) out.meshes.push_back(compile_mesh(mesh, accel, out));
+  out.blas_stats.build_ms = ms_since(start);
+
+  // one instance per shape, with its world bounds
+  std::vector<InstanceData> instances;
+  std::vector<bvh::Bounds3> world_bounds;
+  for (const Shape& s : scene.shapes) {
+    InstanceData inst{};
+    store_rows(s.transform, inst.object_to_world);
+    store_rows(glm::inverse(s.transform), inst.world_to_object);
+    bvh::Bounds3 object;
+    if (s.type == ShapeType::mesh) {
+      const MeshData& m = out.meshes.at(size_t(s.mesh));
+      object.grow(glm::vec3(m.bounds_min));
+      object.grow(glm::vec3(m.bounds_max));
+      inst.info = uvec4(INSTANCE_MESH, uint32_t(s.mesh), uint32_t(s.material), 0);
+    } else {
+      ShapeData data = shape_data(s);
+      auto [lo, hi] = cpu::shape_object_bounds(data);
+      object.grow(lo);
+      object.grow(hi);
+      inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), 0);
+      out.shapes.push_back(data);
+    }
+    instances.push_back(inst);
+    world_bounds.push_back(bvh::transform_bounds(s.transform, object));
   }
 
-  // shapes; each mesh triangle becomes a shape of its own
-  for (const Shape& s : scene.shapes) {
-    uint material = uint(s.material);
-    switch (s.type) {
-    case ShapeType::sphere:
-      out.shapes.push_back({uvec4(SHAPE_SPHERE, material, 0, 0), v4(s.center, s.radius), {}, {}});
-      break;
-    case ShapeType::box:
-      out.shapes.push_back({uvec4(SHAPE_BOX, material, 0, 0), v4(s.min), v4(s.max), {}});
-      break;
-    case ShapeType::quad:
-      out.shapes.push_back(
-          {uvec4(SHAPE_QUAD, material, 0, 0), v4(s.corner), v4(s.edge_u), v4(s.edge_v)});
-      break;
-    case ShapeType::mesh: {
-      const Mesh& mesh = scene.meshes.at(size_t(s.mesh));
-      for (const glm::uvec3& tri : mesh.triangles) {
-        uint index = uint(out.triangles.size());
-        out.triangles.push_back({v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
-                                 v4(mesh.positions[tri.z])});
-        out.shapes.push_back({uvec4(SHAPE_TRIANGLE, material, index, 0), {}, {}, {}});
-      }
-      break;
-    }
-    }
-  }
+  // the TLAS, one instance per leaf; instances stored in leaf order
+  start = Clock::now();
+  bvh::Bvh tlas = bvh::build_bvh(world_bounds, {.max_leaf_size = 1, .threads = accel.threads});
+  for (uint32_t i : tlas.order) out.instances.push_back(instances[i]);
+  out.tlas = bvh::to_gpu_layout(tlas);
+  out.tlas_stats.build_ms = ms_since(start);
+  add_stats(out.tlas_stats, tlas, out.tlas.size());
+
+  // a stack entry per level of the TLAS for the farther child and up to two
+  // pending instances, then one per BLAS level
+  // (rounded up to 16s: each size is a pipeline variant to compile)
+  uint32_t needed = 3 * out.tlas_stats.depth + out.blas_stats.depth + 2;
+  out.stack_size = (needed + 15) / 16 * 16;
+  if (out.stack_size > MAX_STACK_SIZE)
+    throw RuntimeError("the scene's BVHs are too deep for the kernels' traversal stack (" +
+                       std::to_string(out.stack_size) + " entries needed, " +
+                       std::to_string(MAX_STACK_SIZE) + " available)");
 
   SceneGlobals& g = out.globals;
   g.camera = compile_camera(scene.camera, settings.width, settings.height);
@@ -96,10 +210,12 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings) {
   g.ambient_light = v4(scene.ambient_light);
   g.image = uvec4(settings.width, settings.height,
                   gradient ? BACKGROUND_GRADIENT : BACKGROUND_CONSTANT, settings.seed);
-  g.counts = uvec4(out.shapes.size(), out.lights.size(), out.materials.size(),
+  g.counts = uvec4(out.instances.size(), out.lights.size(), out.materials.size(),
                    out.triangles.size());
   g.settings = uvec4(settings.spp, settings.max_depth, 0, 0);
-  g.params = vec4(settings.shadow_epsilon, 0, 0, 0);
+  // the heatmap's full scale: three nodes per level of both trees
+  float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));
+  g.params = vec4(settings.shadow_epsilon, heatmap_scale, 0, 0);
   return out;
 }
 

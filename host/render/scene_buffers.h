@@ -1,7 +1,9 @@
 // scene_buffers.h — the scene in the GPU layout of shaders/shared/.
 //
-// compile_scene() turns the Scene model into flat arrays that the GPU
-// renderer uploads as they are and that the CPU reference reads as they are.
+// compile_scene() turns the Scene model into flat arrays — instances, shapes,
+// a TLAS over the instances and a BLAS per mesh, triangles in leaf order —
+// that the GPU renderer uploads as they are and the CPU reference reads as
+// they are.
 #pragma once
 
 #include <vector>
@@ -11,13 +13,35 @@
 
 namespace vkray {
 
+/// How the acceleration structures are built.
+struct AccelOptions {
+  uint32_t blas_leaf_size = 4; ///< most triangles per BLAS leaf (TLAS leaves hold one instance)
+  uint32_t threads = 0;        ///< builder threads; 0 = all
+};
+
+/// What was built, for `vkray info` and the benchmarks.
+struct AccelStats {
+  uint32_t nodes = 0;                 ///< GPU nodes (inner nodes; children are stored in them)
+  uint32_t depth = 0;                 ///< deepest tree, leaves counted
+  double sah_cost = 0;                ///< summed over the trees
+  std::vector<uint32_t> leaf_sizes;   ///< leaves holding 1, 2, ... primitives
+  double build_ms = 0;
+};
+
 /// Flat arrays, one per storage buffer binding (scene_layout.h BINDING_*).
 struct SceneBuffers {
   SceneGlobals globals{};
   std::vector<MaterialData> materials;
   std::vector<LightData> lights;
-  std::vector<ShapeData> shapes;       ///< meshes are split into SHAPE_TRIANGLE shapes
-  std::vector<TriangleData> triangles;
+  std::vector<InstanceData> instances;   ///< in TLAS leaf order
+  std::vector<ShapeData> shapes;         ///< analytic shapes in object space
+  std::vector<MeshData> meshes;          ///< one per Scene::meshes entry
+  std::vector<BvhNode> tlas;
+  std::vector<BvhNode> blas;             ///< every mesh's tree; indices are global
+  std::vector<TriangleData> triangles;   ///< every mesh's triangles in BLAS leaf order
+  std::vector<TriangleAttributes> attributes;
+  uint32_t stack_size = 4;               ///< SPEC_STACK_SIZE the trees need
+  AccelStats tlas_stats, blas_stats;
 
   uint32_t width() const { return globals.image.x; }
   uint32_t height() const { return globals.image.y; }
@@ -27,7 +51,9 @@ struct SceneBuffers {
 CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height);
 
 /// Flattens `scene` for rendering with `settings` (the scene's own settings,
-/// possibly overridden on the command line).
-SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings);
+/// possibly overridden on the command line). Throws RuntimeError when a
+/// tree is deeper than the kernels' largest stack (MAX_STACK_SIZE).
+SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
+                           const AccelOptions& accel = {});
 
 } // namespace vkray

@@ -14,6 +14,8 @@ struct IntegratorName {
 constexpr IntegratorName integrator_names[] = {
     {Integrator::whitted, "whitted"},
     {Integrator::normals, "normals"},
+    {Integrator::heatmap, "heatmap"},
+    {Integrator::bounds, "bounds"},
 };
 
 } // namespace

@@ -61,32 +61,47 @@ struct Background {
 
 // ---- Geometry ----------------------------------------------------------------
 
-enum class ShapeType { sphere, box, quad, mesh };
+enum class ShapeType { sphere, box, quad, disk, cylinder, cone, torus, mesh };
 
-/// One shape; which fields count depends on `type`.
+/// One shape placed in the world: an instance of an analytic shape, or of a
+/// mesh (many shapes may share one mesh). Parameters are in object space;
+/// `transform` takes object space to world space. Which fields count depends
+/// on `type` (canonical forms as in shaders/shared/scene_layout.h SHAPE_*).
 struct Shape {
   ShapeType type = ShapeType::sphere;
-  int32_t material = invalid_id; ///< index into Scene::materials
+  int32_t material = invalid_id;    ///< index into Scene::materials
+  glm::mat4 transform{1.0f};        ///< object to world
   // sphere
   glm::vec3 center{0, 0, 0};
-  float radius = 1;
+  float radius = 1;                 ///< sphere, disk, cylinder; cone: base radius
   // box
   glm::vec3 min{0, 0, 0}, max{0, 0, 0};
   // quad: corner + s * edge_u + t * edge_v, s, t in [0, 1]; normal along edge_u x edge_v
   glm::vec3 corner{0, 0, 0}, edge_u{1, 0, 0}, edge_v{0, 1, 0};
+  // disk (plane y = 0, normal +y)
+  float inner_radius = 0;
+  // cylinder and cone (axis +y from y = 0 to y = height)
+  float height = 1;
+  float top_radius = 0;             ///< cone: radius at y = height (0: a full cone)
+  bool capped = true;
+  // torus (around the y axis)
+  float major_radius = 1, minor_radius = 0.25f;
   // mesh
-  int32_t mesh = invalid_id; ///< index into Scene::meshes
+  int32_t mesh = invalid_id;        ///< index into Scene::meshes
 };
 
-/// An indexed triangle mesh.
+/// An indexed triangle mesh in its object space.
 struct Mesh {
+  std::string name;                  ///< for messages: the file or the scene's name for it
   std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;    ///< per vertex, or empty (face normals are used)
+  std::vector<glm::vec2> uvs;        ///< per vertex, or empty
   std::vector<glm::uvec3> triangles; ///< indices into positions, checked on load
 };
 
 // ---- Render settings -----------------------------------------------------------
 
-enum class Integrator { whitted, normals };
+enum class Integrator { whitted, normals, heatmap, bounds };
 
 struct RenderSettings {
   uint32_t width = 512;

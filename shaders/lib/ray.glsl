@@ -10,8 +10,9 @@ struct Ray {
 
 /// The nearest hit found so far.
 struct Hit {
-  float t;     ///< ray parameter of the hit
-  uint shape;  ///< index into shapes[]
+  float t;         ///< parameter of the world-space ray
+  uint instance;   ///< index into instances[]
+  uint primitive;  ///< index into triangles[] for a mesh instance; 0 for a shape
 };
 
 vec3 ray_at(Ray ray, float t) { return ray.origin + t * ray.direction; }

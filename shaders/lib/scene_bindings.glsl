@@ -14,11 +14,26 @@ layout(std430, set = 0, binding = BINDING_MATERIALS) readonly buffer MaterialBuf
 layout(std430, set = 0, binding = BINDING_LIGHTS) readonly buffer LightBuffer {
   LightData lights[];
 };
+layout(std430, set = 0, binding = BINDING_INSTANCES) readonly buffer InstanceBuffer {
+  InstanceData instances[];
+};
 layout(std430, set = 0, binding = BINDING_SHAPES) readonly buffer ShapeBuffer {
   ShapeData shapes[];
 };
+layout(std430, set = 0, binding = BINDING_MESHES) readonly buffer MeshBuffer {
+  MeshData meshes[];
+};
+layout(std430, set = 0, binding = BINDING_TLAS) readonly buffer TlasBuffer {
+  BvhNode tlas[];
+};
+layout(std430, set = 0, binding = BINDING_BLAS) readonly buffer BlasBuffer {
+  BvhNode blas[];
+};
 layout(std430, set = 0, binding = BINDING_TRIANGLES) readonly buffer TriangleBuffer {
   TriangleData triangles[];
+};
+layout(std430, set = 0, binding = BINDING_ATTRIBUTES) readonly buffer AttributeBuffer {
+  TriangleAttributes attributes[];
 };
 layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
   vec4 film[];  // rgb = sum of radiance, a = number of samples

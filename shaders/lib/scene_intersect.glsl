@@ -1,70 +1,216 @@
-// scene_intersect.glsl — the nearest hit and shadow queries over the scene.
-//
-// Brute force over every shape for now, behind intersect_scene() and
-// occluded() so that a BVH traversal can replace the loop. C++ twin:
-// host/cpu/scene_intersect.cpp.
+// scene_intersect.glsl — nearest-hit and shadow queries over the scene's
+// two-level BVH: a TLAS over instances, a BLAS per mesh; rays are moved into
+// object space at each instance. With SPEC_USE_BVH = 0 (--accel none) every
+// primitive is tested instead. C++ twin: host/cpu/scene_intersect.cpp.
 #ifndef VKRAY_LIB_SCENE_INTERSECT_GLSL
 #define VKRAY_LIB_SCENE_INTERSECT_GLSL
 
+#include "lib/bvh.glsl"
 #include "lib/intersect.glsl"
+#include "lib/intersect_quadrics.glsl"
+#include "lib/intersect_torus.glsl"
 #include "lib/scene_bindings.glsl"
+#include "lib/transform.glsl"
 
-/// Intersects one shape (by its type tag).
+layout(constant_id = SPEC_USE_BVH) const uint use_bvh = 1u;
+layout(constant_id = SPEC_STACK_SIZE) const uint stack_size = 64u;
+layout(constant_id = SPEC_MESH_BOUNDS) const uint mesh_bounds = 0u;
+
+/// One analytic shape in its object space (by its type tag).
 bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t) {
   ShapeData s = shapes[index];
   switch (s.info.x) {
     case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
     case SHAPE_BOX: return intersect_box(ray, s.p0.xyz, s.p1.xyz, t_min, t_max, t);
     case SHAPE_QUAD: return intersect_quad(ray, s.p0.xyz, s.p1.xyz, s.p2.xyz, t_min, t_max, t);
-    case SHAPE_TRIANGLE: {
-      TriangleData tri = triangles[s.info.z];
-      return intersect_triangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min, t_max, t);
-    }
+    case SHAPE_DISK: return intersect_disk(ray, s.p0, t_min, t_max, t);
+    case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
+    case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
+    case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
   }
   t = 0.0;
   return false;
 }
 
-/// The nearest hit with t_min < t < t_max.
-bool intersect_scene(Ray ray, float t_min, float t_max, out Hit hit) {
-  hit.t = t_max;
-  hit.shape = 0u;
+/// Instance i as one surface: its shape, or (bounds view) its mesh's box.
+bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
+  InstanceData inst = instances[i];
+  float scale;
+  Ray local = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
+                            inst.world_to_object[2], world, scale);
+  float t;
+  bool found;
+  if (inst.info.x == INSTANCE_SHAPE) {
+    found = intersect_shape(inst.info.y, local, t_min * scale, hit.t * scale, t);
+  } else {
+    MeshData m = meshes[inst.info.y];
+    found = intersect_box(local, m.bounds_min.xyz, m.bounds_max.xyz, t_min * scale,
+                          hit.t * scale, t);
+  }
+  if (!found) return false;
+  hit.t = t / scale;
+  hit.instance = i;
+  hit.primitive = 0u;
+  return true;
+}
+
+/// Triangles [first, first + count) of a mesh instance, against its local ray.
+bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
+                         float t_min, bool any_hit, inout Hit hit) {
   bool found = false;
-  uint count = globals.counts.x;
-  for (uint i = 0u; i < count; ++i) {
+  for (uint k = first; k < first + count; ++k) {
+    TriangleData tri = triangles[k];
     float t;
-    if (intersect_shape(i, ray, t_min, hit.t, t)) {
-      hit.t = t;
-      hit.shape = i;
+    if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
+                           hit.t * scale, t)) {
+      hit.t = t / scale;
+      hit.instance = instance;
+      hit.primitive = k;
       found = true;
+      if (any_hit) return true;
     }
   }
   return found;
 }
 
-/// Any hit with t_min < t < t_max (shadow rays): stops at the first.
-bool occluded(Ray ray, float t_min, float t_max) {
-  uint count = globals.counts.x;
-  for (uint i = 0u; i < count; ++i) {
-    float t;
-    if (intersect_shape(i, ray, t_min, t_max, t)) return true;
-  }
-  return false;
-}
+/// Two-level traversal with one stack: TLAS leaves hold one instance each;
+/// a shape instance is tested at once, a mesh instance is pushed and later
+/// entered, its BLAS entries stacked above `blas_base`. Children are visited
+/// nearer first. `visited` counts nodes (the heatmap view).
+bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uint visited) {
+  if (globals.counts.x == 0u) return false;
+  uint stack[stack_size];
+  uint sp = 0u;
+  bool found = false;
+  bool in_blas = false;
+  uint blas_base = 0u, instance = 0u;
+  Ray ray = world;
+  float scale = 1.0;
+  vec3 inv_d = 1.0 / ray.direction;
+  uint node = 0u;
+  while (true) {
+    // (not a ?: of the two loads: the SSBOs' struct types differ in SPIR-V)
+    BvhNode n;
+    if (in_blas) n = blas[node];
+    else n = tlas[node];
+    ++visited;
+    float t_left, t_right;
+    bool hit_left = slab_test(n.left_min.xyz, n.left_max.xyz, ray.origin, inv_d, t_min * scale,
+                              hit.t * scale, t_left);
+    bool hit_right = slab_test(n.right_min.xyz, n.right_max.xyz, ray.origin, inv_d,
+                               t_min * scale, hit.t * scale, t_right);
+    uint left = floatBitsToUint(n.left_min.w), left_count = floatBitsToUint(n.left_max.w);
+    uint right = floatBitsToUint(n.right_min.w), right_count = floatBitsToUint(n.right_max.w);
 
-/// Unit geometric normal of a shape at point p (not yet facing the ray).
-vec3 shape_normal(uint index, vec3 p) {
-  ShapeData s = shapes[index];
-  switch (s.info.x) {
-    case SHAPE_SPHERE: return normalize(p - s.p0.xyz);
-    case SHAPE_BOX: return box_normal(s.p0.xyz, s.p1.xyz, p);
-    case SHAPE_QUAD: return normalize(cross(s.p1.xyz, s.p2.xyz));
-    case SHAPE_TRIANGLE: {
-      TriangleData tri = triangles[s.info.z];
-      return normalize(cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz));
+    // leaves now: triangles, shapes; mesh instances onto the stack
+    for (int side = 0; side < 2; ++side) {
+      bool hit_child = side == 0 ? hit_left : hit_right;
+      uint count = side == 0 ? left_count : right_count;
+      if (!hit_child || count == 0u) continue;
+      uint first = side == 0 ? left : right;
+      if (in_blas) {
+        if (intersect_triangles(first, count, instance, ray, scale, t_min, any_hit, hit)) {
+          found = true;
+          if (any_hit) return true;
+        }
+      } else if (instances[first].info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+        if (intersect_instance_shape(first, world, t_min, hit)) {
+          found = true;
+          if (any_hit) return true;
+        }
+      } else {
+        stack[sp++] = first | STACK_INSTANCE_BIT;
+      }
+    }
+
+    // inner children, nearer first, unless a hit found above is nearer
+    bool go_left = hit_left && left_count == 0u && t_left <= hit.t * scale;
+    bool go_right = hit_right && right_count == 0u && t_right <= hit.t * scale;
+    if (go_left && go_right) {
+      bool left_first = t_left <= t_right;
+      node = left_first ? left : right;
+      stack[sp++] = left_first ? right : left;
+      continue;
+    }
+    if (go_left || go_right) {
+      node = go_left ? left : right;
+      continue;
+    }
+
+    // pop: leave a finished BLAS, enter a pending mesh instance
+    if (in_blas && sp == blas_base) {
+      in_blas = false;
+      ray = world;
+      scale = 1.0;
+      inv_d = 1.0 / ray.direction;
+    }
+    if (sp == 0u) return found;
+    uint entry = stack[--sp];
+    if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0u) {
+      instance = entry & ~STACK_INSTANCE_BIT;
+      InstanceData inst = instances[instance];
+      ray = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
+                          inst.world_to_object[2], world, scale);
+      inv_d = 1.0 / ray.direction;
+      in_blas = true;
+      blas_base = sp;
+      node = meshes[inst.info.y].info.x;
+    } else {
+      node = entry;
     }
   }
-  return vec3(0.0, 0.0, 1.0);
+  return found;
+}
+
+/// Every primitive of every instance (--accel none).
+bool traverse_brute_force(Ray world, float t_min, bool any_hit, inout Hit hit) {
+  bool found = false;
+  uint count = globals.counts.x;
+  for (uint i = 0u; i < count; ++i) {
+    InstanceData inst = instances[i];
+    bool hit_now;
+    if (inst.info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+      hit_now = intersect_instance_shape(i, world, t_min, hit);
+    } else {
+      float scale;
+      Ray local = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
+                                inst.world_to_object[2], world, scale);
+      MeshData m = meshes[inst.info.y];
+      hit_now = intersect_triangles(m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
+    }
+    if (hit_now) {
+      found = true;
+      if (any_hit) return true;
+    }
+  }
+  return found;
+}
+
+/// The nearest hit with t_min < t < t_max, counting BVH nodes visited.
+bool intersect_scene_counted(Ray ray, float t_min, float t_max, out Hit hit, out uint visited) {
+  hit.t = t_max;
+  hit.instance = 0u;
+  hit.primitive = 0u;
+  visited = 0u;
+  if (use_bvh != 0u) return traverse_bvh(ray, t_min, false, hit, visited);
+  return traverse_brute_force(ray, t_min, false, hit);
+}
+
+/// The nearest hit with t_min < t < t_max.
+bool intersect_scene(Ray ray, float t_min, float t_max, out Hit hit) {
+  uint visited;
+  return intersect_scene_counted(ray, t_min, t_max, hit, visited);
+}
+
+/// Any hit with t_min < t < t_max (shadow rays): stops at the first.
+bool occluded(Ray ray, float t_min, float t_max) {
+  Hit hit;
+  hit.t = t_max;
+  hit.instance = 0u;
+  hit.primitive = 0u;
+  uint visited = 0u;
+  if (use_bvh != 0u) return traverse_bvh(ray, t_min, true, hit, visited);
+  return traverse_brute_force(ray, t_min, true, hit);
 }
 
 #endif

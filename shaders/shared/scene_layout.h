@@ -20,20 +20,33 @@ VKRAY_CONST uint TILE_SIZE = 64u;
 
 // ---- Descriptor bindings (set 0) -----------------------------------------
 
-VKRAY_CONST uint BINDING_GLOBALS = 0u;   ///< SceneGlobals, one struct
-VKRAY_CONST uint BINDING_MATERIALS = 1u; ///< MaterialData[]
-VKRAY_CONST uint BINDING_LIGHTS = 2u;    ///< LightData[]
-VKRAY_CONST uint BINDING_SHAPES = 3u;    ///< ShapeData[]
-VKRAY_CONST uint BINDING_TRIANGLES = 4u; ///< TriangleData[]
-VKRAY_CONST uint BINDING_FILM = 5u;      ///< vec4[] radiance sums, row-major
-VKRAY_CONST uint BINDING_COUNT = 6u;
+VKRAY_CONST uint BINDING_GLOBALS = 0u;    ///< SceneGlobals, one struct
+VKRAY_CONST uint BINDING_MATERIALS = 1u;  ///< MaterialData[]
+VKRAY_CONST uint BINDING_LIGHTS = 2u;     ///< LightData[]
+VKRAY_CONST uint BINDING_INSTANCES = 3u;  ///< InstanceData[], in TLAS leaf order
+VKRAY_CONST uint BINDING_SHAPES = 4u;     ///< ShapeData[]: analytic shapes in object space
+VKRAY_CONST uint BINDING_MESHES = 5u;     ///< MeshData[]
+VKRAY_CONST uint BINDING_TLAS = 6u;       ///< BvhNode[] over instances
+VKRAY_CONST uint BINDING_BLAS = 7u;       ///< BvhNode[] of every mesh, each from MeshData.first_node
+VKRAY_CONST uint BINDING_TRIANGLES = 8u;  ///< TriangleData[] of every mesh, in BLAS leaf order
+VKRAY_CONST uint BINDING_ATTRIBUTES = 9u; ///< TriangleAttributes[], parallel to triangles
+VKRAY_CONST uint BINDING_FILM = 10u;      ///< vec4[] radiance sums, row-major
+VKRAY_CONST uint BINDING_COUNT = 11u;
 
 // ---- Type tags -------------------------------------------------------------
 
+// Analytic shapes, each in its own object space (an instance places it).
 VKRAY_CONST uint SHAPE_SPHERE = 0u;   ///< p0 = (centre, radius)
-VKRAY_CONST uint SHAPE_BOX = 1u;      ///< p0 = min, p1 = max (axis aligned)
+VKRAY_CONST uint SHAPE_BOX = 1u;      ///< p0 = min, p1 = max (axis aligned in object space)
 VKRAY_CONST uint SHAPE_QUAD = 2u;     ///< p0 = corner, p1 = edge u, p2 = edge v
-VKRAY_CONST uint SHAPE_TRIANGLE = 3u; ///< one TriangleData, index in info.z
+VKRAY_CONST uint SHAPE_DISK = 3u;     ///< plane y = 0, normal +y, centre 0: p0 = (radius, inner radius)
+VKRAY_CONST uint SHAPE_CYLINDER = 4u; ///< axis +y, y in [0, height]: p0 = (radius, height, capped)
+VKRAY_CONST uint SHAPE_CONE = 5u;     ///< axis +y: p0 = (base radius at y = 0, height, top radius, capped)
+VKRAY_CONST uint SHAPE_TORUS = 6u;    ///< around the y axis in the xz plane: p0 = (major radius, minor radius)
+
+/// What an instance places.
+VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.info.y indexes shapes[]
+VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.info.y indexes meshes[]
 
 VKRAY_CONST uint LIGHT_POINT = 0u;
 
@@ -42,10 +55,19 @@ VKRAY_CONST uint BACKGROUND_GRADIENT = 1u; ///< lerp(bottom=b, top=a, 0.5 dir.y 
 
 /// Modes of debug.comp, chosen by its SPEC_DEBUG_MODE specialization constant.
 VKRAY_CONST uint DEBUG_NORMALS = 0u; ///< 0.5 n + 0.5 of the shading normal
+VKRAY_CONST uint DEBUG_HEATMAP = 1u; ///< BVH nodes visited per pixel, as a colour ramp
 
 /// Specialization constant ids.
 VKRAY_CONST uint SPEC_DEBUG_MODE = 0u; ///< debug.comp: DEBUG_* mode
 VKRAY_CONST uint SPEC_SHADOWS = 1u;    ///< whitted.comp: 1 traces shadow rays, 0 lights everything
+VKRAY_CONST uint SPEC_USE_BVH = 2u;    ///< 1 traverses the BVHs, 0 tests every primitive (--accel none)
+VKRAY_CONST uint SPEC_STACK_SIZE = 3u; ///< traversal stack entries, from the trees' depths
+VKRAY_CONST uint SPEC_MESH_BOUNDS = 4u; ///< 1 draws each mesh as its bounding box (`bounds` view)
+
+/// Largest traversal stack; the host rejects trees that would need more.
+VKRAY_CONST uint MAX_STACK_SIZE = 128u;
+/// Marks a traversal stack entry that is a mesh instance still to enter.
+VKRAY_CONST uint STACK_INSTANCE_BIT = 0x80000000u;
 
 // ---- RNG dimensions (DESIGN.md: each use has a fixed dimension) -----------
 
@@ -79,19 +101,56 @@ struct LightData {
   vec4 attenuation; ///< c0, c1, c2: radiance falls off as 1 / (c0 + c1 d + c2 d^2)
 };
 
-/// One intersectable primitive. Meshes are split into SHAPE_TRIANGLE shapes.
+/// One analytic shape's parameters in its object space (SHAPE_* says which p* count).
 struct ShapeData {
-  uvec4 info; ///< x = type tag (SHAPE_*), y = material index, z = triangle index
+  uvec4 info; ///< x = type tag (SHAPE_*)
   vec4 p0;
   vec4 p1;
   vec4 p2;
 };
 
-/// A triangle's vertices; w of each unused.
+/// A shape or a mesh placed in the world. Matrices are 3x4, stored as rows:
+/// world = (dot(row0, p), dot(row1, p), dot(row2, p)) for p = (x, y, z, 1).
+struct InstanceData {
+  vec4 object_to_world[3];
+  vec4 world_to_object[3];
+  uvec4 info; ///< x = INSTANCE_SHAPE or INSTANCE_MESH, y = shape or mesh index, z = material
+};
+
+/// A mesh's place in the BLAS, triangle and attribute arrays.
+struct MeshData {
+  uvec4 info;      ///< x = first BLAS node, y = first triangle, z = triangle count, w = 1 when it has vertex normals
+  vec4 bounds_min; ///< object-space bounds (the `bounds` view draws these)
+  vec4 bounds_max;
+};
+
+/// A BVH node holding both children's bounds (Aila and Laine, "Understanding
+/// the Efficiency of Ray Traversal on GPUs", HPG 2009; tinybvh's BVH_GPU).
+/// For each child, the w of its max is floatBitsToUint(count) and the w of
+/// its min is floatBitsToUint(index): count 0 means an inner node at `index`
+/// (within the same tree); count > 0 means a leaf of primitives
+/// [index, index + count) (instances for the TLAS, triangles for a BLAS).
+struct BvhNode {
+  vec4 left_min;
+  vec4 left_max;
+  vec4 right_min;
+  vec4 right_max;
+};
+
+/// A triangle's vertices in object space; w unused.
 struct TriangleData {
   vec4 v0;
   vec4 v1;
   vec4 v2;
+};
+
+/// A triangle's vertex normals and uvs: n0 = (n0.xyz, u0), n1 = (n1.xyz, v0),
+/// n2 = (n2.xyz, u1), uv = (v1, u2, v2, 0). Normals are zero when the mesh has none.
+struct TriangleAttributes {
+  vec4 n0;
+  vec4 n1;
+  vec4 n2;
+  vec4 uv;
 };
 
 /// Everything per scene that is not an array.
@@ -101,7 +160,7 @@ struct SceneGlobals {
   vec4 background_b;  ///< the gradient's bottom colour
   vec4 ambient_light; ///< rgb
   uvec4 image;        ///< x = width, y = height, z = background type, w = seed
-  uvec4 counts;       ///< x = shapes, y = lights, z = materials, w = triangles
+  uvec4 counts;       ///< x = instances, y = lights, z = materials, w = triangles
   uvec4 settings;     ///< x = samples per pixel of the render (1: pixel centres)
   vec4 params;        ///< x = shadow ray epsilon
 };

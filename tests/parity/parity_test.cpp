@@ -1,10 +1,12 @@
 // parity_test.cpp — every scene in scenes/ rendered on lavapipe and by the
-// CPU reference from the same samples (DESIGN.md, parity rule 1), at 1 and
-// 16 spp, with the scene's integrator and with `normals`. A failure prints
-// how many pixels differ and where, and writes both images and their
+// CPU reference from the same samples (DESIGN.md, parity rule 1): at 1 and
+// 16 spp with the scene's integrator, and at 1 spp with each debug view; and
+// BVH traversal against brute force (--accel none) on lavapipe. A failure
+// prints how many pixels differ and where, and writes both images and their
 // difference into the build folder.
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,12 +26,14 @@ using namespace vkray;
 namespace {
 
 struct ParityCase {
-  std::string scene; ///< file name in scenes/
+  std::string scene;            ///< file name in scenes/
   uint32_t spp;
-  bool normals;      ///< the normals integrator instead of the scene's
+  std::optional<Integrator> integrator; ///< instead of the scene's
+  bool against_brute_force = false;     ///< GPU BVH vs GPU --accel none, not GPU vs CPU
   std::string name() const {
     std::string n = std::filesystem::path(scene).stem().string() + "_spp" + std::to_string(spp) +
-                    (normals ? "_normals" : "");
+                    (integrator ? std::string("_") + integrator_name(*integrator) : "") +
+                    (against_brute_force ? "_bvh_vs_brute_force" : "");
     std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum((unsigned char)c); }, '_');
     return n;
   }
@@ -42,9 +46,13 @@ std::vector<ParityCase> parity_cases() {
       scenes.push_back(entry.path().filename().string());
   std::sort(scenes.begin(), scenes.end());
   std::vector<ParityCase> cases;
-  for (const std::string& s : scenes)
-    for (uint32_t spp : {1u, 16u})
-      for (bool normals : {false, true}) cases.push_back({s, spp, normals});
+  for (const std::string& s : scenes) {
+    cases.push_back({s, 1, std::nullopt});
+    cases.push_back({s, 16, std::nullopt});
+    for (Integrator i : {Integrator::normals, Integrator::heatmap, Integrator::bounds})
+      cases.push_back({s, 1, i});
+    cases.push_back({s, 4, std::nullopt, true});
+  }
   return cases;
 }
 
@@ -55,7 +63,7 @@ RenderSettings test_settings(const Scene& scene, const ParityCase& c) {
   s.width = std::max(1u, uint32_t(float(s.width) * scale));
   s.height = std::max(1u, uint32_t(float(s.height) * scale));
   s.spp = c.spp;
-  if (c.normals) s.integrator = Integrator::normals;
+  if (c.integrator) s.integrator = *c.integrator;
   return s;
 }
 
@@ -70,7 +78,10 @@ TEST_P(Parity, SameSamples) {
   SceneBuffers buffers = compile_scene(scene, settings);
 
   auto gpu = app::make_renderer(buffers, settings.integrator, {}, {"lavapipe", true, false});
-  auto cpu = app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+  KernelOptions brute_force{.use_bvh = false};
+  auto cpu = c.against_brute_force
+                 ? app::make_renderer(buffers, settings.integrator, brute_force, {"lavapipe", true, false})
+                 : app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
   // the GPU in two batches, the CPU in one: counter-based samples make them equal
   gpu->render_samples(c.spp / 2 + c.spp % 2);
   if (c.spp > 1) gpu->render_samples(c.spp / 2);
@@ -79,6 +90,7 @@ TEST_P(Parity, SameSamples) {
 
   EXPECT_EQ(gpu->film().min_samples(), c.spp);
   EXPECT_GT(test::mean_value(ci), 0.01) << "the reference image is black: the test would prove nothing";
+  EXPECT_EQ(cpu->stats().validation_messages, 0u);
   test::SameSamplesResult result = test::compare_same_samples(gi, ci);
   if (!result.passes()) {
     std::string dir = test::write_parity_artifacts(c.name(), gi, ci);

@@ -74,7 +74,7 @@ TEST(CameraRay, FocalLengthEqualsEquivalentFov) {
   }
 }
 
-TEST(CompileScene, MeshesBecomeTriangleShapes) {
+TEST(CompileScene, InstancesMeshesAndTrees) {
   Scene s;
   s.materials.push_back({});
   Mesh m;
@@ -89,13 +89,29 @@ TEST(CompileScene, MeshesBecomeTriangleShapes) {
   sphere.material = 0;
   sphere.center = {0, 0, -3};
   sphere.radius = 0.5f;
-  s.shapes = {sphere, mesh};
+  Shape moved = mesh;
+  moved.transform = glm::mat4(1);
+  moved.transform[3] = glm::vec4(5, 0, 0, 1); // translate x by 5
+  s.shapes = {sphere, mesh, moved};
   SceneBuffers b = compile_scene(s, s.settings);
-  ASSERT_EQ(b.shapes.size(), 3u);
+  EXPECT_EQ(b.instances.size(), 3u);
   EXPECT_EQ(b.globals.counts.x, 3u);
-  EXPECT_EQ(b.shapes[0].info.x, SHAPE_SPHERE);
+  ASSERT_EQ(b.shapes.size(), 1u);
   EXPECT_EQ(b.shapes[0].p0, glm::vec4(0, 0, -3, 0.5f));
-  EXPECT_EQ(b.shapes[2].info.x, SHAPE_TRIANGLE);
-  EXPECT_EQ(b.shapes[2].info.z, 1u);
-  EXPECT_EQ(b.triangles[1].v1, glm::vec4(1, 1, 0, 0));
+  ASSERT_EQ(b.meshes.size(), 1u) << "a mesh used twice is stored once";
+  EXPECT_EQ(b.triangles.size(), 2u);
+  EXPECT_EQ(b.meshes[0].info.z, 2u);
+  EXPECT_EQ(b.meshes[0].bounds_max, glm::vec4(1, 1, 0, 0));
+  // the translated instance's world_to_object undoes the translation
+  int translated = 0;
+  for (const InstanceData& inst : b.instances)
+    if (inst.object_to_world[0].w == 5) {
+      EXPECT_EQ(inst.world_to_object[0].w, -5);
+      ++translated;
+    }
+  EXPECT_EQ(translated, 1);
+  EXPECT_FALSE(b.tlas.empty());
+  EXPECT_FALSE(b.blas.empty());
+  EXPECT_GE(b.stack_size, 4u);
+  EXPECT_LE(b.stack_size, MAX_STACK_SIZE);
 }

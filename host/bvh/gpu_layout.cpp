@@ -1,0 +1,58 @@
+// gpu_layout.cpp — see gpu_layout.h.
+#include "bvh/gpu_layout.h"
+
+#include <bit>
+
+namespace vkray::bvh {
+
+static_assert(sizeof(BvhNode) == 64, "a BVH node is one 64-byte cache line");
+
+namespace {
+
+float as_float(uint32_t bits) { return std::bit_cast<float>(bits); }
+uint32_t as_uint(float value) { return std::bit_cast<uint32_t>(value); }
+
+void set_child(vec4& min_slot, vec4& max_slot, const BuildNode& child, uint32_t gpu_index) {
+  min_slot = vec4(child.bounds.min, as_float(child.leaf() ? child.first : gpu_index));
+  max_slot = vec4(child.bounds.max, as_float(child.count));
+}
+
+} // namespace
+
+std::vector<BvhNode> to_gpu_layout(const Bvh& bvh) {
+  std::vector<BvhNode> out;
+  if (bvh.nodes.empty()) return out;
+  const BuildNode& root = bvh.nodes[0];
+  if (root.leaf()) {
+    BvhNode node;
+    set_child(node.left_min, node.left_max, root, 0);
+    set_child(node.right_min, node.right_max, root, 0);
+    out.push_back(node);
+    return out;
+  }
+  // GPU index of each inner build node, in build order (the root is 0)
+  std::vector<uint32_t> gpu_index(bvh.nodes.size(), 0);
+  uint32_t next = 0;
+  for (size_t i = 0; i < bvh.nodes.size(); ++i)
+    if (!bvh.nodes[i].leaf()) gpu_index[i] = next++;
+  out.resize(next);
+  for (size_t i = 0; i < bvh.nodes.size(); ++i) {
+    const BuildNode& n = bvh.nodes[i];
+    if (n.leaf()) continue;
+    BvhNode& g = out[gpu_index[i]];
+    const BuildNode& l = bvh.nodes[n.first];
+    const BuildNode& r = bvh.nodes[n.first + 1];
+    set_child(g.left_min, g.left_max, l, gpu_index[n.first]);
+    set_child(g.right_min, g.right_max, r, gpu_index[n.first + 1]);
+  }
+  return out;
+}
+
+BvhChild left_child(const BvhNode& node) {
+  return {node.left_min, node.left_max, as_uint(node.left_min.w), as_uint(node.left_max.w)};
+}
+BvhChild right_child(const BvhNode& node) {
+  return {node.right_min, node.right_max, as_uint(node.right_min.w), as_uint(node.right_max.w)};
+}
+
+} // namespace vkray::bvh

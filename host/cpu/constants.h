@@ -1,0 +1,15 @@
+// constants.h — C++ twin of shaders/lib/constants.glsl: mathematical constants.
+#pragma once
+
+#include <limits>
+
+namespace vkray::cpu {
+
+/// pi, as the float the GLSL constant PI rounds to.
+inline constexpr float pi = 3.14159265358979f;
+/// 2 pi: a full turn (GLSL TWO_PI).
+inline constexpr float two_pi = 6.28318530717959f;
+/// The largest finite float (GLSL FLOAT_MAX): "no value yet" in a running minimum.
+inline constexpr float float_max = std::numeric_limits<float>::max();
+
+} // namespace vkray::cpu

@@ -1,0 +1,63 @@
+// surface.cpp — see surface.h; follows shaders/lib/surface.glsl.
+#include "cpu/surface.h"
+
+#include "cpu/intersect.h"
+#include "cpu/shape_surface.h"
+#include "cpu/transform.h"
+
+namespace vkray::cpu {
+
+glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2) {
+  glm::vec3 e1 = v1 - v0, e2 = v2 - v0, d = p - v0;
+  float d00 = glm::dot(e1, e1), d01 = glm::dot(e1, e2), d11 = glm::dot(e2, e2);
+  float d20 = glm::dot(d, e1), d21 = glm::dot(d, e2);
+  float denom = d00 * d11 - d01 * d01;
+  return glm::vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
+}
+
+SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ray, const Hit& hit) {
+  const InstanceData& inst = scene.instances[hit.instance];
+  SurfaceHit s;
+  s.position = ray_at(ray, hit.t);
+  s.material = inst.info.z;
+  glm::vec3 p = transform_point(inst.world_to_object, s.position);
+  glm::vec3 n, shading;
+  if (inst.info.x == INSTANCE_SHAPE) {
+    const ShapeData& shape = scene.shapes[inst.info.y];
+    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv);
+    shading = n;
+  } else if (mesh_bounds) {
+    const MeshData& m = scene.meshes[inst.info.y];
+    n = box_normal(m.bounds_min, m.bounds_max, p);
+    s.uv = glm::vec2(0);
+    shading = n;
+  } else {
+    // a mesh triangle: face normal, vertex normals and uvs by barycentrics
+    const TriangleData& tri = scene.triangles[hit.primitive];
+    const TriangleAttributes& a = scene.attributes[hit.primitive];
+    n = glm::normalize(glm::cross(glm::vec3(tri.v1 - tri.v0), glm::vec3(tri.v2 - tri.v0)));
+    glm::vec2 b = triangle_barycentrics(p, tri.v0, tri.v1, tri.v2);
+    float b0 = 1.0f - b.x - b.y;
+    shading = n;
+    if (scene.meshes[inst.info.y].info.w != 0) {
+      glm::vec3 interpolated = b0 * glm::vec3(a.n0) + b.x * glm::vec3(a.n1) + b.y * glm::vec3(a.n2);
+      if (glm::dot(interpolated, interpolated) > 0) shading = glm::normalize(interpolated);
+    }
+    s.uv = b0 * glm::vec2(a.n0.w, a.n1.w) + b.x * glm::vec2(a.n2.w, a.uv.x) +
+           b.y * glm::vec2(a.uv.y, a.uv.z);
+  }
+  s.normal = glm::normalize(transform_normal(inst.world_to_object, n));
+  s.shading_normal = glm::normalize(transform_normal(inst.world_to_object, shading));
+  return s;
+}
+
+void face_forward(SurfaceHit& s, glm::vec3 direction) {
+  if (glm::dot(s.normal, direction) > 0) {
+    s.normal = -s.normal;
+    s.shading_normal = -s.shading_normal;
+  } else if (glm::dot(s.shading_normal, direction) > 0) {
+    s.shading_normal = s.normal;
+  }
+}
+
+} // namespace vkray::cpu

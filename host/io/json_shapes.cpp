@@ -1,0 +1,313 @@
+// json_shapes.cpp — see json_shapes.h; the keys are documented in
+// docs/scene-format.md ("Shapes", "Meshes", "Nodes").
+#include "io/json_shapes.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "io/json_transform.h"
+#include "io/mesh_file.h"
+
+namespace vkray {
+
+namespace {
+
+constexpr const char* default_material_name = "default";
+
+/// Material names to indices; adds the built-in "default" material on first use.
+class MaterialTable {
+public:
+  explicit MaterialTable(std::vector<Material>& materials) : materials_(materials) {
+    for (std::size_t i = 0; i < materials.size(); ++i)
+      indices_.emplace(materials[i].name, static_cast<int32_t>(i));
+  }
+
+  /// The index of the material named by `reference` (a shape's "material"),
+  /// or of the default material when there is none.
+  int32_t resolve(const std::optional<JsonReader>& reference) {
+    std::string name = reference ? reference->as_string() : default_material_name;
+    if (auto it = indices_.find(name); it != indices_.end()) return it->second;
+    if (name == default_material_name) {
+      Material material;
+      material.name = name;
+      return add(material);
+    }
+    std::string defined;
+    for (const Material& material : materials_)
+      defined += (defined.empty() ? "" : ", ") + material.name;
+    reference->fail("unknown material \"" + name + "\" (" +
+                    (defined.empty() ? "no materials are defined" : "defined: " + defined) + ")");
+  }
+
+  /// Adds a material (one read from a mesh file) unless its name is taken.
+  int32_t add(const Material& material) {
+    if (auto it = indices_.find(material.name); it != indices_.end()) return it->second;
+    materials_.push_back(material);
+    return indices_[material.name] = static_cast<int32_t>(materials_.size() - 1);
+  }
+
+private:
+  std::vector<Material>& materials_;
+  std::unordered_map<std::string, int32_t> indices_;
+};
+
+/// A mesh as scene meshes: one per material group of a file, with the
+/// group's material (invalid_id: none).
+struct MeshRef {
+  std::vector<int32_t> meshes;
+  std::vector<int32_t> materials;
+};
+
+class GeometryReader {
+public:
+  GeometryReader(const std::filesystem::path& base_dir, Scene& scene)
+      : base_dir_(base_dir), scene_(scene), materials_(scene.materials) {}
+
+  void read_named_meshes(const JsonReader& meshes) {
+    for (const auto& [name, mesh] : meshes.members()) {
+      mesh.expect_object();
+      if (mesh.has("file")) {
+        mesh.expect_keys({"file"});
+        named_[name] = load_file(mesh.required("file"));
+      } else {
+        mesh.expect_keys({"vertices", "indices", "normals", "uvs"});
+        named_[name] = add_mesh(read_inline_mesh(mesh, name));
+      }
+    }
+  }
+
+  void read_shapes(const JsonReader& shapes, const glm::mat4& parent) {
+    shapes.expect_array();
+    for (std::size_t i = 0; i < shapes.size(); ++i) read_shape(shapes.element(i), parent);
+  }
+
+  void read_node(const JsonReader& node, const glm::mat4& parent) {
+    node.expect_object();
+    node.expect_keys({"name", "transform", "shapes", "children"});
+    if (auto name = node.optional("name")) name->as_string();
+    glm::mat4 transform = parent;
+    if (auto t = node.optional("transform")) transform = parent * read_transform(*t);
+    if (auto shapes = node.optional("shapes")) read_shapes(*shapes, transform);
+    if (auto children = node.optional("children")) {
+      children->expect_array();
+      for (std::size_t i = 0; i < children->size(); ++i)
+        read_node(children->element(i), transform);
+    }
+  }
+
+private:
+  MeshRef add_mesh(Mesh mesh) {
+    MeshRef ref;
+    ref.meshes.push_back(int32_t(scene_.meshes.size()));
+    ref.materials.push_back(invalid_id);
+    scene_.meshes.push_back(std::move(mesh));
+    return ref;
+  }
+
+  MeshRef load_file(const JsonReader& file) {
+    std::filesystem::path path = base_dir_ / file.as_string();
+    std::error_code error;
+    std::filesystem::path key = std::filesystem::weakly_canonical(path, error);
+    if (error) key = path;
+    if (auto it = files_.find(key.string()); it != files_.end()) return it->second;
+    if (!std::filesystem::exists(path))
+      file.fail("mesh file " + path.string() + " does not exist");
+    MeshFile loaded = load_mesh_file(path);
+    MeshRef ref;
+    for (std::size_t i = 0; i < loaded.meshes.size(); ++i) {
+      ref.meshes.push_back(int32_t(scene_.meshes.size()));
+      scene_.meshes.push_back(std::move(loaded.meshes[i]));
+      int32_t m = loaded.mesh_material[i];
+      ref.materials.push_back(m == invalid_id ? invalid_id
+                                              : materials_.add(loaded.materials[size_t(m)]));
+    }
+    return files_[key.string()] = ref;
+  }
+
+  Mesh read_inline_mesh(const JsonReader& reader, const std::string& name) {
+    Mesh mesh;
+    mesh.name = name;
+    JsonReader vertices = reader.required("vertices");
+    vertices.expect_array();
+    if (vertices.size() == 0) vertices.fail("must contain at least one vertex");
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      mesh.positions.push_back(vertices.element(i).as_vec3());
+    if (auto normals = reader.optional("normals")) {
+      per_vertex(*normals, mesh.positions.size());
+      for (std::size_t i = 0; i < normals->size(); ++i) {
+        glm::vec3 n = normals->element(i).as_vec3();
+        if (!(glm::length(n) > 0)) normals->element(i).fail("a normal must be nonzero");
+        mesh.normals.push_back(glm::normalize(n));
+      }
+    }
+    if (auto uvs = reader.optional("uvs")) {
+      per_vertex(*uvs, mesh.positions.size());
+      for (std::size_t i = 0; i < uvs->size(); ++i) {
+        JsonReader uv = uvs->element(i);
+        uv.expect_array_of(2, "numbers [u, v]");
+        mesh.uvs.emplace_back(uv.element(0).as_float(), uv.element(1).as_float());
+      }
+    }
+    JsonReader indices = reader.required("indices");
+    indices.expect_array();
+    if (indices.size() == 0) indices.fail("must contain at least one triangle");
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      JsonReader triangle = indices.element(i);
+      triangle.expect_array_of(3, "vertex indices");
+      glm::uvec3 t;
+      for (int k = 0; k < 3; ++k) {
+        JsonReader index = triangle.element(k);
+        t[k] = index.as_uint32();
+        if (t[k] >= mesh.positions.size())
+          index.fail("vertex index " + std::to_string(t[k]) + " out of range (the mesh has " +
+                     std::to_string(mesh.positions.size()) + " vertices; indices are 0-based)");
+      }
+      mesh.triangles.push_back(t);
+    }
+    return mesh;
+  }
+
+  static void per_vertex(const JsonReader& list, std::size_t vertices) {
+    list.expect_array();
+    if (list.size() != vertices)
+      list.fail("must have one entry per vertex (" + std::to_string(vertices) + "), got " +
+                std::to_string(list.size()));
+  }
+
+  void read_shape(const JsonReader& reader, const glm::mat4& parent) {
+    reader.expect_object();
+    std::string type = reader.required("type").as_enum(
+        {"sphere", "box", "quad", "disk", "cylinder", "cone", "torus", "mesh"});
+    Shape shape;
+    shape.transform = parent;
+    if (auto t = reader.optional("transform")) shape.transform = parent * read_transform(*t);
+    auto keys = [&](std::initializer_list<std::string_view> own) {
+      std::vector<std::string_view> all{"type", "material", "transform"};
+      all.insert(all.end(), own.begin(), own.end());
+      reader.expect_keys(all);
+    };
+    if (type == "sphere") {
+      keys({"center", "radius"});
+      shape.type = ShapeType::sphere;
+      shape.center = reader.optional_vec3("center", glm::vec3(0));
+      shape.radius = positive_float(reader.required("radius"));
+    } else if (type == "box") {
+      keys({"min", "max"});
+      shape.type = ShapeType::box;
+      shape.min = reader.required("min").as_vec3();
+      JsonReader max = reader.required("max");
+      shape.max = max.as_vec3();
+      const char* axes = "xyz";
+      for (int i = 0; i < 3; ++i)
+        if (!(shape.min[i] < shape.max[i]))
+          max.fail(std::string("must exceed min on every axis (") + axes[i] + ": min " +
+                   format_number(shape.min[i]) + ", max " + format_number(shape.max[i]) + ")");
+    } else if (type == "quad") {
+      keys({"corner", "edge_u", "edge_v"});
+      shape.type = ShapeType::quad;
+      shape.corner = reader.required("corner").as_vec3();
+      shape.edge_u = reader.required("edge_u").as_vec3();
+      JsonReader edge_v = reader.required("edge_v");
+      shape.edge_v = edge_v.as_vec3();
+      float area = glm::length(glm::cross(shape.edge_u, shape.edge_v));
+      float scale = glm::length(shape.edge_u) * glm::length(shape.edge_v);
+      if (!(area > 1e-6f * scale) || !std::isfinite(area))
+        edge_v.fail("must be nonzero and not parallel to edge_u (the quad has no area)");
+    } else if (type == "disk") {
+      keys({"radius", "inner_radius"});
+      shape.type = ShapeType::disk;
+      shape.radius = positive_float(reader.required("radius"));
+      if (auto inner = reader.optional("inner_radius")) {
+        shape.inner_radius = inner->as_float();
+        if (!(shape.inner_radius >= 0 && shape.inner_radius < shape.radius))
+          inner->fail("must be in [0, radius), got " + format_number(shape.inner_radius));
+      }
+    } else if (type == "cylinder") {
+      keys({"radius", "height", "capped"});
+      shape.type = ShapeType::cylinder;
+      shape.radius = positive_float(reader.required("radius"));
+      shape.height = positive_float(reader.required("height"));
+      shape.capped = read_bool(reader, "capped", true);
+    } else if (type == "cone") {
+      keys({"radius", "height", "top_radius", "capped"});
+      shape.type = ShapeType::cone;
+      shape.radius = positive_float(reader.required("radius"));
+      shape.height = positive_float(reader.required("height"));
+      if (auto top = reader.optional("top_radius")) {
+        shape.top_radius = top->as_float();
+        if (!(shape.top_radius >= 0)) top->fail("must be >= 0, got " + format_number(shape.top_radius));
+      }
+      shape.capped = read_bool(reader, "capped", true);
+    } else if (type == "torus") {
+      keys({"major_radius", "minor_radius"});
+      shape.type = ShapeType::torus;
+      shape.major_radius = positive_float(reader.required("major_radius"));
+      JsonReader minor = reader.required("minor_radius");
+      shape.minor_radius = positive_float(minor);
+      if (!(shape.minor_radius < shape.major_radius))
+        minor.fail("must be less than major_radius (" + format_number(shape.major_radius) + ")");
+    } else {
+      read_mesh_shape(reader, shape);
+      return;
+    }
+    shape.material = materials_.resolve(reader.optional("material"));
+    scene_.shapes.push_back(shape);
+  }
+
+  /// A mesh shape: inline data, a file, or a named mesh; one Shape per group.
+  void read_mesh_shape(const JsonReader& reader, Shape shape) {
+    shape.type = ShapeType::mesh;
+    MeshRef ref;
+    if (auto name = reader.optional("mesh")) {
+      reader.expect_keys({"type", "material", "transform", "mesh"});
+      std::string key = name->as_string();
+      auto it = named_.find(key);
+      if (it == named_.end()) name->fail("unknown mesh \"" + key + "\" (define it under \"meshes\")");
+      ref = it->second;
+    } else if (auto file = reader.optional("file")) {
+      reader.expect_keys({"type", "material", "transform", "file"});
+      ref = load_file(*file);
+    } else {
+      reader.expect_keys({"type", "material", "transform", "vertices", "indices", "normals", "uvs"});
+      ref = add_mesh(read_inline_mesh(reader, reader.path()));
+    }
+    auto material = reader.optional("material");
+    int32_t chosen = material ? materials_.resolve(material) : invalid_id;
+    for (std::size_t i = 0; i < ref.meshes.size(); ++i) {
+      shape.mesh = ref.meshes[i];
+      shape.material = chosen != invalid_id        ? chosen
+                       : ref.materials[i] != invalid_id ? ref.materials[i]
+                                                        : materials_.resolve(std::nullopt);
+      scene_.shapes.push_back(shape);
+    }
+  }
+
+  static bool read_bool(const JsonReader& reader, std::string_view key, bool fallback) {
+    auto value = reader.optional(key);
+    if (!value) return fallback;
+    if (!value->json().is_boolean())
+      value->fail("expected true or false, got " + describe_json(value->json()));
+    return value->json().get<bool>();
+  }
+
+  std::filesystem::path base_dir_;
+  Scene& scene_;
+  MaterialTable materials_;
+  std::unordered_map<std::string, MeshRef> named_;
+  std::unordered_map<std::string, MeshRef> files_;
+};
+
+} // namespace
+
+void read_geometry(const JsonReader& root, const std::filesystem::path& base_dir, Scene& scene) {
+  GeometryReader geometry(base_dir, scene);
+  if (auto meshes = root.optional("meshes")) geometry.read_named_meshes(*meshes);
+  if (auto shapes = root.optional("shapes")) geometry.read_shapes(*shapes, glm::mat4(1));
+  if (auto nodes = root.optional("nodes")) {
+    nodes->expect_array();
+    for (std::size_t i = 0; i < nodes->size(); ++i) geometry.read_node(nodes->element(i), glm::mat4(1));
+  }
+}
+
+} // namespace vkray

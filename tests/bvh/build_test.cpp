@@ -1,0 +1,146 @@
+// build_test.cpp — the binned SAH builder and the GPU node layout: every
+// primitive in exactly one leaf, children inside their parents, leaf sizes
+// bounded, SAH better than a median split's on clustered input.
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "bvh/build.h"
+#include "bvh/gpu_layout.h"
+
+using namespace vkray::bvh;
+
+namespace {
+
+std::vector<Bounds3> random_boxes(uint32_t n, uint32_t seed, bool clustered) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::vector<Bounds3> boxes(n);
+  for (auto& b : boxes) {
+    glm::vec3 c(u(rng), u(rng), u(rng));
+    if (clustered && u(rng) < 0.9f) c *= 0.05f; // most in one corner
+    glm::vec3 e = glm::vec3(u(rng), u(rng), u(rng)) * 0.01f;
+    b.grow(c - e);
+    b.grow(c + e);
+  }
+  return boxes;
+}
+
+bool contains(const Bounds3& outer, const Bounds3& inner) {
+  return glm::all(glm::lessThanEqual(outer.min, inner.min)) &&
+         glm::all(glm::greaterThanEqual(outer.max, inner.max));
+}
+
+void check_tree(const Bvh& bvh, const std::vector<Bounds3>& boxes, uint32_t max_leaf) {
+  ASSERT_FALSE(bvh.nodes.empty());
+  std::vector<uint32_t> seen(boxes.size(), 0);
+  for (const BuildNode& n : bvh.nodes) {
+    if (n.leaf()) {
+      EXPECT_LE(n.count, max_leaf);
+      for (uint32_t i = n.first; i < n.first + n.count; ++i) {
+        ++seen[bvh.order[i]];
+        EXPECT_TRUE(contains(n.bounds, boxes[bvh.order[i]]));
+      }
+    } else {
+      EXPECT_TRUE(contains(n.bounds, bvh.nodes[n.first].bounds));
+      EXPECT_TRUE(contains(n.bounds, bvh.nodes[n.first + 1].bounds));
+    }
+  }
+  for (uint32_t s : seen) EXPECT_EQ(s, 1u);
+}
+
+} // namespace
+
+TEST(BvhBuild, EveryPrimitiveInOneLeafAndBoundsNest) {
+  for (uint32_t n : {1u, 2u, 3u, 17u, 1000u, 50000u}) {
+    auto boxes = random_boxes(n, n, false);
+    Bvh bvh = build_bvh(boxes, {.max_leaf_size = 4});
+    check_tree(bvh, boxes, 4);
+    EXPECT_GE(bvh.depth, 1u);
+  }
+}
+
+TEST(BvhBuild, IdenticalCentroidsStillSplitToLeafSize) {
+  std::vector<Bounds3> boxes(100);
+  for (auto& b : boxes) {
+    b.grow(glm::vec3(-1));
+    b.grow(glm::vec3(1));
+  }
+  Bvh bvh = build_bvh(boxes, {.max_leaf_size = 2});
+  check_tree(bvh, boxes, 2);
+}
+
+TEST(BvhBuild, EmptyInputGivesEmptyTree) {
+  Bvh bvh = build_bvh({});
+  EXPECT_TRUE(bvh.nodes.empty());
+  EXPECT_TRUE(to_gpu_layout(bvh).empty());
+}
+
+TEST(BvhBuild, SahBeatsSpatialMedianOnClusteredInput) {
+  auto boxes = random_boxes(20000, 7, true);
+  Bvh sah = build_bvh(boxes, {.max_leaf_size = 4});
+  // a one-bin "SAH" degenerates to index splits: the median baseline
+  Bvh median = build_bvh(boxes, {.max_leaf_size = 4, .bins = 2, .traversal_cost = 1e9f});
+  check_tree(median, boxes, 4);
+  EXPECT_LT(sah_cost(sah), sah_cost(median));
+}
+
+TEST(BvhBuild, ThreadCountDoesNotChangeTheTree) {
+  auto boxes = random_boxes(100000, 3, false);
+  Bvh one = build_bvh(boxes, {.threads = 1});
+  Bvh many = build_bvh(boxes, {.threads = 4});
+  EXPECT_EQ(one.order, many.order);
+  EXPECT_EQ(one.depth, many.depth);
+  EXPECT_DOUBLE_EQ(sah_cost(one), sah_cost(many));
+}
+
+TEST(BvhBuild, LeafHistogramCountsEveryPrimitive) {
+  auto boxes = random_boxes(999, 11, false);
+  Bvh bvh = build_bvh(boxes, {.max_leaf_size = 8});
+  std::vector<uint32_t> h = leaf_size_histogram(bvh);
+  uint64_t total = 0;
+  for (size_t i = 0; i < h.size(); ++i) total += i * h[i];
+  EXPECT_EQ(total, 999u);
+}
+
+TEST(BvhGpuLayout, ChildSlotsMatchTheBuiltTree) {
+  auto boxes = random_boxes(500, 5, false);
+  Bvh bvh = build_bvh(boxes);
+  std::vector<vkray::BvhNode> gpu = to_gpu_layout(bvh);
+  uint32_t inner = 0;
+  for (const BuildNode& n : bvh.nodes) inner += n.leaf() ? 0 : 1;
+  ASSERT_EQ(gpu.size(), inner);
+  // walk the GPU tree and collect primitives: each once
+  std::vector<uint32_t> seen(boxes.size(), 0), stack{0};
+  while (!stack.empty()) {
+    uint32_t i = stack.back();
+    stack.pop_back();
+    for (BvhChild c : {left_child(gpu[i]), right_child(gpu[i])}) {
+      if (c.count == 0) {
+        stack.push_back(c.index);
+        continue;
+      }
+      for (uint32_t k = c.index; k < c.index + c.count; ++k) {
+        ++seen[bvh.order[k]];
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(c.min, boxes[bvh.order[k]].min)));
+      }
+    }
+  }
+  for (uint32_t s : seen) EXPECT_EQ(s, 1u);
+}
+
+TEST(BvhGpuLayout, LoneLeafRootBecomesOneNode) {
+  // three boxes with one centroid: no split helps, so the root is a leaf
+  std::vector<Bounds3> boxes(3);
+  for (auto& b : boxes) {
+    b.grow(glm::vec3(0));
+    b.grow(glm::vec3(1));
+  }
+  Bvh bvh = build_bvh(boxes, {.max_leaf_size = 4});
+  ASSERT_EQ(bvh.nodes.size(), 1u);
+  std::vector<vkray::BvhNode> gpu = to_gpu_layout(bvh);
+  ASSERT_EQ(gpu.size(), 1u);
+  EXPECT_EQ(left_child(gpu[0]).count, 3u);
+  EXPECT_EQ(right_child(gpu[0]).count, 3u);
+}
