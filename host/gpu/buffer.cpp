@@ -23,6 +23,12 @@ std::string mib(VkDeviceSize bytes) {
 Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes)
     : Buffer(ctx, std::move(name), bytes, Kind::storage) {}
 
+Buffer Buffer::with_device_address(Context& ctx, std::string name, VkDeviceSize bytes) {
+  if (!ctx.features().buffer_device_address)
+    throw RuntimeError(ctx.device_name() + " lacks bufferDeviceAddress, which vkray needs");
+  return Buffer(ctx, std::move(name), bytes, Kind::addressed);
+}
+
 Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
     : ctx_(&ctx), name_(std::move(name)), size_(bytes) {
   // Vulkan forbids size 0, and vkCmdFillBuffer works in 4-byte words.
@@ -37,7 +43,8 @@ Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = allocated_size_;
   info.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-  if (kind == Kind::storage) info.usage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (kind != Kind::staging) info.usage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (kind == Kind::addressed) info.usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkBuffer buffer = VK_NULL_HANDLE;
   VK_CHECK(vkCreateBuffer(device, &info, nullptr, &buffer));
@@ -46,7 +53,7 @@ Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
   VkMemoryRequirements requirements{};
   vkGetBufferMemoryRequirements(device, buffer, &requirements);
   const uint32_t type =
-      kind == Kind::storage
+      kind != Kind::staging
           ? ctx.choose_memory_type(requirements.memoryTypeBits, 0,
                                    VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
           : ctx.choose_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT,
@@ -55,7 +62,10 @@ Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
   const VkMemoryPropertyFlags flags = ctx.memory_properties().memoryTypes[type].propertyFlags;
   coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
 
-  VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  VkMemoryAllocateFlagsInfo allocate_flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+  allocate_flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+  VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                                kind == Kind::addressed ? &allocate_flags : nullptr};
   allocate.allocationSize = requirements.size;
   allocate.memoryTypeIndex = type;
   VkDeviceMemory memory = VK_NULL_HANDLE;
@@ -67,7 +77,12 @@ Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
   VK_CHECK(vkBindBufferMemory(device, buffer, memory, 0));
 
   const bool map = (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) != 0 &&
-                   !(kind == Kind::storage && ctx.force_staging());
+                   !(kind != Kind::staging && ctx.force_staging());
+  if (kind == Kind::addressed) {
+    VkBufferDeviceAddressInfo address_info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+    address_info.buffer = buffer;
+    address_ = vkGetBufferDeviceAddress(device, &address_info);
+  }
   if (map) VK_CHECK(vkMapMemory(device, memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
 
   ctx.set_debug_name(VK_OBJECT_TYPE_BUFFER, reinterpret_cast<uint64_t>(buffer), name_);
@@ -78,8 +93,8 @@ Buffer::Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind)
 Buffer::Buffer(Buffer&& other) noexcept
     : ctx_(other.ctx_), name_(std::move(other.name_)), size_(std::exchange(other.size_, 0)),
       allocated_size_(std::exchange(other.allocated_size_, 0)), coherent_(other.coherent_),
-      mapped_(std::exchange(other.mapped_, nullptr)), memory_(std::move(other.memory_)),
-      buffer_(std::move(other.buffer_)) {}
+      mapped_(std::exchange(other.mapped_, nullptr)), address_(std::exchange(other.address_, 0)),
+      memory_(std::move(other.memory_)), buffer_(std::move(other.buffer_)) {}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
   if (this != &other) {
@@ -91,6 +106,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     allocated_size_ = std::exchange(other.allocated_size_, 0);
     coherent_ = other.coherent_;
     mapped_ = std::exchange(other.mapped_, nullptr);
+    address_ = std::exchange(other.address_, 0);
   }
   return *this;
 }

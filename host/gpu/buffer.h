@@ -37,6 +37,21 @@ public:
   /// maxStorageBufferRange (128 MiB on lavapipe) or memory runs out.
   Buffer(Context& ctx, std::string name, VkDeviceSize bytes);
 
+  /// A storage buffer that shaders reach by its device address
+  /// (GL_EXT_buffer_reference) rather than through a binding, so it is bound
+  /// by maxMemoryAllocationSize instead of maxStorageBufferRange. Needs
+  /// DeviceFeatures::buffer_device_address.
+  static Buffer with_device_address(Context& ctx, std::string name, VkDeviceSize bytes);
+  /// with_device_address() holding a copy of `data`.
+  template <typename T>
+  static Buffer from_vector_with_device_address(Context& ctx, std::string name,
+                                                const std::vector<T>& data) {
+    static_assert(std::is_trivially_copyable_v<T>, "Buffer holds plain data only");
+    Buffer buffer = with_device_address(ctx, std::move(name), data.size() * sizeof(T));
+    buffer.upload(data);
+    return buffer;
+  }
+
   /// A storage buffer holding a copy of `data`.
   template <typename T>
   static Buffer from_vector(Context& ctx, std::string name, const std::vector<T>& data) {
@@ -96,11 +111,13 @@ public:
   const std::string& name() const { return name_; }
   /// True when the memory is mapped and transfers are memcpy.
   bool host_visible() const { return mapped_ != nullptr; }
+  /// The device address (with_device_address() buffers only; else 0).
+  VkDeviceAddress device_address() const { return address_; }
   /// The whole buffer, for a VkWriteDescriptorSet.
   VkDescriptorBufferInfo descriptor_info() const { return {buffer_.get(), 0, VK_WHOLE_SIZE}; }
 
 private:
-  enum class Kind { storage, staging };
+  enum class Kind { storage, addressed, staging };
   Buffer(Context& ctx, std::string name, VkDeviceSize bytes, Kind kind);
   void check_range(size_t bytes, size_t offset, const char* what) const;
 
@@ -110,6 +127,7 @@ private:
   VkDeviceSize allocated_size_ = 0;
   bool coherent_ = true;
   void* mapped_ = nullptr;        ///< persistent mapping when host-visible, else null
+  VkDeviceAddress address_ = 0;   ///< Kind::addressed only
   Handle<VkDeviceMemory> memory_; // declared before buffer_: freed after it
   Handle<VkBuffer> buffer_;
 };

@@ -230,6 +230,7 @@ void Context::create_device() {
   features_.shader_float64 = supported.features.shaderFloat64 == VK_TRUE;
   features_.shader_int16 = supported.features.shaderInt16 == VK_TRUE;
   features_.scalar_block_layout = vk12.scalarBlockLayout == VK_TRUE;
+  features_.buffer_device_address = vk12.bufferDeviceAddress == VK_TRUE;
   features_.shader_clock =
       has_clock && clock.shaderSubgroupClock == VK_TRUE && clock.shaderDeviceClock == VK_TRUE;
 
@@ -240,6 +241,7 @@ void Context::create_device() {
   VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
                                             features_.shader_clock ? &enable_clock : nullptr};
   enable12.scalarBlockLayout = features_.scalar_block_layout ? VK_TRUE : VK_FALSE;
+  enable12.bufferDeviceAddress = features_.buffer_device_address ? VK_TRUE : VK_FALSE;
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
   enable.features.shaderInt64 = supported.features.shaderInt64;
   enable.features.shaderFloat64 = supported.features.shaderFloat64;

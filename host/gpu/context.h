@@ -51,8 +51,10 @@ struct DeviceFeatures {
   bool shader_float64 = false;      ///< double in shaders
   bool shader_int16 = false;        ///< int16_t in shaders
   bool scalar_block_layout = false; ///< GL_EXT_scalar_block_layout
-  bool shader_clock =
-      false; ///< GL_EXT_shader_realtime_clock / subgroup clock (VK_KHR_shader_clock)
+  /// GL_EXT_shader_realtime_clock / subgroup clock (VK_KHR_shader_clock)
+  bool shader_clock = false;
+  /// GL_EXT_buffer_reference: the renderer reaches its large arrays by address
+  bool buffer_device_address = false;
 };
 
 // ---- Context ---------------------------------------------------------------------

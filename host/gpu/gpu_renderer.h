@@ -34,10 +34,16 @@ public:
   static constexpr uint64_t max_samples_per_submit = uint64_t(1) << 22;
 
 private:
+  /// The globals with the device addresses of blas_, triangles_ and attributes_.
+  SceneGlobals with_addresses(SceneGlobals globals) const;
+
   std::unique_ptr<Context> context_; // first: destroyed last
   uint32_t width_, height_;
-  Buffer globals_, materials_, lights_, instances_, shapes_, meshes_, tlas_, blas_, triangles_,
-      attributes_, film_buffer_;
+  // by binding
+  Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_buffer_;
+  // by device address (their addresses go into the globals)
+  Buffer blas_, triangles_, attributes_;
+  Buffer globals_;
   ComputePipeline pipeline_;
   GpuTimer timer_;
   Film film_;

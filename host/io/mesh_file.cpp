@@ -202,8 +202,8 @@ public:
       aiVector3D p = identity ? source.mVertices[v] : part.transform * source.mVertices[v];
       positions[v] = check_finite(glm::vec3(p.x, p.y, p.z), "position");
       if (source.HasNormals()) {
-        aiVector3D q =
-            identity ? source.mNormals[v] : (normal_matrix * source.mNormals[v]).Normalize();
+        aiVector3D q = identity ? source.mNormals[v] : normal_matrix * source.mNormals[v];
+        if (!identity && q.SquareLength() > 0) q.Normalize();
         normals[v] = check_finite(glm::vec3(q.x, q.y, q.z), "normal");
       }
       if (source.HasTextureCoords(0)) {

@@ -23,7 +23,7 @@ static_assert(sizeof(MeshData) == 48);
 static_assert(sizeof(BvhNode) == 64);
 static_assert(sizeof(TriangleData) == 48);
 static_assert(sizeof(TriangleAttributes) == 64);
-static_assert(sizeof(SceneGlobals) == 64 + 6 * 16 + 16);
+static_assert(sizeof(SceneGlobals) == 64 + 8 * 16 + 16);
 static_assert(sizeof(PushConstants) == 32);
 
 namespace {

@@ -26,13 +26,15 @@ layout(std430, set = 0, binding = BINDING_MESHES) readonly buffer MeshBuffer {
 layout(std430, set = 0, binding = BINDING_TLAS) readonly buffer TlasBuffer {
   BvhNode tlas[];
 };
-layout(std430, set = 0, binding = BINDING_BLAS) readonly buffer BlasBuffer {
-  BvhNode blas[];
+// by buffer device address (kernels enable GL_EXT_buffer_reference and
+// GL_EXT_buffer_reference_uvec2): no binding size limit
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer BvhNodes {
+  BvhNode nodes[];
 };
-layout(std430, set = 0, binding = BINDING_TRIANGLES) readonly buffer TriangleBuffer {
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Triangles {
   TriangleData triangles[];
 };
-layout(std430, set = 0, binding = BINDING_ATTRIBUTES) readonly buffer AttributeBuffer {
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Attributes {
   TriangleAttributes attributes[];
 };
 layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
@@ -42,5 +44,13 @@ layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
 layout(push_constant) uniform Push {
   PushConstants push;
 };
+
+BvhNode load_blas_node(uint i) { return BvhNodes(globals.blas_triangles_addresses.xy).nodes[i]; }
+TriangleData load_triangle(uint i) {
+  return Triangles(globals.blas_triangles_addresses.zw).triangles[i];
+}
+TriangleAttributes load_attributes(uint i) {
+  return Attributes(globals.attributes_address.xy).attributes[i];
+}
 
 #endif

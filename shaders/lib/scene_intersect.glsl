@@ -59,7 +59,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
                          float t_min, bool any_hit, inout Hit hit) {
   bool found = false;
   for (uint k = first; k < first + count; ++k) {
-    TriangleData tri = triangles[k];
+    TriangleData tri = load_triangle(k);
     float t;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit.t * scale, t)) {
@@ -91,7 +91,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uin
   while (true) {
     // (not a ?: of the two loads: the SSBOs' struct types differ in SPIR-V)
     BvhNode n;
-    if (in_blas) n = blas[node];
+    if (in_blas) n = load_blas_node(node);
     else n = tlas[node];
     ++visited;
     float t_left, t_right;

@@ -43,8 +43,8 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     shading = n;
   } else {
     // a mesh triangle: face normal, vertex normals and uvs by barycentrics
-    TriangleData tri = triangles[hit.primitive];
-    TriangleAttributes a = attributes[hit.primitive];
+    TriangleData tri = load_triangle(hit.primitive);
+    TriangleAttributes a = load_attributes(hit.primitive);
     n = normalize(cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz));
     vec2 b = triangle_barycentrics(p, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
     float b0 = 1.0 - b.x - b.y;

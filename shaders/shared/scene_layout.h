@@ -27,11 +27,14 @@ VKRAY_CONST uint BINDING_INSTANCES = 3u;  ///< InstanceData[], in TLAS leaf orde
 VKRAY_CONST uint BINDING_SHAPES = 4u;     ///< ShapeData[]: analytic shapes in object space
 VKRAY_CONST uint BINDING_MESHES = 5u;     ///< MeshData[]
 VKRAY_CONST uint BINDING_TLAS = 6u;       ///< BvhNode[] over instances
-VKRAY_CONST uint BINDING_BLAS = 7u;       ///< BvhNode[] of every mesh, each from MeshData.first_node
-VKRAY_CONST uint BINDING_TRIANGLES = 8u;  ///< TriangleData[] of every mesh, in BLAS leaf order
-VKRAY_CONST uint BINDING_ATTRIBUTES = 9u; ///< TriangleAttributes[], parallel to triangles
-VKRAY_CONST uint BINDING_FILM = 10u;      ///< vec4[] radiance sums, row-major
-VKRAY_CONST uint BINDING_COUNT = 11u;
+VKRAY_CONST uint BINDING_FILM = 7u;       ///< vec4[] radiance sums, row-major
+VKRAY_CONST uint BINDING_COUNT = 8u;
+// The arrays that grow with the triangle count are reached by buffer device
+// address (SceneGlobals.addresses), so a scene may pass the 128 MiB that one
+// storage buffer binding holds on lavapipe:
+//   BvhNode[] blas            every mesh's tree, each from MeshData.info.x
+//   TriangleData[] triangles  every mesh's triangles, in BLAS leaf order
+//   TriangleAttributes[]      parallel to triangles
 
 // ---- Type tags -------------------------------------------------------------
 
@@ -162,7 +165,9 @@ struct SceneGlobals {
   uvec4 image;        ///< x = width, y = height, z = background type, w = seed
   uvec4 counts;       ///< x = instances, y = lights, z = materials, w = triangles
   uvec4 settings;     ///< x = samples per pixel of the render (1: pixel centres)
-  vec4 params;        ///< x = shadow ray epsilon
+  vec4 params;        ///< x = shadow ray epsilon, y = heatmap full scale in nodes
+  uvec4 blas_triangles_addresses; ///< device addresses (lo, hi) of the BLAS nodes and triangles
+  uvec4 attributes_address;       ///< xy = device address of the triangle attributes
 };
 
 /// Per dispatch: one tile and a range of samples.
