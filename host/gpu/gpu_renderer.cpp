@@ -39,9 +39,6 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
   return desc;
 }
 
-/// (lo, hi) of a 64-bit device address.
-glm::uvec2 split_address(VkDeviceAddress a) { return {uint32_t(a), uint32_t(a >> 32)}; }
-
 /// One dispatch: a tile and a range of samples.
 struct WorkItem {
   PushConstants push;
@@ -53,26 +50,11 @@ struct WorkItem {
 GpuRenderer::GpuRenderer(const SceneBuffers& scene, Integrator integrator,
                          const KernelOptions& kernel, const ContextOptions& options)
     : context_(make_context(options)), width_(scene.width()), height_(scene.height()),
-      materials_(Buffer::from_vector(*context_, "materials", scene.materials)),
-      lights_(Buffer::from_vector(*context_, "lights", scene.lights)),
-      instances_(Buffer::from_vector(*context_, "instances", scene.instances)),
-      shapes_(Buffer::from_vector(*context_, "shapes", scene.shapes)),
-      meshes_(Buffer::from_vector(*context_, "meshes", scene.meshes)),
-      tlas_(Buffer::from_vector(*context_, "tlas", scene.tlas)),
-      film_buffer_(*context_, "film", size_t(width_) * height_ * sizeof(glm::vec4)),
-      blas_(Buffer::from_vector_with_device_address(*context_, "blas", scene.blas)),
-      triangles_(Buffer::from_vector_with_device_address(*context_, "triangles", scene.triangles)),
-      attributes_(Buffer::from_vector_with_device_address(*context_, "triangle attributes",
-                                                          scene.attributes)),
-      globals_(Buffer::from_vector(*context_, "globals",
-                                   std::vector<SceneGlobals>{with_addresses(scene.globals)})),
+      scene_(*context_, scene),
       pipeline_(*context_, pipeline_desc(scene, integrator, kernel)), timer_(*context_),
       film_(width_, height_) {
   auto start = Clock::now();
-  // in BINDING_* order
-  pipeline_.bind_buffers(
-      {&globals_, &materials_, &lights_, &instances_, &shapes_, &meshes_, &tlas_, &film_buffer_});
-  film_buffer_.fill_zero();
+  pipeline_.bind_buffers(scene_.bindings());
   // lavapipe compiles the kernel with LLVM at its first dispatch: do that
   // now, with no samples, so that setup and render times say what they are
   context_->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -139,23 +121,16 @@ void GpuRenderer::render_samples(uint32_t count) {
   if (timed) stats_.kernel_ms = stats_.kernel_ms.value_or(0) + kernel_ms;
 }
 
-SceneGlobals GpuRenderer::with_addresses(SceneGlobals globals) const {
-  globals.blas_triangles_addresses = uvec4(split_address(blas_.device_address()),
-                                           split_address(triangles_.device_address()));
-  globals.attributes_address = uvec4(split_address(attributes_.device_address()), 0, 0);
-  return globals;
-}
-
 const Film& GpuRenderer::film() {
   if (film_stale_) {
-    film_buffer_.download(film_.sums.data(), film_.sums.size() * sizeof(glm::vec4));
+    scene_.film().download(film_.sums.data(), film_.sums.size() * sizeof(glm::vec4));
     film_stale_ = false;
   }
   return film_;
 }
 
 void GpuRenderer::reset() {
-  film_buffer_.fill_zero();
+  scene_.film().fill_zero();
   film_ = Film(width_, height_);
   film_stale_ = false;
   next_sample_ = 0;

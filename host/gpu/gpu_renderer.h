@@ -6,6 +6,7 @@
 #include "gpu/buffer.h"
 #include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
+#include "gpu/gpu_scene.h"
 #include "gpu/timer.h"
 #include "render/kernel_options.h"
 #include "render/renderer.h"
@@ -34,16 +35,9 @@ public:
   static constexpr uint64_t max_samples_per_submit = uint64_t(1) << 22;
 
 private:
-  /// The globals with the device addresses of blas_, triangles_ and attributes_.
-  SceneGlobals with_addresses(SceneGlobals globals) const;
-
   std::unique_ptr<Context> context_; // first: destroyed last
   uint32_t width_, height_;
-  // by binding
-  Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_buffer_;
-  // by device address (their addresses go into the globals)
-  Buffer blas_, triangles_, attributes_;
-  Buffer globals_;
+  GpuScene scene_;
   ComputePipeline pipeline_;
   GpuTimer timer_;
   Film film_;

@@ -50,6 +50,23 @@ void expect_vec3(glm::vec3 actual, glm::vec3 expected) {
   EXPECT_FLOAT_EQ(actual.z, expected.z);
 }
 
+/// The same with an absolute tolerance, for results of rotations (cos 90° is not 0 in floats).
+void expect_near3(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-5f) {
+  EXPECT_NEAR(actual.x, expected.x, tolerance);
+  EXPECT_NEAR(actual.y, expected.y, tolerance);
+  EXPECT_NEAR(actual.z, expected.z, tolerance);
+}
+
+/// Where `shape`'s transform takes the object-space point `p`.
+glm::vec3 to_world(const Shape& shape, glm::vec3 p) {
+  return glm::vec3(shape.transform * glm::vec4(p, 1));
+}
+
+/// The shapes of a scene made of `shapes` (a JSON array) and `extra` top-level members.
+Scene scene_with_shapes(const std::string& shapes, const std::string& extra = "") {
+  return parse_json_scene(scene_text(extra + R"(, "shapes": )" + shapes), "x.json");
+}
+
 // ---- Shipped scenes --------------------------------------------------------------
 
 TEST(JsonSceneShipped, EverySceneLoads) {
@@ -136,7 +153,8 @@ TEST(JsonSceneShipped, DocumentationExampleLoads) {
   std::size_t end = text.find("```", start);
   ASSERT_NE(end, std::string::npos);
   Scene scene = parse_json_scene(text.substr(start, end - start), "docs/scene-format.md");
-  EXPECT_EQ(scene.shapes.size(), 4u);
+  EXPECT_EQ(scene.shapes.size(), 6u) << "4 top-level shapes and 2 in the node tree";
+  EXPECT_EQ(scene.meshes.size(), 1u) << "the two pyramids share one mesh";
   EXPECT_EQ(scene.settings.width, 640u);
   EXPECT_EQ(scene.materials.back().name, "default");
 }
@@ -306,6 +324,232 @@ TEST(JsonSceneDefaults, SchemaKeyIsAccepted) {
   EXPECT_EQ(parse_error(R"({"$schema": "schema.json", )" + scene_text().substr(1)), "");
 }
 
+TEST(JsonSceneDefaults, SphereWithoutCenterIsAtTheOrigin) {
+  Scene scene = scene_with_shapes(R"([{"type": "sphere", "radius": 2}])");
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_EQ(scene.shapes[0].type, ShapeType::sphere);
+  expect_vec3(scene.shapes[0].center, {0, 0, 0});
+  EXPECT_FLOAT_EQ(scene.shapes[0].radius, 2);
+  EXPECT_EQ(scene.shapes[0].transform, glm::mat4(1)) << "no transform: the identity";
+}
+
+TEST(JsonSceneDefaults, NewShapeTypesParameters) {
+  Scene scene = scene_with_shapes(
+      R"([{"type": "disk", "radius": 2},)"
+      R"( {"type": "disk", "radius": 2, "inner_radius": 0.5},)"
+      R"( {"type": "cylinder", "radius": 0.5, "height": 3},)"
+      R"( {"type": "cylinder", "radius": 0.5, "height": 3, "capped": false},)"
+      R"( {"type": "cone", "radius": 1.5, "height": 2},)"
+      R"( {"type": "cone", "radius": 1.5, "height": 2, "top_radius": 0.75, "capped": false},)"
+      R"( {"type": "torus", "major_radius": 3, "minor_radius": 0.5}])");
+  ASSERT_EQ(scene.shapes.size(), 7u);
+  const std::vector<Shape>& s = scene.shapes;
+  EXPECT_EQ(s[0].type, ShapeType::disk);
+  EXPECT_FLOAT_EQ(s[0].radius, 2);
+  EXPECT_FLOAT_EQ(s[0].inner_radius, 0) << "default: a full disk";
+  EXPECT_FLOAT_EQ(s[1].inner_radius, 0.5f);
+
+  EXPECT_EQ(s[2].type, ShapeType::cylinder);
+  EXPECT_FLOAT_EQ(s[2].radius, 0.5f);
+  EXPECT_FLOAT_EQ(s[2].height, 3);
+  EXPECT_TRUE(s[2].capped) << "default: capped";
+  EXPECT_FALSE(s[3].capped);
+
+  EXPECT_EQ(s[4].type, ShapeType::cone);
+  EXPECT_FLOAT_EQ(s[4].radius, 1.5f);
+  EXPECT_FLOAT_EQ(s[4].height, 2);
+  EXPECT_FLOAT_EQ(s[4].top_radius, 0) << "default: a pointed cone";
+  EXPECT_TRUE(s[4].capped);
+  EXPECT_FLOAT_EQ(s[5].top_radius, 0.75f);
+  EXPECT_FALSE(s[5].capped);
+
+  EXPECT_EQ(s[6].type, ShapeType::torus);
+  EXPECT_FLOAT_EQ(s[6].major_radius, 3);
+  EXPECT_FLOAT_EQ(s[6].minor_radius, 0.5f);
+  for (const Shape& shape : s) {
+    EXPECT_EQ(shape.mesh, invalid_id);
+    EXPECT_EQ(shape.material, 0) << "the built-in default";
+  }
+  EXPECT_EQ(scene.materials.size(), 1u);
+}
+
+TEST(JsonSceneTransforms, ListComposesInTheWrittenOrder) {
+  Scene scene = scene_with_shapes(
+      R"([{"type": "sphere", "radius": 1, "transform": [{"scale": 2},)"
+      R"( {"rotate": {"axis": [0, 3, 0], "degrees": 90}}, {"translate": [1, 0, 0]}]},)"
+      R"( {"type": "sphere", "radius": 1, "transform": [{"translate": [1, 0, 0]},)"
+      R"( {"rotate": {"axis": [0, 1, 0], "degrees": 90}}, {"scale": 2}]},)"
+      R"( {"type": "sphere", "radius": 1, "transform": []}])");
+  ASSERT_EQ(scene.shapes.size(), 3u);
+  // scale: (2, 0, 0); a quarter turn about +y: (0, 0, -2); then translate
+  expect_near3(to_world(scene.shapes[0], {1, 0, 0}), {1, 0, -2});
+  // translate: (2, 0, 0); turn: (0, 0, -2); scale: (0, 0, -4)
+  expect_near3(to_world(scene.shapes[1], {1, 0, 0}), {0, 0, -4});
+  EXPECT_EQ(scene.shapes[2].transform, glm::mat4(1)) << "an empty list is the identity";
+}
+
+TEST(JsonSceneTransforms, EveryOperation) {
+  Scene scene = scene_with_shapes(
+      R"([{"type": "box", "min": [0, 0, 0], "max": [1, 1, 1],)"
+      R"(  "transform": [{"matrix": [[1, 0, 0, 5], [0, 2, 0, 6], [0, 0, 3, 7], [0, 0, 0, 1]]}]},)"
+      R"( {"type": "box", "min": [0, 0, 0], "max": [1, 1, 1],)"
+      R"(  "transform": [{"quaternion": [0, 0.7071067811865476, 0, 0.7071067811865476]}]},)"
+      R"( {"type": "box", "min": [0, 0, 0], "max": [1, 1, 1],)"
+      R"(  "transform": [{"quaternion": [0, 2, 0, 2]}]},)"
+      R"( {"type": "box", "min": [0, 0, 0], "max": [1, 1, 1], "transform": [{"scale": [2, -3, 4]}]},)"
+      R"( {"type": "box", "min": [0, 0, 0], "max": [1, 1, 1],)"
+      R"(  "transform": [{"rotate": {"axis": [1, 0, 0], "degrees": 90}}]}])");
+  ASSERT_EQ(scene.shapes.size(), 5u);
+  // matrix rows as written: the translation is the last column
+  expect_vec3(to_world(scene.shapes[0], {0, 0, 0}), {5, 6, 7});
+  expect_vec3(to_world(scene.shapes[0], {1, 1, 1}), {6, 8, 10});
+  // a quarter turn about +y, [x, y, z, w]; any length
+  expect_near3(to_world(scene.shapes[1], {1, 0, 0}), {0, 0, -1});
+  expect_near3(to_world(scene.shapes[2], {1, 0, 0}), {0, 0, -1});
+  expect_vec3(to_world(scene.shapes[3], {1, 1, 1}), {2, -3, 4});
+  // right-handed about +x: +y goes to +z
+  expect_near3(to_world(scene.shapes[4], {0, 1, 0}), {0, 0, 1});
+}
+
+TEST(JsonSceneNodes, ComposeParentTimesChild) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1}],)"
+                 R"( "nodes": [{"name": "parent", "transform": [{"translate": [10, 0, 0]}],)"
+                 R"(   "shapes": [{"type": "box", "min": [0, 0, 0], "max": [1, 1, 1]}],)"
+                 R"(   "children": [{"name": "child",)"
+                 R"(     "transform": [{"rotate": {"axis": [0, 1, 0], "degrees": 90}}],)"
+                 R"(     "shapes": [{"type": "torus", "major_radius": 1, "minor_radius": 0.5,)"
+                 R"(                 "transform": [{"scale": 2}]}],)"
+                 R"(     "children": [{"children": [{"shapes": [{"type": "disk", "radius": 1}]}]}]}]},)"
+                 R"(  {"shapes": [{"type": "cylinder", "radius": 1, "height": 1}]}])"),
+      "x.json");
+  // top-level shapes first, then each tree depth-first, a node's shapes before its children's
+  ASSERT_EQ(scene.shapes.size(), 5u);
+  EXPECT_EQ(scene.shapes[0].type, ShapeType::sphere);
+  EXPECT_EQ(scene.shapes[1].type, ShapeType::box);
+  EXPECT_EQ(scene.shapes[2].type, ShapeType::torus);
+  EXPECT_EQ(scene.shapes[3].type, ShapeType::disk);
+  EXPECT_EQ(scene.shapes[4].type, ShapeType::cylinder);
+
+  EXPECT_EQ(scene.shapes[0].transform, glm::mat4(1));
+  expect_vec3(to_world(scene.shapes[1], {1, 0, 0}), {11, 0, 0});
+  // the shape's own scale, then the child's turn, then the parent's translation
+  expect_near3(to_world(scene.shapes[2], {1, 0, 0}), {10, 0, -2});
+  // nodes without a transform pass their parent's on
+  expect_near3(to_world(scene.shapes[3], {1, 0, 0}), {10, 0, -1});
+  EXPECT_EQ(scene.shapes[4].transform, glm::mat4(1)) << "a second tree starts from the identity";
+}
+
+TEST(JsonSceneMeshes, NamedMeshIsStoredOnceAndDrawnByEveryShape) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "materials": {"red": {}, "blue": {}},)"
+                 R"( "meshes": {"tri": {"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 2]]}},)"
+                 R"( "shapes": [{"type": "mesh", "mesh": "tri", "material": "red"},)"
+                 R"(   {"type": "mesh", "mesh": "tri", "material": "blue", "transform": [{"translate": [2, 0, 0]}]}],)"
+                 R"( "nodes": [{"transform": [{"translate": [0, 3, 0]}],)"
+                 R"(   "shapes": [{"type": "mesh", "mesh": "tri"}]}])"),
+      "x.json");
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  EXPECT_EQ(scene.meshes[0].name, "tri");
+  EXPECT_EQ(scene.meshes[0].triangles.size(), 1u);
+  ASSERT_EQ(scene.shapes.size(), 3u);
+  for (const Shape& shape : scene.shapes) {
+    EXPECT_EQ(shape.type, ShapeType::mesh);
+    EXPECT_EQ(shape.mesh, 0);
+  }
+  EXPECT_EQ(scene.shapes[0].material, 0);
+  EXPECT_EQ(scene.shapes[1].material, 1);
+  EXPECT_EQ(scene.materials[size_t(scene.shapes[2].material)].name, "default");
+  expect_vec3(to_world(scene.shapes[1], {0, 0, 0}), {2, 0, 0});
+  expect_vec3(to_world(scene.shapes[2], {0, 0, 0}), {0, 3, 0});
+}
+
+TEST(JsonSceneMeshes, InlineNormalsAreNormalizedAndUvsRead) {
+  const std::string mesh = R"("vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 2]],)"
+                           R"( "normals": [[0, 0, 2], [3, 0, 4], [0, 0.5, 0]],)"
+                           R"( "uvs": [[0, 0], [1, 0.25], [-0.5, 2]])";
+  Scene scene = scene_with_shapes(R"([{"type": "mesh", )" + mesh + "}]",
+                                  R"(, "meshes": {"named": {)" + mesh + "}}");
+  ASSERT_EQ(scene.meshes.size(), 2u) << "the named mesh (unused) and the shape's";
+  for (const Mesh& m : scene.meshes) {
+    SCOPED_TRACE(m.name);
+    ASSERT_EQ(m.normals.size(), 3u);
+    expect_vec3(m.normals[0], {0, 0, 1});
+    expect_vec3(m.normals[1], {0.6f, 0, 0.8f});
+    expect_vec3(m.normals[2], {0, 1, 0});
+    ASSERT_EQ(m.uvs.size(), 3u);
+    EXPECT_EQ(m.uvs[0], glm::vec2(0, 0));
+    EXPECT_EQ(m.uvs[1], glm::vec2(1, 0.25f));
+    EXPECT_EQ(m.uvs[2], glm::vec2(-0.5f, 2));
+  }
+  EXPECT_EQ(scene.meshes[0].name, "named");
+  EXPECT_EQ(scene.shapes[0].mesh, 1);
+
+  scene = scene_with_shapes(
+      R"([{"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [[0, 1, 2]]}])");
+  EXPECT_TRUE(scene.meshes[0].normals.empty());
+  EXPECT_TRUE(scene.meshes[0].uvs.empty());
+}
+
+/// A fresh directory for scene and mesh files, removed afterwards.
+class JsonSceneMeshFiles : public testing::Test {
+protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) /
+           ("vkray_json_scene_test_" +
+            std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "models");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  fs::path dir_;
+};
+
+TEST_F(JsonSceneMeshFiles, MaterialsAndSharing) {
+  write("models/two.mtl", "newmtl red\nKd 1 0 0\nnewmtl green\nKd 0 1 0\n");
+  write("models/two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                          "usemtl red\nf 1 2 3\nusemtl green\nf 2 4 3\n");
+  fs::path path = write(
+      "scene.json",
+      scene_text(R"(, "materials": {"green": {"diffuse": [0, 0, 1]}, "mine": {}},)"
+                 R"( "meshes": {"two": {"file": "models/two.obj"}},)"
+                 R"( "shapes": [{"type": "mesh", "file": "models/two.obj"},)"
+                 R"(   {"type": "mesh", "mesh": "two", "material": "mine",)"
+                 R"(    "transform": [{"translate": [0, 2, 0]}]}])"));
+  Scene scene = load_json_scene(path);
+  ASSERT_EQ(scene.meshes.size(), 2u) << "one mesh per usemtl group, the file loaded once";
+  ASSERT_EQ(scene.shapes.size(), 4u) << "each shape draws both groups";
+  auto material = [&](std::size_t shape) { return scene.materials[size_t(scene.shapes[shape].material)]; };
+  // without a "material": each group's MTL material, unless the scene has one of that name
+  EXPECT_EQ(material(0).name, "red");
+  expect_vec3(material(0).diffuse, {1, 0, 0});
+  EXPECT_EQ(material(1).name, "green");
+  expect_vec3(material(1).diffuse, {0, 0, 1}); // the scene's "green" wins over the MTL's
+  // with one: every group
+  EXPECT_EQ(material(2).name, "mine");
+  EXPECT_EQ(material(3).name, "mine");
+  std::set<int32_t> meshes;
+  for (const Shape& shape : scene.shapes) meshes.insert(shape.mesh);
+  EXPECT_EQ(meshes, (std::set<int32_t>{0, 1}));
+  expect_vec3(to_world(scene.shapes[3], {0, 0, 0}), {0, 2, 0});
+}
+
+TEST_F(JsonSceneMeshFiles, MissingFileNamesThePathBesideTheScene) {
+  fs::path path = write("scene.json", scene_text(R"(, "shapes": [{"type": "mesh", "file": "models/none.obj"}])"));
+  try {
+    load_json_scene(path);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              path.string() + ": shapes[0].file: mesh file " + (dir_ / "models/none.obj").string() +
+                  " does not exist");
+  }
+}
+
 // ---- Errors not covered by scenes/bad/ ----------------------------------------------
 
 TEST(JsonSceneErrors, Inline) {
@@ -363,6 +607,28 @@ TEST(JsonSceneErrors, Inline) {
       {scene_text(
            R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}, [1, {"a": 1, "a": 2}]])"),
        "x.json: shapes[1][1].a: duplicate key"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1, "transform": [{"scale": [1, 0, 1]}]}])"),
+       "x.json: shapes[0].transform[0].scale: scale factors must be nonzero"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1, "transform": [{"quaternion": [0, 0, 0, 0]}]}])"),
+       "x.json: shapes[0].transform[0].quaternion: must be nonzero"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1, "transform": {"scale": 2}}])"),
+       "x.json: shapes[0].transform: expected an array"},
+      {scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1, "transform": [{"rotate": {"axis": [0, 1, 0]}}]}])"),
+       "x.json: shapes[0].transform[0].rotate.degrees: missing required field"},
+      {scene_text(R"(, "nodes": [{"transform": [{"matrix": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]}]}])"),
+       "x.json: nodes[0].transform[0].matrix: expected an array of 4 rows, got an array of 3 elements"},
+      {scene_text(R"(, "nodes": [{"name": 3}])"), "x.json: nodes[0].name: expected a string"},
+      {scene_text(R"(, "nodes": {})"), "x.json: nodes: expected an array"},
+      {scene_text(R"(, "meshes": {"m": {"file": "m.obj", "vertices": []}})"),
+       "x.json: meshes.m.vertices: unknown key (expected one of: file)"},
+      {scene_text(R"(, "shapes": [{"type": "mesh", "mesh": "m", "vertices": []}])"),
+       "x.json: shapes[0].vertices: unknown key (expected one of: type, material, transform, mesh)"},
+      {scene_text(R"(, "shapes": [{"type": "mesh", "vertices": [[0, 0, 0]], "indices": [[0, 0, 0]], "normals": [[0, 0, 0]]}])"),
+       "x.json: shapes[0].normals[0]: a normal must be nonzero"},
+      {scene_text(R"(, "shapes": [{"type": "mesh", "vertices": [[0, 0, 0]], "indices": [[0, 0, 0]], "uvs": [[0, 0, 0]]}])"),
+       "x.json: shapes[0].uvs[0]: expected an array of 2 numbers [u, v], got an array of 3 elements"},
+      {scene_text(R"(, "shapes": [{"type": "cone", "radius": 1, "height": 1, "inner_radius": 0.5}])"),
+       "x.json: shapes[0].inner_radius: unknown key (expected one of: type, material, transform, radius, height, top_radius, capped)"},
       {"{\n  \"a\": [1,\n        2,,\n]}",
        "x.json:3:11: malformed JSON: syntax error while parsing value"},
   };
@@ -413,7 +679,13 @@ const std::map<std::string, std::string> bad_scenes = {
     {"bad-version.json", ": version: unsupported version 2 (this vkray reads version 1)"},
     {"box-min-not-below-max.json",
      ": shapes[2].max: must exceed min on every axis (y: min 0, max 0)"},
+    {"capped-not-boolean.json",
+     R"(: shapes[1].capped: expected true or false, got string "false")"},
+    {"cone-negative-top-radius.json", ": shapes[1].top_radius: must be >= 0, got -0.2"},
+    {"cylinder-zero-height.json", ": shapes[1].height: must be > 0, got 0"},
     {"degenerate-quad.json", ": shapes[0].edge_v: must be nonzero and not parallel to edge_u"},
+    {"disk-inner-radius-too-large.json",
+     ": shapes[1].inner_radius: must be in [0, radius), got 0.6"},
     {"duplicate-key.json", ": materials.red: duplicate key"},
     {"empty-mesh.json", ": shapes[2].indices: must contain at least one triangle"},
     {"fov-and-focal-length.json", ": camera: give either fov or focal_length_mm, not both"},
@@ -422,19 +694,31 @@ const std::map<std::string, std::string> bad_scenes = {
     {"look-at-and-direction.json", ": camera: give either look_at or direction, not both"},
     {"look-at-equals-position.json", ": camera.look_at: must differ from camera.position"},
     {"malformed-json.json", ":4:10: malformed JSON: syntax error while parsing object"},
+    {"matrix-bad-last-row.json",
+     ": shapes[1].transform[0].matrix[3]: the last row of an affine matrix is [0, 0, 0, 1]"},
     {"mesh-index-out-of-range.json",
      ": shapes[2].indices[1][2]: vertex index 3 out of range (the mesh has 3 vertices"},
     {"mesh-indices-wrong-length.json",
      ": shapes[2].indices[1]: expected an array of 3 vertex indices, got an array of 2 elements"},
     {"mesh-negative-index.json", ": shapes[2].indices[0][1]: must be >= 0, got -1"},
+    {"mesh-normals-count.json", ": shapes[1].normals: must have one entry per vertex (3), got 2"},
     {"missing-format.json", ": format: missing required field"},
+    {"missing-mesh-file.json", ": shapes[1].file: mesh file "},
     {"missing-required-field.json", ": camera.position: missing required field"},
     {"mistyped-field.json", R"(: shapes[1].radius: expected a number, got string "0.5")"},
     {"nan-string.json", R"(: camera.fov: expected a number, got string "NaN")"},
     {"negative-color.json", ": materials.red.diffuse[0]: must be >= 0, got -0.5"},
     {"negative-light-intensity.json", ": lights[0].intensity[1]: must be >= 0, got -5"},
     {"negative-radius.json", ": shapes[2].radius: must be > 0, got -1"},
+    {"node-unknown-key.json",
+     ": nodes[0].children[0].shape: unknown key (expected one of: name, transform, shapes, children)"},
     {"number-overflow.json", ":5:66: malformed JSON: number overflow parsing '1e999'"},
+    {"rotate-zero-axis.json", ": shapes[1].transform[0].rotate.axis: must be nonzero"},
+    {"singular-transform.json", ": shapes[1].transform: the transform is singular (determinant 0)"},
+    {"torus-minor-not-below-major.json",
+     ": shapes[1].minor_radius: must be less than major_radius (0.5)"},
+    {"transform-operation-two-keys.json",
+     ": shapes[1].transform[0]: an operation has exactly one key: translate, scale, rotate, quaternion or matrix"},
     {"unknown-integrator.json",
      R"(: render.integrator: unknown integrator "path" (expected one of: whitted, normals, heatmap, bounds))"},
     {"unknown-key-nested.json",
@@ -444,8 +728,12 @@ const std::map<std::string, std::string> bad_scenes = {
      ": materials.red.kd: unknown key (expected one of: ambient, diffuse, specular, shininess)"},
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
+    {"unknown-named-mesh.json",
+     R"(: shapes[1].mesh: unknown mesh "tri" (define it under "meshes"))"},
     {"unknown-shape-type.json",
      R"(: shapes[1].type: unknown value "teapot" (expected one of: sphere, box, quad, disk, cylinder, cone, torus, mesh))"},
+    {"unknown-transform-operation.json",
+     ": shapes[1].transform[0].shear: unknown key (expected one of: translate, scale, rotate, quaternion, matrix)"},
     {"up-parallel-to-view.json",
      ": camera.up: the default [0, 1, 0] is parallel to the view direction"},
     {"wrong-vector-length.json",
@@ -480,6 +768,18 @@ TEST(JsonSceneBad, EveryFileFailsWithItsMessage) {
     EXPECT_TRUE(seen.count(name)) << "bad_scenes lists " << name << ", which scenes/bad/ lacks";
 }
 
+TEST(JsonSceneBad, MissingMeshFileIsLookedForBesideTheScene) {
+  fs::path path = source_dir / "scenes/bad/missing-mesh-file.json";
+  try {
+    load_scene(path);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              path.string() + ": shapes[1].file: mesh file " +
+                  (path.parent_path() / "no-such-mesh.obj").string() + " does not exist");
+  }
+}
+
 TEST(JsonSceneBad, ReadmeListsEveryFile) {
   std::ifstream in(source_dir / "scenes/bad/README.md");
   ASSERT_TRUE(in) << "scenes/bad/README.md is missing";
@@ -492,10 +792,13 @@ TEST(JsonSceneBad, ReadmeListsEveryFile) {
 // ---- Integrator names ---------------------------------------------------------------
 
 TEST(SceneNames, IntegratorRoundTrip) {
-  for (Integrator integrator : {Integrator::whitted, Integrator::normals})
+  for (Integrator integrator :
+       {Integrator::whitted, Integrator::normals, Integrator::heatmap, Integrator::bounds})
     EXPECT_EQ(integrator_from_name(integrator_name(integrator)), integrator);
   EXPECT_STREQ(integrator_name(Integrator::whitted), "whitted");
   EXPECT_STREQ(integrator_name(Integrator::normals), "normals");
+  EXPECT_STREQ(integrator_name(Integrator::heatmap), "heatmap");
+  EXPECT_STREQ(integrator_name(Integrator::bounds), "bounds");
   EXPECT_EQ(integrator_from_name("path"), std::nullopt);
   EXPECT_EQ(integrator_from_name("Whitted"), std::nullopt);
 }

@@ -1,0 +1,44 @@
+// gpu_scene.cpp — see gpu_scene.h.
+#include "gpu/gpu_scene.h"
+
+namespace vkray::gpu {
+
+namespace {
+
+/// (lo, hi) of a 64-bit device address.
+glm::uvec2 split_address(VkDeviceAddress a) { return {uint32_t(a), uint32_t(a >> 32)}; }
+
+/// The globals with the device addresses of the large arrays.
+SceneGlobals with_addresses(SceneGlobals globals, const Buffer& blas, const Buffer& triangles,
+                            const Buffer& attributes) {
+  globals.blas_triangles_addresses =
+      uvec4(split_address(blas.device_address()), split_address(triangles.device_address()));
+  globals.attributes_address = uvec4(split_address(attributes.device_address()), 0, 0);
+  return globals;
+}
+
+} // namespace
+
+GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
+    : materials_(Buffer::from_vector(context, "materials", scene.materials)),
+      lights_(Buffer::from_vector(context, "lights", scene.lights)),
+      instances_(Buffer::from_vector(context, "instances", scene.instances)),
+      shapes_(Buffer::from_vector(context, "shapes", scene.shapes)),
+      meshes_(Buffer::from_vector(context, "meshes", scene.meshes)),
+      tlas_(Buffer::from_vector(context, "tlas", scene.tlas)),
+      film_(context, "film", size_t(scene.width()) * scene.height() * sizeof(glm::vec4)),
+      blas_(Buffer::from_vector_with_device_address(context, "blas", scene.blas)),
+      triangles_(Buffer::from_vector_with_device_address(context, "triangles", scene.triangles)),
+      attributes_(Buffer::from_vector_with_device_address(context, "triangle attributes",
+                                                          scene.attributes)),
+      globals_(Buffer::from_vector(
+          context, "globals",
+          std::vector<SceneGlobals>{with_addresses(scene.globals, blas_, triangles_, attributes_)})) {
+  film_.fill_zero();
+}
+
+std::vector<const Buffer*> GpuScene::bindings() const {
+  return {&globals_, &materials_, &lights_, &instances_, &shapes_, &meshes_, &tlas_, &film_};
+}
+
+} // namespace vkray::gpu

@@ -1,0 +1,31 @@
+// gpu_scene.h — SceneBuffers uploaded to the device: the storage buffers
+// bound at BINDING_* and the ones reached by device address.
+#pragma once
+
+#include <vector>
+
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+#include "render/scene_buffers.h"
+
+namespace vkray::gpu {
+
+/// Owns the scene's buffers on one Context (which must outlive it).
+class GpuScene {
+public:
+  /// Uploads every array of `scene`; the film buffer holds width x height vec4s.
+  GpuScene(Context& context, const SceneBuffers& scene);
+
+  /// The buffers for bindings 0 .. BINDING_COUNT - 1, in BINDING_* order.
+  std::vector<const Buffer*> bindings() const;
+  Buffer& film() { return film_; }
+
+private:
+  // by binding
+  Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_;
+  // by device address (their addresses go into the globals)
+  Buffer blas_, triangles_, attributes_;
+  Buffer globals_;
+};
+
+} // namespace vkray::gpu
