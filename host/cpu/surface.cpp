@@ -42,6 +42,8 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     if (scene.meshes[inst.info.y].info.w != 0) {
       glm::vec3 interpolated = b0 * glm::vec3(a.n0) + b.x * glm::vec3(a.n1) + b.y * glm::vec3(a.n2);
       if (glm::dot(interpolated, interpolated) > 0) shading = glm::normalize(interpolated);
+      // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
+      if (glm::dot(n, shading) < 0) n = -n;
     }
     s.uv = b0 * glm::vec2(a.n0.w, a.n1.w) + b.x * glm::vec2(a.n2.w, a.uv.x) +
            b.y * glm::vec2(a.uv.y, a.uv.z);

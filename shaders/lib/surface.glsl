@@ -52,6 +52,8 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     if (meshes[inst.info.y].info.w != 0u) {
       vec3 interpolated = b0 * a.n0.xyz + b.x * a.n1.xyz + b.y * a.n2.xyz;
       if (dot(interpolated, interpolated) > 0.0) shading = normalize(interpolated);
+      // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
+      if (dot(n, shading) < 0.0) n = -n;
     }
     s.uv = b0 * vec2(a.n0.w, a.n1.w) + b.x * vec2(a.n2.w, a.uv.x) + b.y * a.uv.yz;
   }

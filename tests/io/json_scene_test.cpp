@@ -523,7 +523,9 @@ TEST_F(JsonSceneMeshFiles, MaterialsAndSharing) {
   Scene scene = load_json_scene(path);
   ASSERT_EQ(scene.meshes.size(), 2u) << "one mesh per usemtl group, the file loaded once";
   ASSERT_EQ(scene.shapes.size(), 4u) << "each shape draws both groups";
-  auto material = [&](std::size_t shape) { return scene.materials[size_t(scene.shapes[shape].material)]; };
+  auto material = [&](std::size_t shape) {
+    return scene.materials[size_t(scene.shapes[shape].material)];
+  };
   // without a "material": each group's MTL material, unless the scene has one of that name
   EXPECT_EQ(material(0).name, "red");
   expect_vec3(material(0).diffuse, {1, 0, 0});
@@ -533,13 +535,15 @@ TEST_F(JsonSceneMeshFiles, MaterialsAndSharing) {
   EXPECT_EQ(material(2).name, "mine");
   EXPECT_EQ(material(3).name, "mine");
   std::set<int32_t> meshes;
-  for (const Shape& shape : scene.shapes) meshes.insert(shape.mesh);
+  for (const Shape& shape : scene.shapes)
+    meshes.insert(shape.mesh);
   EXPECT_EQ(meshes, (std::set<int32_t>{0, 1}));
   expect_vec3(to_world(scene.shapes[3], {0, 0, 0}), {0, 2, 0});
 }
 
 TEST_F(JsonSceneMeshFiles, MissingFileNamesThePathBesideTheScene) {
-  fs::path path = write("scene.json", scene_text(R"(, "shapes": [{"type": "mesh", "file": "models/none.obj"}])"));
+  fs::path path = write("scene.json",
+                        scene_text(R"(, "shapes": [{"type": "mesh", "file": "models/none.obj"}])"));
   try {
     load_json_scene(path);
     FAIL() << "no error";

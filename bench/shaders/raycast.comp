@@ -1,0 +1,46 @@
+// raycast.comp — the ray-casting benchmark kernel: one ray per invocation,
+// read from BenchRay[] and answered in BenchResult[], through the very
+// traversal the integrators use (lib/scene_intersect.glsl): intersect_scene()
+// for closest hits, occluded() for shadow rays (SPEC_BENCH_ANY_HIT).
+// C++ counterparts: bench/cpu_raycast.cpp (the reference), bench/embree_raycast.cpp.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+
+#include "raycast_layout.h"
+#include "shared/scene_layout.h"
+
+#include "lib/scene_intersect.glsl"
+
+layout(constant_id = SPEC_BENCH_ANY_HIT) const uint any_hit = 0u;
+
+layout(local_size_x = BENCH_GROUP_SIZE, local_size_y = 1, local_size_z = 1) in;
+
+layout(std430, set = 0, binding = BINDING_BENCH_RAYS) readonly buffer BenchRays {
+  BenchRay bench_rays[];
+};
+layout(std430, set = 0, binding = BINDING_BENCH_RESULTS) writeonly buffer BenchResults {
+  BenchResult bench_results[];
+};
+
+void main() {
+  uint local = gl_GlobalInvocationID.x;
+  if (local >= push.tile.y) return;
+  uint index = push.tile.x + local;
+  BenchRay r = bench_rays[index];
+  Ray ray;
+  ray.origin = r.origin_tmax.xyz;
+  ray.direction = r.direction_tmin.xyz;
+  float t_min = r.direction_tmin.w, t_max = r.origin_tmax.w;
+
+  uvec4 result = uvec4(0u);
+  if (any_hit != 0u) {
+    if (occluded(ray, t_min, t_max)) result.w = 1u;
+  } else {
+    Hit hit;
+    if (intersect_scene(ray, t_min, t_max, hit))
+      result = uvec4(floatBitsToUint(hit.t), hit.instance, hit.primitive, 1u);
+  }
+  bench_results[index].hit = result;
+}

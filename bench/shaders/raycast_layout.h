@@ -1,0 +1,46 @@
+// raycast_layout.h — the ray and result buffers of the ray-casting benchmark
+// kernel (bench/shaders/raycast.comp), read as GLSL and as C++ like the
+// headers of shaders/shared/.
+//
+// The kernel binds the scene's buffers at 0 .. BINDING_COUNT - 1
+// (gpu::GpuScene::bindings()) and these two after them. Its push constants
+// are the scene's PushConstants block, read as: tile.x = first ray of the
+// dispatch, tile.y = rays in the dispatch.
+#ifndef VKRAY_BENCH_RAYCAST_LAYOUT_H
+#define VKRAY_BENCH_RAYCAST_LAYOUT_H
+
+#include "shared/scene_layout.h"
+
+VKRAY_BEGIN_NAMESPACE
+
+/// BenchRay[] the kernel reads.
+VKRAY_CONST uint BINDING_BENCH_RAYS = BINDING_COUNT;
+/// BenchResult[] the kernel writes, one per ray.
+VKRAY_CONST uint BINDING_BENCH_RESULTS = BINDING_COUNT + 1u;
+/// Every binding of the kernel.
+VKRAY_CONST uint BENCH_BINDING_COUNT = BINDING_COUNT + 2u;
+
+/// Invocations per workgroup (one ray each): 8 lavapipe subgroups of 8.
+VKRAY_CONST uint BENCH_GROUP_SIZE = 64u;
+
+/// Specialization constant: 0 = closest hit (intersect_scene), 1 = any hit
+/// (occluded). Its id follows the scene kernels' SPEC_* ids.
+VKRAY_CONST uint SPEC_BENCH_ANY_HIT = 16u;
+
+/// A ray: it is traced for t_min < t < t_max.
+struct BenchRay {
+  vec4 origin_tmax;    ///< xyz = origin, w = t_max
+  vec4 direction_tmin; ///< xyz = unit direction, w = t_min
+};
+
+/// What the kernel found for one ray.
+/// Closest hit: x = floatBitsToUint(t), y = instance, z = primitive (in
+/// SceneBuffers::triangles order), w = 1 on a hit, 0 on a miss (x, y, z 0).
+/// Any hit: w = 1 when occluded, 0 otherwise; x, y, z are 0.
+struct BenchResult {
+  uvec4 hit;
+};
+
+VKRAY_END_NAMESPACE
+
+#endif
