@@ -113,14 +113,25 @@ private:
     if (auto it = files_.find(key.string()); it != files_.end()) return it->second;
     if (!std::filesystem::exists(path))
       file.fail("mesh file " + path.string() + " does not exist");
-    MeshFile loaded = load_mesh_file(path);
+    MeshFile loaded;
+    try {
+      loaded = load_mesh_file(path);
+    } catch (const InputError& e) {
+      file.fail(e.what()); // the mesh file's own message, after the scene's path
+    }
     MeshRef ref;
     for (std::size_t i = 0; i < loaded.meshes.size(); ++i) {
       ref.meshes.push_back(int32_t(scene_.meshes.size()));
       scene_.meshes.push_back(std::move(loaded.meshes[i]));
       int32_t m = loaded.mesh_material[i];
-      ref.materials.push_back(m == invalid_id ? invalid_id
-                                              : materials_.add(loaded.materials[size_t(m)]));
+      if (m == invalid_id) {
+        ref.materials.push_back(invalid_id);
+        continue;
+      }
+      // "FILE:NAME", so that an MTL material never takes a scene material's place
+      Material material = loaded.materials[size_t(m)];
+      material.name = path.filename().string() + ":" + material.name;
+      ref.materials.push_back(materials_.add(material));
     }
     return files_[key.string()] = ref;
   }
@@ -263,7 +274,12 @@ private:
       reader.expect_keys({"type", "material", "transform", "mesh"});
       std::string key = name->as_string();
       auto it = named_.find(key);
-      if (it == named_.end()) name->fail("unknown mesh \"" + key + "\" (define it under \"meshes\")");
+      if (it == named_.end()) {
+        std::string defined;
+        for (const auto& entry : named_) defined += (defined.empty() ? "" : ", ") + entry.first;
+        name->fail("unknown mesh \"" + key + "\" (" +
+                   (defined.empty() ? "define it under \"meshes\"" : "defined: " + defined) + ")");
+      }
       ref = it->second;
     } else if (auto file = reader.optional("file")) {
       reader.expect_keys({"type", "material", "transform", "file"});

@@ -58,8 +58,12 @@ glm::mat4 read_transform(const JsonReader& reader) {
   glm::mat4 transform(1);
   for (std::size_t i = 0; i < reader.size(); ++i)
     transform = read_operation(reader.element(i)) * transform;
-  float det = glm::determinant(transform);
-  if (!(std::abs(det) > 1e-12f) || !std::isfinite(det))
+  // singular relative to its scale: the volume of the unit cube's image
+  // against the product of its edge lengths
+  float det = glm::determinant(glm::mat3(transform));
+  float edges = glm::length(glm::vec3(transform[0])) * glm::length(glm::vec3(transform[1])) *
+                glm::length(glm::vec3(transform[2]));
+  if (!(std::abs(det) > 1e-6f * edges) || !std::isfinite(det))
     reader.fail("the transform is singular (determinant " + format_number(det) + ")");
   return transform;
 }

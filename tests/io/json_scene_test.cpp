@@ -526,11 +526,12 @@ TEST_F(JsonSceneMeshFiles, MaterialsAndSharing) {
   auto material = [&](std::size_t shape) {
     return scene.materials[size_t(scene.shapes[shape].material)];
   };
-  // without a "material": each group's MTL material, unless the scene has one of that name
-  EXPECT_EQ(material(0).name, "red");
+  // without a "material": each group's MTL material, named FILE:NAME so that
+  // it never takes the place of a scene material of the same name
+  EXPECT_EQ(material(0).name, "two.obj:red");
   expect_vec3(material(0).diffuse, {1, 0, 0});
-  EXPECT_EQ(material(1).name, "green");
-  expect_vec3(material(1).diffuse, {0, 0, 1}); // the scene's "green" wins over the MTL's
+  EXPECT_EQ(material(1).name, "two.obj:green");
+  expect_vec3(material(1).diffuse, {0, 1, 0});
   // with one: every group
   EXPECT_EQ(material(2).name, "mine");
   EXPECT_EQ(material(3).name, "mine");
@@ -733,7 +734,7 @@ const std::map<std::string, std::string> bad_scenes = {
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
     {"unknown-named-mesh.json",
-     R"(: shapes[1].mesh: unknown mesh "tri" (define it under "meshes"))"},
+     R"(: shapes[1].mesh: unknown mesh "tri" (defined: triangle))"},
     {"unknown-shape-type.json",
      R"(: shapes[1].type: unknown value "teapot" (expected one of: sphere, box, quad, disk, cylinder, cone, torus, mesh))"},
     {"unknown-transform-operation.json",

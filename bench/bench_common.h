@@ -1,0 +1,71 @@
+// bench_common.h — what every benchmark of vkray_bench shares: clocks, the
+// median of repeated runs, a thread pool loop over chunks of work, peak
+// memory, and the figures one measurement gives.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <thread>
+#include <vector>
+
+#include <sys/resource.h>
+
+namespace vkray::bench {
+
+using Clock = std::chrono::steady_clock;
+
+/// Milliseconds from `start` to now.
+inline double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// The median of `values` (the mean of the middle two for an even count); 0 when empty.
+inline double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// Calls `work(begin, end)` on `threads` threads (the caller's among them)
+/// for consecutive chunks of [0, count) of at most `chunk` items, handed out
+/// through an atomic counter so that uneven chunks balance.
+inline void parallel_chunks(uint32_t threads, size_t count, size_t chunk,
+                            const std::function<void(size_t, size_t)>& work) {
+  std::atomic<size_t> next{0};
+  auto run = [&] {
+    for (size_t begin; (begin = next.fetch_add(chunk)) < count;)
+      work(begin, std::min(count, begin + chunk));
+  };
+  std::vector<std::jthread> pool;
+  for (uint32_t i = 1; i < threads; ++i) pool.emplace_back(run);
+  run();
+}
+
+/// The process's peak resident memory so far (getrusage ru_maxrss), in MiB.
+inline double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0; // Linux reports KiB
+}
+
+/// One back end tracing one ray set: the median of its timed repetitions.
+struct Throughput {
+  double ms = 0;          ///< median time of one pass over the rays
+  double mrays_per_s = 0; ///< rays / median time
+  std::vector<double> runs_ms; ///< every timed pass
+};
+
+/// Throughput from the pass times of `rays` rays.
+inline Throughput throughput(size_t rays, std::vector<double> runs_ms) {
+  Throughput t;
+  t.ms = median(runs_ms);
+  t.mrays_per_s = t.ms > 0 ? double(rays) / (t.ms * 1e3) : 0;
+  t.runs_ms = std::move(runs_ms);
+  return t;
+}
+
+} // namespace vkray::bench
