@@ -1,6 +1,7 @@
 # vkray — the two commands of the README, and a few more.
 #   make render   renders scenes/cornell-box.json on lavapipe to out/cornell-box.png
 #   make test     builds and runs every test (ctest)
+#   make bench    builds and runs the benchmarks: build/bench-results.json (bench/README.md)
 BUILD   ?= build
 DEVICE  ?= lavapipe
 CMAKE   ?= cmake
@@ -29,6 +30,10 @@ render: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure --timeout 600 -j $$(nproc)
+
+bench: configure
+	$(CMAKE) --build $(BUILD) --target vkray_bench
+	$(BUILD)/bench/vkray_bench --json-out $(BUILD)/bench-results.json
 
 clean:
 	rm -rf $(BUILD) out

@@ -25,6 +25,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
+  libembree-dev
 )
 # Packages taken from bookworm-backports (Mesa >= 24 lavapipe).
 BACKPORTS=(mesa-vulkan-drivers)

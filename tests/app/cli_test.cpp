@@ -135,3 +135,37 @@ TEST_F(Cli, TimeLimitWritesTheImageReached) {
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(run.err.find("time limit reached"), std::string::npos) << run.err;
 }
+
+TEST_F(Cli, InfoReportsCountsAndTrees) {
+  CliRun run = run_vkray("info " + scenes + "instances.json --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  nlohmann::json info = nlohmann::json::parse(run.out);
+  EXPECT_EQ(info["shapes"], 13);          // a floor quad and twelve gems
+  EXPECT_EQ(info["meshes"], 1);           // one gem mesh, instanced
+  EXPECT_EQ(info["triangles"], 20);
+  EXPECT_EQ(info["instanced_triangles"], 240);
+  EXPECT_EQ(info["instances"], 13);
+  EXPECT_EQ(info["tlas"]["leaf_size_histogram"][1], 13) << "one instance per TLAS leaf";
+  EXPECT_GE(info["tlas"]["depth"].get<int>(), 4);
+  EXPECT_GT(info["blas"]["sah_cost"].get<double>(), 0);
+  EXPECT_GT(info["memory_total_mb"].get<double>(), 0);
+  CliRun text = run_vkray("info " + scenes + "instances.json");
+  ASSERT_EQ(text.status, 0);
+  for (const char* word : {"TLAS:", "BLAS:", "SAH cost", "leaf sizes", "memory"})
+    EXPECT_NE(text.out.find(word), std::string::npos) << word;
+  EXPECT_EQ(run_vkray("info " + scenes + "bad/negative-radius.json").status, 2);
+}
+
+TEST_F(Cli, AccelNoneAndDebugViewsRender) {
+  for (const char* args : {"--accel none", "--integrator heatmap", "--integrator bounds"}) {
+    fs::path out = dir_ / "view.png";
+    CliRun run = run_vkray("render " + scenes + "instances.json --device cpu --width 32 --height 24 " +
+                           args + " -o " + out.string());
+    EXPECT_EQ(run.status, 0) << args << ": " << run.err;
+    EXPECT_TRUE(fs::exists(out)) << args;
+  }
+  CliRun heatmap = run_vkray("render " + scenes + "instances.json --device cpu --width 8 --height 8 "
+                             "--integrator heatmap -o " + (dir_ / "h.png").string());
+  EXPECT_NE(heatmap.err.find("heatmap: black 0 nodes visited"), std::string::npos) << heatmap.err;
+  EXPECT_EQ(run_vkray("render " + scenes + "instances.json --accel kd-tree").status, 2);
+}

@@ -1,0 +1,27 @@
+# vkray_bench: benchmarks, not tests (they print JSON figures and never fail
+# on speed). The raycast kernel (shaders/raycast.comp) is registered in the
+# root CMakeLists.txt, before the shaders are embedded.
+#
+# Embree 3 is the baseline: Debian 12's libembree-dev (3.13) installs
+# embree-config.cmake with the imported target `embree`.
+find_package(embree 3 QUIET)
+if(NOT embree_FOUND)
+  message(FATAL_ERROR "vkray_bench needs Embree 3 (Debian: libembree-dev; "
+                      "scripts/install-deps.sh installs it), or configure with "
+                      "-DVKRAY_BUILD_BENCH=OFF")
+endif()
+
+add_executable(vkray_bench
+  main.cpp
+  cpu_raycast.cpp
+  embree_raycast.cpp
+  gpu_raycast.cpp
+  raycast_bench.cpp
+  rays.cpp
+  render_bench.cpp
+  scenes.cpp)
+target_include_directories(vkray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vkray_bench PRIVATE vkray_lib embree)
+# the shared folder (scenes/external/) sits beside the repository
+target_compile_definitions(vkray_bench PRIVATE VKRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+vkray_warnings(vkray_bench)

@@ -1,0 +1,190 @@
+// main.cpp — vkray_bench: the benchmarks of vkray (not tests: they never
+// fail on speed). Prints one JSON document on stdout; progress goes to stderr.
+//
+//   vkray_bench [--quick] [--json-out FILE] [--shared-dir DIR] [--threads N] [--shader-cache]
+//
+// Figures (bench/README.md says what each means):
+//   ray_casting     per mesh scene (cow, Duck, a 2M-triangle terrain): BVH build
+//                   and SAH cost; Mrays/s of primary, shadow and diffuse-bounce
+//                   rays on lavapipe, the CPU reference and Embree, with ratios
+//                   to Embree
+//   brute_force_vs_bvh  Whitted renders of 10 and 1000 shapes, both back ends
+//   blas_leaf_size  lavapipe primary rays with BLAS leaves of 2, 4 and 8
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "bench_common.h"
+#include "core/error.h"
+#include "embree_raycast.h"
+#include "gpu/context.h"
+#include "raycast_bench.h"
+#include "render_bench.h"
+#include "scenes.h"
+
+using namespace vkray;
+using namespace vkray::bench;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+/// The "model name" line of /proc/cpuinfo.
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* value = std::getenv(name);
+  return value ? value : fallback;
+}
+
+std::string today() {
+  std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+  return text;
+}
+
+/// The sizes of one run: a full run or a --quick smoke run.
+struct Sizes {
+  uint32_t mesh_width, mesh_height;     ///< primary ray grid of the mesh scenes
+  uint32_t terrain_n;                   ///< terrain grid: (n - 1)^2 * 2 triangles
+  uint32_t render_width, render_height; ///< brute force vs BVH renders
+  uint32_t repetitions;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vkray_bench: ray-casting and rendering benchmarks of vkray on lavapipe, the "
+               "CPU reference and Embree. Prints one JSON document on stdout.",
+               "vkray_bench"};
+  bool quick = false, shader_cache = false;
+  std::string json_out;
+  std::filesystem::path shared_dir = VKRAY_SHARED_DIR;
+  uint32_t threads = std::max(1u, std::thread::hardware_concurrency());
+  app.add_flag("--quick", quick, "Small ray counts and images (a smoke run for CI)");
+  app.add_option("--json-out", json_out, "Also write the JSON document to this file");
+  app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
+      ->capture_default_str();
+  app.add_option("--threads", threads, "Host threads of the CPU reference and Embree")
+      ->capture_default_str();
+  app.add_flag("--shader-cache", shader_cache,
+               "Keep Mesa's on-disk shader cache (default: disabled, so that the first "
+               "dispatch times a cold JIT compile)");
+  CLI11_PARSE(app, argc, argv);
+
+  // before the first Vulkan call: Mesa reads it when the device is created
+  if (!shader_cache) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  // full: about 0.3 Mrays per set; the terrain passes two million triangles
+  const Sizes sizes = quick ? Sizes{96, 72, 301, 48, 36, 1} : Sizes{512, 384, 1001, 128, 96, 3};
+  auto start = Clock::now();
+
+  try {
+    json doc;
+    doc["benchmark"] = "vkray_bench";
+    doc["vkray_version"] = VKRAY_VERSION;
+    doc["date"] = today();
+    doc["quick"] = quick;
+    gpu::Context context({.device = "lavapipe"});
+    std::string driver_info;
+    for (const gpu::DeviceReport& r : context.device_reports())
+      if (r.chosen) driver_info = r.driver_info;
+    doc["machine"] = {{"nproc", std::thread::hardware_concurrency()},
+                      {"cpu_model", cpu_model()},
+                      {"host_threads", threads},
+                      {"vulkan_device", context.device_name()},
+                      {"driver_info", driver_info},
+                      {"LP_NUM_THREADS", env_or("LP_NUM_THREADS", "unset (lavapipe: one per CPU)")},
+                      {"mesa_shader_cache", shader_cache ? env_or("MESA_SHADER_CACHE_DIR", "default")
+                                                         : "disabled"}};
+    doc["embree"] = {{"version", EmbreeTracer::version()},
+                     {"build_quality", EmbreeTracer::build_quality},
+                     {"scene_flags", EmbreeTracer::scene_flags},
+                     {"queries", "rtcIntersect1 / rtcOccluded1, one ray per call"}};
+    doc["repetitions"] = sizes.repetitions;
+    doc["statistic"] = "median of the timed passes, after one untimed warm-up pass "
+                       "(lavapipe, Embree)";
+
+    // ---- the mesh scenes ----
+    std::vector<BenchScene> scenes;
+    json skipped = json::array();
+    const std::filesystem::path external = shared_dir / "scenes" / "external";
+    auto add_file_scene = [&](const std::string& name, const std::filesystem::path& path,
+                              bool gltf, glm::vec3 view) {
+      if (!std::filesystem::exists(path)) {
+        skipped.push_back({{"scene", name}, {"reason", path.string() + " does not exist"}});
+        return;
+      }
+      Mesh mesh = gltf ? load_gltf_mesh(path) : load_mesh_merged(path);
+      scenes.push_back(mesh_scene(name, path.string(), std::move(mesh), view, sizes.mesh_width,
+                                  sizes.mesh_height));
+    };
+    add_file_scene("cow", external / "cs488-meshes" / "cow.obj", false, {0.8f, 0.35f, 1});
+    add_file_scene("duck", external / "gltf" / "Duck" / "glTF-Binary" / "Duck.glb", true,
+                   {0.7f, 0.4f, 1});
+    {
+      Mesh terrain = generated_terrain(sizes.terrain_n);
+      std::string source = "generated: " + terrain.name + " height field";
+      BenchScene s = mesh_scene("terrain", source, std::move(terrain), {0, 0.9f, 1.1f},
+                                sizes.mesh_width, sizes.mesh_height);
+      scenes.push_back(std::move(s));
+    }
+
+    const RaycastOptions raycast{.threads = threads, .repetitions = sizes.repetitions};
+    json ray_casting = json::array();
+    for (const BenchScene& s : scenes) ray_casting.push_back(bench_raycast(context, s, raycast));
+    doc["ray_casting"] = ray_casting;
+    if (!skipped.empty()) doc["skipped"] = skipped;
+
+    // ---- brute force vs BVH ----
+    json renders = json::array();
+    for (uint32_t count : {10u, 1000u}) {
+      std::fprintf(stderr, "vkray_bench: brute force vs BVH, %u shapes\n", count);
+      renders.push_back(bench_render(shape_field(count, sizes.render_width, sizes.render_height),
+                                     {.repetitions = sizes.repetitions, .threads = threads}));
+    }
+    doc["brute_force_vs_bvh"] = renders;
+
+    // ---- BLAS leaf sizes ----
+    json leaves = json::array();
+    for (const BenchScene& s : scenes)
+      if (s.name == "cow" || s.name == "terrain")
+        leaves.push_back(bench_leaf_sizes(context, s, {2, 4, 8}, 4, raycast));
+    doc["blas_leaf_size"] = leaves;
+
+    doc["peak_rss_mib"] = peak_rss_mib();
+    doc["total_s"] = ms_since(start) / 1000;
+
+    std::string text = doc.dump(2);
+    std::printf("%s\n", text.c_str());
+    if (!json_out.empty()) {
+      std::ofstream file(json_out);
+      file << text << "\n";
+      if (!file) throw RuntimeError("cannot write " + json_out);
+    }
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "vkray_bench: %s\n", e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vkray_bench: %s\n", e.what());
+    return exit_runtime_failure;
+  }
+}
