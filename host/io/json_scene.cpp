@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "io/json_reader.h"
 #include "io/json_shapes.h"
 
@@ -221,18 +222,7 @@ Scene parse_json_scene(std::string_view text, const std::string& filename) {
 
 Scene load_json_scene(const std::filesystem::path& path) {
   const std::string filename = path.string();
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(filename + ": cannot open file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::string reason = errno != 0 ? std::string(": ") + std::strerror(errno) : "";
-    throw InputError(filename + ": cannot open file" + reason);
-  }
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(filename + ": cannot read file");
-  return parse_json_scene(text, filename);
+  return parse_json_scene(read_input_file(path, filename), filename);
 }
 
 } // namespace vkray

@@ -23,6 +23,7 @@
 #include <assimp/scene.h>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "io/ply_check.h"
 
 namespace vkray {
@@ -47,27 +48,6 @@ public:
 private:
   std::string main_file_;
 };
-
-/// Opens `path` for reading, or throws InputError "FILE: cannot open file: reason".
-std::ifstream open_file(const std::filesystem::path& path, const std::string& filename) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(filename + ": cannot open file: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::string reason = errno != 0 ? std::string(": ") + std::strerror(errno) : "";
-    throw InputError(filename + ": cannot open file" + reason);
-  }
-  return in;
-}
-
-std::string read_file(const std::filesystem::path& path, const std::string& filename) {
-  std::ifstream in = open_file(path, filename);
-  std::string data{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(filename + ": cannot read file");
-  return data;
-}
 
 bool contains(std::string_view text, std::string_view part) {
   return text.find(part) != std::string_view::npos;
@@ -297,12 +277,12 @@ MeshFile load_mesh_file(const std::filesystem::path& path) {
   const aiScene* scene = nullptr;
   RecordingIOSystem* io = nullptr; // owned by `importer`
   if (is_obj) {
-    open_file(path, filename); // a clear message for a missing file
+    check_input_file(path, filename); // a clear message for a missing file
     io = new RecordingIOSystem(filename);
     importer.SetIOHandler(io);
     scene = importer.ReadFile(filename, import_flags);
   } else {
-    const std::string data = read_file(path, filename);
+    const std::string data = read_input_file(path, filename);
     check_ply(data, filename);
     scene = importer.ReadFileFromMemory(data.data(), data.size(), import_flags, "ply");
   }
