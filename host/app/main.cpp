@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
   auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
   auto* seed = render->add_option("--seed", r.seed, "Seed of the random numbers (default: the scene's, else 0)");
+  auto* max_depth = render->add_option("--max-depth", r.max_depth,
+                                       "Most rays in a path of the Whitted ray tree, the camera ray counting 1\n"
+                                       "(default: the scene's, else 5)")
+                        ->check(CLI::Range(1, 16));
   render->add_option("--integrator", r.integrator,
                      "whitted | normals | heatmap (BVH nodes visited) | bounds (meshes as their\n"
                      "bounding boxes); default: the scene's")
@@ -74,6 +78,7 @@ int main(int argc, char** argv) {
   r.has_height = height->count() > 0;
   r.has_spp = spp->count() > 0;
   r.has_seed = seed->count() > 0;
+  r.has_max_depth = max_depth->count() > 0;
 
   try {
     if (*render) return app::run_render(r);

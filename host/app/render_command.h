@@ -11,8 +11,9 @@ namespace vkray::app {
 struct RenderCommandOptions {
   std::string scene;
   std::string output; ///< default: the scene's name with .png, in the working directory
-  uint32_t width = 0, height = 0, spp = 0, seed = 0;
-  bool has_width = false, has_height = false, has_spp = false, has_seed = false;
+  uint32_t width = 0, height = 0, spp = 0, seed = 0, max_depth = 0;
+  bool has_width = false, has_height = false, has_spp = false, has_seed = false,
+       has_max_depth = false;
   std::string integrator; ///< empty: the scene's
   std::string accel = "bvh"; ///< bvh | none
   std::string device = "auto";

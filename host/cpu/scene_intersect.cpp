@@ -16,6 +16,13 @@ namespace {
 
 uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
+/// How far instance i may be hit and still win: exact ties go to the lower
+/// instance index, so that the BVH's order and brute force's pick the same
+/// surface where two coincide (a cap resting on a floor).
+float hit_limit(uint32_t i, const Hit& hit) {
+  return i < hit.instance ? std::bit_cast<float>(std::bit_cast<uint32_t>(hit.t) + 1u) : hit.t;
+}
+
 /// Instance i as one surface: its shape, or (bounds view) its mesh's box.
 bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& world,
                               float t_min, Hit& hit) {
@@ -24,11 +31,12 @@ bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& 
   Ray local = transform_ray(inst.world_to_object, world, scale);
   float t;
   bool found;
+  float t_max = hit_limit(i, hit) * scale;
   if (inst.info.x == INSTANCE_SHAPE) {
-    found = intersect_shape(scene, inst.info.y, local, t_min * scale, hit.t * scale, t);
+    found = intersect_shape(scene, inst.info.y, local, t_min * scale, t_max, t);
   } else {
     const MeshData& m = scene.meshes[inst.info.y];
-    found = intersect_box(local, m.bounds_min, m.bounds_max, t_min * scale, hit.t * scale, t);
+    found = intersect_box(local, m.bounds_min, m.bounds_max, t_min * scale, t_max, t);
   }
   if (!found) return false;
   hit.t = t / scale;
@@ -44,7 +52,8 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
   for (uint32_t k = first; k < first + count; ++k) {
     const TriangleData& tri = scene.triangles[k];
     float t;
-    if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale, hit.t * scale, t)) {
+    if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale,
+                           hit_limit(instance, hit) * scale, t)) {
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

@@ -13,6 +13,7 @@
 #include "core/file.h"
 #include "io/json_reader.h"
 #include "io/json_shapes.h"
+#include "shared/scene_layout.h"
 
 namespace vkray {
 
@@ -144,9 +145,25 @@ Background read_background(const JsonReader& reader) {
 
 Material read_material(const std::string& name, const JsonReader& reader) {
   if (name.empty()) reader.fail("a material name must not be empty");
-  reader.expect_keys({"ambient", "diffuse", "specular", "shininess"});
+  reader.expect_keys({"type", "ambient", "diffuse", "specular", "shininess", "reflectivity",
+                      "transparency", "ior", "absorption", "fresnel", "eta", "k"});
   Material material;
   material.name = name;
+  if (auto type = reader.optional("type")) {
+    std::string t = type->as_enum({"phong", "dielectric", "conductor"});
+    material.type = t == "dielectric"  ? MaterialType::dielectric
+                    : t == "conductor" ? MaterialType::conductor
+                                       : MaterialType::phong;
+  }
+  material.reflectivity = reader.optional_color("reflectivity", material.reflectivity);
+  material.transparency = reader.optional_color("transparency", material.transparency);
+  if (auto ior = reader.optional("ior")) material.ior = positive_float(*ior);
+  material.absorption = reader.optional_color("absorption", material.absorption);
+  if (auto fresnel = reader.optional("fresnel"))
+    material.fresnel =
+        fresnel->as_enum({"exact", "schlick"}) == "schlick" ? FresnelMode::schlick : FresnelMode::exact;
+  material.eta = reader.optional_color("eta", material.eta);
+  material.k = reader.optional_color("k", material.k);
   material.ambient = reader.optional_color("ambient", material.ambient);
   material.diffuse = reader.optional_color("diffuse", material.diffuse);
   material.specular = reader.optional_color("specular", material.specular);
@@ -178,7 +195,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
   settings.width = reader.optional_uint32("width", settings.width, 1);
   settings.height = reader.optional_uint32("height", settings.height, 1);
   settings.spp = reader.optional_uint32("spp", settings.spp, 1);
-  settings.max_depth = reader.optional_uint32("max_depth", settings.max_depth, 1);
+  settings.max_depth = reader.optional_uint32("max_depth", settings.max_depth, 1, MAX_RAY_DEPTH);
   settings.seed = reader.optional_uint32("seed", settings.seed);
   if (auto integrator = reader.optional("integrator")) {
     std::string name = integrator->as_string();

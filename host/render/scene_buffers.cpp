@@ -15,7 +15,7 @@ namespace vkray {
 
 // The layouts are std430 in GLSL; these sizes are what the shaders see.
 static_assert(sizeof(CameraData) == 64 && alignof(CameraData) == 4);
-static_assert(sizeof(MaterialData) == 48);
+static_assert(sizeof(MaterialData) == 128);
 static_assert(sizeof(LightData) == 48);
 static_assert(sizeof(ShapeData) == 64);
 static_assert(sizeof(InstanceData) == 112);
@@ -148,8 +148,15 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                            const AccelOptions& accel) {
   SceneBuffers out;
-  for (const Material& m : scene.materials)
-    out.materials.push_back({v4(m.ambient), v4(m.diffuse), v4(m.specular, m.shininess)});
+  for (const Material& m : scene.materials) {
+    uint type = m.type == MaterialType::dielectric  ? MATERIAL_DIELECTRIC
+                : m.type == MaterialType::conductor ? MATERIAL_CONDUCTOR
+                                                    : MATERIAL_PHONG;
+    uint fresnel = m.fresnel == FresnelMode::schlick ? FRESNEL_SCHLICK : FRESNEL_EXACT;
+    out.materials.push_back({v4(m.ambient), v4(m.diffuse), v4(m.specular, m.shininess),
+                             v4(m.reflectivity, float(type)), v4(m.transparency, m.ior),
+                             v4(m.absorption, float(fresnel)), v4(m.eta), v4(m.k)});
+  }
   for (const PointLight& l : scene.lights)
     out.lights.push_back({v4(l.position, float(LIGHT_POINT)), v4(l.intensity), v4(l.attenuation)});
 
@@ -180,7 +187,13 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       out.shapes.push_back(data);
     }
     instances.push_back(inst);
-    world_bounds.push_back(bvh::transform_bounds(s.transform, object));
+    // the corners' transform rounds; the shaders transform the ray instead,
+    // so widen the box by a few ulps of its size lest a touching ray be culled
+    bvh::Bounds3 world = bvh::transform_bounds(s.transform, object);
+    glm::vec3 pad = 1e-6f * (glm::abs(world.min) + glm::abs(world.max) + world.extent());
+    world.min -= pad;
+    world.max += pad;
+    world_bounds.push_back(world);
   }
 
   // the TLAS, one instance per leaf; instances stored in leaf order
@@ -212,6 +225,9 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                   gradient ? BACKGROUND_GRADIENT : BACKGROUND_CONSTANT, settings.seed);
   g.counts = uvec4(out.instances.size(), out.lights.size(), out.materials.size(),
                    out.triangles.size());
+  if (settings.max_depth > MAX_RAY_DEPTH)
+    throw InputError("max_depth " + std::to_string(settings.max_depth) + " is more than the " +
+                     std::to_string(MAX_RAY_DEPTH) + " the kernels trace");
   g.settings = uvec4(settings.spp, settings.max_depth, 0, 0);
   // the heatmap's full scale: three nodes per level of both trees
   float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));

@@ -37,12 +37,25 @@ struct Camera {
 // ---- Appearance --------------------------------------------------------------
 
 /// Blinn–Phong material (Whitted integrator).
+enum class MaterialType { phong, dielectric, conductor };
+enum class FresnelMode { exact, schlick };
+
+/// Whitted material: Blinn–Phong local shading plus mirror reflection and
+/// refraction, weighted by colours (phong) or by Fresnel (dielectric, conductor).
 struct Material {
   std::string name;
+  MaterialType type = MaterialType::phong;
   glm::vec3 ambient{0, 0, 0};  ///< multiplies the scene's ambient light
   glm::vec3 diffuse{0.8f, 0.8f, 0.8f};
   glm::vec3 specular{0, 0, 0};
   float shininess = 32;
+  glm::vec3 reflectivity{0, 0, 0}; ///< mirror colour
+  glm::vec3 transparency{0, 0, 0}; ///< transmission colour (phong); dielectrics transmit 1 - F
+  float ior = 1.5f;                ///< index of refraction inside
+  glm::vec3 absorption{0, 0, 0};   ///< Beer's law, per unit length inside
+  FresnelMode fresnel = FresnelMode::exact;
+  glm::vec3 eta{0.2f, 0.92f, 1.1f}; ///< conductor complex IOR, real part (default: gold-ish)
+  glm::vec3 k{3.9f, 2.45f, 2.14f};  ///< conductor complex IOR, imaginary part
 };
 
 struct PointLight {

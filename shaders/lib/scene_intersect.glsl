@@ -32,6 +32,13 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
   return false;
 }
 
+/// How far instance i may be hit and still win: exact ties go to the lower
+/// instance index, so that the BVH's order and brute force's pick the same
+/// surface where two coincide (a cap resting on a floor).
+float hit_limit(uint i, Hit hit) {
+  return i < hit.instance ? uintBitsToFloat(floatBitsToUint(hit.t) + 1u) : hit.t;
+}
+
 /// Instance i as one surface: its shape, or (bounds view) its mesh's box.
 bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   InstanceData inst = instances[i];
@@ -40,12 +47,12 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
                             inst.world_to_object[2], world, scale);
   float t;
   bool found;
+  float t_max = hit_limit(i, hit) * scale;
   if (inst.info.x == INSTANCE_SHAPE) {
-    found = intersect_shape(inst.info.y, local, t_min * scale, hit.t * scale, t);
+    found = intersect_shape(inst.info.y, local, t_min * scale, t_max, t);
   } else {
     MeshData m = meshes[inst.info.y];
-    found = intersect_box(local, m.bounds_min.xyz, m.bounds_max.xyz, t_min * scale,
-                          hit.t * scale, t);
+    found = intersect_box(local, m.bounds_min.xyz, m.bounds_max.xyz, t_min * scale, t_max, t);
   }
   if (!found) return false;
   hit.t = t / scale;
@@ -62,7 +69,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     TriangleData tri = load_triangle(k);
     float t;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
-                           hit.t * scale, t)) {
+                           hit_limit(instance, hit) * scale, t)) {
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

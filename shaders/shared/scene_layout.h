@@ -53,6 +53,16 @@ VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.info.y indexes meshes[]
 
 VKRAY_CONST uint LIGHT_POINT = 0u;
 
+/// How a material splits light between local shading, reflection and refraction.
+VKRAY_CONST uint MATERIAL_PHONG = 0u;      ///< local + reflectivity x reflected + transparency x refracted
+VKRAY_CONST uint MATERIAL_DIELECTRIC = 1u; ///< local + Fresnel-weighted reflection and refraction
+VKRAY_CONST uint MATERIAL_CONDUCTOR = 2u;  ///< local + conductor Fresnel x reflected
+VKRAY_CONST uint FRESNEL_EXACT = 0u;       ///< the exact dielectric equations
+VKRAY_CONST uint FRESNEL_SCHLICK = 1u;     ///< Schlick's approximation
+
+/// Deepest Whitted ray tree a kernel traces (--max-depth is checked against it).
+VKRAY_CONST uint MAX_RAY_DEPTH = 16u;
+
 VKRAY_CONST uint BACKGROUND_CONSTANT = 0u; ///< background_a
 VKRAY_CONST uint BACKGROUND_GRADIENT = 1u; ///< lerp(bottom=b, top=a, 0.5 dir.y + 0.5)
 
@@ -92,9 +102,14 @@ struct CameraData {
 
 /// Blinn–Phong material of the Whitted integrator.
 struct MaterialData {
-  vec4 ambient;  ///< rgb ambient reflectance (times the scene's ambient light)
-  vec4 diffuse;  ///< rgb kd
-  vec4 specular; ///< rgb ks, w = shininess (Blinn–Phong exponent)
+  vec4 ambient;      ///< rgb ambient reflectance (times the scene's ambient light)
+  vec4 diffuse;      ///< rgb kd
+  vec4 specular;     ///< rgb ks, w = shininess (Blinn–Phong exponent)
+  vec4 reflectivity; ///< rgb mirror colour, w = MATERIAL_* type tag
+  vec4 transparency; ///< rgb transmission colour, w = index of refraction
+  vec4 absorption;   ///< rgb Beer absorption per unit length inside, w = FRESNEL_*
+  vec4 eta;          ///< conductor: rgb real part of the complex IOR
+  vec4 k;            ///< conductor: rgb imaginary part (extinction)
 };
 
 /// A light; point lights only for now.

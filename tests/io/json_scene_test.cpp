@@ -491,7 +491,8 @@ const std::map<std::string, std::string> bad_scenes = {
      ": shapes[1].radiuss: unknown key (expected one of: type, material, transform, center, radius)"},
     {"unknown-key-top-level.json", ": lightz: unknown key (expected one of: $schema, format,"},
     {"unknown-material-key.json",
-     ": materials.red.kd: unknown key (expected one of: ambient, diffuse, specular, shininess)"},
+     ": materials.red.kd: unknown key (expected one of: type, ambient, diffuse, specular, shininess, "
+     "reflectivity, transparency, ior, absorption, fresnel, eta, k)"},
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
     {"unknown-named-mesh.json",

@@ -1,7 +1,9 @@
 // parity_test.cpp — every scene in scenes/ rendered on lavapipe and by the
 // CPU reference from the same samples (DESIGN.md, parity rule 1): at 1 and
-// 16 spp with the scene's integrator, and at 1 spp with each debug view; and
-// BVH traversal against brute force (--accel none) on lavapipe. A failure
+// 16 spp with the scene's integrator, and at 1 spp with each debug view; the
+// brute-force kernels (--accel none) against their CPU twins; and on the CPU
+// reference, whose arithmetic does not change between variants, BVH
+// traversal against brute force. A failure
 // prints how many pixels differ and where, and writes both images and their
 // difference into the build folder.
 #include <algorithm>
@@ -26,14 +28,14 @@ using namespace vkray;
 namespace {
 
 struct ParityCase {
-  std::string scene;            ///< file name in scenes/
+  std::string scene;            ///< file name under scenes/
   uint32_t spp;
   std::optional<Integrator> integrator; ///< instead of the scene's
-  bool against_brute_force = false;     ///< GPU BVH vs GPU --accel none, not GPU vs CPU
+  bool brute_force = false;             ///< --accel none on lavapipe vs the CPU, and CPU BVH vs CPU none
   std::string name() const {
     std::string n = std::filesystem::path(scene).stem().string() + "_spp" + std::to_string(spp) +
                     (integrator ? std::string("_") + integrator_name(*integrator) : "") +
-                    (against_brute_force ? "_bvh_vs_brute_force" : "");
+                    (brute_force ? "_brute_force" : "");
     std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum((unsigned char)c); }, '_');
     return n;
   }
@@ -41,9 +43,11 @@ struct ParityCase {
 
 std::vector<ParityCase> parity_cases() {
   std::vector<std::string> scenes;
-  for (const auto& entry : std::filesystem::directory_iterator(VKRAY_SOURCE_DIR "/scenes"))
-    if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
-      scenes.push_back(entry.path().filename().string());
+  for (const char* folder : {"", "features/"})
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(VKRAY_SOURCE_DIR "/scenes/") + folder))
+      if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
+        scenes.push_back(folder + entry.path().filename().string());
   std::sort(scenes.begin(), scenes.end());
   std::vector<ParityCase> cases;
   for (const std::string& s : scenes) {
@@ -51,15 +55,17 @@ std::vector<ParityCase> parity_cases() {
     cases.push_back({s, 16, std::nullopt});
     for (Integrator i : {Integrator::normals, Integrator::heatmap, Integrator::bounds})
       cases.push_back({s, 1, i});
-    cases.push_back({s, 4, std::nullopt, true});
+    cases.push_back({s, 2, std::nullopt, true});
   }
   return cases;
 }
 
-/// The scene's own settings, scaled to at most 128 pixels on a side.
+/// The scene's own settings, scaled to at most 128 pixels on a side (64 for
+/// brute force, which tests every primitive).
 RenderSettings test_settings(const Scene& scene, const ParityCase& c) {
   RenderSettings s = scene.settings;
-  float scale = std::min(1.0f, 128.0f / float(std::max(s.width, s.height)));
+  float side = c.brute_force ? 64.0f : 128.0f;
+  float scale = std::min(1.0f, side / float(std::max(s.width, s.height)));
   s.width = std::max(1u, uint32_t(float(s.width) * scale));
   s.height = std::max(1u, uint32_t(float(s.height) * scale));
   s.spp = c.spp;
@@ -77,11 +83,9 @@ TEST_P(Parity, SameSamples) {
   RenderSettings settings = test_settings(scene, c);
   SceneBuffers buffers = compile_scene(scene, settings);
 
-  auto gpu = app::make_renderer(buffers, settings.integrator, {}, {"lavapipe", true, false});
-  KernelOptions brute_force{.use_bvh = false};
-  auto cpu = c.against_brute_force
-                 ? app::make_renderer(buffers, settings.integrator, brute_force, {"lavapipe", true, false})
-                 : app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+  KernelOptions options{.use_bvh = !c.brute_force};
+  auto gpu = app::make_renderer(buffers, settings.integrator, options, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, settings.integrator, options, {"cpu", false, false});
   // the GPU in two batches, the CPU in one: counter-based samples make them equal
   gpu->render_samples(c.spp / 2 + c.spp % 2);
   if (c.spp > 1) gpu->render_samples(c.spp / 2);
@@ -100,6 +104,16 @@ TEST_P(Parity, SameSamples) {
     std::printf("%s: %s (within the 0.5%% allowed)\n", c.name().c_str(), result.summary().c_str());
   }
   EXPECT_EQ(gpu->stats().validation_messages, 0u);
+
+  if (c.brute_force) {
+    // the same samples through the CPU reference's BVH
+    auto cpu_bvh = app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+    cpu_bvh->render_samples(c.spp);
+    Image bi = cpu_bvh->film().resolve();
+    test::SameSamplesResult bvh = test::compare_same_samples(bi, ci);
+    if (!bvh.passes()) test::write_parity_artifacts(c.name() + "-cpu-bvh", bi, ci);
+    EXPECT_TRUE(bvh.passes()) << "CPU BVH vs CPU brute force: " << bvh.summary();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Parity, ::testing::ValuesIn(parity_cases()),
