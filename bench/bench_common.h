@@ -1,6 +1,6 @@
 // bench_common.h — what every benchmark of vkray_bench shares: clocks, the
-// median of repeated runs, a thread pool loop over chunks of work, peak
-// memory, and the figures one measurement gives.
+// fastest and the median of repeated runs, a thread pool loop over chunks of
+// work, peak memory, and the figures one measurement gives.
 #pragma once
 
 #include <algorithm>
@@ -52,18 +52,31 @@ inline double peak_rss_mib() {
   return double(usage.ru_maxrss) / 1024.0; // Linux reports KiB
 }
 
-/// One back end tracing one ray set: the median of its timed repetitions.
+/// The smallest of `values`; 0 when empty.
+inline double minimum(const std::vector<double>& values) {
+  return values.empty() ? 0 : *std::min_element(values.begin(), values.end());
+}
+
+/// One back end tracing one ray set over its timed repetitions. The
+/// headline is the fastest pass: on a shared machine other load only ever
+/// slows a pass down, so the fastest is the least disturbed; the median is
+/// kept beside it.
 struct Throughput {
-  double ms = 0;          ///< median time of one pass over the rays
-  double mrays_per_s = 0; ///< rays / median time
-  std::vector<double> runs_ms; ///< every timed pass
+  double ms = 0;               ///< fastest pass over the rays
+  double mrays_per_s = 0;      ///< rays / ms
+  double median_ms = 0;        ///< median pass
+  double median_mrays_per_s = 0;
+  std::vector<double> runs_ms; ///< every timed pass, in order
 };
 
 /// Throughput from the pass times of `rays` rays.
 inline Throughput throughput(size_t rays, std::vector<double> runs_ms) {
+  auto mrays = [rays](double ms) { return ms > 0 ? double(rays) / (ms * 1e3) : 0; };
   Throughput t;
-  t.ms = median(runs_ms);
-  t.mrays_per_s = t.ms > 0 ? double(rays) / (t.ms * 1e3) : 0;
+  t.ms = minimum(runs_ms);
+  t.mrays_per_s = mrays(t.ms);
+  t.median_ms = median(runs_ms);
+  t.median_mrays_per_s = mrays(t.median_ms);
   t.runs_ms = std::move(runs_ms);
   return t;
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include <xmmintrin.h>
+
 #include "bench_common.h"
 #include "core/error.h"
 
@@ -86,6 +88,10 @@ std::vector<BenchResult> EmbreeTracer::trace(const std::vector<BenchRay>& rays, 
                                              uint32_t threads) const {
   std::vector<BenchResult> results(rays.size());
   parallel_chunks(threads, rays.size(), 256, [&](size_t begin, size_t end) {
+    // Embree wants denormals flushed to zero (its API documentation); the
+    // caller's mode is restored, as this may run on the calling thread
+    const unsigned csr = _mm_getcsr();
+    _mm_setcsr(csr | 0x8040); // FTZ | DAZ
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     for (size_t i = begin; i < end; ++i) {
@@ -113,6 +119,7 @@ std::vector<BenchResult> EmbreeTracer::trace(const std::vector<BenchRay>& rays, 
       }
       results[i].hit = out;
     }
+    _mm_setcsr(csr);
   });
   return results;
 }

@@ -13,7 +13,7 @@ namespace {
 
 /// The raycast kernel with the traversal's constants set as the renderer
 /// sets them (gpu_renderer.cpp), in closest- or any-hit mode.
-gpu::ComputePipelineDesc raycast_desc(const SceneBuffers& scene, bool use_bvh, bool any_hit) {
+gpu::ComputePipelineDesc raycast_desc(uint32_t stack_size, bool use_bvh, bool any_hit) {
   gpu::ComputePipelineDesc desc;
   desc.name = any_hit ? "raycast_bench (any hit)" : "raycast_bench (closest hit)";
   desc.spirv = shader_spirv("raycast_bench");
@@ -21,7 +21,7 @@ gpu::ComputePipelineDesc raycast_desc(const SceneBuffers& scene, bool use_bvh, b
   desc.buffer_count = BENCH_BINDING_COUNT;
   desc.push_constant_size = sizeof(PushConstants);
   desc.specialization = {{SPEC_USE_BVH, use_bvh ? 1u : 0u},
-                         {SPEC_STACK_SIZE, scene.stack_size},
+                         {SPEC_STACK_SIZE, stack_size},
                          {SPEC_MESH_BOUNDS, 0u},
                          {SPEC_BENCH_ANY_HIT, any_hit ? 1u : 0u}};
   return desc;
@@ -37,29 +37,49 @@ gpu::GpuScene timed_upload(gpu::Context& context, const SceneBuffers& scene, dou
 
 } // namespace
 
-GpuRaycaster::GpuRaycaster(gpu::Context& context, const SceneBuffers& scene, size_t max_rays,
-                           bool use_bvh)
+RaycastKernels::Kernel& RaycastKernels::get(uint32_t stack_size, bool use_bvh, bool any_hit) {
+  auto key = std::make_tuple(stack_size, use_bvh, any_hit);
+  auto it = kernels_.find(key);
+  if (it != kernels_.end()) return *it->second;
+  gpu::ComputePipeline pipeline(*context_, raycast_desc(stack_size, use_bvh, any_hit));
+  double ms = pipeline.creation_ms();
+  auto kernel = std::make_unique<Kernel>(Kernel{std::move(pipeline), ms, std::nullopt});
+  return *kernels_.emplace(key, std::move(kernel)).first->second;
+}
+
+GpuRaycaster::GpuRaycaster(gpu::Context& context, RaycastKernels& kernels,
+                           const SceneBuffers& scene, size_t max_rays, bool use_bvh)
     : context_(&context), scene_(timed_upload(context, scene, upload_ms_)),
       rays_(context, "bench rays", std::max<size_t>(max_rays, 1) * sizeof(BenchRay)),
       results_(context, "bench results", std::max<size_t>(max_rays, 1) * sizeof(BenchResult)),
-      closest_(context, raycast_desc(scene, use_bvh, false)),
-      any_hit_(context, raycast_desc(scene, use_bvh, true)), timer_(context) {
-  creation_ms_ = closest_.creation_ms() + any_hit_.creation_ms();
-  std::vector<const gpu::Buffer*> buffers = scene_.bindings();
-  buffers.push_back(&rays_);
-  buffers.push_back(&results_);
+      kernels_{nullptr, nullptr}, timer_(context) {
+  buffers_ = scene_.bindings();
+  buffers_.push_back(&rays_);
+  buffers_.push_back(&results_);
   const PushConstants none{uvec4(0, 0, 0, 0), uvec4(0, 0, 0, 0)}; // zero rays
   for (bool any_hit : {false, true}) {
-    pipeline(any_hit).bind_buffers(buffers);
+    RaycastKernels::Kernel& k = kernels.get(scene.stack_size, use_bvh, any_hit);
+    kernels_[any_hit] = &k;
+    if (k.first_dispatch_ms) continue;
+    creation_ms_ += k.creation_ms;
+    gpu::ComputePipeline& pipeline = bound(any_hit);
     auto start = Clock::now();
     context_->submit_and_wait(
-        [&](VkCommandBuffer cmd) { pipeline(any_hit).record_dispatch(cmd, none, 1, 1, 1); });
-    first_dispatch_ms_[any_hit] = ms_since(start);
+        [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, none, 1, 1, 1); });
+    k.first_dispatch_ms = first_dispatch_ms_[any_hit] = ms_since(start);
   }
+  gpu::ComputePipeline& pipeline = bound(false);
   auto start = Clock::now();
   context_->submit_and_wait(
-      [&](VkCommandBuffer cmd) { pipeline(false).record_dispatch(cmd, none, 1, 1, 1); });
+      [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, none, 1, 1, 1); });
   empty_dispatch_ms_ = ms_since(start);
+}
+
+gpu::ComputePipeline& GpuRaycaster::bound(bool any_hit) {
+  // the kernels may be shared with other scenes: point them at this one's buffers
+  gpu::ComputePipeline& pipeline = kernels_[any_hit]->pipeline;
+  pipeline.bind_buffers(buffers_);
+  return pipeline;
 }
 
 void GpuRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
@@ -72,6 +92,7 @@ void GpuRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
 }
 
 double GpuRaycaster::trace(bool any_hit) {
+  gpu::ComputePipeline& pipeline = bound(any_hit);
   double kernel_ms = 0;
   for (size_t first = 0; first < ray_count_; first += max_rays_per_dispatch) {
     auto count = uint32_t(std::min<size_t>(max_rays_per_dispatch, ray_count_ - first));
@@ -79,7 +100,7 @@ double GpuRaycaster::trace(bool any_hit) {
     uint32_t groups = (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE;
     context_->submit_and_wait([&](VkCommandBuffer cmd) {
       timer_.begin(cmd);
-      pipeline(any_hit).record_dispatch(cmd, push, groups, 1, 1);
+      pipeline.record_dispatch(cmd, push, groups, 1, 1);
       timer_.end(cmd);
     });
     std::optional<double> ms = timer_.elapsed_ms();

@@ -3,6 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <tuple>
 #include <vector>
 
 #include "gpu/buffer.h"
@@ -15,26 +19,52 @@
 
 namespace vkray::bench {
 
-/// The scene uploaded once (gpu::GpuScene), the kernel in its two modes, and
-/// ray and result buffers for up to `max_rays` rays.
+/// The raycast kernel's pipelines, one per set of specialization constants
+/// (SPEC_USE_BVH, SPEC_STACK_SIZE, SPEC_BENCH_ANY_HIT), made on first use
+/// and kept, so that scenes needing the same constants share one JIT compile.
+class RaycastKernels {
+public:
+  /// Pipelines on `context`, which must outlive this.
+  explicit RaycastKernels(gpu::Context& context) : context_(&context) {}
+
+  /// A pipeline and what its making cost.
+  struct Kernel {
+    gpu::ComputePipeline pipeline;
+    double creation_ms = 0;                    ///< vkCreateComputePipelines
+    std::optional<double> first_dispatch_ms;   ///< set by the first GpuRaycaster that runs it
+  };
+  /// The pipeline for these constants, made now if it is new.
+  Kernel& get(uint32_t stack_size, bool use_bvh, bool any_hit);
+
+private:
+  gpu::Context* context_;
+  std::map<std::tuple<uint32_t, bool, bool>, std::unique_ptr<Kernel>> kernels_;
+};
+
+/// One scene uploaded (gpu::GpuScene), with ray and result buffers for up to
+/// `max_rays` rays, traced by the kernels of a RaycastKernels.
 class GpuRaycaster {
 public:
   /// Most rays one dispatch (and one submit) traces: bounds each submit's
   /// time, as a real GPU's watchdog wants.
   static constexpr uint32_t max_rays_per_dispatch = 1u << 18;
 
-  /// Uploads `scene`, builds both pipelines and runs a first, empty
-  /// dispatch of each: that is where lavapipe compiles the kernel with LLVM,
-  /// timed as first_dispatch_ms(). Throws RuntimeError.
-  GpuRaycaster(gpu::Context& context, const SceneBuffers& scene, size_t max_rays,
-               bool use_bvh = true);
+  /// Uploads `scene` and makes (or finds) its closest- and any-hit kernels.
+  /// A kernel that never ran gets a first, empty dispatch here: that is when
+  /// lavapipe compiles it with LLVM, timed as first_dispatch_ms(). Throws
+  /// RuntimeError.
+  GpuRaycaster(gpu::Context& context, RaycastKernels& kernels, const SceneBuffers& scene,
+               size_t max_rays, bool use_bvh = true);
 
-  /// Host time of the first dispatch of the closest-hit (false) or any-hit
-  /// (true) pipeline: the JIT compile, plus a submit.
-  double first_dispatch_ms(bool any_hit) const { return first_dispatch_ms_[any_hit]; }
-  /// Host time of a second, equally empty dispatch: the submit alone.
+  /// Host time of the closest-hit (false) or any-hit (true) kernel's first
+  /// dispatch (the JIT compile plus a submit), when it happened here; empty
+  /// when an earlier GpuRaycaster had already run that kernel.
+  std::optional<double> first_dispatch_ms(bool any_hit) const {
+    return first_dispatch_ms_[any_hit];
+  }
+  /// Host time of one more empty dispatch: the submit alone.
   double empty_dispatch_ms() const { return empty_dispatch_ms_; }
-  /// vkCreateComputePipelines time of both pipelines.
+  /// vkCreateComputePipelines time of the kernels made here.
   double creation_ms() const { return creation_ms_; }
   /// Host time of the upload of the scene (GpuScene).
   double upload_ms() const { return upload_ms_; }
@@ -48,16 +78,17 @@ public:
   std::vector<BenchResult> results() const;
 
 private:
-  gpu::ComputePipeline& pipeline(bool any_hit) { return any_hit ? any_hit_ : closest_; }
+  gpu::ComputePipeline& bound(bool any_hit);
 
   gpu::Context* context_;
   double upload_ms_ = 0;
   gpu::GpuScene scene_;
   gpu::Buffer rays_, results_;
-  gpu::ComputePipeline closest_, any_hit_;
+  std::vector<const gpu::Buffer*> buffers_; ///< the kernel's bindings, in order
+  RaycastKernels::Kernel* kernels_[2];      ///< closest hit, any hit
   gpu::GpuTimer timer_;
   size_t ray_count_ = 0;
-  double first_dispatch_ms_[2] = {0, 0};
+  std::optional<double> first_dispatch_ms_[2];
   double empty_dispatch_ms_ = 0;
   double creation_ms_ = 0;
 };

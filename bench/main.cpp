@@ -1,7 +1,8 @@
 // main.cpp — vkray_bench: the benchmarks of vkray (not tests: they never
 // fail on speed). Prints one JSON document on stdout; progress goes to stderr.
 //
-//   vkray_bench [--quick] [--json-out FILE] [--shared-dir DIR] [--threads N] [--shader-cache]
+//   vkray_bench [--quick] [--json-out FILE] [--only PART...] [--shared-dir DIR]
+//               [--threads N] [--shader-cache]
 //
 // Figures (bench/README.md says what each means):
 //   ray_casting     per mesh scene (cow, Duck, a 2M-triangle terrain): BVH build
@@ -10,6 +11,7 @@
 //                   to Embree
 //   brute_force_vs_bvh  Whitted renders of 10 and 1000 shapes, both back ends
 //   blas_leaf_size  lavapipe primary rays with BLAS leaves of 2, 4 and 8
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +28,7 @@
 #include "bench_common.h"
 #include "core/error.h"
 #include "embree_raycast.h"
+#include "gpu_raycast.h"
 #include "gpu/context.h"
 #include "raycast_bench.h"
 #include "render_bench.h"
@@ -77,23 +80,33 @@ int main(int argc, char** argv) {
                "vkray_bench"};
   bool quick = false, shader_cache = false;
   std::string json_out;
+  std::vector<std::string> only;
   std::filesystem::path shared_dir = VKRAY_SHARED_DIR;
   uint32_t threads = std::max(1u, std::thread::hardware_concurrency());
   app.add_flag("--quick", quick, "Small ray counts and images (a smoke run for CI)");
   app.add_option("--json-out", json_out, "Also write the JSON document to this file");
+  app.add_option("--only", only,
+                 "Run only these parts: cow, duck, terrain (ray casting and leaf sizes), "
+                 "renders (brute force vs BVH)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
-  app.add_option("--threads", threads, "Host threads of the CPU reference and Embree")
+  app.add_option("--threads", threads,
+                 "Threads of the CPU reference and Embree, and of lavapipe unless "
+                 "LP_NUM_THREADS is set")
       ->capture_default_str();
   app.add_flag("--shader-cache", shader_cache,
                "Keep Mesa's on-disk shader cache (default: disabled, so that the first "
                "dispatch times a cold JIT compile)");
   CLI11_PARSE(app, argc, argv);
 
-  // before the first Vulkan call: Mesa reads it when the device is created
+  // before the first Vulkan call: Mesa reads these when the device is created.
+  // lavapipe gets as many threads as the host back ends unless told otherwise.
   if (!shader_cache) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-  // full: about 0.3 Mrays per set; the terrain passes two million triangles
-  const Sizes sizes = quick ? Sizes{96, 72, 301, 48, 36, 1} : Sizes{512, 384, 1001, 128, 96, 3};
+  const bool lp_threads_given = std::getenv("LP_NUM_THREADS") != nullptr;
+  if (!lp_threads_given) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  // full: 0.79 M primary rays per scene (three dispatches of at most 2^18
+  // rays); the terrain has two million triangles
+  const Sizes sizes = quick ? Sizes{96, 72, 301, 48, 36, 1} : Sizes{1024, 768, 1001, 128, 96, 5};
   auto start = Clock::now();
 
   try {
@@ -111,40 +124,50 @@ int main(int argc, char** argv) {
                       {"host_threads", threads},
                       {"vulkan_device", context.device_name()},
                       {"driver_info", driver_info},
-                      {"LP_NUM_THREADS", env_or("LP_NUM_THREADS", "unset (lavapipe: one per CPU)")},
-                      {"mesa_shader_cache", shader_cache ? env_or("MESA_SHADER_CACHE_DIR", "default")
-                                                         : "disabled"}};
+                      {"LP_NUM_THREADS", env_or("LP_NUM_THREADS", "")},
+                      {"LP_NUM_THREADS_from", lp_threads_given ? "environment" : "--threads"},
+                      {"mesa_shader_cache",
+                       shader_cache ? env_or("MESA_SHADER_CACHE_DIR", "default") : "disabled"}};
     doc["embree"] = {{"version", EmbreeTracer::version()},
                      {"build_quality", EmbreeTracer::build_quality},
                      {"scene_flags", EmbreeTracer::scene_flags},
                      {"queries", "rtcIntersect1 / rtcOccluded1, one ray per call"}};
     doc["repetitions"] = sizes.repetitions;
-    doc["statistic"] = "median of the timed passes, after one untimed warm-up pass "
+    doc["statistic"] = "fastest of the timed passes (median beside it), the back ends timed "
+                       "in turn within each round, after one untimed warm-up pass "
                        "(lavapipe, Embree)";
 
     // ---- the mesh scenes ----
+    auto wanted = [&](const std::string& part) {
+      return only.empty() || std::find(only.begin(), only.end(), part) != only.end();
+    };
     std::vector<BenchScene> scenes;
     json skipped = json::array();
     const std::filesystem::path external = shared_dir / "scenes" / "external";
     auto add_file_scene = [&](const std::string& name, const std::filesystem::path& path,
-                              bool gltf, glm::vec3 view) {
+                              bool gltf, const Framing& framing) {
+      if (!wanted(name)) return;
       if (!std::filesystem::exists(path)) {
         skipped.push_back({{"scene", name}, {"reason", path.string() + " does not exist"}});
         return;
       }
       Mesh mesh = gltf ? load_gltf_mesh(path) : load_mesh_merged(path);
-      scenes.push_back(mesh_scene(name, path.string(), std::move(mesh), view, sizes.mesh_width,
+      scenes.push_back(mesh_scene(name, path.string(), std::move(mesh), framing, sizes.mesh_width,
                                   sizes.mesh_height));
     };
-    add_file_scene("cow", external / "cs488-meshes" / "cow.obj", false, {0.8f, 0.35f, 1});
+    // three-quarter views of the objects, the light above and to the front;
+    // the terrain seen from above one edge, lit low so that its hills cast shadows
+    const Framing cow_view{{0.8f, 0.35f, 1}, 1.9f, {1.2f, 3, 1.6f}};
+    const Framing duck_view{{0.7f, 0.4f, 1}, 1.9f, {1.2f, 3, 1.6f}};
+    const Framing terrain_view{{0, 0.9f, 1.1f}, 1.5f, {2, 1, 0.5f}};
+    add_file_scene("cow", external / "cs488-meshes" / "cow.obj", false, cow_view);
     add_file_scene("duck", external / "gltf" / "Duck" / "glTF-Binary" / "Duck.glb", true,
-                   {0.7f, 0.4f, 1});
-    {
+                   duck_view);
+    if (wanted("terrain")) {
       Mesh terrain = generated_terrain(sizes.terrain_n);
       std::string source = "generated: " + terrain.name + " height field";
-      BenchScene s = mesh_scene("terrain", source, std::move(terrain), {0, 0.9f, 1.1f},
-                                sizes.mesh_width, sizes.mesh_height);
-      scenes.push_back(std::move(s));
+      scenes.push_back(mesh_scene("terrain", source, std::move(terrain), terrain_view,
+                                  sizes.mesh_width, sizes.mesh_height));
     }
 
     const RaycastOptions raycast{.threads = threads, .repetitions = sizes.repetitions};
@@ -156,6 +179,7 @@ int main(int argc, char** argv) {
     // ---- brute force vs BVH ----
     json renders = json::array();
     for (uint32_t count : {10u, 1000u}) {
+      if (!wanted("renders")) break;
       std::fprintf(stderr, "vkray_bench: brute force vs BVH, %u shapes\n", count);
       renders.push_back(bench_render(shape_field(count, sizes.render_width, sizes.render_height),
                                      {.repetitions = sizes.repetitions, .threads = threads}));
@@ -164,9 +188,10 @@ int main(int argc, char** argv) {
 
     // ---- BLAS leaf sizes ----
     json leaves = json::array();
+    RaycastKernels kernels(context);
     for (const BenchScene& s : scenes)
       if (s.name == "cow" || s.name == "terrain")
-        leaves.push_back(bench_leaf_sizes(context, s, {2, 4, 8}, 4, raycast));
+        leaves.push_back(bench_leaf_sizes(context, kernels, s, {2, 4, 8}, 4, raycast));
     doc["blas_leaf_size"] = leaves;
 
     doc["peak_rss_mib"] = peak_rss_mib();

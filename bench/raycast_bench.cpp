@@ -2,8 +2,11 @@
 #include "raycast_bench.h"
 
 #include <cstdio>
+#include <functional>
+#include <memory>
 
 #include "bench_common.h"
+#include "cpu/scene_intersect.h"
 #include "cpu_raycast.h"
 #include "embree_raycast.h"
 #include "gpu_raycast.h"
@@ -15,26 +18,36 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-/// Times `repetitions` passes of `pass` (which returns its own time in ms,
-/// or a negative number to be timed by the host clock), after `warmups`
-/// untimed ones.
-template <typename Pass>
-Throughput measure(size_t rays, uint32_t warmups, uint32_t repetitions, Pass pass) {
-  for (uint32_t i = 0; i < warmups; ++i) pass();
-  std::vector<double> runs;
-  for (uint32_t i = 0; i < repetitions; ++i) {
-    auto start = Clock::now();
-    double ms = pass();
-    runs.push_back(ms >= 0 ? ms : ms_since(start));
+/// Times `repetitions` rounds of the passes in `passes`, one pass of each
+/// per round in turn, so that a burst of load on a shared machine slows all
+/// of them alike; a pass returns its own time in ms, or a negative number to
+/// be timed by the host clock. The ith Throughput is passes[i]'s.
+std::vector<Throughput> measure_interleaved(size_t rays, uint32_t repetitions,
+                                            const std::vector<std::function<double()>>& passes) {
+  std::vector<std::vector<double>> runs(passes.size());
+  for (uint32_t r = 0; r < repetitions; ++r) {
+    for (size_t i = 0; i < passes.size(); ++i) {
+      auto start = Clock::now();
+      double ms = passes[i]();
+      runs[i].push_back(ms >= 0 ? ms : ms_since(start));
+    }
   }
-  return throughput(rays, std::move(runs));
+  std::vector<Throughput> out;
+  for (std::vector<double>& r : runs) out.push_back(throughput(rays, std::move(r)));
+  return out;
 }
 
-json figures(const Throughput& t, double embree_mrays) {
+json or_null(std::optional<double> value) { return value ? json(*value) : json(nullptr); }
+
+json figures(const Throughput& t, const Throughput* embree) {
   json out;
   out["mrays_per_s"] = t.mrays_per_s;
   out["ms"] = t.ms;
-  if (embree_mrays > 0) out["ratio_to_embree"] = t.mrays_per_s / embree_mrays;
+  if (embree && embree->mrays_per_s > 0)
+    out["ratio_to_embree"] = t.mrays_per_s / embree->mrays_per_s;
+  out["median_mrays_per_s"] = t.median_mrays_per_s;
+  if (embree && embree->median_mrays_per_s > 0)
+    out["median_ratio_to_embree"] = t.median_mrays_per_s / embree->median_mrays_per_s;
   out["runs_ms"] = t.runs_ms;
   return out;
 }
@@ -47,6 +60,19 @@ json accel_stats(const AccelStats& s) {
   out["depth"] = s.depth;
   out["leaf_sizes"] = s.leaf_sizes;
   return out;
+}
+
+/// Mean BVH nodes (TLAS and BLAS) the CPU reference visits per ray, closest hit.
+double nodes_visited_per_ray(const SceneBuffers& scene, const std::vector<BenchRay>& rays) {
+  uint64_t visited = 0;
+  for (const BenchRay& r : rays) {
+    cpu::Ray ray{glm::vec3(r.origin_tmax), glm::vec3(r.direction_tmin)};
+    cpu::Hit hit;
+    uint32_t v = 0;
+    cpu::intersect_scene_counted(scene, {}, ray, r.direction_tmin.w, r.origin_tmax.w, hit, v);
+    visited += v;
+  }
+  return rays.empty() ? 0 : double(visited) / double(rays.size());
 }
 
 void progress(const std::string& line) { std::fprintf(stderr, "vkray_bench: %s\n", line.c_str()); }
@@ -79,11 +105,12 @@ json bench_raycast(gpu::Context& context, const BenchScene& scene, const Raycast
   out["embree"] = {{"build_ms", embree.build_ms()}, {"triangles", embree.triangles()}};
 
   progress(scene.name + ": upload and JIT");
-  GpuRaycaster gpu(context, buffers, primary.rays.size());
+  RaycastKernels kernels(context);
+  GpuRaycaster gpu(context, kernels, buffers, primary.rays.size());
   out["lavapipe_setup"] = {{"upload_ms", gpu.upload_ms()},
                            {"pipeline_creation_ms", gpu.creation_ms()},
-                           {"first_dispatch_ms_closest_hit", gpu.first_dispatch_ms(false)},
-                           {"first_dispatch_ms_any_hit", gpu.first_dispatch_ms(true)},
+                           {"first_dispatch_ms_closest_hit", or_null(gpu.first_dispatch_ms(false))},
+                           {"first_dispatch_ms_any_hit", or_null(gpu.first_dispatch_ms(true))},
                            {"empty_dispatch_ms", gpu.empty_dispatch_ms()}};
 
   json rays;
@@ -91,29 +118,36 @@ json bench_raycast(gpu::Context& context, const BenchScene& scene, const Raycast
     progress(scene.name + ": " + set->name + " rays (" + std::to_string(set->rays.size()) + ")");
     size_t n = set->rays.size();
     std::vector<BenchResult> embree_results, gpu_results, cpu_results;
-    Throughput e = measure(n, 1, options.repetitions, [&] {
+    auto embree_pass = [&] {
       embree_results = embree.trace(set->rays, set->any_hit, options.threads);
       return -1.0;
-    });
-    gpu.upload_rays(set->rays);
-    Throughput g = measure(n, 1, options.repetitions, [&] { return gpu.trace(set->any_hit); });
-    gpu_results = gpu.results();
-    Throughput c = measure(n, 0, options.repetitions, [&] {
+    };
+    auto gpu_pass = [&] { return gpu.trace(set->any_hit); };
+    auto cpu_pass = [&] {
       cpu_results = trace_cpu(buffers, set->rays, set->any_hit, options.threads);
       return -1.0;
-    });
+    };
+    // warm-ups: Embree's first queries, lavapipe's first run over these rays
+    gpu.upload_rays(set->rays);
+    embree_pass();
+    gpu_pass();
+    std::vector<Throughput> t =
+        measure_interleaved(n, options.repetitions, {embree_pass, gpu_pass, cpu_pass});
+    const Throughput &e = t[0], &g = t[1], &c = t[2];
+    gpu_results = gpu.results();
 
     json r;
     r["rays"] = n;
     r["mode"] = set->any_hit ? "any_hit" : "closest_hit";
     r["hit_fraction"] = hit_fraction(embree_results);
-    r["embree"] = figures(e, 0);
-    r["lavapipe"] = figures(g, e.mrays_per_s);
+    r["embree"] = figures(e, nullptr);
+    r["lavapipe"] = figures(g, &e);
     r["lavapipe"]["agreement_with_embree"] = agreement(gpu_results, embree_results, set->any_hit);
-    r["cpu_reference"] = figures(c, e.mrays_per_s);
+    r["cpu_reference"] = figures(c, &e);
     r["cpu_reference"]["agreement_with_embree"] =
         agreement(cpu_results, embree_results, set->any_hit);
     r["lavapipe_vs_cpu_reference"] = c.mrays_per_s > 0 ? g.mrays_per_s / c.mrays_per_s : 0;
+    if (!set->any_hit) r["bvh_nodes_visited_per_ray"] = nodes_visited_per_ray(buffers, set->rays);
     rays[set->name] = r;
   }
   out["rays"] = rays;
@@ -121,7 +155,7 @@ json bench_raycast(gpu::Context& context, const BenchScene& scene, const Raycast
   return out;
 }
 
-json bench_leaf_sizes(gpu::Context& context, const BenchScene& scene,
+json bench_leaf_sizes(gpu::Context& context, RaycastKernels& kernels, const BenchScene& scene,
                       const std::vector<uint32_t>& leaf_sizes, uint32_t reference,
                       const RaycastOptions& options) {
   json out;
@@ -129,27 +163,45 @@ json bench_leaf_sizes(gpu::Context& context, const BenchScene& scene,
   out["rays"] = "primary";
   out["device"] = "lavapipe";
   out["reference_leaf_size"] = reference;
-  json sizes = json::array();
-  double reference_mrays = 0;
+  // every tree built and uploaded first, then timed in turn, round by round
+  std::vector<std::unique_ptr<GpuRaycaster>> gpus;
+  std::vector<AccelStats> stats;
+  size_t rays = 0;
   for (uint32_t leaf : leaf_sizes) {
     progress(scene.name + ": BLAS leaf size " + std::to_string(leaf));
     SceneBuffers buffers =
         compile_scene(scene.scene, scene.scene.settings, AccelOptions{.blas_leaf_size = leaf});
     RaySet primary = primary_rays(buffers);
-    Throughput g;
-    {
-      GpuRaycaster gpu(context, buffers, primary.rays.size());
-      gpu.upload_rays(primary.rays);
-      g = measure(primary.rays.size(), 1, options.repetitions, [&] { return gpu.trace(false); });
-    }
+    rays = primary.rays.size();
+    gpus.push_back(std::make_unique<GpuRaycaster>(context, kernels, buffers, rays));
+    gpus.back()->upload_rays(primary.rays);
+    gpus.back()->trace(false); // warm-up
+    stats.push_back(buffers.blas_stats);
+  }
+  std::vector<std::function<double()>> passes;
+  for (auto& gpu : gpus) passes.push_back([&gpu] { return gpu->trace(false); });
+  std::vector<Throughput> t = measure_interleaved(rays, options.repetitions, passes);
+
+  json sizes = json::array();
+  double reference_mrays = 0;
+  for (size_t i = 0; i < leaf_sizes.size(); ++i) {
     json s;
-    s["blas_leaf_size"] = leaf;
-    s["mrays_per_s"] = g.mrays_per_s;
-    s["ms"] = g.ms;
-    s["runs_ms"] = g.runs_ms;
-    s["blas"] = accel_stats(buffers.blas_stats);
+    s["blas_leaf_size"] = leaf_sizes[i];
+    s["mrays_per_s"] = t[i].mrays_per_s;
+    s["ms"] = t[i].ms;
+    s["median_mrays_per_s"] = t[i].median_mrays_per_s;
+    s["runs_ms"] = t[i].runs_ms;
+    s["blas"] = accel_stats(stats[i]);
+    // the SAH may stop splitting before the cap binds: say when it did not matter
+    for (size_t j = 0; j < i; ++j) {
+      if (stats[j].nodes == stats[i].nodes && stats[j].sah_cost == stats[i].sah_cost &&
+          stats[j].leaf_sizes == stats[i].leaf_sizes) {
+        s["same_tree_as_leaf_size"] = leaf_sizes[j];
+        break;
+      }
+    }
     sizes.push_back(s);
-    if (leaf == reference) reference_mrays = g.mrays_per_s;
+    if (leaf_sizes[i] == reference) reference_mrays = t[i].mrays_per_s;
   }
   uint32_t fastest = 0;
   double best = -1;

@@ -13,21 +13,21 @@ namespace vkray::bench {
 
 namespace {
 
-/// One renderer's figures over `repetitions` frames; leaves its last film in `film`.
-nlohmann::ordered_json time_frames(Renderer& renderer, bool gpu, uint32_t repetitions,
-                                   double setup_ms, Film& film) {
-  std::vector<double> runs;
-  for (uint32_t i = 0; i < repetitions; ++i) {
-    renderer.reset();
-    renderer.render_samples(1);
-    RenderStats stats = renderer.stats();
-    runs.push_back(gpu && stats.kernel_ms ? *stats.kernel_ms : stats.wall_ms);
-  }
-  film = renderer.film();
+/// Milliseconds of one frame (one sample per pixel) of `renderer`, from
+/// scratch: kernel time from timestamps on the GPU, else wall time.
+double time_frame(Renderer& renderer) {
+  renderer.reset();
+  renderer.render_samples(1);
+  RenderStats stats = renderer.stats();
+  return stats.kernel_ms ? *stats.kernel_ms : stats.wall_ms;
+}
+
+/// The figures of one renderer's frames.
+nlohmann::ordered_json frame_figures(const std::vector<double>& runs) {
   nlohmann::ordered_json out;
-  out["frame_ms"] = median(runs);
+  out["frame_ms"] = minimum(runs); // the fastest frame: see Throughput
+  out["median_frame_ms"] = median(runs);
   out["runs_ms"] = runs;
-  out["setup_ms"] = setup_ms;
   return out;
 }
 
@@ -36,8 +36,9 @@ double pixels_agreeing(const Film& a, const Film& b) {
   if (a.sums.size() != b.sums.size() || a.sums.empty()) return 0;
   size_t same = 0;
   for (size_t i = 0; i < a.sums.size(); ++i) {
-    glm::vec4 x = a.sums[i] / std::max(a.sums[i].w, 1.0f), y = b.sums[i] / std::max(b.sums[i].w, 1.0f);
-    glm::vec3 d = glm::abs(glm::vec3(x) - glm::vec3(y));
+    glm::vec3 x = glm::vec3(a.sums[i]) / std::max(a.sums[i].w, 1.0f);
+    glm::vec3 y = glm::vec3(b.sums[i]) / std::max(b.sums[i].w, 1.0f);
+    glm::vec3 d = glm::abs(x - y);
     same += std::max(d.x, std::max(d.y, d.z)) <= 1e-3f;
   }
   return double(same) / double(a.sums.size());
@@ -59,23 +60,33 @@ nlohmann::ordered_json bench_render(const BenchScene& scene, const RenderBenchOp
   out["lights"] = scene.scene.lights.size();
   out["compile_scene_ms"] = compile_ms;
 
+  // per device: both renderers made first, then their frames in turn, so
+  // that a burst of outside load slows both alike
   Film films[2];
   for (bool gpu : {true, false}) {
-    nlohmann::ordered_json device;
+    std::unique_ptr<Renderer> renderers[2];
+    double setup_ms[2] = {0, 0};
     for (bool use_bvh : {false, true}) {
       KernelOptions kernel{.shadows = true, .use_bvh = use_bvh};
-      Film film;
-      nlohmann::ordered_json figures;
+      auto setup = Clock::now();
+      if (gpu)
+        renderers[use_bvh] = std::make_unique<gpu::GpuRenderer>(
+            buffers, Integrator::whitted, kernel, gpu::ContextOptions{.device = "lavapipe"});
+      else
+        renderers[use_bvh] = std::make_unique<cpu::CpuRenderer>(buffers, Integrator::whitted,
+                                                                kernel, options.threads);
+      setup_ms[use_bvh] = ms_since(setup);
+    }
+    std::vector<double> runs[2];
+    for (uint32_t i = 0; i < options.repetitions; ++i)
+      for (bool use_bvh : {false, true}) runs[use_bvh].push_back(time_frame(*renderers[use_bvh]));
+
+    nlohmann::ordered_json device;
+    for (bool use_bvh : {false, true}) {
+      nlohmann::ordered_json figures = frame_figures(runs[use_bvh]);
       if (gpu) {
-        auto setup = Clock::now();
-        gpu::GpuRenderer renderer(buffers, Integrator::whitted, kernel, {.device = "lavapipe"});
-        double setup_ms = ms_since(setup);
-        figures = time_frames(renderer, true, options.repetitions, setup_ms, film);
-        films[use_bvh] = film;
-      } else {
-        cpu::CpuRenderer renderer(buffers, Integrator::whitted, kernel, options.threads);
-        figures = time_frames(renderer, false, options.repetitions, 0, film);
-        figures.erase("setup_ms");
+        figures["setup_ms"] = setup_ms[use_bvh];
+        films[use_bvh] = renderers[use_bvh]->film();
       }
       device[use_bvh ? "bvh" : "brute_force"] = figures;
     }

@@ -96,7 +96,7 @@ Mesh generated_terrain(uint32_t n) {
   return mesh;
 }
 
-BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, glm::vec3 view,
+BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, const Framing& framing,
                       uint32_t width, uint32_t height) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (glm::vec3 p : mesh.positions) {
@@ -109,18 +109,17 @@ BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, glm::vec3
   BenchScene out{std::move(name), std::move(source), {}};
   Scene& s = out.scene;
   s.camera.fov_y_degrees = 40;
-  // the bounding sphere fits the vertical field of view
-  float distance = radius / std::sin(glm::radians(s.camera.fov_y_degrees) / 2) * 0.9f;
-  glm::vec3 v = glm::normalize(view);
-  s.camera.position = centre + distance * v;
+  glm::vec3 v = glm::normalize(framing.view);
+  s.camera.position = centre + framing.distance * radius * v;
   s.camera.forward = -v;
   s.camera.up = {0, 1, 0};
   s.background.color = {0.2f, 0.3f, 0.5f};
   Material m;
   m.diffuse = {0.7f, 0.6f, 0.5f};
   s.materials = {m};
-  s.lights = {{centre + radius * glm::vec3(1.2f, 3.0f, 1.6f), glm::vec3(8 * radius * radius),
-               {0, 0, 1}}};
+  glm::vec3 light = centre + radius * framing.light;
+  float light_distance = glm::length(light - centre);
+  s.lights = {{light, glm::vec3(light_distance * light_distance), {0, 0, 1}}};
   s.meshes = {std::move(mesh)};
   Shape shape;
   shape.type = ShapeType::mesh;

@@ -35,10 +35,17 @@ Mesh load_gltf_mesh(const std::filesystem::path& path);
 /// (n - 1)^2 * 2 triangles, with vertex normals.
 Mesh generated_terrain(uint32_t n);
 
-/// `mesh` placed once, framed by the camera from direction `view` (towards
-/// the camera, from the mesh's centre), lit by one point light above it, for
-/// an image of width x height pixels.
-BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, glm::vec3 view,
+/// Where the camera and the light of a mesh scene are.
+struct Framing {
+  glm::vec3 view{0, 0, 1};  ///< from the mesh's centre towards the camera
+  float distance = 1;       ///< camera distance, in bounding-sphere radii
+  glm::vec3 light{1, 3, 1}; ///< light position from the centre, in bounding-sphere radii
+};
+
+/// `mesh` placed once, seen by a pinhole camera (40 degrees vertical field
+/// of view) looking at the centre of its bounds as `framing` says, lit by one
+/// point light, for an image of width x height pixels.
+BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, const Framing& framing,
                       uint32_t width, uint32_t height);
 
 /// `count` spheres and boxes (alternately) at pseudo-random places in a

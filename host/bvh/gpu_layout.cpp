@@ -2,6 +2,7 @@
 #include "bvh/gpu_layout.h"
 
 #include <bit>
+#include <limits>
 
 namespace vkray::bvh {
 
@@ -24,9 +25,15 @@ std::vector<BvhNode> to_gpu_layout(const Bvh& bvh) {
   if (bvh.nodes.empty()) return out;
   const BuildNode& root = bvh.nodes[0];
   if (root.leaf()) {
+    // the leaf on the left; on the right a one-primitive leaf whose box is a
+    // point at FLT_MAX: every ray with t_max <= 1e30 misses it
     BvhNode node;
     set_child(node.left_min, node.left_max, root, 0);
-    set_child(node.right_min, node.right_max, root, 0);
+    BuildNode placeholder;
+    placeholder.bounds.min = placeholder.bounds.max = glm::vec3(std::numeric_limits<float>::max());
+    placeholder.first = root.first;
+    placeholder.count = 1;
+    set_child(node.right_min, node.right_max, placeholder, 0);
     out.push_back(node);
     return out;
   }

@@ -11,8 +11,8 @@
 namespace vkray::bvh {
 
 /// One BvhNode per inner node of `bvh`, the root first. A tree whose root is
-/// a leaf becomes one node whose two children are that same leaf (so
-/// traversal needs no special case; a hit is merely found twice). Leaf
+/// a leaf becomes one node with that leaf on the left and, on the right, a
+/// placeholder leaf that no ray reaches (so traversal needs no special case). Leaf
 /// indices refer to `bvh.order` positions: permute primitives into leaf order.
 std::vector<BvhNode> to_gpu_layout(const Bvh& bvh);
 

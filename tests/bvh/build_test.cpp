@@ -142,5 +142,9 @@ TEST(BvhGpuLayout, LoneLeafRootBecomesOneNode) {
   std::vector<vkray::BvhNode> gpu = to_gpu_layout(bvh);
   ASSERT_EQ(gpu.size(), 1u);
   EXPECT_EQ(left_child(gpu[0]).count, 3u);
-  EXPECT_EQ(right_child(gpu[0]).count, 3u);
+  // the right child is a placeholder no ray with t_max <= 1e30 reaches
+  BvhChild right = right_child(gpu[0]);
+  EXPECT_EQ(right.count, 1u);
+  EXPECT_EQ(right.min, right.max);
+  EXPECT_GT(right.min.x, 1e38f);
 }
