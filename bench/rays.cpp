@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "cpu/camera.h"
@@ -108,8 +109,12 @@ SecondaryRays secondary_rays(const SceneBuffers& scene, const RaySet& primary,
 float scene_radius(const SceneBuffers& scene) {
   if (scene.tlas.empty()) return 1;
   const BvhNode& root = scene.tlas[0];
-  glm::vec3 lo = glm::min(glm::vec3(root.left_min), glm::vec3(root.right_min));
-  glm::vec3 hi = glm::max(glm::vec3(root.left_max), glm::vec3(root.right_max));
+  glm::vec3 lo(root.left_min), hi(root.left_max);
+  // a lone-leaf root's right child is a placeholder at FLT_MAX (bvh/gpu_layout.h)
+  if (root.right_min.x < std::numeric_limits<float>::max()) {
+    lo = glm::min(lo, glm::vec3(root.right_min));
+    hi = glm::max(hi, glm::vec3(root.right_max));
+  }
   return 0.5f * glm::length(hi - lo);
 }
 
