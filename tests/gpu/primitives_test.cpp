@@ -8,14 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/query_kernel.h"
+
 #include "cpu/intersect.h"
 #include "cpu/intersect_quadrics.h"
 #include "cpu/intersect_torus.h"
 #include "cpu/shape_surface.h"
 #include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/shader_registry.h"
 #include "shared/scene_layout.h"
 
 using namespace vkray;
@@ -97,18 +97,7 @@ TEST(GpuPrimitives, MatchCppTwins) {
   }
 
   gpu::Context ctx({.device = "lavapipe", .validate = true});
-  gpu::Buffer in = gpu::Buffer::from_vector(ctx, "queries", queries);
-  gpu::Buffer out(ctx, "answers", queries.size() * sizeof(Answer));
-  gpu::ComputePipeline pipeline(ctx, {.name = "primitives_test",
-                                      .spirv = shader_spirv("primitives_test"),
-                                      .buffer_count = 2,
-                                      .push_constant_size = sizeof(glm::uvec4)});
-  pipeline.bind_buffers({&in, &out});
-  glm::uvec4 push(uint32_t(queries.size()), 0, 0, 0);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    pipeline.record_dispatch(cmd, push, uint32_t((queries.size() + 63) / 64), 1, 1);
-  });
-  std::vector<Answer> answers = out.download_vector<Answer>();
+  std::vector<Answer> answers = test::run_query_kernel<Answer>(ctx, "primitives_test", queries);
 
   size_t hits = 0, hit_differs = 0, t_differs = 0, bit_equal = 0;
   for (size_t i = 0; i < queries.size(); ++i) {

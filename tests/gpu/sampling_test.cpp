@@ -13,11 +13,11 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/query_kernel.h"
+
 #include "cpu/sampling.h"
 #include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/shader_registry.h"
 
 using namespace vkray;
 using glm::vec2;
@@ -154,18 +154,7 @@ std::vector<Query> make_queries() {
 TEST(GpuSampling, MatchesCppTwin) {
   std::vector<Query> queries = make_queries();
   gpu::Context ctx({.device = "lavapipe", .validate = true});
-  gpu::Buffer in = gpu::Buffer::from_vector(ctx, "sampling queries", queries);
-  gpu::Buffer out(ctx, "sampling answers", queries.size() * sizeof(Answer));
-  gpu::ComputePipeline pipeline(ctx, {.name = "sampling_test",
-                                      .spirv = shader_spirv("sampling_test"),
-                                      .buffer_count = 2,
-                                      .push_constant_size = sizeof(glm::uvec4)});
-  pipeline.bind_buffers({&in, &out});
-  glm::uvec4 push(uint32_t(queries.size()), 0, 0, 0);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    pipeline.record_dispatch(cmd, push, uint32_t((queries.size() + 63) / 64), 1, 1);
-  });
-  std::vector<Answer> answers = out.download_vector<Answer>();
+  std::vector<Answer> answers = test::run_query_kernel<Answer>(ctx, "sampling_test", queries);
   ASSERT_EQ(answers.size(), queries.size());
 
   std::printf("[ gpu samp ] %zu queries; per function: max |gpu - cpu|, relative, ulps, "

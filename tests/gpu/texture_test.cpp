@@ -14,11 +14,11 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/query_kernel.h"
+
 #include "cpu/textures.h"
 #include "gpu/buffer.h"
-#include "gpu/compute_pipeline.h"
 #include "gpu/context.h"
-#include "gpu/shader_registry.h"
 #include "render/texture_table.h"
 #include "shared/texture_layout.h"
 
@@ -128,18 +128,8 @@ TEST(GpuTexture, MatchesCppTwin) {
   gpu::Context ctx({.device = "lavapipe", .validate = true});
   gpu::Buffer textures = gpu::Buffer::from_vector(ctx, "textures", table.textures());
   gpu::Buffer texels = gpu::Buffer::from_vector(ctx, "texels", table.texels());
-  gpu::Buffer in = gpu::Buffer::from_vector(ctx, "queries", queries);
-  gpu::Buffer out(ctx, "answers", queries.size() * sizeof(vec4));
-  gpu::ComputePipeline pipeline(ctx, {.name = "texture_test",
-                                      .spirv = shader_spirv("texture_test"),
-                                      .buffer_count = 4,
-                                      .push_constant_size = sizeof(glm::uvec4)});
-  pipeline.bind_buffers({&textures, &texels, &in, &out});
-  glm::uvec4 push(uint32_t(queries.size()), 0, 0, 0);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    pipeline.record_dispatch(cmd, push, uint32_t((queries.size() + 63) / 64), 1, 1);
-  });
-  const std::vector<vec4> answers = out.download_vector<vec4>();
+  const std::vector<vec4> answers =
+      test::run_query_kernel<vec4>(ctx, "texture_test", queries, {&textures, &texels});
   ASSERT_EQ(answers.size(), queries.size());
 
   std::map<std::string, float> max_difference;
