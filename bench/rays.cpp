@@ -71,7 +71,7 @@ RaySet primary_rays(const SceneBuffers& scene) {
       for (uint32_t y = ty; y < std::min(height, ty + tile); ++y) {
         for (uint32_t x = tx; x < std::min(width, tx + tile); ++x) {
           glm::vec2 film((float(x) + 0.5f) / float(width), (float(y) + 0.5f) / float(height));
-          cpu::Ray ray = cpu::camera_ray(scene.globals.camera, film);
+          cpu::Ray ray{glm::vec3(scene.globals.camera.origin), cpu::camera_direction(scene.globals.camera, film)};
           set.rays.push_back(make_ray(ray.origin, ray.direction, 0.0f, 1e30f));
         }
       }

@@ -119,7 +119,7 @@ BenchScene mesh_scene(std::string name, std::string source, Mesh mesh, const Fra
   s.materials = {m};
   glm::vec3 light = centre + radius * framing.light;
   float light_distance = glm::length(light - centre);
-  s.lights = {{light, glm::vec3(light_distance * light_distance), {0, 0, 1}}};
+  s.lights = {{.position = light, .intensity = glm::vec3(light_distance * light_distance)}};
   s.meshes = {std::move(mesh)};
   Shape shape;
   shape.type = ShapeType::mesh;
@@ -167,7 +167,7 @@ BenchScene shape_field(uint32_t count, uint32_t width, uint32_t height, uint32_t
   s.camera.fov_y_degrees = 40;
   s.ambient_light = glm::vec3(0.2f);
   s.background.color = {0.1f, 0.1f, 0.15f};
-  s.lights = {{{3, 4, 3}, glm::vec3(20), {0, 0, 1}}, {{-3, 2, 4}, glm::vec3(10), {0, 0, 1}}};
+  s.lights = {{.position = {3, 4, 3}, .intensity = glm::vec3(20)}, {.position = {-3, 2, 4}, .intensity = glm::vec3(10)}};
   s.settings.width = width;
   s.settings.height = height;
   s.settings.spp = 1;

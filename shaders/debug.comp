@@ -15,7 +15,7 @@ layout(constant_id = SPEC_DEBUG_MODE) const uint debug_mode = DEBUG_NORMALS;
 #include "lib/heatmap.glsl"
 #include "lib/surface.glsl"
 
-vec3 integrate(Ray ray, uint pixel_index, uint sample_index) {
+vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
   Hit hit;
   uint visited;
   bool found = intersect_scene_counted(ray, 0.0, 1e30, hit, visited);

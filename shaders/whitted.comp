@@ -51,7 +51,7 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view) {
 
 bool positive(vec3 c) { return any(greaterThan(c, vec3(0.0))); }
 
-vec3 integrate(Ray camera_ray, uint pixel_index, uint sample_index) {
+vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_index) {
   RayTask stack[MAX_RAY_DEPTH + 1u];
   uint sp = 0u;
   stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u);
@@ -65,7 +65,7 @@ vec3 integrate(Ray camera_ray, uint pixel_index, uint sample_index) {
     // intersect next point
     Hit hit;
     if (!intersect_scene(task.ray, 0.0, 1e30, hit)) {
-      radiance += task.throughput * background(d);
+      radiance += task.throughput * background(d, film_point);
       continue;
     }
     SurfaceHit surface = surface_at(task.ray, hit);
@@ -106,11 +106,11 @@ vec3 integrate(Ray camera_ray, uint pixel_index, uint sample_index) {
 
     // spawn: refraction below reflection, so reflection is traced first
     if (refracts) {
-      Ray r = Ray(surface.position - epsilon * surface.normal, refracted);
+      Ray r = Ray(surface.position - epsilon * surface.normal, refracted, task.ray.time);
       stack[sp++] = RayTask(r, surface.position, throughput * kt, task.depth + 1u, 2u * task.heap + 1u);
     }
     if (positive(kr)) {
-      Ray r = Ray(surface.position + epsilon * surface.normal, reflect(d, surface.normal));
+      Ray r = Ray(surface.position + epsilon * surface.normal, reflect(d, surface.normal), task.ray.time);
       stack[sp++] = RayTask(r, surface.position, throughput * kr, task.depth + 1u, 2u * task.heap);
     }
   }

@@ -18,10 +18,10 @@ struct Kernel {
 };
 
 /// Direct lighting: ambient + Blinn–Phong from each point light, hard shadows.
-glm::vec3 whitted(const Kernel& kernel, const Ray& ray, uint32_t pixel_index,
+glm::vec3 whitted(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
                   uint32_t sample_index);
 /// Debug views: shading normals, or BVH nodes visited as a heatmap.
-glm::vec3 debug(const Kernel& kernel, const Ray& ray, uint32_t pixel_index,
+glm::vec3 debug(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
                 uint32_t sample_index);
 
 } // namespace vkray::cpu

@@ -40,7 +40,7 @@ void quadric_keep_side_root(float x, float t_shift, float oy, float dy, float he
 /// in (t_min, t_best). An equal t keeps the side (the cap test is strict).
 void quadric_keep_cap(const Ray& ray, float y_cap, float radius, float t_min, float& t_best,
                       bool& hit) {
-  Ray shifted{ray.origin - glm::vec3(0, y_cap, 0), ray.direction};
+  Ray shifted{ray.origin - glm::vec3(0, y_cap, 0), ray.direction, ray.time};
   float t_cap;
   if (intersect_disk(shifted, glm::vec4(radius, 0, 0, 0), t_min, t_best, t_cap)) {
     t_best = t_cap;

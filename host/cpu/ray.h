@@ -7,10 +7,12 @@
 
 namespace vkray::cpu {
 
-/// A ray; `direction` is always unit length.
+/// A ray; `direction` is always unit length; `time` is when in the
+/// shutter interval it travels (moving instances are placed at that time).
 struct Ray {
   glm::vec3 origin{0};
   glm::vec3 direction{0, 0, 1};
+  float time = 0;
 };
 
 /// The nearest hit found so far.

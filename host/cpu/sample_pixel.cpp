@@ -1,31 +1,76 @@
 // sample_pixel.cpp — see sample_pixel.h.
 #include "cpu/sample_pixel.h"
 
+#include <algorithm>
+
 #include "cpu/camera.h"
 #include "cpu/rng.h"
+#include "cpu/sampling.h"
 
 namespace vkray::cpu {
 
 glm::vec2 film_sample(const SceneBuffers& scene, glm::uvec2 pixel, uint32_t pixel_index,
                       uint32_t sample_index) {
-  glm::vec2 jitter(0.5f);
-  if (scene.globals.settings.x > 1) {
-    uint32_t seed = scene.globals.image.w;
-    jitter = {rng(pixel_index, sample_index, DIM_FILM_X, seed),
-              rng(pixel_index, sample_index, DIM_FILM_Y, seed)};
+  const SceneGlobals& g = scene.globals;
+  uint32_t spp = g.settings.x;
+  uint32_t aa = g.settings.z;
+  glm::vec2 offset(0);
+  if (spp > 1 && aa != AA_NONE) {
+    glm::vec2 u;
+    if (aa == AA_GRID) {
+      u = grid_sample(sample_index, spp);
+    } else {
+      uint32_t seed = g.image.w;
+      u = stratified_sample(sample_index, spp,
+                            {rng(pixel_index, sample_index, DIM_FILM_X, seed),
+                             rng(pixel_index, sample_index, DIM_FILM_Y, seed)});
+    }
+    float radius = g.params.z;
+    uint32_t filter_type = g.settings.w;
+    if (filter_type == PIXEL_FILTER_TENT) offset = sample_tent_filter(u, radius);
+    else if (filter_type == PIXEL_FILTER_GAUSSIAN)
+      offset = sample_gaussian_filter(u, g.params.w, radius);
+    else offset = sample_box_filter(u, radius);
   }
-  return (glm::vec2(pixel) + jitter) / glm::vec2(scene.globals.image.x, scene.globals.image.y);
+  return (glm::vec2(pixel) + 0.5f + offset) / glm::vec2(g.image.x, g.image.y);
+}
+
+float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t sample_index) {
+  glm::vec4 shutter = scene.globals.shutter;
+  if (!(shutter.y > shutter.x)) return shutter.x;
+  float u = rng(pixel_index, sample_index, DIM_TIME, scene.globals.image.w);
+  return std::min(glm::mix(shutter.x, shutter.y, u), shutter.y);
+}
+
+float focus_distance(const Kernel& kernel) {
+  const SceneGlobals& g = kernel.scene.globals;
+  if (g.camera.lens.y > 0) return g.camera.lens.y;
+  Ray centre{glm::vec3(g.camera.origin), glm::vec3(g.camera.forward), g.shutter.x};
+  Hit hit;
+  if (intersect_scene(kernel.scene, kernel.traversal(), centre, 0.0f, 1e30f, hit)) return hit.t;
+  return 1e3f;
 }
 
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
                        uint32_t first, uint32_t count) {
   const SceneBuffers& scene = kernel.scene;
+  const CameraData& camera = scene.globals.camera;
   uint32_t pixel_index = pixel.y * scene.globals.image.x + pixel.x;
+  float focus = camera.lens.x > 0 ? focus_distance(kernel) : 1.0f;
   glm::vec3 sum(0);
   for (uint32_t k = 0; k < count; ++k) {
     uint32_t sample_index = first + k;
-    Ray ray = camera_ray(scene.globals.camera, film_sample(scene, pixel, pixel_index, sample_index));
-    sum += integrate(kernel, ray, pixel_index, sample_index);
+    glm::vec2 film_point = film_sample(scene, pixel, pixel_index, sample_index);
+    glm::vec2 lens(0);
+    if (camera.lens.x > 0) {
+      uint32_t seed = scene.globals.image.w;
+      glm::vec2 u(rng(pixel_index, sample_index, DIM_LENS_U, seed),
+                  rng(pixel_index, sample_index, DIM_LENS_V, seed));
+      lens = sample_thin_lens(u, camera.lens.x);
+    }
+    Ray ray = camera_ray(camera, film_point, lens, focus,
+                         time_sample(scene, pixel_index, sample_index));
+    sum += integrate(kernel, ray, film_point, pixel_index, sample_index);
   }
   return glm::vec4(sum, float(count));
 }

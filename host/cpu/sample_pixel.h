@@ -1,18 +1,27 @@
 // sample_pixel.h — C++ twin of shaders/lib/sample_pixel.glsl: the per-pixel
-// sample loop every integrator shares.
+// sample loop every integrator shares, with the film, lens and time samples.
 #pragma once
 
 #include "cpu/integrators.h"
 
 namespace vkray::cpu {
 
-/// One integrator's integrate(): radiance along a camera ray.
-using IntegrateFn = glm::vec3 (*)(const Kernel&, const Ray&, uint32_t pixel_index,
-                                  uint32_t sample_index);
+/// One integrator's integrate(): radiance along a camera ray that went
+/// through `film_point` in [0, 1]^2.
+using IntegrateFn = glm::vec3 (*)(const Kernel&, const Ray&, glm::vec2 film_point,
+                                  uint32_t pixel_index, uint32_t sample_index);
 
-/// Film position of a sample: the pixel centre at 1 spp, else a jitter.
+/// Film position of a sample: the pixel centre at 1 spp or --aa none, else
+/// a stratum (jittered or its centre) warped by the reconstruction filter.
 glm::vec2 film_sample(const SceneBuffers& scene, glm::uvec2 pixel, uint32_t pixel_index,
                       uint32_t sample_index);
+
+/// The sample's time in the shutter interval.
+float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t sample_index);
+
+/// The camera's focus distance, or the autofocus distance: the hit under the
+/// image centre at shutter open (1e3 when it sees nothing).
+float focus_distance(const Kernel& kernel);
 
 /// Sum of samples [first, first + count) of one pixel, and count in alpha.
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,

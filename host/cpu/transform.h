@@ -32,6 +32,7 @@ inline Ray transform_ray(const vec4 rows[3], const Ray& ray, float& scale) {
   glm::vec3 d = transform_vector(rows, ray.direction);
   scale = glm::length(d);
   local.direction = d / scale;
+  local.time = ray.time;
   return local;
 }
 

@@ -48,7 +48,7 @@ bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 
 } // namespace
 
-glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, uint32_t /*pixel_index*/,
+glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point, uint32_t /*pixel_index*/,
                   uint32_t /*sample_index*/) {
   const SceneBuffers& scene = kernel.scene;
   TraversalOptions traversal = kernel.traversal();
@@ -65,7 +65,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, uint32_t /*pixel_
     // intersect next point
     Hit hit;
     if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, hit)) {
-      radiance += task.throughput * background(scene, d);
+      radiance += task.throughput * background(scene, d, film_point);
       continue;
     }
     SurfaceHit surface = surface_at(scene, traversal.mesh_bounds, task.ray, hit);
@@ -108,11 +108,11 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, uint32_t /*pixel_
 
     // spawn: refraction below reflection, so reflection is traced first
     if (refracts) {
-      Ray r{surface.position - epsilon * surface.normal, refracted};
+      Ray r{surface.position - epsilon * surface.normal, refracted, task.ray.time};
       stack[sp++] = RayTask{r, surface.position, throughput * kt, task.depth + 1, 2 * task.heap + 1};
     }
     if (positive(kr)) {
-      Ray r{surface.position + epsilon * surface.normal, glm::reflect(d, surface.normal)};
+      Ray r{surface.position + epsilon * surface.normal, glm::reflect(d, surface.normal), task.ray.time};
       stack[sp++] = RayTask{r, surface.position, throughput * kr, task.depth + 1, 2 * task.heap};
     }
   }

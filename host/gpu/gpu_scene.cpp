@@ -27,6 +27,9 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
       meshes_(Buffer::from_vector(context, "meshes", scene.meshes)),
       tlas_(Buffer::from_vector(context, "tlas", scene.tlas)),
       film_(context, "film", size_t(scene.width()) * scene.height() * sizeof(glm::vec4)),
+      motions_(Buffer::from_vector(context, "motions", scene.motions)),
+      textures_(Buffer::from_vector(context, "textures", scene.textures)),
+      texels_(Buffer::from_vector(context, "texels", scene.texels)),
       blas_(Buffer::from_vector_with_device_address(context, "blas", scene.blas)),
       triangles_(Buffer::from_vector_with_device_address(context, "triangles", scene.triangles)),
       attributes_(Buffer::from_vector_with_device_address(context, "triangle attributes",
@@ -38,7 +41,8 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
 }
 
 std::vector<const Buffer*> GpuScene::bindings() const {
-  return {&globals_, &materials_, &lights_, &instances_, &shapes_, &meshes_, &tlas_, &film_};
+  return {&globals_, &materials_, &lights_,  &instances_, &shapes_, &meshes_,
+          &tlas_,    &film_,      &motions_, &textures_,  &texels_};
 }
 
 } // namespace vkray::gpu

@@ -23,6 +23,7 @@ public:
 private:
   // by binding
   Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_;
+  Buffer motions_, textures_, texels_;
   // by device address (their addresses go into the globals)
   Buffer blas_, triangles_, attributes_;
   Buffer globals_;

@@ -172,11 +172,11 @@ Material read_material(const std::string& name, const JsonReader& reader) {
   return material;
 }
 
-PointLight read_light(const JsonReader& reader) {
+Light read_light(const JsonReader& reader) {
   reader.expect_object();
   reader.required("type").as_enum({"point"});
   reader.expect_keys({"type", "position", "intensity", "attenuation"});
-  PointLight light;
+  Light light;
   light.position = reader.required("position").as_vec3();
   light.intensity = reader.required("intensity").as_color();
   if (auto attenuation = reader.optional("attenuation")) {

@@ -14,16 +14,17 @@
 namespace vkray {
 
 // The layouts are std430 in GLSL; these sizes are what the shaders see.
-static_assert(sizeof(CameraData) == 64 && alignof(CameraData) == 4);
-static_assert(sizeof(MaterialData) == 128);
-static_assert(sizeof(LightData) == 48);
+static_assert(sizeof(CameraData) == 80 && alignof(CameraData) == 4);
+static_assert(sizeof(MaterialData) == 176);
+static_assert(sizeof(LightData) == 80);
+static_assert(sizeof(MotionData) == 160);
 static_assert(sizeof(ShapeData) == 64);
 static_assert(sizeof(InstanceData) == 112);
 static_assert(sizeof(MeshData) == 48);
 static_assert(sizeof(BvhNode) == 64);
 static_assert(sizeof(TriangleData) == 48);
 static_assert(sizeof(TriangleAttributes) == 64);
-static_assert(sizeof(SceneGlobals) == 64 + 8 * 16 + 16);
+static_assert(sizeof(SceneGlobals) == 80 + 10 * 16 + 16);
 static_assert(sizeof(PushConstants) == 32);
 
 namespace {
@@ -68,6 +69,60 @@ ShapeData shape_data(const Shape& s) {
   case ShapeType::mesh: break;
   }
   throw RuntimeError("shape_data: not an analytic shape");
+}
+
+uint32_t texture_slot(int32_t index) {
+  return index == invalid_id ? TEXTURE_NONE : uint32_t(index);
+}
+
+MaterialData compile_material(const Material& m) {
+  uint type = m.type == MaterialType::dielectric  ? MATERIAL_DIELECTRIC
+              : m.type == MaterialType::conductor ? MATERIAL_CONDUCTOR
+                                                  : MATERIAL_PHONG;
+  uint fresnel = m.fresnel == FresnelMode::schlick ? FRESNEL_SCHLICK : FRESNEL_EXACT;
+  MaterialData d{};
+  d.ambient = v4(m.ambient);
+  d.diffuse = v4(m.diffuse);
+  d.specular = v4(m.specular, m.shininess);
+  d.reflectivity = v4(m.reflectivity, float(type));
+  d.transparency = v4(m.transparency, m.ior);
+  d.absorption = v4(m.absorption, float(fresnel));
+  d.eta = v4(m.eta);
+  d.k = v4(m.k);
+  d.emission = v4(m.emission, m.glossiness);
+  d.textures = uvec4(texture_slot(m.diffuse_texture), texture_slot(m.specular_texture),
+                     texture_slot(m.emission_texture), texture_slot(m.normal_texture));
+  d.bump = uvec4(texture_slot(m.bump_texture), std::bit_cast<uint32_t>(m.bump_scale), 0, 0);
+  return d;
+}
+
+/// A light in the GPU layout: area lights get their area, disks a frame.
+LightData compile_light(const Light& l) {
+  LightData d{};
+  d.intensity = v4(l.intensity, l.type == LightType::sphere ? l.radius : 0.0f);
+  d.attenuation = v4(l.attenuation);
+  switch (l.type) {
+  case LightType::point: d.position = v4(l.position, float(LIGHT_POINT)); break;
+  case LightType::sphere: d.position = v4(l.position, float(LIGHT_SPHERE)); break;
+  case LightType::quad:
+    d.position = v4(l.position, float(LIGHT_QUAD));
+    d.edge_u = v4(l.edge_u);
+    d.edge_v = v4(l.edge_v);
+    d.attenuation.w = glm::length(glm::cross(l.edge_u, l.edge_v));
+    break;
+  case LightType::disk: {
+    d.position = v4(l.position, float(LIGHT_DISK));
+    glm::vec3 n = glm::normalize(l.normal);
+    glm::vec3 t = glm::normalize(std::fabs(n.x) > 0.9f ? glm::cross(n, glm::vec3(0, 1, 0))
+                                                       : glm::cross(n, glm::vec3(1, 0, 0)));
+    glm::vec3 b = glm::cross(n, t);
+    d.edge_u = v4(l.radius * t);
+    d.edge_v = v4(l.radius * b);
+    d.attenuation.w = float(M_PI) * l.radius * l.radius;
+    break;
+  }
+  }
+  return d;
 }
 
 /// Rows of the 3x4 part of an affine matrix.
@@ -131,6 +186,16 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
 
 } // namespace
 
+float pixel_filter_radius(const RenderSettings& settings) {
+  if (settings.filter_radius) return *settings.filter_radius;
+  switch (settings.filter) {
+  case PixelFilter::box: return 0.5f;
+  case PixelFilter::tent: return 1.0f;
+  case PixelFilter::gaussian: return 1.5f;
+  }
+  return 0.5f;
+}
+
 CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height) {
   float aspect = float(width) / float(height);
   glm::vec2 tan_half = tan_half_fov(camera, aspect);
@@ -142,23 +207,15 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
   data.forward = v4(forward);
   data.right = v4(right * tan_half.x);
   data.up = v4(up * tan_half.y);
+  data.lens = vec4(camera.aperture_radius, camera.focus_distance.value_or(0.0f), 0, 0);
   return data;
 }
 
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                            const AccelOptions& accel) {
   SceneBuffers out;
-  for (const Material& m : scene.materials) {
-    uint type = m.type == MaterialType::dielectric  ? MATERIAL_DIELECTRIC
-                : m.type == MaterialType::conductor ? MATERIAL_CONDUCTOR
-                                                    : MATERIAL_PHONG;
-    uint fresnel = m.fresnel == FresnelMode::schlick ? FRESNEL_SCHLICK : FRESNEL_EXACT;
-    out.materials.push_back({v4(m.ambient), v4(m.diffuse), v4(m.specular, m.shininess),
-                             v4(m.reflectivity, float(type)), v4(m.transparency, m.ior),
-                             v4(m.absorption, float(fresnel)), v4(m.eta), v4(m.k)});
-  }
-  for (const PointLight& l : scene.lights)
-    out.lights.push_back({v4(l.position, float(LIGHT_POINT)), v4(l.intensity), v4(l.attenuation)});
+  for (const Material& m : scene.materials) out.materials.push_back(compile_material(m));
+  for (const Light& l : scene.lights) out.lights.push_back(compile_light(l));
 
   // one BLAS per mesh
   auto start = Clock::now();
@@ -177,13 +234,13 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       const MeshData& m = out.meshes.at(size_t(s.mesh));
       object.grow(glm::vec3(m.bounds_min));
       object.grow(glm::vec3(m.bounds_max));
-      inst.info = uvec4(INSTANCE_MESH, uint32_t(s.mesh), uint32_t(s.material), 0);
+      inst.info = uvec4(INSTANCE_MESH, uint32_t(s.mesh), uint32_t(s.material), MOTION_NONE);
     } else {
       ShapeData data = shape_data(s);
       auto [lo, hi] = cpu::shape_object_bounds(data);
       object.grow(lo);
       object.grow(hi);
-      inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), 0);
+      inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), MOTION_NONE);
       out.shapes.push_back(data);
     }
     instances.push_back(inst);
@@ -216,6 +273,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
 
   SceneGlobals& g = out.globals;
   g.camera = compile_camera(scene.camera, settings.width, settings.height);
+  if (!settings.depth_of_field) g.camera.lens = vec4(0);
   const Background& bg = scene.background;
   bool gradient = bg.type == BackgroundType::gradient;
   g.background_a = v4(gradient ? bg.top : bg.color);
@@ -228,10 +286,25 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   if (settings.max_depth > MAX_RAY_DEPTH)
     throw InputError("max_depth " + std::to_string(settings.max_depth) + " is more than the " +
                      std::to_string(MAX_RAY_DEPTH) + " the kernels trace");
-  g.settings = uvec4(settings.spp, settings.max_depth, 0, 0);
+  uint32_t aa = settings.aa == AaMode::grid ? AA_GRID : settings.aa == AaMode::none ? AA_NONE : AA_JITTER;
+  uint32_t filter = settings.filter == PixelFilter::tent       ? PIXEL_FILTER_TENT
+                    : settings.filter == PixelFilter::gaussian ? PIXEL_FILTER_GAUSSIAN
+                                                               : PIXEL_FILTER_BOX;
+  g.settings = uvec4(settings.spp, settings.max_depth, aa, filter);
+  if (settings.light_samples > MAX_LIGHT_SAMPLES)
+    throw InputError("soft shadow samples " + std::to_string(settings.light_samples) +
+                     " are more than the " + std::to_string(MAX_LIGHT_SAMPLES) + " the kernels take");
+  if (settings.glossy_samples > MAX_GLOSSY_SAMPLES)
+    throw InputError("glossy samples " + std::to_string(settings.glossy_samples) +
+                     " are more than the " + std::to_string(MAX_GLOSSY_SAMPLES) + " the kernels take");
+  g.sampling = uvec4(settings.light_samples, settings.glossy_samples, settings.textures ? 1 : 0,
+                     TEXTURE_NONE);
   // the heatmap's full scale: three nodes per level of both trees
   float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));
-  g.params = vec4(settings.shadow_epsilon, heatmap_scale, 0, 0);
+  g.params = vec4(settings.shadow_epsilon, heatmap_scale, pixel_filter_radius(settings),
+                  settings.gaussian_sigma);
+  float close = settings.motion_blur ? settings.shutter_close : settings.shutter_open;
+  g.shutter = vec4(settings.shutter_open, close, 0, 0);
   return out;
 }
 

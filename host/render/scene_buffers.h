@@ -10,6 +10,7 @@
 
 #include "scene/scene.h"
 #include "shared/scene_layout.h"
+#include "shared/texture_layout.h"
 
 namespace vkray {
 
@@ -40,12 +41,19 @@ struct SceneBuffers {
   std::vector<BvhNode> blas;             ///< every mesh's tree; indices are global
   std::vector<TriangleData> triangles;   ///< every mesh's triangles in BLAS leaf order
   std::vector<TriangleAttributes> attributes;
+  std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
+  std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
+  std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)
   uint32_t stack_size = 4;               ///< SPEC_STACK_SIZE the trees need
   AccelStats tlas_stats, blas_stats;
 
   uint32_t width() const { return globals.image.x; }
   uint32_t height() const { return globals.image.y; }
 };
+
+/// The reconstruction filter's radius in pixels: the settings' or the
+/// filter's default (box 0.5, tent 1, gaussian 1.5).
+float pixel_filter_radius(const RenderSettings& settings);
 
 /// The camera basis for an image of width x height pixels.
 CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height);

@@ -32,6 +32,11 @@ struct Camera {
   float focal_length_mm = 50; ///< CameraModel::focal_length
   float sensor_width_mm = 36; ///< CameraModel::focal_length
   SensorFit sensor_fit = SensorFit::automatic;
+  /// Thin lens: 0 is a pinhole; else depth of field, sharp at focus_distance.
+  float aperture_radius = 0;
+  /// Distance along `forward` of the plane in focus; nullopt focuses on the
+  /// surface under the image centre (autofocus).
+  std::optional<float> focus_distance;
 };
 
 // ---- Appearance --------------------------------------------------------------
@@ -56,20 +61,69 @@ struct Material {
   FresnelMode fresnel = FresnelMode::exact;
   glm::vec3 eta{0.2f, 0.92f, 1.1f}; ///< conductor complex IOR, real part (default: gold-ish)
   glm::vec3 k{3.9f, 2.45f, 2.14f};  ///< conductor complex IOR, imaginary part
+  /// Phong exponent of the glossy reflection lobe around the mirror
+  /// direction; 0 is a perfect mirror.
+  float glossiness = 0;
+  glm::vec3 emission{0, 0, 0}; ///< emitted radiance, added where the surface is seen
+  // texture slots: indices into Scene::textures, invalid_id for none
+  int32_t diffuse_texture = invalid_id;  ///< replaces `diffuse`
+  int32_t specular_texture = invalid_id; ///< replaces `specular`
+  int32_t emission_texture = invalid_id; ///< multiplies `emission`
+  int32_t normal_texture = invalid_id;   ///< tangent-space normal map
+  int32_t bump_texture = invalid_id;     ///< height map (its red channel)
+  float bump_scale = 1;                  ///< height of the bump map's 1
 };
 
-struct PointLight {
-  glm::vec3 position{0, 0, 0};
-  glm::vec3 intensity{1, 1, 1};
+enum class LightType { point, sphere, quad, disk };
+
+/// A light of the Whitted integrator. Point and sphere lights have an
+/// intensity; quad and disk area lights a radiance (emitted on both sides).
+struct Light {
+  LightType type = LightType::point;
+  glm::vec3 position{0, 0, 0};  ///< the centre
+  glm::vec3 intensity{1, 1, 1}; ///< point, sphere: intensity; quad, disk: radiance
   glm::vec3 attenuation{0, 0, 1}; ///< c0, c1, c2; default inverse square
+  float radius = 0;             ///< sphere, disk
+  glm::vec3 edge_u{1, 0, 0};    ///< quad: the full edges through the centre
+  glm::vec3 edge_v{0, 0, 1};
+  glm::vec3 normal{0, -1, 0};   ///< disk
 };
 
-enum class BackgroundType { constant, gradient };
+// ---- Textures ------------------------------------------------------------------
+
+enum class TextureType { image, checker, noise };
+enum class TextureWrap { repeat, clamp, mirror };
+enum class TextureFilter { nearest, bilinear };
+enum class TextureSpace { uv, object };
+enum class NoiseMode { perlin, turbulence, vein };
+
+/// A texture a material slot or the background reads.
+struct Texture {
+  std::string name;
+  TextureType type = TextureType::image;
+  // image
+  std::string file;                   ///< path as resolved by the importer
+  TextureWrap wrap = TextureWrap::repeat;
+  TextureFilter filter = TextureFilter::bilinear;
+  bool srgb = true;                   ///< colour data (false for normal and bump maps)
+  // checker and noise
+  float scale = 1;
+  glm::vec3 color_a{0, 0, 0}, color_b{1, 1, 1};
+  TextureSpace space = TextureSpace::uv;
+  NoiseMode noise = NoiseMode::perlin;
+  uint32_t octaves = 7;
+  float vein_strength = 10;
+};
+
+enum class BackgroundType { constant, gradient, image };
+enum class BackgroundMapping { screen, latlong };
 struct Background {
   BackgroundType type = BackgroundType::constant;
   glm::vec3 color{0, 0, 0};  ///< constant colour
   glm::vec3 top{0, 0, 0};    ///< gradient: colour looking straight up (+y)
   glm::vec3 bottom{0, 0, 0}; ///< gradient: colour looking straight down
+  int32_t texture = invalid_id; ///< image: index into Scene::textures
+  BackgroundMapping mapping = BackgroundMapping::screen;
 };
 
 // ---- Geometry ----------------------------------------------------------------
@@ -101,6 +155,10 @@ struct Shape {
   float major_radius = 1, minor_radius = 0.25f;
   // mesh
   int32_t mesh = invalid_id;        ///< index into Scene::meshes
+  // motion over time [0, 1]: the object-to-world transform at time 1 (at
+  // time 0 it is `transform`), and a velocity in world units per unit time
+  std::optional<glm::mat4> transform_end;
+  glm::vec3 velocity{0, 0, 0};
 };
 
 /// An indexed triangle mesh in its object space.
@@ -115,6 +173,8 @@ struct Mesh {
 // ---- Render settings -----------------------------------------------------------
 
 enum class Integrator { whitted, normals, heatmap, bounds };
+enum class AaMode { jitter, grid, none };
+enum class PixelFilter { box, tent, gaussian };
 
 struct RenderSettings {
   uint32_t width = 512;
@@ -124,6 +184,17 @@ struct RenderSettings {
   Integrator integrator = Integrator::whitted;
   uint32_t seed = 0;
   float shadow_epsilon = 1e-4f; ///< shadow rays start this far along the normal
+  // distribution ray tracing (Cook, Porter and Carpenter 1984)
+  AaMode aa = AaMode::jitter;
+  PixelFilter filter = PixelFilter::box;
+  std::optional<float> filter_radius; ///< pixels; default box 0.5, tent 1, gaussian 1.5
+  float gaussian_sigma = 0.5f;        ///< pixels
+  uint32_t light_samples = 1;  ///< shadow samples per light and shading point; 0: point lights
+  uint32_t glossy_samples = 1; ///< lobe samples at a camera ray's glossy hit; 0: mirrors
+  bool depth_of_field = true;  ///< false renders a pinhole whatever the aperture
+  float shutter_open = 0, shutter_close = 1;
+  bool motion_blur = true;     ///< false renders every ray at shutter_open
+  bool textures = true;        ///< false leaves the texture slots and background images unread
 };
 
 // ---- Scene -------------------------------------------------------------------
@@ -133,7 +204,8 @@ struct Scene {
   Background background;
   glm::vec3 ambient_light{1, 1, 1};
   std::vector<Material> materials;
-  std::vector<PointLight> lights;
+  std::vector<Light> lights;
+  std::vector<Texture> textures;
   std::vector<Shape> shapes;
   std::vector<Mesh> meshes;
   RenderSettings settings;

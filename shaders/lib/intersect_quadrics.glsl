@@ -49,7 +49,7 @@ void quadric_keep_side_root(float x, float t_shift, float oy, float dy, float he
 /// in (t_min, t_best). An equal t keeps the side (the cap test is strict).
 void quadric_keep_cap(Ray ray, float y_cap, float radius, float t_min, inout float t_best,
                       inout bool hit) {
-  Ray shifted = Ray(ray.origin - vec3(0.0, y_cap, 0.0), ray.direction);
+  Ray shifted = Ray(ray.origin - vec3(0.0, y_cap, 0.0), ray.direction, ray.time);
   float t_cap;
   if (intersect_disk(shifted, vec4(radius, 0.0, 0.0, 0.0), t_min, t_best, t_cap)) {
     t_best = t_cap;

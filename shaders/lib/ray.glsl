@@ -2,10 +2,12 @@
 #ifndef VKRAY_LIB_RAY_GLSL
 #define VKRAY_LIB_RAY_GLSL
 
-/// A ray; `direction` is always unit length.
+/// A ray; `direction` is always unit length; `time` is when in the
+/// shutter interval it travels (moving instances are placed at that time).
 struct Ray {
   vec3 origin;
   vec3 direction;
+  float time;
 };
 
 /// The nearest hit found so far.

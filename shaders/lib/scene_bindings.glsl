@@ -41,6 +41,13 @@ layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
   vec4 film[];  // rgb = sum of radiance, a = number of samples
 };
 
+layout(std430, set = 0, binding = BINDING_MOTIONS) readonly buffer MotionBuffer {
+  MotionData motions[];
+};
+#define TEXTURE_TABLE_BINDING BINDING_SCENE_TEXTURES
+#define TEXEL_BINDING BINDING_SCENE_TEXELS
+#include "lib/texture_bindings.glsl"
+
 layout(push_constant) uniform Push {
   PushConstants push;
 };

@@ -28,6 +28,7 @@ Ray transform_ray(vec4 r0, vec4 r1, vec4 r2, Ray ray, out float scale) {
   vec3 d = transform_vector(r0, r1, r2, ray.direction);
   scale = length(d);
   local.direction = d / scale;
+  local.time = ray.time;
   return local;
 }
 

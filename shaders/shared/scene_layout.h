@@ -28,7 +28,10 @@ VKRAY_CONST uint BINDING_SHAPES = 4u;     ///< ShapeData[]: analytic shapes in o
 VKRAY_CONST uint BINDING_MESHES = 5u;     ///< MeshData[]
 VKRAY_CONST uint BINDING_TLAS = 6u;       ///< BvhNode[] over instances
 VKRAY_CONST uint BINDING_FILM = 7u;       ///< vec4[] radiance sums, row-major
-VKRAY_CONST uint BINDING_COUNT = 8u;
+VKRAY_CONST uint BINDING_MOTIONS = 8u;    ///< MotionData[]: instances that move during the shutter
+VKRAY_CONST uint BINDING_SCENE_TEXTURES = 9u; ///< TextureData[] (texture_layout.h)
+VKRAY_CONST uint BINDING_SCENE_TEXELS = 10u;  ///< vec4[]: every image texture's texels
+VKRAY_CONST uint BINDING_COUNT = 11u;
 // The arrays that grow with the triangle count are reached by buffer device
 // address (SceneGlobals.addresses), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
@@ -51,7 +54,30 @@ VKRAY_CONST uint SHAPE_TORUS = 6u;    ///< around the y axis in the xz plane: p0
 VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.info.y indexes shapes[]
 VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.info.y indexes meshes[]
 
-VKRAY_CONST uint LIGHT_POINT = 0u;
+/// Light types (LightData.position.w). Point and sphere lights have an
+/// intensity; area lights (quad, disk) a radiance, emitted from both sides.
+VKRAY_CONST uint LIGHT_POINT = 0u;  ///< at position
+VKRAY_CONST uint LIGHT_SPHERE = 1u; ///< a point light with a radius: soft shadows
+VKRAY_CONST uint LIGHT_QUAD = 2u;   ///< position + (a - 1/2) edge_u + (b - 1/2) edge_v, a, b in [0, 1]
+VKRAY_CONST uint LIGHT_DISK = 3u;   ///< position + x edge_u + y edge_v, x^2 + y^2 <= 1
+
+/// An instance without motion (InstanceData.info.w).
+VKRAY_CONST uint MOTION_NONE = 0xffffffffu;
+/// No texture in a material's slot (MaterialData.textures*), or no background image.
+VKRAY_CONST uint TEXTURE_NONE = 0xffffffffu;
+
+/// Anti-aliasing: where in the pixel the samples go (SceneGlobals.settings.z).
+VKRAY_CONST uint AA_JITTER = 0u; ///< stratified jittered (Cook 1986)
+VKRAY_CONST uint AA_GRID = 1u;   ///< the centres of the strata: a regular grid
+VKRAY_CONST uint AA_NONE = 2u;   ///< the pixel centre, every sample
+/// Reconstruction filters, importance sampled (SceneGlobals.settings.w).
+VKRAY_CONST uint PIXEL_FILTER_BOX = 0u;
+VKRAY_CONST uint PIXEL_FILTER_TENT = 1u;
+VKRAY_CONST uint PIXEL_FILTER_GAUSSIAN = 2u;
+/// Most lobe samples a glossy hit of a camera ray spawns (--glossy N).
+VKRAY_CONST uint MAX_GLOSSY_SAMPLES = 16u;
+/// Most shadow samples per light and shading point (--soft-shadows N).
+VKRAY_CONST uint MAX_LIGHT_SAMPLES = 256u;
 
 /// How a material splits light between local shading, reflection and refraction.
 VKRAY_CONST uint MATERIAL_PHONG = 0u;      ///< local + reflectivity x reflected + transparency x refracted
@@ -65,6 +91,8 @@ VKRAY_CONST uint MAX_RAY_DEPTH = 16u;
 
 VKRAY_CONST uint BACKGROUND_CONSTANT = 0u; ///< background_a
 VKRAY_CONST uint BACKGROUND_GRADIENT = 1u; ///< lerp(bottom=b, top=a, 0.5 dir.y + 0.5)
+VKRAY_CONST uint BACKGROUND_SCREEN = 2u;   ///< image texture at the film position (background.x)
+VKRAY_CONST uint BACKGROUND_LATLONG = 3u;  ///< image texture by direction, latitude-longitude
 
 /// Modes of debug.comp, chosen by its SPEC_DEBUG_MODE specialization constant.
 VKRAY_CONST uint DEBUG_NORMALS = 0u; ///< 0.5 n + 0.5 of the shading normal
@@ -84,20 +112,37 @@ VKRAY_CONST uint STACK_INSTANCE_BIT = 0x80000000u;
 
 // ---- RNG dimensions (DESIGN.md: each use has a fixed dimension) -----------
 
+// The camera block comes first; then each ray of a Whitted tree has a block
+// of DIM_RAY_BLOCK dimensions keyed on its number, ray_key = branch * 2^16 +
+// heap (heap < 2^MAX_RAY_DEPTH; branch = which glossy sample of the camera
+// hit it descends from). Many samples of one use (shadow samples k of light
+// l) share a dimension and differ in the hash's fourth word (sub_seed()).
 VKRAY_CONST uint DIM_FILM_X = 0u; ///< pixel jitter in x
 VKRAY_CONST uint DIM_FILM_Y = 1u; ///< pixel jitter in y
-VKRAY_CONST uint DIM_CAMERA_COUNT = 4u; ///< camera block: film xy, lens uv (later), time (later)
+VKRAY_CONST uint DIM_LENS_U = 2u; ///< thin-lens point
+VKRAY_CONST uint DIM_LENS_V = 3u;
+VKRAY_CONST uint DIM_TIME = 4u;   ///< the ray's time in the shutter interval
+VKRAY_CONST uint DIM_CAMERA_COUNT = 8u;
+VKRAY_CONST uint DIM_GLOSSY_U = 0u; ///< glossy reflection direction (offset in a ray's block)
+VKRAY_CONST uint DIM_GLOSSY_V = 1u;
+VKRAY_CONST uint DIM_LIGHT_U = 2u;  ///< point on a light (sub-seeded by light and sample)
+VKRAY_CONST uint DIM_LIGHT_V = 3u;
+VKRAY_CONST uint DIM_RAY_BLOCK = 4u;
 
 // ---- Structs ----------------------------------------------------------------
 
 /// Pinhole camera, resolved on the host: ray direction for film point
 /// (sx, sy) in [-1, 1]^2 is normalize(forward + sx * right + sy * up), where
 /// right and up are already scaled by tan(fov / 2) of their axis.
+/// A thin lens (Potmesil and Chakravarty 1981; Cook et al. 1984) when
+/// lens.x > 0: rays leave a disk of that radius in the (right, up) plane
+/// through the pinhole and meet again on the plane at lens.y along forward.
 struct CameraData {
   vec4 origin;  ///< xyz
   vec4 forward; ///< xyz, unit
   vec4 right;   ///< xyz, length tan(horizontal fov / 2)
   vec4 up;      ///< xyz, length tan(vertical fov / 2)
+  vec4 lens;    ///< x = aperture radius (0: pinhole), y = focus distance (0: autofocus)
 };
 
 /// Blinn–Phong material of the Whitted integrator.
@@ -110,13 +155,21 @@ struct MaterialData {
   vec4 absorption;   ///< rgb Beer absorption per unit length inside, w = FRESNEL_*
   vec4 eta;          ///< conductor: rgb real part of the complex IOR
   vec4 k;            ///< conductor: rgb imaginary part (extinction)
+  vec4 emission;     ///< rgb emitted radiance, w = glossy exponent of the reflection lobe (0: mirror)
+  uvec4 textures;    ///< textures of diffuse, specular, emission, normal map (TEXTURE_NONE: none)
+  uvec4 bump;        ///< x = bump map texture, y = floatBitsToUint(bump height scale)
 };
 
-/// A light; point lights only for now.
+/// A light of the Whitted integrator. What arrives at distance d from a
+/// point or sphere light is intensity / (c0 + c1 d + c2 d^2) (d to the
+/// centre); from a point q of an area light it is radiance x area x |cos at
+/// q| / (c0 + c1 d + c2 d^2), averaged over the light's samples.
 struct LightData {
-  vec4 position;    ///< xyz, w = type tag (LIGHT_*)
-  vec4 intensity;   ///< rgb
-  vec4 attenuation; ///< c0, c1, c2: radiance falls off as 1 / (c0 + c1 d + c2 d^2)
+  vec4 position;    ///< xyz (the centre), w = type tag (LIGHT_*)
+  vec4 intensity;   ///< rgb intensity (point, sphere) or radiance (quad, disk), w = sphere radius
+  vec4 attenuation; ///< c0, c1, c2, w = area (quad, disk)
+  vec4 edge_u;      ///< quad: edge vector; disk: radius x tangent
+  vec4 edge_v;      ///< quad: edge vector; disk: radius x bitangent (normal = edge_u x edge_v)
 };
 
 /// One analytic shape's parameters in its object space (SHAPE_* says which p* count).
@@ -132,7 +185,20 @@ struct ShapeData {
 struct InstanceData {
   vec4 object_to_world[3];
   vec4 world_to_object[3];
-  uvec4 info; ///< x = INSTANCE_SHAPE or INSTANCE_MESH, y = shape or mesh index, z = material
+  uvec4 info; ///< x = INSTANCE_SHAPE or INSTANCE_MESH, y = shape or mesh index, z = material,
+              ///< w = index into motions[] or MOTION_NONE
+};
+
+/// An instance's motion (Shoemake, "Animating Rotation with Quaternion
+/// Curves", SIGGRAPH 1985; pbrt's AnimatedTransform): its object-to-world
+/// transforms at time 0 and time 1 decomposed as M = T R S, translation
+/// lerped, rotation slerped, the symmetric stretch S lerped; times outside
+/// [0, 1] clamp. S is stored as three rows (w unused).
+struct MotionData {
+  vec4 translation[2]; ///< xyz at time 0 and at time 1
+  vec4 rotation[2];    ///< unit quaternion (x, y, z, w)
+  vec4 stretch0[3];    ///< S at time 0, rows
+  vec4 stretch1[3];    ///< S at time 1, rows
 };
 
 /// A mesh's place in the BLAS, triangle and attribute arrays.
@@ -179,8 +245,14 @@ struct SceneGlobals {
   vec4 ambient_light; ///< rgb
   uvec4 image;        ///< x = width, y = height, z = background type, w = seed
   uvec4 counts;       ///< x = instances, y = lights, z = materials, w = triangles
-  uvec4 settings;     ///< x = samples per pixel of the render (1: pixel centres)
-  vec4 params;        ///< x = shadow ray epsilon, y = heatmap full scale in nodes
+  uvec4 settings;     ///< x = samples per pixel of the render (1: pixel centres), y = max depth,
+                      ///< z = AA_*, w = PIXEL_FILTER_*
+  uvec4 sampling;     ///< x = shadow samples per light (0: every light a point), y = glossy
+                      ///< samples of a camera hit (0: mirrors), z = 1 when textures are on,
+                      ///< w = background texture (TEXTURE_NONE: none)
+  vec4 params;        ///< x = shadow ray epsilon, y = heatmap full scale in nodes,
+                      ///< z = filter radius in pixels, w = Gaussian filter sigma
+  vec4 shutter;       ///< x = open, y = close (equal: no motion blur)
   uvec4 blas_triangles_addresses; ///< device addresses (lo, hi) of the BLAS nodes and triangles
   uvec4 attributes_address;       ///< xy = device address of the triangle attributes
 };

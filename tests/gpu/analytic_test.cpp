@@ -33,7 +33,7 @@ Scene diffuse_sphere_scene() {
   m.diffuse = glm::vec3(float(kd));
   m.ambient = glm::vec3(0);
   s.materials = {m};
-  s.lights = {{glm::vec3(light_position), glm::vec3(float(intensity)), {0, 0, 1}}};
+  s.lights = {{.position = glm::vec3(light_position), .intensity = glm::vec3(float(intensity))}};
   Shape sphere;
   sphere.center = {0, 0, 0};
   sphere.radius = 1;

@@ -54,7 +54,7 @@ TEST(GpuLargeScene, TwoMillionTrianglesPastOneBindingRender) {
   m.specular = glm::vec3(0.3f);
   m.shininess = 40;
   scene.materials = {m};
-  scene.lights = {{{1.5f, 2, 1}, {6, 6, 6}, {0, 0, 1}}};
+  scene.lights = {{.position = {1.5f, 2, 1}, .intensity = {6, 6, 6}}};
   scene.meshes = {height_field(1100)};
   Shape shape;
   shape.type = ShapeType::mesh;

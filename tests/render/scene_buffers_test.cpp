@@ -21,7 +21,7 @@ TEST(CameraRay, CentreLooksForward) {
   c.position = {1, 2, 3};
   c.forward = glm::normalize(glm::vec3(0, 0, -1));
   CameraData data = compile_camera(c, 640, 480);
-  cpu::Ray r = cpu::camera_ray(data, {0.5f, 0.5f});
+  cpu::Ray r = cpu::camera_ray(data, {0.5f, 0.5f}, {0, 0}, 1, 0);
   EXPECT_EQ(r.origin, glm::vec3(1, 2, 3));
   EXPECT_NEAR(r.direction.z, -1.0f, 1e-6f);
 }
@@ -30,15 +30,15 @@ TEST(CameraRay, VerticalFovSpansTopToBottom) {
   Camera c;
   c.fov_y_degrees = 60;
   CameraData data = compile_camera(c, 400, 200);
-  glm::vec3 top = cpu::camera_ray(data, {0.5f, 0.0f}).direction;
-  glm::vec3 bottom = cpu::camera_ray(data, {0.5f, 1.0f}).direction;
+  glm::vec3 top = cpu::camera_direction(data, {0.5f, 0.0f});
+  glm::vec3 bottom = cpu::camera_direction(data, {0.5f, 1.0f});
   EXPECT_NEAR(glm::degrees(angle_between(top, bottom)), 60.0f, 1e-3f);
   EXPECT_GT(top.y, 0); // film y runs down
   // horizontal: tan(h/2) = aspect * tan(v/2)
-  glm::vec3 left = cpu::camera_ray(data, {0.0f, 0.5f}).direction;
+  glm::vec3 left = cpu::camera_direction(data, {0.0f, 0.5f});
   EXPECT_LT(left.x, 0);
   float expected_h = 2 * std::atan(2 * std::tan(glm::radians(30.0f)));
-  glm::vec3 right = cpu::camera_ray(data, {1.0f, 0.5f}).direction;
+  glm::vec3 right = cpu::camera_direction(data, {1.0f, 0.5f});
   EXPECT_NEAR(angle_between(left, right), expected_h, 1e-5f);
 }
 
@@ -49,13 +49,13 @@ TEST(CameraRay, FocalLengthMatchesBlenderHorizontalFit) {
   c.focal_length_mm = 50;
   c.sensor_width_mm = 36;
   CameraData data = compile_camera(c, 1920, 1080);
-  glm::vec3 left = cpu::camera_ray(data, {0.0f, 0.5f}).direction;
-  glm::vec3 right = cpu::camera_ray(data, {1.0f, 0.5f}).direction;
+  glm::vec3 left = cpu::camera_direction(data, {0.0f, 0.5f});
+  glm::vec3 right = cpu::camera_direction(data, {1.0f, 0.5f});
   EXPECT_NEAR(glm::degrees(angle_between(left, right)), 39.5978f, 1e-3f);
   // portrait with auto fit: the sensor spans the vertical axis
   CameraData portrait = compile_camera(c, 1080, 1920);
-  glm::vec3 top = cpu::camera_ray(portrait, {0.5f, 0.0f}).direction;
-  glm::vec3 bottom = cpu::camera_ray(portrait, {0.5f, 1.0f}).direction;
+  glm::vec3 top = cpu::camera_direction(portrait, {0.5f, 0.0f});
+  glm::vec3 bottom = cpu::camera_direction(portrait, {0.5f, 1.0f});
   EXPECT_NEAR(glm::degrees(angle_between(top, bottom)), 39.5978f, 1e-3f);
 }
 
@@ -69,7 +69,7 @@ TEST(CameraRay, FocalLengthEqualsEquivalentFov) {
   b.fov_y_degrees = glm::degrees(2 * std::atan(18.0f / 35.0f));
   CameraData da = compile_camera(a, 300, 200), db = compile_camera(b, 300, 200);
   for (glm::vec2 film : {glm::vec2(0, 0), glm::vec2(0.3f, 0.8f), glm::vec2(1, 1)}) {
-    glm::vec3 ra = cpu::camera_ray(da, film).direction, rb = cpu::camera_ray(db, film).direction;
+    glm::vec3 ra = cpu::camera_direction(da, film), rb = cpu::camera_direction(db, film);
     EXPECT_NEAR(glm::length(ra - rb), 0.0f, 1e-5f);
   }
 }

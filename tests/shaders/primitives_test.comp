@@ -32,7 +32,7 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= count.x) return;
   Query q = queries[i];
-  Ray ray = Ray(q.origin.xyz, q.direction.xyz);
+  Ray ray = Ray(q.origin.xyz, q.direction.xyz, 0.0);
   float t_min = q.origin.w, t_max = q.direction.w;
   float t = 0.0;
   bool hit = false;
