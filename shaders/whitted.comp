@@ -1,12 +1,15 @@
 // whitted.comp — Whitted ray tracing (Whitted, "An Improved Illumination
-// Model for Shaded Display", CACM 1980): at each hit, local Blinn–Phong
-// shading (Blinn 1977) from every point light with hard shadows, plus a
-// mirror-reflected and a refracted ray, weighted by the material's colours
-// (phong), by the Fresnel equations (dielectric) or by conductor Fresnel.
-// GLSL has no recursion: the ray tree is walked with an explicit stack, its
-// rays numbered as a binary heap (root 1, reflection 2i, refraction 2i + 1).
-// Beer's law attenuates rays travelling inside a material; points inside a
-// medium get no direct shading. C++ twin: host/cpu/whitted.cpp.
+// Model for Shaded Display", CACM 1980) with the distribution effects of
+// Cook, Porter and Carpenter ("Distributed Ray Tracing", SIGGRAPH 1984): at
+// each hit, local Blinn–Phong shading (Blinn 1977) from every light with
+// shadows (soft from lights with an extent), plus a reflected ray (a lobe
+// of them on glossy surfaces) and a refracted one, weighted by the
+// material's colours (phong), by the Fresnel equations (dielectric) or by
+// conductor Fresnel. GLSL has no recursion: the ray tree is walked with an
+// explicit stack, its rays numbered as a binary heap (root 1, reflection 2i,
+// refraction 2i + 1) for the RNG. Beer's law attenuates rays travelling
+// inside a material; points inside a medium get no direct shading.
+// C++ twin: host/cpu/whitted.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
@@ -19,6 +22,9 @@ layout(constant_id = SPEC_SHADOWS) const uint shadows_enabled = 1u;
 #include "lib/background.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/lights.glsl"
+#include "lib/material_textures.glsl"
+#include "lib/rng.glsl"
+#include "lib/sampling.glsl"
 #include "lib/scene_intersect.glsl"
 #include "lib/surface.glsl"
 
@@ -29,22 +35,40 @@ struct RayTask {
   vec3 throughput; ///< what its radiance is worth at the camera
   uint depth;      ///< 1 for the camera ray
   uint heap;       ///< its number in the ray tree
+  uint branch;     ///< which glossy sample of the camera hit it descends from
 };
 
-/// Ambient + Blinn–Phong from each visible light at a surface facing `view`.
-vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view) {
+/// The ray's RNG key (scene_layout.h "RNG dimensions").
+uint ray_key(uint heap, uint branch) { return branch * 65536u + heap; }
+
+/// Ambient + Blinn–Phong from each light at a surface facing `view`, each
+/// light's shadow samples stratified over its extent.
+vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, uint key,
+                   uint pixel_index, uint sample_index) {
   vec3 p = surface.position;
   vec3 n = surface.shading_normal;
   vec3 radiance = m.ambient.rgb * globals.ambient_light.rgb;
   uint light_count = globals.counts.y;
+  uint samples = globals.sampling.x;
+  uint seed = globals.image.w;
+  uint dim_u = ray_dimension(key, DIM_LIGHT_U), dim_v = ray_dimension(key, DIM_LIGHT_V);
   for (uint i = 0u; i < light_count; ++i) {
     LightData light = lights[i];
-    vec3 to_light = light.position.xyz - p;
-    float distance = length(to_light);
-    vec3 l = to_light / distance;
-    if (dot(n, l) <= 0.0) continue;
-    if (shadows_enabled != 0u && light_occluded(p, surface.normal, light.position.xyz)) continue;
-    radiance += light.intensity.rgb * light_attenuation(light, distance) * blinn_phong(m, n, l, view);
+    uint count = light_sample_count(light, samples);
+    bool soft = samples > 0u;
+    vec3 sum = vec3(0.0);
+    for (uint k = 0u; k < count; ++k) {
+      uint s = sub_seed(seed, i * MAX_LIGHT_SAMPLES + k + 1u);
+      vec2 u = stratified_sample(k, count, vec2(rng(pixel_index, sample_index, dim_u, s),
+                                                rng(pixel_index, sample_index, dim_v, s)));
+      LightSample ls = sample_light(light, p, u, soft);
+      vec3 to_light = ls.position - p;
+      vec3 l = to_light / length(to_light);
+      if (dot(n, l) <= 0.0) continue;
+      if (shadows_enabled != 0u && light_occluded(p, surface.normal, ls.position, time)) continue;
+      sum += ls.radiance * blinn_phong(m, n, l, view);
+    }
+    radiance += sum / float(count);
   }
   return radiance;
 }
@@ -52,15 +76,17 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view) {
 bool positive(vec3 c) { return any(greaterThan(c, vec3(0.0))); }
 
 vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_index) {
-  RayTask stack[MAX_RAY_DEPTH + 1u];
+  RayTask stack[MAX_RAY_DEPTH + MAX_GLOSSY_SAMPLES + 2u];
   uint sp = 0u;
-  stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u);
+  stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u, 0u);
   vec3 radiance = vec3(0.0);
   uint max_depth = globals.settings.y;
   float epsilon = globals.params.x;
+  uint seed = globals.image.w;
   while (sp > 0u) {
     RayTask task = stack[--sp];
     vec3 d = task.ray.direction;
+    float time = task.ray.time;
 
     // intersect next point
     Hit hit;
@@ -72,13 +98,18 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     bool entering = dot(surface.normal, d) < 0.0;
     face_forward(surface, d);
     MaterialData m = materials[surface.material];
+    apply_textures(m, surface);
     uint type = uint(m.reflectivity.w);
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency.rgb);
 
     // Beer's law over the segment just travelled inside this material
     vec3 throughput = task.throughput;
     if (!entering) throughput *= exp(-m.absorption.rgb * distance(surface.position, task.start));
-    if (entering || !transmissive) radiance += throughput * local_shading(surface, m, -d);
+    if (entering || !transmissive) {
+      uint key = ray_key(task.heap, task.branch);
+      radiance += throughput * (m.emission.rgb + local_shading(surface, m, -d, time, key,
+                                                               pixel_index, sample_index));
+    }
     if (task.depth >= max_depth) continue;
 
     // how much goes to the reflected and the refracted ray
@@ -106,12 +137,34 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
 
     // spawn: refraction below reflection, so reflection is traced first
     if (refracts) {
-      Ray r = Ray(surface.position - epsilon * surface.normal, refracted, task.ray.time);
-      stack[sp++] = RayTask(r, surface.position, throughput * kt, task.depth + 1u, 2u * task.heap + 1u);
+      Ray r = Ray(surface.position - epsilon * surface.normal, refracted, time);
+      stack[sp++] = RayTask(r, surface.position, throughput * kt, task.depth + 1u,
+                            2u * task.heap + 1u, task.branch);
     }
-    if (positive(kr)) {
-      Ray r = Ray(surface.position + epsilon * surface.normal, reflect(d, surface.normal), task.ray.time);
-      stack[sp++] = RayTask(r, surface.position, throughput * kr, task.depth + 1u, 2u * task.heap);
+    if (!positive(kr)) continue;
+    vec3 mirror = reflect(d, surface.normal);
+    vec3 origin = surface.position + epsilon * surface.normal;
+    float exponent = m.emission.w;
+    uint glossy_samples = globals.sampling.y;
+    if (exponent <= 0.0 || glossy_samples == 0u) {
+      stack[sp++] = RayTask(Ray(origin, mirror, time), surface.position, throughput * kr,
+                            task.depth + 1u, 2u * task.heap, task.branch);
+      continue;
+    }
+    // glossy: directions about the mirror one, importance sampled from the
+    // Phong lobe cos^n (Lafortune and Willems 1994), stratified; the camera
+    // hit spawns glossy_samples of them, deeper hits one; below the surface: absorbed
+    uint count = task.depth == 1u ? glossy_samples : 1u;
+    for (uint j = count; j-- > 0u;) {
+      uint branch = task.depth == 1u ? j : task.branch;
+      uint key = ray_key(2u * task.heap, branch);
+      vec2 u = stratified_sample(j, count,
+                                 vec2(rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), seed),
+                                      rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), seed)));
+      vec3 direction = to_world(sample_power_cosine(u, exponent), mirror);
+      if (dot(direction, surface.normal) <= 0.0) continue;
+      stack[sp++] = RayTask(Ray(origin, direction, time), surface.position,
+                            throughput * kr / float(count), task.depth + 1u, 2u * task.heap, branch);
     }
   }
   return radiance;

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/effect_options.h"
 #include "app/render_command.h"
 #include "core/error.h"
 
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
                    "Enable the Khronos validation layer; any message fails the render");
   render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
   render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
+  app::add_effect_options(*render, r.effects);
 
   // vkray devices
   bool devices_json = false;

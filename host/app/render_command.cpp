@@ -58,6 +58,7 @@ int run_render(const RenderCommandOptions& o) {
 
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
+  apply_effect_options(o.effects, scene.camera, settings);
   SceneBuffers buffers = compile_scene(scene, settings);
   std::fprintf(stderr,
                "vkray: scene %s: %zu instances, %zu meshes (%zu triangles), %zu lights, %zu "

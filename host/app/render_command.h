@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "app/effect_options.h"
+
 namespace vkray::app {
 
 /// Everything `vkray render` takes on the command line. Unset overrides
@@ -23,6 +25,7 @@ struct RenderCommandOptions {
   bool no_shadows = false;
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
+  EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
 };
 
 /// Runs the command; returns the exit status. Throws InputError for bad

@@ -1,9 +1,9 @@
-// lights.cpp — see lights.h.
+// lights.cpp — see lights.h; the same steps as shaders/lib/lights.glsl.
 #include "cpu/lights.h"
 
 #include <cmath>
 
-#include "cpu/scene_intersect.h"
+#include "cpu/sampling.h"
 
 namespace vkray::cpu {
 
@@ -19,13 +19,59 @@ glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3
   return glm::vec3(m.diffuse) * glm::dot(n, l) + glm::vec3(m.specular) * specular;
 }
 
+uint32_t light_sample_count(const LightData& light, uint32_t samples) {
+  auto type = uint32_t(light.position.w);
+  bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
+                (type == LIGHT_SPHERE && light.intensity.w > 0);
+  return extent && samples > 0 ? samples : 1;
+}
+
+LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool soft) {
+  auto type = uint32_t(light.position.w);
+  glm::vec3 centre = light.position;
+  LightSample s;
+  s.position = centre;
+  if (type == LIGHT_QUAD || type == LIGHT_DISK) {
+    glm::vec3 eu = light.edge_u, ev = light.edge_v;
+    if (soft) {
+      if (type == LIGHT_QUAD) {
+        s.position += (u.x - 0.5f) * eu + (u.y - 0.5f) * ev;
+      } else {
+        glm::vec2 d = sample_uniform_disk_concentric(u);
+        s.position += d.x * eu + d.y * ev;
+      }
+    }
+    glm::vec3 n = glm::normalize(glm::cross(eu, ev));
+    glm::vec3 to_p = p - s.position;
+    float distance = glm::length(to_p);
+    float cos_light = std::fabs(glm::dot(n, to_p)) / distance;
+    s.radiance = glm::vec3(light.intensity) *
+                 (light.attenuation.w * cos_light * light_attenuation(light, distance));
+    return s;
+  }
+  glm::vec3 to_centre = centre - p;
+  float d2 = glm::dot(to_centre, to_centre);
+  float r = light.intensity.w;
+  if (type == LIGHT_SPHERE && soft && d2 > r * r) {
+    float d = std::sqrt(d2);
+    float cos_max = std::sqrt(std::fmax(0.0f, 1.0f - r * r / d2));
+    glm::vec3 dir = to_world(sample_uniform_cone(u, cos_max), to_centre / d);
+    float b = glm::dot(dir, to_centre);
+    float t = b - std::sqrt(std::fmax(b * b - (d2 - r * r), 0.0f));
+    s.position = p + t * dir;
+  }
+  s.radiance = glm::vec3(light.intensity) * light_attenuation(light, std::sqrt(d2));
+  return s;
+}
+
 bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
-                    glm::vec3 n, glm::vec3 light_position) {
+                    glm::vec3 n, glm::vec3 light_position, float time) {
   Ray shadow;
   shadow.origin = p + scene.globals.params.x * n;
   glm::vec3 to_light = light_position - shadow.origin;
   float distance = glm::length(to_light);
   shadow.direction = to_light / distance;
+  shadow.time = time;
   return occluded(scene, traversal, shadow, 0.0f, distance);
 }
 

@@ -1,5 +1,5 @@
-// lights.h — C++ twin of shaders/lib/lights.glsl: point lights and the
-// Blinn–Phong reflection of the Whitted integrator.
+// lights.h — C++ twin of shaders/lib/lights.glsl: point, sphere, quad and
+// disk lights of the Whitted integrator and its Blinn–Phong reflection.
 #pragma once
 
 #include "cpu/scene_intersect.h"
@@ -11,8 +11,21 @@ namespace vkray::cpu {
 float light_attenuation(const LightData& light, float distance);
 /// kd (n.l) + ks (n.h)^shininess for unit n, l, v with n.l > 0.
 glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
-/// Is the segment from p (offset along n by the shadow epsilon) to the light blocked?
+
+/// Shadow samples per shading point: `samples` for lights with an extent,
+/// else (point lights, samples 0) one.
+uint32_t light_sample_count(const LightData& light, uint32_t samples);
+
+/// A point of a light and the light arriving at p from it.
+struct LightSample {
+  glm::vec3 position{0};
+  glm::vec3 radiance{0};
+};
+/// The light's point for u in [0, 1)^2 (its centre unless `soft`).
+LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool soft);
+
+/// Is the segment from p (offset along n by the shadow epsilon) to the light blocked at `time`?
 bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
-                    glm::vec3 n, glm::vec3 light_position);
+                    glm::vec3 n, glm::vec3 light_position, float time);
 
 } // namespace vkray::cpu

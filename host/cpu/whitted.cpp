@@ -1,12 +1,16 @@
-// whitted.cpp — C++ twin of shaders/whitted.comp (Whitted 1980, Blinn 1977):
-// local shading plus reflected and refracted rays, walked with an explicit
-// stack in the same order as the kernel.
+// whitted.cpp — C++ twin of shaders/whitted.comp (Whitted 1980, Blinn 1977,
+// Cook, Porter and Carpenter 1984): local shading with soft shadows plus
+// reflected (glossy) and refracted rays, walked with an explicit stack in
+// the same order as the kernel.
 #include <cmath>
 
 #include "cpu/background.h"
 #include "cpu/fresnel.h"
 #include "cpu/integrators.h"
 #include "cpu/lights.h"
+#include "cpu/material_textures.h"
+#include "cpu/rng.h"
+#include "cpu/sampling.h"
 #include "cpu/surface.h"
 
 namespace vkray::cpu {
@@ -20,26 +24,41 @@ struct RayTask {
   glm::vec3 throughput{1};
   uint32_t depth = 1;
   uint32_t heap = 1;
+  uint32_t branch = 0;     ///< which glossy sample of the camera hit it descends from
 };
 
+uint32_t ray_key(uint32_t heap, uint32_t branch) { return branch * 65536u + heap; }
+
 glm::vec3 local_shading(const Kernel& kernel, const TraversalOptions& traversal,
-                        const SurfaceHit& surface, const MaterialData& m, glm::vec3 view) {
+                        const SurfaceHit& surface, const MaterialData& m, glm::vec3 view,
+                        float time, uint32_t key, uint32_t pixel_index, uint32_t sample_index) {
   const SceneBuffers& scene = kernel.scene;
   glm::vec3 p = surface.position;
   glm::vec3 n = surface.shading_normal;
   glm::vec3 radiance = glm::vec3(m.ambient) * glm::vec3(scene.globals.ambient_light);
   uint32_t light_count = scene.globals.counts.y;
+  uint32_t samples = scene.globals.sampling.x;
+  uint32_t seed = scene.globals.image.w;
+  uint32_t dim_u = ray_dimension(key, DIM_LIGHT_U), dim_v = ray_dimension(key, DIM_LIGHT_V);
   for (uint32_t i = 0; i < light_count; ++i) {
     const LightData& light = scene.lights[i];
-    glm::vec3 to_light = glm::vec3(light.position) - p;
-    float distance = glm::length(to_light);
-    glm::vec3 l = to_light / distance;
-    if (glm::dot(n, l) <= 0) continue;
-    if (kernel.options.shadows &&
-        light_occluded(scene, traversal, p, surface.normal, light.position))
-      continue;
-    radiance += glm::vec3(light.intensity) * light_attenuation(light, distance) *
-                blinn_phong(m, n, l, view);
+    uint32_t count = light_sample_count(light, samples);
+    bool soft = samples > 0;
+    glm::vec3 sum(0);
+    for (uint32_t k = 0; k < count; ++k) {
+      uint32_t s = sub_seed(seed, i * MAX_LIGHT_SAMPLES + k + 1);
+      glm::vec2 u = stratified_sample(k, count, {rng(pixel_index, sample_index, dim_u, s),
+                                                 rng(pixel_index, sample_index, dim_v, s)});
+      LightSample ls = sample_light(light, p, u, soft);
+      glm::vec3 to_light = ls.position - p;
+      glm::vec3 l = to_light / glm::length(to_light);
+      if (glm::dot(n, l) <= 0) continue;
+      if (kernel.options.shadows &&
+          light_occluded(scene, traversal, p, surface.normal, ls.position, time))
+        continue;
+      sum += ls.radiance * blinn_phong(m, n, l, view);
+    }
+    radiance += sum / float(count);
   }
   return radiance;
 }
@@ -48,19 +67,21 @@ bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 
 } // namespace
 
-glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point, uint32_t /*pixel_index*/,
-                  uint32_t /*sample_index*/) {
+glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point,
+                  uint32_t pixel_index, uint32_t sample_index) {
   const SceneBuffers& scene = kernel.scene;
   TraversalOptions traversal = kernel.traversal();
-  RayTask stack[MAX_RAY_DEPTH + 1];
+  RayTask stack[MAX_RAY_DEPTH + MAX_GLOSSY_SAMPLES + 2];
   uint32_t sp = 0;
-  stack[sp++] = RayTask{camera_ray, camera_ray.origin, glm::vec3(1), 1, 1};
+  stack[sp++] = RayTask{camera_ray, camera_ray.origin, glm::vec3(1), 1, 1, 0};
   glm::vec3 radiance(0);
   uint32_t max_depth = scene.globals.settings.y;
   float epsilon = scene.globals.params.x;
+  uint32_t seed = scene.globals.image.w;
   while (sp > 0) {
     RayTask task = stack[--sp];
     glm::vec3 d = task.ray.direction;
+    float time = task.ray.time;
 
     // intersect next point
     Hit hit;
@@ -71,7 +92,8 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     SurfaceHit surface = surface_at(scene, traversal.mesh_bounds, task.ray, hit);
     bool entering = glm::dot(surface.normal, d) < 0;
     face_forward(surface, d);
-    const MaterialData& m = scene.materials[surface.material];
+    MaterialData m = scene.materials[surface.material];
+    apply_textures(scene, m, surface);
     auto type = uint32_t(m.reflectivity.w);
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency);
 
@@ -79,8 +101,12 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     glm::vec3 throughput = task.throughput;
     if (!entering)
       throughput *= glm::exp(-glm::vec3(m.absorption) * glm::distance(surface.position, task.start));
-    if (entering || !transmissive)
-      radiance += throughput * local_shading(kernel, traversal, surface, m, -d);
+    if (entering || !transmissive) {
+      uint32_t key = ray_key(task.heap, task.branch);
+      radiance += throughput * (glm::vec3(m.emission) +
+                                local_shading(kernel, traversal, surface, m, -d, time, key,
+                                              pixel_index, sample_index));
+    }
     if (task.depth >= max_depth) continue;
 
     // how much goes to the reflected and the refracted ray
@@ -108,12 +134,34 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
 
     // spawn: refraction below reflection, so reflection is traced first
     if (refracts) {
-      Ray r{surface.position - epsilon * surface.normal, refracted, task.ray.time};
-      stack[sp++] = RayTask{r, surface.position, throughput * kt, task.depth + 1, 2 * task.heap + 1};
+      Ray r{surface.position - epsilon * surface.normal, refracted, time};
+      stack[sp++] = RayTask{r, surface.position, throughput * kt, task.depth + 1,
+                            2 * task.heap + 1, task.branch};
     }
-    if (positive(kr)) {
-      Ray r{surface.position + epsilon * surface.normal, glm::reflect(d, surface.normal), task.ray.time};
-      stack[sp++] = RayTask{r, surface.position, throughput * kr, task.depth + 1, 2 * task.heap};
+    if (!positive(kr)) continue;
+    glm::vec3 mirror = glm::reflect(d, surface.normal);
+    glm::vec3 origin = surface.position + epsilon * surface.normal;
+    float exponent = m.emission.w;
+    uint32_t glossy_samples = scene.globals.sampling.y;
+    if (exponent <= 0 || glossy_samples == 0) {
+      stack[sp++] = RayTask{Ray{origin, mirror, time}, surface.position, throughput * kr,
+                            task.depth + 1, 2 * task.heap, task.branch};
+      continue;
+    }
+    // glossy: Phong-lobe directions about the mirror one (Lafortune and
+    // Willems 1994), stratified; glossy_samples at the camera hit, one deeper
+    uint32_t count = task.depth == 1 ? glossy_samples : 1;
+    for (uint32_t j = count; j-- > 0;) {
+      uint32_t branch = task.depth == 1 ? j : task.branch;
+      uint32_t key = ray_key(2 * task.heap, branch);
+      glm::vec2 u = stratified_sample(
+          j, count,
+          {rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), seed),
+           rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), seed)});
+      glm::vec3 direction = to_world(sample_power_cosine(u, exponent), mirror);
+      if (glm::dot(direction, surface.normal) <= 0) continue;
+      stack[sp++] = RayTask{Ray{origin, direction, time}, surface.position,
+                            throughput * kr / float(count), task.depth + 1, 2 * task.heap, branch};
     }
   }
   return radiance;

@@ -270,6 +270,11 @@ uint32_t JsonReader::as_uint32(uint32_t min, uint32_t max) const {
   return static_cast<uint32_t>(number);
 }
 
+bool JsonReader::as_bool() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + describe_json(*value_));
+  return value_->get<bool>();
+}
+
 std::string JsonReader::as_string() const {
   if (!value_->is_string()) fail("expected a string, got " + describe_json(*value_));
   return value_->get<std::string>();

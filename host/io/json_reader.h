@@ -66,6 +66,8 @@ public:
   uint32_t as_uint32(uint32_t min = 0, uint32_t max = UINT32_MAX) const;
   /// A string.
   std::string as_string() const;
+  /// true or false.
+  bool as_bool() const;
   /// A string that is one of `choices`.
   std::string as_enum(std::initializer_list<std::string_view> choices) const;
   /// An array of exactly 3 finite numbers.

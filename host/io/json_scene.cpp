@@ -56,7 +56,8 @@ void read_header(const JsonReader& root) {
 
 Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"position", "look_at", "direction", "up", "fov", "focal_length_mm",
-                      "sensor_width_mm", "sensor_fit", "resolution"});
+                      "sensor_width_mm", "sensor_fit", "resolution", "aperture_radius",
+                      "focus_distance"});
   Camera camera;
   camera.position = reader.required("position").as_vec3();
 
@@ -111,6 +112,13 @@ Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
                           "only allowed together with focal_length_mm");
   }
 
+  if (auto aperture = reader.optional("aperture_radius")) {
+    camera.aperture_radius = aperture->as_float();
+    if (!(camera.aperture_radius >= 0) || !std::isfinite(camera.aperture_radius))
+      aperture->fail("must be >= 0 (0 is a pinhole), got " + format_number(camera.aperture_radius));
+  }
+  if (auto focus = reader.optional("focus_distance")) camera.focus_distance = positive_float(*focus);
+
   if (auto resolution = reader.optional("resolution")) {
     resolution->expect_array_of(2, "integers (width, height)");
     settings.width = resolution->element(0).as_uint32(1);
@@ -146,7 +154,8 @@ Background read_background(const JsonReader& reader) {
 Material read_material(const std::string& name, const JsonReader& reader) {
   if (name.empty()) reader.fail("a material name must not be empty");
   reader.expect_keys({"type", "ambient", "diffuse", "specular", "shininess", "reflectivity",
-                      "transparency", "ior", "absorption", "fresnel", "eta", "k"});
+                      "transparency", "ior", "absorption", "fresnel", "eta", "k", "glossiness",
+                      "roughness"});
   Material material;
   material.name = name;
   if (auto type = reader.optional("type")) {
@@ -169,16 +178,76 @@ Material read_material(const std::string& name, const JsonReader& reader) {
   material.specular = reader.optional_color("specular", material.specular);
   if (auto shininess = reader.optional("shininess"))
     material.shininess = positive_float(*shininess);
+  auto glossiness = reader.optional("glossiness");
+  auto roughness = reader.optional("roughness");
+  if (glossiness && roughness) reader.fail("give either glossiness or roughness, not both");
+  if (glossiness) {
+    material.glossiness = glossiness->as_float();
+    if (!(material.glossiness >= 0) || !std::isfinite(material.glossiness))
+      glossiness->fail("must be a Phong exponent >= 0 (0 is a mirror), got " +
+                       format_number(material.glossiness));
+  }
+  if (roughness) {
+    // a roughness r as a Phong exponent, 2 / r^2 - 2 (Walter et al. 2007's
+    // Beckmann correspondence), r = 0 a mirror
+    float r = roughness->as_float();
+    if (!(r >= 0 && r <= 1)) roughness->fail("must be in [0, 1], got " + format_number(r));
+    material.glossiness = r > 0 ? std::max(2 / (r * r) - 2, 1e-3f) : 0;
+  }
   return material;
+}
+
+/// A unit vector, or an error naming its path.
+glm::vec3 unit_vector(const JsonReader& reader) {
+  glm::vec3 v = reader.as_vec3();
+  float length = glm::length(v);
+  if (!(length > 0) || !std::isfinite(length)) reader.fail("must be a nonzero vector");
+  return v / length;
 }
 
 Light read_light(const JsonReader& reader) {
   reader.expect_object();
-  reader.required("type").as_enum({"point"});
-  reader.expect_keys({"type", "position", "intensity", "attenuation"});
+  std::string type =
+      reader.required("type").as_enum({"point", "sphere", "square", "rectangle", "disk"});
   Light light;
   light.position = reader.required("position").as_vec3();
-  light.intensity = reader.required("intensity").as_color();
+  if (type == "point" || type == "sphere") {
+    reader.expect_keys({"type", "position", "intensity", "attenuation", "radius"});
+    if (type == "point" && reader.has("radius"))
+      throw_input_error(reader.filename(), reader.member_path("radius"),
+                        "a point light has no radius (use \"type\": \"sphere\")");
+    light.type = type == "point" ? LightType::point : LightType::sphere;
+    light.intensity = reader.required("intensity").as_color();
+    if (type == "sphere") light.radius = positive_float(reader.required("radius"));
+  } else {
+    // area lights: a radiance over a square, a rectangle or a disk
+    light.intensity = reader.required("radiance").as_color();
+    if (type == "rectangle") {
+      reader.expect_keys({"type", "position", "radiance", "attenuation", "edge_u", "edge_v"});
+      light.type = LightType::quad;
+      light.edge_u = reader.required("edge_u").as_vec3();
+      light.edge_v = reader.required("edge_v").as_vec3();
+      if (!(glm::length(glm::cross(light.edge_u, light.edge_v)) > 0))
+        reader.fail("edge_u and edge_v must span a rectangle (nonzero and not parallel)");
+    } else {
+      reader.expect_keys({"type", "position", "radiance", "attenuation", "normal",
+                          type == "square" ? "size" : "radius"});
+      light.normal = unit_vector(reader.required("normal"));
+      if (type == "disk") {
+        light.type = LightType::disk;
+        light.radius = positive_float(reader.required("radius"));
+      } else {
+        // a square of side `size` facing `normal`, edges along a frame of it
+        light.type = LightType::quad;
+        float size = positive_float(reader.required("size"));
+        glm::vec3 n = light.normal;
+        glm::vec3 t = glm::normalize(std::fabs(n.y) > 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
+                                                           : glm::cross(n, glm::vec3(0, 1, 0)));
+        light.edge_u = size * t;
+        light.edge_v = size * glm::cross(t, n);
+      }
+    }
+  }
   if (auto attenuation = reader.optional("attenuation")) {
     light.attenuation = attenuation->as_color();
     if (light.attenuation == glm::vec3(0))
@@ -190,8 +259,9 @@ Light read_light(const JsonReader& reader) {
 // ---- Render settings ------------------------------------------------------------
 
 void read_render(const JsonReader& reader, RenderSettings& settings) {
-  reader.expect_keys(
-      {"width", "height", "spp", "max_depth", "integrator", "seed", "shadow_epsilon"});
+  reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
+                      "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
+                      "soft_shadows", "glossy_samples", "shutter", "motion_blur"});
   settings.width = reader.optional_uint32("width", settings.width, 1);
   settings.height = reader.optional_uint32("height", settings.height, 1);
   settings.spp = reader.optional_uint32("spp", settings.spp, 1);
@@ -205,6 +275,31 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
                        "\" (expected one of: whitted, normals, heatmap, bounds)");
     settings.integrator = *value;
   }
+  if (auto aa = reader.optional("aa")) {
+    std::string name = aa->as_enum({"jitter", "grid", "none"});
+    settings.aa = name == "grid" ? AaMode::grid : name == "none" ? AaMode::none : AaMode::jitter;
+  }
+  if (auto filter = reader.optional("filter")) {
+    std::string name = filter->as_enum({"box", "tent", "gaussian"});
+    settings.filter = name == "tent"       ? PixelFilter::tent
+                      : name == "gaussian" ? PixelFilter::gaussian
+                                           : PixelFilter::box;
+  }
+  if (auto radius = reader.optional("filter_radius")) settings.filter_radius = positive_float(*radius);
+  if (auto sigma = reader.optional("gaussian_sigma")) settings.gaussian_sigma = positive_float(*sigma);
+  settings.light_samples =
+      reader.optional_uint32("soft_shadows", settings.light_samples, 0, MAX_LIGHT_SAMPLES);
+  settings.glossy_samples =
+      reader.optional_uint32("glossy_samples", settings.glossy_samples, 0, MAX_GLOSSY_SAMPLES);
+  if (auto shutter = reader.optional("shutter")) {
+    shutter->expect_array_of(2, "numbers (open, close)");
+    settings.shutter_open = shutter->element(0).as_float();
+    settings.shutter_close = shutter->element(1).as_float();
+    if (!(settings.shutter_close >= settings.shutter_open))
+      shutter->fail("close must not be before open, got [" + format_number(settings.shutter_open) +
+                    ", " + format_number(settings.shutter_close) + "]");
+  }
+  if (auto motion = reader.optional("motion_blur")) settings.motion_blur = motion->as_bool();
   if (auto epsilon = reader.optional("shadow_epsilon")) {
     settings.shadow_epsilon = epsilon->as_float();
     if (settings.shadow_epsilon < 0)

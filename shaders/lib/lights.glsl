@@ -1,8 +1,12 @@
-// lights.glsl — point lights and the Blinn–Phong reflection of the Whitted
-// integrator. C++ twin: host/cpu/lights.cpp.
+// lights.glsl — the lights of the Whitted integrator and the Blinn–Phong
+// reflection it shades with. Point lights; sphere lights, which are point
+// lights whose shadow rays aim at points of the sphere (soft shadows); and
+// quad and disk area lights, sampled by area (Cook, Porter and Carpenter,
+// "Distributed Ray Tracing", SIGGRAPH 1984). C++ twin: host/cpu/lights.cpp.
 #ifndef VKRAY_LIB_LIGHTS_GLSL
 #define VKRAY_LIB_LIGHTS_GLSL
 
+#include "lib/sampling.glsl"
 #include "lib/scene_intersect.glsl"
 
 /// 1 / (c0 + c1 d + c2 d^2); the default (0, 0, 1) is the inverse square law.
@@ -20,13 +24,73 @@ vec3 blinn_phong(MaterialData m, vec3 n, vec3 l, vec3 v) {
   return m.diffuse.rgb * dot(n, l) + m.specular.rgb * specular;
 }
 
-/// Is the segment from p (offset along n by the shadow epsilon) to the light blocked?
-bool light_occluded(vec3 p, vec3 n, vec3 light_position) {
+/// How many shadow samples a light takes at each shading point: `samples`
+/// (--soft-shadows) for lights with an extent, 1 for point lights and when
+/// samples is 0 (--no-soft-shadows: every light is a point at its centre).
+uint light_sample_count(LightData light, uint samples) {
+  uint type = uint(light.position.w);
+  bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
+                (type == LIGHT_SPHERE && light.intensity.w > 0.0);
+  return extent && samples > 0u ? samples : 1u;
+}
+
+/// A point of the light seen from p, and the light arriving at p from it
+/// (before the BRDF and p's cosine).
+struct LightSample {
+  vec3 position;
+  vec3 radiance;
+};
+
+/// The light's point for u in [0, 1)^2; with `soft` false, its centre.
+/// Quads and disks: uniform by area, radiance x area x |cos| x attenuation.
+/// Spheres: a direction uniform in the cone the sphere subtends from p
+/// (pbrt-v4 SphereShape::Sample), the point where it meets the sphere, and
+/// the point light's intensity x attenuation at the centre's distance.
+LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
+  uint type = uint(light.position.w);
+  vec3 centre = light.position.xyz;
+  LightSample s;
+  s.position = centre;
+  if (type == LIGHT_QUAD || type == LIGHT_DISK) {
+    if (soft) {
+      if (type == LIGHT_QUAD) {
+        s.position += (u.x - 0.5) * light.edge_u.xyz + (u.y - 0.5) * light.edge_v.xyz;
+      } else {
+        vec2 d = sample_uniform_disk_concentric(u);
+        s.position += d.x * light.edge_u.xyz + d.y * light.edge_v.xyz;
+      }
+    }
+    vec3 n = normalize(cross(light.edge_u.xyz, light.edge_v.xyz));
+    vec3 to_p = p - s.position;
+    float distance = length(to_p);
+    float cos_light = abs(dot(n, to_p)) / distance;
+    s.radiance = light.intensity.rgb *
+                 (light.attenuation.w * cos_light * light_attenuation(light, distance));
+    return s;
+  }
+  vec3 to_centre = centre - p;
+  float d2 = dot(to_centre, to_centre);
+  float r = light.intensity.w;
+  if (type == LIGHT_SPHERE && soft && d2 > r * r) {
+    float d = sqrt(d2);
+    float cos_max = sqrt(max(0.0, 1.0 - r * r / d2));
+    vec3 dir = to_world(sample_uniform_cone(u, cos_max), to_centre / d);
+    float b = dot(dir, to_centre);
+    float t = b - sqrt(max(b * b - (d2 - r * r), 0.0));
+    s.position = p + t * dir;
+  }
+  s.radiance = light.intensity.rgb * light_attenuation(light, sqrt(d2));
+  return s;
+}
+
+/// Is the segment from p (offset along n by the shadow epsilon) to the light blocked at `time`?
+bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time) {
   Ray shadow;
   shadow.origin = p + globals.params.x * n;
   vec3 to_light = light_position - shadow.origin;
   float distance = length(to_light);
   shadow.direction = to_light / distance;
+  shadow.time = time;
   return occluded(shadow, 0.0, distance);
 }
 

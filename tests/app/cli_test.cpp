@@ -169,3 +169,57 @@ TEST_F(Cli, AccelNoneAndDebugViewsRender) {
   EXPECT_NE(heatmap.err.find("heatmap: black 0 nodes visited"), std::string::npos) << heatmap.err;
   EXPECT_EQ(run_vkray("render " + scenes + "instances.json --accel kd-tree").status, 2);
 }
+
+namespace {
+
+/// Renders `scene` on the CPU reference, small, with `args`, to EXR; returns the pixels.
+vkray::Image render_small(const fs::path& dir, const std::string& scene, const std::string& args) {
+  static int count = 0;
+  fs::path out = dir / ("effect-" + std::to_string(count++) + ".exr");
+  CliRun run = run_vkray("render " + scenes + scene + " --device cpu --width 48 --height 32 --spp 4 " +
+                         args + " -o " + out.string());
+  EXPECT_EQ(run.status, 0) << args << ": " << run.err;
+  return fs::exists(out) ? vkray::read_image(out) : vkray::Image{};
+}
+
+size_t differing_pixels(const vkray::Image& a, const vkray::Image& b) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i)
+    if (glm::length(a.pixels[i] - b.pixels[i]) > 1e-4f) ++n;
+  return n;
+}
+
+} // namespace
+
+TEST_F(Cli, EachEffectSwitchChangesItsFeatureScene) {
+  struct Case {
+    const char* scene;
+    const char* off;
+  };
+  for (Case c : {Case{"features/anti-aliasing.json", "--no-aa"},
+                 Case{"features/soft-shadows.json", "--no-soft-shadows"},
+                 Case{"features/glossy.json", "--no-glossy"},
+                 Case{"features/depth-of-field.json", "--no-dof"}}) {
+    vkray::Image on = render_small(dir_, c.scene, "");
+    vkray::Image off = render_small(dir_, c.scene, c.off);
+    EXPECT_GT(differing_pixels(on, off), on.pixels.size() / 50) << c.scene << " " << c.off;
+  }
+  // the spelled-out equivalents render the same image
+  EXPECT_EQ(differing_pixels(render_small(dir_, "features/depth-of-field.json", "--no-dof"),
+                             render_small(dir_, "features/depth-of-field.json", "--depth-of-field 0")),
+            0u);
+  EXPECT_EQ(differing_pixels(render_small(dir_, "features/anti-aliasing.json", "--no-aa"),
+                             render_small(dir_, "features/anti-aliasing.json", "--aa none")),
+            0u);
+}
+
+TEST_F(Cli, ContradictoryEffectSwitchesExitTwo) {
+  for (const char* args : {"--dof --no-dof", "--motion-blur --no-motion-blur", "--aa grid --no-aa",
+                           "--glossy 2 --no-glossy", "--soft-shadows 4 --no-soft-shadows",
+                           "--shutter 1 0", "--depth-of-field -1", "--glossy 99", "--filter sinc"}) {
+    CliRun run = run_vkray("render " + scenes + "spheres.json --device cpu -o " + (dir_ / "x.png").string() +
+                           " " + args);
+    EXPECT_EQ(run.status, 2) << args << ": " << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x.png")) << args;
+  }
+}

@@ -350,7 +350,7 @@ TEST(JsonSceneErrors, Inline) {
       {scene_text(R"(, "materials": [])"),
        "x.json: materials: expected an object, got an empty array"},
       {scene_text(R"(, "lights": [{"type": "spot"}])"),
-       R"(x.json: lights[0].type: unknown value "spot" (expected one of: point))"},
+       R"(x.json: lights[0].type: unknown value "spot" (expected one of: point, sphere, square, rectangle, disk))"},
       {scene_text(
            R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}])"),
        R"(x.json: shapes[0].material: unknown material "m" (no materials are defined))"},
@@ -492,7 +492,7 @@ const std::map<std::string, std::string> bad_scenes = {
     {"unknown-key-top-level.json", ": lightz: unknown key (expected one of: $schema, format,"},
     {"unknown-material-key.json",
      ": materials.red.kd: unknown key (expected one of: type, ambient, diffuse, specular, shininess, "
-     "reflectivity, transparency, ior, absorption, fresnel, eta, k)"},
+     "reflectivity, transparency, ior, absorption, fresnel, eta, k, glossiness, roughness)"},
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
     {"unknown-named-mesh.json",
