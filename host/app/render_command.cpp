@@ -12,6 +12,7 @@
 #include "app/make_renderer.h"
 #include "app/progress.h"
 #include "core/error.h"
+#include "cpu/sample_pixel.h"
 #include "core/image_io.h"
 #include "io/load_scene.h"
 #include "render/scene_buffers.h"
@@ -76,6 +77,13 @@ int run_render(const RenderCommandOptions& o) {
   if (o.accel != "bvh" && o.accel != "none")
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
+  if (buffers.globals.camera.lens.x > 0) {
+    // the kernels autofocus the same way; say where
+    cpu::Kernel twin{buffers, kernel, kernel_spec(settings.integrator)};
+    std::fprintf(stderr, "vkray: thin lens, aperture radius %g, %s %g\n", buffers.globals.camera.lens.x,
+                 buffers.globals.camera.lens.y > 0 ? "focus distance" : "autofocus at distance",
+                 cpu::focus_distance(twin));
+  }
   auto renderer =
       make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});
   std::fprintf(stderr, "vkray: device %s (set up in %.0f ms)\n",
