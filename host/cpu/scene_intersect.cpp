@@ -8,6 +8,7 @@
 #include "cpu/intersect.h"
 #include "cpu/intersect_quadrics.h"
 #include "cpu/intersect_torus.h"
+#include "cpu/motion.h"
 #include "cpu/transform.h"
 
 namespace vkray::cpu {
@@ -27,8 +28,10 @@ float hit_limit(uint32_t i, const Hit& hit) {
 bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& world,
                               float t_min, Hit& hit) {
   const InstanceData& inst = scene.instances[i];
+  vec4 rows[3];
+  instance_world_to_object(scene, i, world.time, rows);
   float scale;
-  Ray local = transform_ray(inst.world_to_object, world, scale);
+  Ray local = transform_ray(rows, world, scale);
   float t;
   bool found;
   float t_max = hit_limit(i, hit) * scale;
@@ -133,12 +136,13 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
     uint32_t entry = stack[--sp];
     if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0) {
       instance = entry & ~STACK_INSTANCE_BIT;
-      const InstanceData& inst = scene.instances[instance];
-      ray = transform_ray(inst.world_to_object, world, scale);
+      vec4 rows[3];
+      instance_world_to_object(scene, instance, world.time, rows);
+      ray = transform_ray(rows, world, scale);
       inv_d = 1.0f / ray.direction;
       in_blas = true;
       blas_base = sp;
-      node = scene.meshes[inst.info.y].info.x;
+      node = scene.meshes[scene.instances[instance].info.y].info.x;
     } else {
       node = entry;
     }
@@ -155,8 +159,10 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
     if (inst.info.x == INSTANCE_SHAPE || options.mesh_bounds) {
       hit_now = intersect_instance_shape(scene, i, world, t_min, hit);
     } else {
+      vec4 rows[3];
+      instance_world_to_object(scene, i, world.time, rows);
       float scale;
-      Ray local = transform_ray(inst.world_to_object, world, scale);
+      Ray local = transform_ray(rows, world, scale);
       const MeshData& m = scene.meshes[inst.info.y];
       hit_now = intersect_triangles(scene, m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
     }
@@ -169,6 +175,15 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
 }
 
 } // namespace
+
+void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+  uint32_t motion = scene.instances[i].info.w;
+  if (motion == MOTION_NONE) {
+    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].world_to_object[r];
+  } else {
+    motion_world_to_object(scene.motions[motion], time, rows);
+  }
+}
 
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t) {

@@ -13,6 +13,9 @@ struct TraversalOptions {
   bool mesh_bounds = false; ///< SPEC_MESH_BOUNDS
 };
 
+/// The world-to-object rows of instance i at `time`: the stored rows, or for
+/// a moving instance its motion at that time (cpu/motion.h).
+void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t);

@@ -2,6 +2,7 @@
 #include "cpu/surface.h"
 
 #include "cpu/intersect.h"
+#include "cpu/scene_intersect.h"
 #include "cpu/shape_surface.h"
 #include "cpu/transform.h"
 
@@ -20,7 +21,9 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.info.z;
-  glm::vec3 p = transform_point(inst.world_to_object, s.position);
+  vec4 rows[3];
+  instance_world_to_object(scene, hit.instance, ray.time, rows);
+  glm::vec3 p = transform_point(rows, s.position);
   glm::vec3 n, shading;
   if (inst.info.x == INSTANCE_SHAPE) {
     const ShapeData& shape = scene.shapes[inst.info.y];
@@ -48,8 +51,8 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     s.uv = b0 * glm::vec2(a.n0.w, a.n1.w) + b.x * glm::vec2(a.n2.w, a.uv.x) +
            b.y * glm::vec2(a.uv.y, a.uv.z);
   }
-  s.normal = glm::normalize(transform_normal(inst.world_to_object, n));
-  s.shading_normal = glm::normalize(transform_normal(inst.world_to_object, shading));
+  s.normal = glm::normalize(transform_normal(rows, n));
+  s.shading_normal = glm::normalize(transform_normal(rows, shading));
   return s;
 }
 

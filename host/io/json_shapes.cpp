@@ -52,6 +52,29 @@ private:
   std::unordered_map<std::string, int32_t> indices_;
 };
 
+/// Where a node or shape is put: object to world at time 0 and at time 1
+/// (equal unless a "transform_end" on the way says otherwise).
+struct Placement {
+  glm::mat4 start{1.0f};
+  glm::mat4 end{1.0f};
+  bool moving = false;
+
+  /// This placement followed by an object's own "transform" and "transform_end".
+  Placement then(const JsonReader& object) const {
+    Placement p = *this;
+    glm::mat4 own(1.0f);
+    if (auto t = object.optional("transform")) own = read_transform(*t);
+    p.start = start * own;
+    if (auto t = object.optional("transform_end")) {
+      p.end = end * read_transform(*t);
+      p.moving = true;
+    } else {
+      p.end = end * own;
+    }
+    return p;
+  }
+};
+
 /// A mesh as scene meshes: one per material group of a file, with the
 /// group's material (invalid_id: none).
 struct MeshRef {
@@ -77,17 +100,16 @@ public:
     }
   }
 
-  void read_shapes(const JsonReader& shapes, const glm::mat4& parent) {
+  void read_shapes(const JsonReader& shapes, const Placement& parent) {
     shapes.expect_array();
     for (std::size_t i = 0; i < shapes.size(); ++i) read_shape(shapes.element(i), parent);
   }
 
-  void read_node(const JsonReader& node, const glm::mat4& parent) {
+  void read_node(const JsonReader& node, const Placement& parent) {
     node.expect_object();
-    node.expect_keys({"name", "transform", "shapes", "children"});
+    node.expect_keys({"name", "transform", "transform_end", "shapes", "children"});
     if (auto name = node.optional("name")) name->as_string();
-    glm::mat4 transform = parent;
-    if (auto t = node.optional("transform")) transform = parent * read_transform(*t);
+    Placement transform = parent.then(node);
     if (auto shapes = node.optional("shapes")) read_shapes(*shapes, transform);
     if (auto children = node.optional("children")) {
       children->expect_array();
@@ -186,15 +208,17 @@ private:
                 std::to_string(list.size()));
   }
 
-  void read_shape(const JsonReader& reader, const glm::mat4& parent) {
+  void read_shape(const JsonReader& reader, const Placement& parent) {
     reader.expect_object();
     std::string type = reader.required("type").as_enum(
         {"sphere", "box", "quad", "disk", "cylinder", "cone", "torus", "mesh"});
     Shape shape;
-    shape.transform = parent;
-    if (auto t = reader.optional("transform")) shape.transform = parent * read_transform(*t);
+    Placement placement = parent.then(reader);
+    shape.transform = placement.start;
+    if (placement.moving) shape.transform_end = placement.end;
+    shape.velocity = reader.optional_vec3("velocity", glm::vec3(0));
     auto keys = [&](std::initializer_list<std::string_view> own) {
-      std::vector<std::string_view> all{"type", "material", "transform"};
+      std::vector<std::string_view> all{"type", "material", "transform", "transform_end", "velocity"};
       all.insert(all.end(), own.begin(), own.end());
       reader.expect_keys(all);
     };
@@ -271,7 +295,7 @@ private:
     shape.type = ShapeType::mesh;
     MeshRef ref;
     if (auto name = reader.optional("mesh")) {
-      reader.expect_keys({"type", "material", "transform", "mesh"});
+      reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "mesh"});
       std::string key = name->as_string();
       auto it = named_.find(key);
       if (it == named_.end()) {
@@ -282,10 +306,11 @@ private:
       }
       ref = it->second;
     } else if (auto file = reader.optional("file")) {
-      reader.expect_keys({"type", "material", "transform", "file"});
+      reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "file"});
       ref = load_file(*file);
     } else {
-      reader.expect_keys({"type", "material", "transform", "vertices", "indices", "normals", "uvs"});
+      reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "vertices",
+                          "indices", "normals", "uvs"});
       ref = add_mesh(read_inline_mesh(reader, reader.path()));
     }
     auto material = reader.optional("material");
@@ -319,10 +344,10 @@ private:
 void read_geometry(const JsonReader& root, const std::filesystem::path& base_dir, Scene& scene) {
   GeometryReader geometry(base_dir, scene);
   if (auto meshes = root.optional("meshes")) geometry.read_named_meshes(*meshes);
-  if (auto shapes = root.optional("shapes")) geometry.read_shapes(*shapes, glm::mat4(1));
+  if (auto shapes = root.optional("shapes")) geometry.read_shapes(*shapes, Placement{});
   if (auto nodes = root.optional("nodes")) {
     nodes->expect_array();
-    for (std::size_t i = 0; i < nodes->size(); ++i) geometry.read_node(nodes->element(i), glm::mat4(1));
+    for (std::size_t i = 0; i < nodes->size(); ++i) geometry.read_node(nodes->element(i), Placement{});
   }
 }
 

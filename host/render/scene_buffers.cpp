@@ -9,7 +9,9 @@
 #include "bvh/build.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
+#include "cpu/motion.h"
 #include "cpu/shape_bounds.h"
+#include "render/motion.h"
 
 namespace vkray {
 
@@ -222,13 +224,23 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   for (const Mesh& mesh : scene.meshes) out.meshes.push_back(compile_mesh(mesh, accel, out));
   out.blas_stats.build_ms = ms_since(start);
 
-  // one instance per shape, with its world bounds
+  // one instance per shape, with its world bounds (a moving one's over the
+  // shutter interval; with motion blur off every ray is at shutter open)
   std::vector<InstanceData> instances;
   std::vector<bvh::Bounds3> world_bounds;
+  float time_open = std::clamp(settings.shutter_open, 0.0f, 1.0f);
+  float time_close =
+      settings.motion_blur ? std::clamp(settings.shutter_close, 0.0f, 1.0f) : time_open;
   for (const Shape& s : scene.shapes) {
     InstanceData inst{};
-    store_rows(s.transform, inst.object_to_world);
-    store_rows(glm::inverse(s.transform), inst.world_to_object);
+    std::optional<MotionData> motion = shape_motion(s);
+    if (motion) {
+      cpu::motion_object_to_world(*motion, time_open, inst.object_to_world);
+      cpu::motion_world_to_object(*motion, time_open, inst.world_to_object);
+    } else {
+      store_rows(s.transform, inst.object_to_world);
+      store_rows(glm::inverse(s.transform), inst.world_to_object);
+    }
     bvh::Bounds3 object;
     if (s.type == ShapeType::mesh) {
       const MeshData& m = out.meshes.at(size_t(s.mesh));
@@ -243,10 +255,15 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), MOTION_NONE);
       out.shapes.push_back(data);
     }
+    if (motion) {
+      inst.info.w = uint32_t(out.motions.size());
+      out.motions.push_back(*motion);
+    }
     instances.push_back(inst);
     // the corners' transform rounds; the shaders transform the ray instead,
     // so widen the box by a few ulps of its size lest a touching ray be culled
-    bvh::Bounds3 world = bvh::transform_bounds(s.transform, object);
+    bvh::Bounds3 world = motion ? motion_bounds(*motion, object, time_open, time_close)
+                                : bvh::transform_bounds(s.transform, object);
     glm::vec3 pad = 1e-6f * (glm::abs(world.min) + glm::abs(world.max) + world.extent());
     world.min -= pad;
     world.max += pad;

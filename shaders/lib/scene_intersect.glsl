@@ -1,6 +1,6 @@
 // scene_intersect.glsl — nearest-hit and shadow queries over the scene's
 // two-level BVH: a TLAS over instances, a BLAS per mesh; rays are moved into
-// object space at each instance. With SPEC_USE_BVH = 0 (--accel none) every
+// object space at each instance (a moving one at the ray's time). With SPEC_USE_BVH = 0 (--accel none) every
 // primitive is tested instead. C++ twin: host/cpu/scene_intersect.cpp.
 #ifndef VKRAY_LIB_SCENE_INTERSECT_GLSL
 #define VKRAY_LIB_SCENE_INTERSECT_GLSL
@@ -9,6 +9,7 @@
 #include "lib/intersect.glsl"
 #include "lib/intersect_quadrics.glsl"
 #include "lib/intersect_torus.glsl"
+#include "lib/motion.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/transform.glsl"
 
@@ -32,6 +33,19 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
   return false;
 }
 
+/// The world-to-object rows of instance i at `time`: the stored rows, or
+/// for a moving instance its motion at that time (lib/motion.glsl).
+void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
+  uint motion = instances[i].info.w;
+  if (motion == MOTION_NONE) {
+    r0 = instances[i].world_to_object[0];
+    r1 = instances[i].world_to_object[1];
+    r2 = instances[i].world_to_object[2];
+  } else {
+    motion_world_to_object(motions[motion], time, r0, r1, r2);
+  }
+}
+
 /// How far instance i may be hit and still win: exact ties go to the lower
 /// instance index, so that the BVH's order and brute force's pick the same
 /// surface where two coincide (a cap resting on a floor).
@@ -42,9 +56,10 @@ float hit_limit(uint i, Hit hit) {
 /// Instance i as one surface: its shape, or (bounds view) its mesh's box.
 bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   InstanceData inst = instances[i];
+  vec4 r0, r1, r2;
+  instance_world_to_object(i, world.time, r0, r1, r2);
   float scale;
-  Ray local = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
-                            inst.world_to_object[2], world, scale);
+  Ray local = transform_ray(r0, r1, r2, world, scale);
   float t;
   bool found;
   float t_max = hit_limit(i, hit) * scale;
@@ -155,13 +170,13 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uin
     uint entry = stack[--sp];
     if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0u) {
       instance = entry & ~STACK_INSTANCE_BIT;
-      InstanceData inst = instances[instance];
-      ray = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
-                          inst.world_to_object[2], world, scale);
+      vec4 r0, r1, r2;
+      instance_world_to_object(instance, world.time, r0, r1, r2);
+      ray = transform_ray(r0, r1, r2, world, scale);
       inv_d = 1.0 / ray.direction;
       in_blas = true;
       blas_base = sp;
-      node = meshes[inst.info.y].info.x;
+      node = meshes[instances[instance].info.y].info.x;
     } else {
       node = entry;
     }
@@ -179,9 +194,10 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, inout Hit hit) {
     if (inst.info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
       hit_now = intersect_instance_shape(i, world, t_min, hit);
     } else {
+      vec4 r0, r1, r2;
+      instance_world_to_object(i, world.time, r0, r1, r2);
       float scale;
-      Ray local = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
-                                inst.world_to_object[2], world, scale);
+      Ray local = transform_ray(r0, r1, r2, world, scale);
       MeshData m = meshes[inst.info.y];
       hit_now = intersect_triangles(m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
     }

@@ -29,8 +29,9 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.info.z;
-  vec3 p = transform_point(inst.world_to_object[0], inst.world_to_object[1],
-                           inst.world_to_object[2], s.position);
+  vec4 r0, r1, r2;
+  instance_world_to_object(hit.instance, ray.time, r0, r1, r2);
+  vec3 p = transform_point(r0, r1, r2, s.position);
   vec3 n, shading;
   if (inst.info.x == INSTANCE_SHAPE) {
     ShapeData shape = shapes[inst.info.y];
@@ -57,10 +58,8 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     }
     s.uv = b0 * vec2(a.n0.w, a.n1.w) + b.x * vec2(a.n2.w, a.uv.x) + b.y * a.uv.yz;
   }
-  s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
-                                        inst.world_to_object[2], n));
-  s.shading_normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
-                                                inst.world_to_object[2], shading));
+  s.normal = normalize(transform_normal(r0, r1, r2, n));
+  s.shading_normal = normalize(transform_normal(r0, r1, r2, shading));
   return s;
 }
 

@@ -77,6 +77,42 @@ TEST(JsonSceneNodes, ComposeParentTimesChild) {
   EXPECT_EQ(scene.shapes[4].transform, glm::mat4(1)) << "a second tree starts from the identity";
 }
 
+TEST(JsonSceneMotion, VelocityAndTransformEnd) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "shapes": [{"type": "sphere", "radius": 1, "velocity": [1, 2, 3]},)"
+                 R"( {"type": "sphere", "radius": 1, "transform": [{"translate": [1, 0, 0]}],)"
+                 R"(  "transform_end": [{"scale": 2}, {"translate": [0, 1, 0]}]},)"
+                 R"( {"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],)"
+                 R"(  "indices": [[0, 1, 2]], "velocity": [0, 0, -1]}],)"
+                 R"( "nodes": [{"transform": [{"translate": [10, 0, 0]}],)"
+                 R"(   "transform_end": [{"translate": [20, 0, 0]}],)"
+                 R"(   "shapes": [{"type": "box", "min": [0, 0, 0], "max": [1, 1, 1],)"
+                 R"(               "transform": [{"translate": [0, 1, 0]}]}],)"
+                 R"(   "children": [{"transform": [{"scale": 2}],)"
+                 R"(     "shapes": [{"type": "disk", "radius": 1,)"
+                 R"(                 "transform_end": [{"translate": [0, 0, 1]}]}]}]},)"
+                 R"(  {"shapes": [{"type": "cylinder", "radius": 1, "height": 1}]}])"),
+      "x.json");
+  ASSERT_EQ(scene.shapes.size(), 6u);
+  EXPECT_EQ(scene.shapes[0].velocity, glm::vec3(1, 2, 3));
+  EXPECT_FALSE(scene.shapes[0].transform_end) << "a velocity alone keeps one transform";
+  ASSERT_TRUE(scene.shapes[1].transform_end);
+  expect_vec3(to_world(scene.shapes[1], {1, 0, 0}), {2, 0, 0});
+  expect_vec3(glm::vec3(*scene.shapes[1].transform_end * glm::vec4(1, 0, 0, 1)), {2, 1, 0});
+  EXPECT_EQ(scene.shapes[2].velocity, glm::vec3(0, 0, -1));
+  // a node's transform_end composes like its transform; a shape without its
+  // own transform_end uses its transform at both ends
+  ASSERT_TRUE(scene.shapes[3].transform_end);
+  expect_vec3(to_world(scene.shapes[3], {0, 0, 0}), {10, 1, 0});
+  expect_vec3(glm::vec3(*scene.shapes[3].transform_end * glm::vec4(0, 0, 0, 1)), {20, 1, 0});
+  // the disk: the child's scale at both ends, its own end translation, the parent's ends
+  ASSERT_TRUE(scene.shapes[4].transform_end);
+  expect_vec3(to_world(scene.shapes[4], {1, 0, 0}), {12, 0, 0});
+  expect_vec3(glm::vec3(*scene.shapes[4].transform_end * glm::vec4(1, 0, 0, 1)), {22, 0, 2});
+  EXPECT_FALSE(scene.shapes[5].transform_end) << "a second tree does not move";
+  EXPECT_EQ(scene.shapes[5].velocity, glm::vec3(0));
+}
+
 TEST(JsonSceneMeshes, NamedMeshIsStoredOnceAndDrawnByEveryShape) {
   Scene scene = parse_json_scene(
       scene_text(R"(, "materials": {"red": {}, "blue": {}},)"
