@@ -363,3 +363,40 @@ TEST(MotionScene, AMovingSphereCoversAPixelForItsShareOfTheShutter) {
   image = render_cpu(s);
   EXPECT_NEAR(image.pixels[0].x, 0.15f / 0.35f, 0.03f);
 }
+
+TEST(MotionScene, AMovingMeshIsEnteredAtTheRaysTime) {
+  // a unit square of two triangles in z = 0, turned 90 degrees about y and
+  // moved by +2 in x between time 0 and time 1
+  Scene s;
+  s.materials.push_back({});
+  Mesh square;
+  square.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.meshes.push_back(square);
+  Shape shape;
+  shape.type = ShapeType::mesh;
+  shape.mesh = 0;
+  shape.material = 0;
+  shape.transform_end = glm::translate(glm::mat4(1), glm::vec3(2, 0, 0)) *
+                        glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(0, 1, 0));
+  s.shapes.push_back(shape);
+  SceneBuffers b = compile_scene(s, s.settings);
+  cpu::TraversalOptions bvh, brute{.use_bvh = false}, bounds{.mesh_bounds = true};
+  for (const cpu::TraversalOptions& options : {bvh, brute, bounds}) {
+    cpu::Hit hit;
+    // time 0: facing +z at the origin
+    cpu::Ray ray{glm::vec3(0.2f, 0.1f, 5), glm::vec3(0, 0, -1), 0.0f};
+    ASSERT_TRUE(cpu::intersect_scene(b, options, ray, 1e-4f, 1e9f, hit));
+    EXPECT_NEAR(hit.t, 5.0f, 1e-5f);
+    // time 1: edge on to that ray, facing +x at x = 2
+    ray.time = 1;
+    EXPECT_FALSE(cpu::intersect_scene(b, options, ray, 1e-4f, 1e9f, hit));
+    cpu::Ray side{glm::vec3(7, 0.1f, 0.2f), glm::vec3(-1, 0, 0), 1.0f};
+    ASSERT_TRUE(cpu::intersect_scene(b, options, side, 1e-4f, 1e9f, hit));
+    EXPECT_NEAR(hit.t, 5.0f, 1e-4f);
+    if (!options.mesh_bounds) {
+      cpu::SurfaceHit surface = cpu::surface_at(b, false, side, hit);
+      EXPECT_NEAR(std::abs(surface.normal.x), 1.0f, 1e-5f) << "the normal turned with the mesh";
+    }
+  }
+}
