@@ -21,7 +21,7 @@ for path in good:
     for e in errors:
         print(f"{path}: {'.'.join(map(str, e.absolute_path))}: {e.message}")
     failures += bool(errors)
-bad = sorted(p for pattern in ("unknown-key-*.json", "unknown-material-key.json",
+bad = sorted(p for pattern in ("unknown-key-*.json", "unknown-material-key.json", "unknown-texture-type.json",
                               "unknown-shape-type.json", "unknown-integrator.json")
              for p in (root / "scenes/bad").glob(pattern))
 for path in bad:

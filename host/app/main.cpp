@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
                      "then an integrated one, then lavapipe; cpu is the C++ reference tracer")
       ->capture_default_str();
   render->add_flag("--no-shadows", r.no_shadows, "Light every point as if nothing blocked the lights");
+  render->add_flag("--no-textures", r.no_textures,
+                   "Render materials with their plain colours and image backgrounds with their colour");
   render->add_option("--time-limit", r.time_limit_s,
                      "Stop after this many seconds and write the samples reached");
   render->add_flag("--ppm-ascii", r.ppm_ascii, "Write .ppm as ASCII P3 instead of binary P6");

@@ -34,6 +34,7 @@ RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions
   if (o.has_spp) s.spp = o.spp;
   if (o.has_seed) s.seed = o.seed;
   if (o.has_max_depth) s.max_depth = o.max_depth;
+  if (o.no_textures) s.textures = false;
   if (!o.integrator.empty()) {
     auto integrator = integrator_from_name(o.integrator);
     if (!integrator) throw InputError("--integrator: unknown integrator '" + o.integrator + "'");

@@ -21,6 +21,7 @@ struct RenderCommandOptions {
   bool json = false;
   bool ppm_ascii = false;
   bool no_shadows = false;
+  bool no_textures = false; ///< leave texture slots and image backgrounds unread
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
 };

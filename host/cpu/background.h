@@ -1,11 +1,17 @@
-// background.h — C++ twin of shaders/lib/background.glsl.
+// background.h — C++ twin of shaders/lib/background.glsl (conventions there).
 #pragma once
 
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
 
-/// Constant colour, or a gradient from bottom (-y) to top (+y).
+/// The latitude-longitude uv of unit direction d: u = 0.5 + atan(d.x, -d.z) /
+/// 2 pi, v = 0.5 + asin(d.y) / pi (0.5 for u straight up and down).
+glm::vec2 latlong_uv(glm::vec3 d);
+
+/// Constant colour, a gradient from bottom (-y) to top (+y), or an image in
+/// screen space (uv = (film.x, 1 - film.y)) or by direction (latlong_uv);
+/// `film` in [0, 1]^2, x right, y down.
 glm::vec3 background(const SceneBuffers& scene, glm::vec3 direction, glm::vec2 film);
 
 } // namespace vkray::cpu

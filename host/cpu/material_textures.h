@@ -1,13 +1,46 @@
-// material_textures.h — C++ twin of shaders/lib/material_textures.glsl.
+// material_textures.h — C++ twin of shaders/lib/material_textures.glsl: a
+// material's texture slots read at a surface point. The conventions (tangent
+// frame, normal maps, Blinn's bump mapping with one-texel differences) are
+// documented in the GLSL file.
 #pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
 
 #include "cpu/surface.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
 
+/// The finite-difference step in u and v of a bump map that is not an image.
+inline constexpr float bump_procedural_step = 1.0f / 1024.0f;
+
+/// Texture `index` of the scene at the surface point s.
+glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s);
+
+/// Unit tangent t and bitangent b of s's shading normal: dp/du made
+/// orthogonal to it, b = n x t on dp/dv's side; make_frame(n) without dp/du.
+void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b);
+
+/// The shading normal bent by normal map `index` (tangent space, rgb * 2 - 1).
+glm::vec3 apply_normal_map(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s);
+
+/// The u and v steps of bump map `index`'s finite differences: one texel of
+/// an image, bump_procedural_step otherwise.
+glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index);
+
+/// The bump map's red channel at s moved by duv in uv (and by duv times
+/// dp/du, dp/dv in object space).
+float bump_height(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s, glm::vec2 duv);
+
+/// The shading normal bent by bump map `index` of height `scale` (Blinn 1978).
+glm::vec3 apply_bump_map(const SceneBuffers& scene, uint32_t index, float scale,
+                         const SurfaceHit& s);
+
 /// Replaces m's textured colours by the textures' values at s and bends
-/// s.shading_normal by its normal or bump map. No-op while the slots are empty.
+/// s.shading_normal by its normal or bump map. No-op while the slots are
+/// empty or textures are off (globals.sampling.z == 0, --no-textures).
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s);
 
 } // namespace vkray::cpu

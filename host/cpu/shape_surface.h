@@ -10,6 +10,8 @@
 //   (phi / 2pi, y / height), caps as the disk, the nearest part wins (ties:
 //   the side); torus (phi / 2pi, theta / 2pi around the tube from the outer
 //   equator toward +y).
+// The overloads with dpdu and dpdv also give the object-space derivatives of
+// the point along u and v (zero where the parameterisation degenerates).
 #pragma once
 
 #include <cstdint>
@@ -29,16 +31,26 @@ glm::vec2 shape_radial(glm::vec3 p);
 /// radius `radius` around a hole of radius `inner`.
 void shape_surface_disk(glm::vec3 p, float radius, float inner, float facing, glm::vec3& normal,
                         glm::vec2& uv);
+/// The same with dp/du and dp/dv.
+void shape_surface_disk(glm::vec3 p, float radius, float inner, float facing, glm::vec3& normal,
+                        glm::vec2& uv, glm::vec3& dpdu, glm::vec3& dpdv);
 
 /// A cylinder or cone: radius r0 at y = 0 to r1 at y = height, the side and,
 /// when capped, the end disks of nonzero radius; the nearest part wins.
 void shape_surface_cone(glm::vec3 p, float r0, float height, float r1, bool capped,
                         glm::vec3& normal, glm::vec2& uv);
+/// The same with dp/du and dp/dv.
+void shape_surface_cone(glm::vec3 p, float r0, float height, float r1, bool capped,
+                        glm::vec3& normal, glm::vec2& uv, glm::vec3& dpdu, glm::vec3& dpdv);
 
 /// The outward unit geometric normal and the UV at object-space point p on
 /// the surface of the shape with tag `type` (SHAPE_*) and parameters p0, p1,
 /// p2 as packed in ShapeData. An unknown tag gives normal +y and uv 0.
 void shape_surface(uint32_t type, glm::vec4 p0, glm::vec4 p1, glm::vec4 p2, glm::vec3 p,
                    glm::vec3& normal, glm::vec2& uv);
+/// The same with the object-space derivatives dp/du and dp/dv (zero where
+/// the parameterisation degenerates: a sphere's poles, a disk's centre).
+void shape_surface(uint32_t type, glm::vec4 p0, glm::vec4 p1, glm::vec4 p2, glm::vec3 p,
+                   glm::vec3& normal, glm::vec2& uv, glm::vec3& dpdu, glm::vec3& dpdv);
 
 } // namespace vkray::cpu

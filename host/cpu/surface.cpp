@@ -1,6 +1,8 @@
 // surface.cpp — see surface.h; follows shaders/lib/surface.glsl.
 #include "cpu/surface.h"
 
+#include <cmath>
+
 #include "cpu/intersect.h"
 #include "cpu/shape_surface.h"
 #include "cpu/transform.h"
@@ -15,16 +17,33 @@ glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::ve
   return glm::vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
 }
 
+void triangle_derivatives(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 uv0, glm::vec2 uv1,
+                          glm::vec2 uv2, glm::vec3& dpdu, glm::vec3& dpdv) {
+  glm::vec2 duv02 = uv0 - uv2, duv12 = uv1 - uv2;
+  glm::vec3 dp02 = p0 - p2, dp12 = p1 - p2;
+  float det = duv02.x * duv12.y - duv02.y * duv12.x;
+  if (!(std::abs(det) >= 1e-9f)) {
+    dpdu = glm::vec3(0);
+    dpdv = glm::vec3(0);
+    return;
+  }
+  float inv = 1.0f / det;
+  dpdu = (duv12.y * dp02 - duv02.y * dp12) * inv;
+  dpdv = (duv02.x * dp12 - duv12.x * dp02) * inv;
+}
+
 SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ray, const Hit& hit) {
   const InstanceData& inst = scene.instances[hit.instance];
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.info.z;
   glm::vec3 p = transform_point(inst.world_to_object, s.position);
+  s.object_point = p;
   glm::vec3 n, shading;
+  glm::vec3 dpdu(0), dpdv(0);
   if (inst.info.x == INSTANCE_SHAPE) {
     const ShapeData& shape = scene.shapes[inst.info.y];
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv);
+    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
     shading = n;
   } else if (mesh_bounds) {
     const MeshData& m = scene.meshes[inst.info.y];
@@ -45,9 +64,14 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
       if (glm::dot(n, shading) < 0) n = -n;
     }
-    s.uv = b0 * glm::vec2(a.n0.w, a.n1.w) + b.x * glm::vec2(a.n2.w, a.uv.x) +
-           b.y * glm::vec2(a.uv.y, a.uv.z);
+    glm::vec2 uv0(a.n0.w, a.n1.w), uv1(a.n2.w, a.uv.x), uv2(a.uv.y, a.uv.z);
+    s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
+    triangle_derivatives(tri.v0, tri.v1, tri.v2, uv0, uv1, uv2, dpdu, dpdv);
   }
+  s.object_dpdu = dpdu;
+  s.object_dpdv = dpdv;
+  s.dpdu = transform_vector(inst.object_to_world, dpdu);
+  s.dpdv = transform_vector(inst.object_to_world, dpdv);
   s.normal = glm::normalize(transform_normal(inst.world_to_object, n));
   s.shading_normal = glm::normalize(transform_normal(inst.world_to_object, shading));
   return s;

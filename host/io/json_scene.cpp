@@ -13,6 +13,7 @@
 #include "core/file.h"
 #include "io/json_reader.h"
 #include "io/json_shapes.h"
+#include "io/json_textures.h"
 #include "shared/scene_layout.h"
 
 namespace vkray {
@@ -48,7 +49,7 @@ void read_header(const JsonReader& root) {
     version.fail("unsupported version " + std::to_string(number) + " (this vkray reads version " +
                  std::to_string(format_version) + ")");
   root.expect_keys({"$schema", "format", "version", "camera", "background", "ambient_light",
-                    "materials", "lights", "meshes", "shapes", "nodes", "render"});
+                    "textures", "materials", "lights", "meshes", "shapes", "nodes", "render"});
   if (auto schema = root.optional("$schema")) schema->as_string();
 }
 
@@ -121,7 +122,7 @@ Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
 
 // ---- Background, materials, lights ---------------------------------------------
 
-Background read_background(const JsonReader& reader) {
+Background read_background(const JsonReader& reader, const std::vector<Texture>& textures) {
   Background background;
   if (reader.json().is_array()) {
     background.color = reader.as_color();
@@ -129,7 +130,8 @@ Background read_background(const JsonReader& reader) {
   }
   if (!reader.json().is_object())
     reader.fail("expected an array of 3 numbers or an object, got " + describe_json(reader.json()));
-  std::string type = reader.required("type").as_enum({"constant", "gradient"});
+  std::string type = reader.required("type").as_enum({"constant", "gradient", "image"});
+  if (type == "image") return read_image_background(reader, textures);
   if (type == "constant") {
     reader.expect_keys({"type", "color"});
     background.type = BackgroundType::constant;
@@ -143,10 +145,13 @@ Background read_background(const JsonReader& reader) {
   return background;
 }
 
-Material read_material(const std::string& name, const JsonReader& reader) {
+Material read_material(const std::string& name, const JsonReader& reader,
+                       const std::vector<Texture>& textures) {
   if (name.empty()) reader.fail("a material name must not be empty");
   reader.expect_keys({"type", "ambient", "diffuse", "specular", "shininess", "reflectivity",
-                      "transparency", "ior", "absorption", "fresnel", "eta", "k"});
+                      "transparency", "ior", "absorption", "fresnel", "eta", "k",
+                      "diffuse_texture", "specular_texture", "emission_texture", "normal_map",
+                      "bump_map", "bump_scale", "emission"});
   Material material;
   material.name = name;
   if (auto type = reader.optional("type")) {
@@ -169,6 +174,7 @@ Material read_material(const std::string& name, const JsonReader& reader) {
   material.specular = reader.optional_color("specular", material.specular);
   if (auto shininess = reader.optional("shininess"))
     material.shininess = positive_float(*shininess);
+  read_material_textures(reader, textures, material);
   return material;
 }
 
@@ -221,18 +227,21 @@ Scene parse_json_scene(std::string_view text, const std::string& filename) {
 
   Scene scene;
   scene.camera = read_camera(root.required("camera"), scene.settings);
+  const std::filesystem::path base_dir = std::filesystem::path(filename).parent_path();
+  JsonTextures textures = read_textures(root, base_dir, scene);
   if (auto background = root.optional("background"))
-    scene.background = read_background(*background);
+    scene.background = read_background(*background, scene.textures);
   scene.ambient_light = root.optional_color("ambient_light", scene.ambient_light);
   if (auto materials = root.optional("materials"))
     for (const auto& [name, material] : materials->members())
-      scene.materials.push_back(read_material(name, material));
+      scene.materials.push_back(read_material(name, material, scene.textures));
+  default_linear_maps(textures, scene);
   if (auto lights = root.optional("lights")) {
     lights->expect_array();
     for (std::size_t i = 0; i < lights->size(); ++i)
       scene.lights.push_back(read_light(lights->element(i)));
   }
-  read_geometry(root, std::filesystem::path(filename).parent_path(), scene);
+  read_geometry(root, base_dir, scene);
   if (auto render = root.optional("render")) read_render(*render, scene.settings);
   return scene;
 }

@@ -10,6 +10,7 @@
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
 #include "cpu/shape_bounds.h"
+#include "render/scene_textures.h"
 
 namespace vkray {
 
@@ -214,6 +215,7 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                            const AccelOptions& accel) {
   SceneBuffers out;
+  if (settings.textures) compile_textures(scene, out);
   for (const Material& m : scene.materials) out.materials.push_back(compile_material(m));
   for (const Light& l : scene.lights) out.lights.push_back(compile_light(l));
 
@@ -279,8 +281,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   g.background_a = v4(gradient ? bg.top : bg.color);
   g.background_b = v4(gradient ? bg.bottom : bg.color);
   g.ambient_light = v4(scene.ambient_light);
-  g.image = uvec4(settings.width, settings.height,
-                  gradient ? BACKGROUND_GRADIENT : BACKGROUND_CONSTANT, settings.seed);
+  g.image = uvec4(settings.width, settings.height, background_type(bg), settings.seed);
   g.counts = uvec4(out.instances.size(), out.lights.size(), out.materials.size(),
                    out.triangles.size());
   if (settings.max_depth > MAX_RAY_DEPTH)
@@ -298,7 +299,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
     throw InputError("glossy samples " + std::to_string(settings.glossy_samples) +
                      " are more than the " + std::to_string(MAX_GLOSSY_SAMPLES) + " the kernels take");
   g.sampling = uvec4(settings.light_samples, settings.glossy_samples, settings.textures ? 1 : 0,
-                     TEXTURE_NONE);
+                     background_texture(bg, settings.textures));
   // the heatmap's full scale: three nodes per level of both trees
   float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));
   g.params = vec4(settings.shadow_epsilon, heatmap_scale, pixel_filter_radius(settings),

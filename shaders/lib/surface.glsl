@@ -6,13 +6,18 @@
 #include "lib/scene_intersect.glsl"
 #include "lib/shape_surface.glsl"
 
-/// The surface at a hit, in world space.
+/// The surface at a hit, in world space unless named object_.
 struct SurfaceHit {
   vec3 position;
   vec3 normal;          ///< unit geometric normal, outward (not yet facing the ray)
   vec3 shading_normal;  ///< unit; interpolated vertex normals on smooth meshes
   vec2 uv;
   uint material;
+  vec3 object_point;    ///< the hit in the instance's object space (procedural textures)
+  vec3 dpdu;            ///< dp/du: zero where there is no parameterisation (mesh boxes,
+  vec3 dpdv;            ///< degenerate uvs, a sphere's poles)
+  vec3 object_dpdu;     ///< the same in object space
+  vec3 object_dpdv;
 };
 
 /// Barycentric coordinates (of v1, v2) of point p in triangle (v0, v1, v2).
@@ -24,6 +29,26 @@ vec2 triangle_barycentrics(vec3 p, vec3 v0, vec3 v1, vec3 v2) {
   return vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
 }
 
+/// dp/du and dp/dv of triangle (p0, p1, p2) with uvs (uv0, uv1, uv2), as
+/// pbrt-v4's Triangle::InteractionFromIntersection solves them; zero when
+/// the uvs are degenerate (|determinant| < 1e-9, as in pbrt).
+void triangle_derivatives(vec3 p0, vec3 p1, vec3 p2, vec2 uv0, vec2 uv1, vec2 uv2,
+                          out vec3 dpdu, out vec3 dpdv) {
+  vec2 duv02 = uv0 - uv2, duv12 = uv1 - uv2;
+  vec3 dp02 = p0 - p2, dp12 = p1 - p2;
+  precise float det = duv02.x * duv12.y - duv02.y * duv12.x;
+  if (!(abs(det) >= 1e-9)) {
+    dpdu = vec3(0.0);
+    dpdv = vec3(0.0);
+    return;
+  }
+  float inv = 1.0 / det;
+  precise vec3 u = (duv12.y * dp02 - duv02.y * dp12) * inv;
+  precise vec3 v = (duv02.x * dp12 - duv12.x * dp02) * inv;
+  dpdu = u;
+  dpdv = v;
+}
+
 SurfaceHit surface_at(Ray ray, Hit hit) {
   InstanceData inst = instances[hit.instance];
   SurfaceHit s;
@@ -31,10 +56,12 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   s.material = inst.info.z;
   vec3 p = transform_point(inst.world_to_object[0], inst.world_to_object[1],
                            inst.world_to_object[2], s.position);
+  s.object_point = p;
   vec3 n, shading;
+  vec3 dpdu = vec3(0.0), dpdv = vec3(0.0);
   if (inst.info.x == INSTANCE_SHAPE) {
     ShapeData shape = shapes[inst.info.y];
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv);
+    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
     shading = n;
   } else if (mesh_bounds != 0u) {
     MeshData m = meshes[inst.info.y];
@@ -55,8 +82,16 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
       if (dot(n, shading) < 0.0) n = -n;
     }
-    s.uv = b0 * vec2(a.n0.w, a.n1.w) + b.x * vec2(a.n2.w, a.uv.x) + b.y * a.uv.yz;
+    vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
+    s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
+    triangle_derivatives(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, uv0, uv1, uv2, dpdu, dpdv);
   }
+  s.object_dpdu = dpdu;
+  s.object_dpdv = dpdv;
+  s.dpdu = transform_vector(inst.object_to_world[0], inst.object_to_world[1],
+                            inst.object_to_world[2], dpdu);
+  s.dpdv = transform_vector(inst.object_to_world[0], inst.object_to_world[1],
+                            inst.object_to_world[2], dpdv);
   s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
                                         inst.world_to_object[2], n));
   s.shading_normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],

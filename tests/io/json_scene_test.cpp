@@ -492,7 +492,8 @@ const std::map<std::string, std::string> bad_scenes = {
     {"unknown-key-top-level.json", ": lightz: unknown key (expected one of: $schema, format,"},
     {"unknown-material-key.json",
      ": materials.red.kd: unknown key (expected one of: type, ambient, diffuse, specular, shininess, "
-     "reflectivity, transparency, ior, absorption, fresnel, eta, k)"},
+     "reflectivity, transparency, ior, absorption, fresnel, eta, k, diffuse_texture, "
+     "specular_texture, emission_texture, normal_map, bump_map, bump_scale, emission)"},
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
     {"unknown-named-mesh.json",
@@ -507,6 +508,18 @@ const std::map<std::string, std::string> bad_scenes = {
      ": camera.position: expected an array of 3 numbers, got an array of 2 elements"},
     {"zero-radius.json", ": shapes[1].radius: must be > 0, got 0"},
     {"zero-width.json", ": render.width: must be >= 1, got 0"},
+    {"missing-texture-file.json",
+     ": textures.wood.file: image file "},
+    {"noise-zero-octaves.json",
+     ": textures.clouds.octaves: must be >= 1, got 0"},
+    {"texture-unknown-wrap.json",
+     R"(: textures.wood.wrap: unknown value "tile" (expected one of: repeat, clamp, mirror))"},
+    {"unknown-background-texture.json",
+     R"(: background.texture: unknown texture "skye" (defined: sky))"},
+    {"unknown-texture-type.json",
+     R"(: textures.wood.type: unknown value "marble" (expected one of: image, checker, noise))"},
+    {"unknown-texture.json",
+     R"(: materials.red.diffuse_texture: unknown texture "wod" (defined: wood))"},
 };
 
 TEST(JsonSceneBad, EveryFileFailsWithItsMessage) {
