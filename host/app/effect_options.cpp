@@ -54,7 +54,7 @@ void add_effect_options(CLI::App& render, EffectOptions& o) {
                   "Render every ray at the shutter's opening: moving objects stand still")
       ->group(group);
   render.add_flag("--no-textures", o.no_textures,
-                  "Ignore texture slots and background images (the materials' own colours)")
+                  "Render materials with their plain colours and image backgrounds with their colour")
       ->group(group);
 }
 

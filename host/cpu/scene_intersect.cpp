@@ -185,6 +185,15 @@ void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time,
   }
 }
 
+void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+  uint32_t motion = scene.instances[i].info.w;
+  if (motion == MOTION_NONE) {
+    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].object_to_world[r];
+  } else {
+    motion_object_to_world(scene.motions[motion], time, rows);
+  }
+}
+
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t) {
   const ShapeData& s = scene.shapes[index];

@@ -16,6 +16,8 @@ struct TraversalOptions {
 /// The world-to-object rows of instance i at `time`: the stored rows, or for
 /// a moving instance its motion at that time (cpu/motion.h).
 void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
+/// The object-to-world rows of instance i at `time` (for tangents).
+void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t);

@@ -46,6 +46,18 @@ void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out 
   }
 }
 
+/// The object-to-world rows of instance i at `time` (for tangents).
+void instance_object_to_world(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
+  uint motion = instances[i].info.w;
+  if (motion == MOTION_NONE) {
+    r0 = instances[i].object_to_world[0];
+    r1 = instances[i].object_to_world[1];
+    r2 = instances[i].object_to_world[2];
+  } else {
+    motion_object_to_world(motions[motion], time, r0, r1, r2);
+  }
+}
+
 /// How far instance i may be hit and still win: exact ties go to the lower
 /// instance index, so that the BVH's order and brute force's pick the same
 /// surface where two coincide (a cap resting on a floor).
