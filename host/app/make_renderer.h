@@ -16,7 +16,8 @@ struct DeviceOptions {
   bool verbose = false;        ///< print every device seen and why it was chosen or rejected
 };
 
-/// "cpu" gives the C++ reference; anything else a Vulkan renderer.
+/// "cpu" gives the C++ reference; anything else a Vulkan renderer. A thin
+/// lens without a focus distance is autofocused first (cpu/autofocus.h).
 std::unique_ptr<Renderer> make_renderer(const SceneBuffers& scene, Integrator integrator,
                                         const KernelOptions& kernel,
                                         const DeviceOptions& device);

@@ -12,7 +12,7 @@
 #include "app/make_renderer.h"
 #include "app/progress.h"
 #include "core/error.h"
-#include "cpu/sample_pixel.h"
+#include "cpu/autofocus.h"
 #include "core/image_io.h"
 #include "io/load_scene.h"
 #include "render/scene_buffers.h"
@@ -78,11 +78,10 @@ int run_render(const RenderCommandOptions& o) {
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
   if (buffers.globals.camera.lens.x > 0) {
-    // the kernels autofocus the same way; say where
-    cpu::Kernel twin{buffers, kernel, kernel_spec(settings.integrator)};
+    bool autofocus = cpu::needs_autofocus(buffers);
+    cpu::resolve_autofocus(buffers);
     std::fprintf(stderr, "vkray: thin lens, aperture radius %g, %s %g\n", buffers.globals.camera.lens.x,
-                 buffers.globals.camera.lens.y > 0 ? "focus distance" : "autofocus at distance",
-                 cpu::focus_distance(twin));
+                 autofocus ? "autofocus at distance" : "focus distance", buffers.globals.camera.lens.y);
   }
   auto renderer =
       make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});

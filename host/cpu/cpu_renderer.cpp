@@ -23,7 +23,9 @@ CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOption
                          uint32_t threads)
     : scene_(std::move(scene)), integrator_(integrator), options_(options),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
-      film_(scene_.width(), scene_.height()) {}
+      film_(scene_.width(), scene_.height()) {
+  check_focus_resolved(scene_);
+}
 
 void CpuRenderer::render_samples(uint32_t count) {
   auto start = std::chrono::steady_clock::now();

@@ -9,8 +9,11 @@
 
 namespace vkray::cpu {
 
-glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s) {
-  return evaluate_texture(index, s.uv, s.object_point, scene.textures, scene.texels);
+glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s,
+                          glm::vec2 duv) {
+  glm::vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
+  glm::vec2 uv = s.uv + duv;
+  return evaluate_texture(index, uv, p, scene.textures, scene.texels);
 }
 
 void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b) {
@@ -26,8 +29,7 @@ void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b) {
   if (glm::dot(b, s.dpdv) < 0) b = -b;
 }
 
-glm::vec3 apply_normal_map(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s) {
-  glm::vec3 c = glm::vec3(surface_texture(scene, index, s));
+glm::vec3 apply_normal_map(glm::vec3 c, const SurfaceHit& s) {
   glm::vec3 local = c * 2.0f - 1.0f;
   glm::vec3 t, b;
   tangent_frame(s, t, b);
@@ -44,18 +46,8 @@ glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index) {
   return glm::vec2(bump_procedural_step);
 }
 
-float bump_height(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s, glm::vec2 duv) {
-  glm::vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
-  glm::vec2 uv = s.uv + duv;
-  return evaluate_texture(index, uv, p, scene.textures, scene.texels).x;
-}
-
-glm::vec3 apply_bump_map(const SceneBuffers& scene, uint32_t index, float scale,
+glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float scale,
                          const SurfaceHit& s) {
-  glm::vec2 step = bump_step(scene, index);
-  float h = bump_height(scene, index, s, glm::vec2(0));
-  float h_u = bump_height(scene, index, s, glm::vec2(step.x, 0));
-  float h_v = bump_height(scene, index, s, glm::vec2(0, step.y));
   float dhdu = scale * (h_u - h) / step.x;
   float dhdv = scale * (h_v - h) / step.y;
   glm::vec3 n = s.shading_normal;
@@ -72,16 +64,24 @@ glm::vec3 apply_bump_map(const SceneBuffers& scene, uint32_t index, float scale,
 
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
   if (scene.globals.sampling.z == 0) return;
-  glm::uvec4 slots = m.textures;
-  auto rgb = [](glm::vec4 c) { return glm::vec3(c); };
+  uint32_t bump = m.bump.x;
+  glm::vec2 step = bump != TEXTURE_NONE ? bump_step(scene, bump) : glm::vec2(0);
+  glm::vec4 value[texture_reads];
+  for (uint32_t k = 0; k < texture_reads; ++k) {
+    uint32_t index = k < 4 ? m.textures[int(k)] : bump;
+    value[k] = glm::vec4(0);
+    if (index == TEXTURE_NONE) continue;
+    glm::vec2 duv = k == 5 ? glm::vec2(step.x, 0) : (k == 6 ? glm::vec2(0, step.y) : glm::vec2(0));
+    value[k] = surface_texture(scene, index, s, duv);
+  }
   auto set_rgb = [](vec4& to, glm::vec3 c) { to = vec4(c, to.w); };
-  if (slots.x != TEXTURE_NONE) set_rgb(m.diffuse, rgb(surface_texture(scene, slots.x, s)));
-  if (slots.y != TEXTURE_NONE) set_rgb(m.specular, rgb(surface_texture(scene, slots.y, s)));
-  if (slots.z != TEXTURE_NONE)
-    set_rgb(m.emission, glm::vec3(m.emission) * rgb(surface_texture(scene, slots.z, s)));
-  if (slots.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(scene, slots.w, s);
-  if (m.bump.x != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(scene, m.bump.x, std::bit_cast<float>(m.bump.y), s);
+  if (m.textures.x != TEXTURE_NONE) set_rgb(m.diffuse, glm::vec3(value[0]));
+  if (m.textures.y != TEXTURE_NONE) set_rgb(m.specular, glm::vec3(value[1]));
+  if (m.textures.z != TEXTURE_NONE) set_rgb(m.emission, glm::vec3(m.emission) * glm::vec3(value[2]));
+  if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
+  if (bump != TEXTURE_NONE)
+    s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, step,
+                                      std::bit_cast<float>(m.bump.y), s);
 }
 
 } // namespace vkray::cpu

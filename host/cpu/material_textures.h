@@ -16,26 +16,29 @@ namespace vkray::cpu {
 /// The finite-difference step in u and v of a bump map that is not an image.
 inline constexpr float bump_procedural_step = 1.0f / 1024.0f;
 
-/// Texture `index` of the scene at the surface point s.
-glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s);
+/// The texture reads of a hit: diffuse, specular, emission, normal map, and
+/// the bump map at s, one step along u, one along v.
+inline constexpr uint32_t texture_reads = 7;
+
+/// Texture `index` at the surface point s moved by duv in uv (and by duv
+/// times dp/du, dp/dv in object space; duv = 0 reads at s itself).
+glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s,
+                          glm::vec2 duv);
 
 /// Unit tangent t and bitangent b of s's shading normal: dp/du made
 /// orthogonal to it, b = n x t on dp/dv's side; make_frame(n) without dp/du.
 void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b);
 
-/// The shading normal bent by normal map `index` (tangent space, rgb * 2 - 1).
-glm::vec3 apply_normal_map(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s);
+/// The shading normal bent by a normal map's colour c (tangent space, rgb * 2 - 1).
+glm::vec3 apply_normal_map(glm::vec3 c, const SurfaceHit& s);
 
 /// The u and v steps of bump map `index`'s finite differences: one texel of
 /// an image, bump_procedural_step otherwise.
 glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index);
 
-/// The bump map's red channel at s moved by duv in uv (and by duv times
-/// dp/du, dp/dv in object space).
-float bump_height(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s, glm::vec2 duv);
-
-/// The shading normal bent by bump map `index` of height `scale` (Blinn 1978).
-glm::vec3 apply_bump_map(const SceneBuffers& scene, uint32_t index, float scale,
+/// The shading normal bent by a bump map of height `scale` (Blinn 1978),
+/// from its heights h at s and h_u, h_v one step along u and v.
+glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float scale,
                          const SurfaceHit& s);
 
 /// Replaces m's textured colours by the textures' values at s and bends

@@ -42,21 +42,12 @@ float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t samp
   return std::min(glm::mix(shutter.x, shutter.y, u), shutter.y);
 }
 
-float focus_distance(const Kernel& kernel) {
-  const SceneGlobals& g = kernel.scene.globals;
-  if (g.camera.lens.y > 0) return g.camera.lens.y;
-  Ray centre{glm::vec3(g.camera.origin), glm::vec3(g.camera.forward), g.shutter.x};
-  Hit hit;
-  if (intersect_scene(kernel.scene, kernel.traversal(), centre, 0.0f, 1e30f, hit)) return hit.t;
-  return 1e3f;
-}
-
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
                        uint32_t first, uint32_t count) {
   const SceneBuffers& scene = kernel.scene;
   const CameraData& camera = scene.globals.camera;
   uint32_t pixel_index = pixel.y * scene.globals.image.x + pixel.x;
-  float focus = camera.lens.x > 0 ? focus_distance(kernel) : 1.0f;
+  float focus = camera.lens.y; // autofocus was resolved on the host (resolve_autofocus)
   glm::vec3 sum(0);
   for (uint32_t k = 0; k < count; ++k) {
     uint32_t sample_index = first + k;

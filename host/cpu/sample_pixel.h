@@ -19,10 +19,6 @@ glm::vec2 film_sample(const SceneBuffers& scene, glm::uvec2 pixel, uint32_t pixe
 /// The sample's time in the shutter interval.
 float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t sample_index);
 
-/// The camera's focus distance, or the autofocus distance: the hit under the
-/// image centre at shutter open (1e3 when it sees nothing).
-float focus_distance(const Kernel& kernel);
-
 /// Sum of samples [first, first + count) of one pixel, and count in alpha.
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
                        uint32_t first, uint32_t count);

@@ -24,6 +24,7 @@ std::unique_ptr<Context> make_context(const ContextOptions& options) {
 /// The kernel of an integrator and its specialization constants.
 ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrator,
                                   const KernelOptions& options) {
+  check_focus_resolved(scene);
   KernelSpec spec = kernel_spec(integrator);
   ComputePipelineDesc desc;
   desc.name = spec.kernel;
@@ -33,7 +34,9 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_USE_BVH, options.use_bvh ? 1u : 0u},
                          {SPEC_STACK_SIZE, scene.stack_size},
                          {SPEC_MESH_BOUNDS, spec.mesh_bounds ? 1u : 0u},
-                         {SPEC_DEBUG_MODE, spec.debug_mode}};
+                         {SPEC_DEBUG_MODE, spec.debug_mode},
+                         {SPEC_MOTION, scene.motions.empty() ? 0u : 1u},
+                         {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;

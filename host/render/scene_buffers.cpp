@@ -189,6 +189,13 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
 
 } // namespace
 
+void check_focus_resolved(const SceneBuffers& scene) {
+  const vec4& lens = scene.globals.camera.lens;
+  if (lens.x > 0 && !(lens.y > 0))
+    throw RuntimeError("the thin lens has no focus distance: autofocus it first "
+                       "(cpu::resolve_autofocus, which app::make_renderer calls)");
+}
+
 float pixel_filter_radius(const RenderSettings& settings) {
   if (settings.filter_radius) return *settings.filter_radius;
   switch (settings.filter) {

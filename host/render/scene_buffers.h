@@ -51,6 +51,10 @@ struct SceneBuffers {
   uint32_t height() const { return globals.image.y; }
 };
 
+/// Throws RuntimeError when the camera has a lens but no focus distance: the
+/// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it).
+void check_focus_resolved(const SceneBuffers& scene);
+
 /// The reconstruction filter's radius in pixels: the settings' or the
 /// filter's default (box 0.5, tent 1, gaussian 1.5).
 float pixel_filter_radius(const RenderSettings& settings);

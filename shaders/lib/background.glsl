@@ -32,7 +32,8 @@ vec3 background(vec3 direction, vec2 film) {
   if (type == BACKGROUND_GRADIENT)
     return mix(globals.background_b.rgb, globals.background_a.rgb, 0.5 * direction.y + 0.5);
   bool image = type == BACKGROUND_SCREEN || type == BACKGROUND_LATLONG;
-  if (image && globals.sampling.z != 0u && globals.sampling.w != TEXTURE_NONE) {
+  if (image && textures_enabled != 0u && globals.sampling.z != 0u &&
+      globals.sampling.w != TEXTURE_NONE) {
     vec2 uv = type == BACKGROUND_SCREEN ? vec2(film.x, 1.0 - film.y) : latlong_uv(direction);
     return evaluate_texture(globals.sampling.w, uv, direction).rgb;
   }

@@ -23,6 +23,13 @@
 // cross(dp/du + h_u n, dp/dv + h_v n) turned to n's side: on a plane with
 // |dp/du| = L a slope h_u tilts the normal by atan(h_u / L) away from uphill.
 // The normal map applies first, the bump map on top of it.
+//
+// lavapipe compiles a kernel with LLVM, which inlines evaluate_texture (with
+// its noise and turbulence) at every call: the seven reads a hit may need
+// are therefore one loop over a single call, kept rolled ([[dont_unroll]]).
+// With seven inlined calls a cold compile of whitted.comp took 71 s on this
+// project's 2-core machine, with the loop 41 s; SPEC_TEXTURES then compiles
+// the texture code only into pipelines for scenes that read textures.
 #ifndef VKRAY_LIB_MATERIAL_TEXTURES_GLSL
 #define VKRAY_LIB_MATERIAL_TEXTURES_GLSL
 
@@ -34,9 +41,12 @@
 /// The finite-difference step in u and v of a bump map that is not an image.
 const float BUMP_PROCEDURAL_STEP = 1.0 / 1024.0;
 
-/// Texture `index` at the surface point s.
-vec4 surface_texture(uint index, SurfaceHit s) {
-  return evaluate_texture(index, s.uv, s.object_point);
+/// Texture `index` at the surface point s moved by duv in uv (and by duv
+/// times dp/du, dp/dv in object space; duv = 0 reads at s itself).
+vec4 surface_texture(uint index, SurfaceHit s, vec2 duv) {
+  precise vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
+  precise vec2 uv = s.uv + duv;
+  return evaluate_texture(index, uv, p);
 }
 
 /// Unit tangent t and bitangent b of s's shading normal (see the file comment).
@@ -53,10 +63,9 @@ void tangent_frame(SurfaceHit s, out vec3 t, out vec3 b) {
   if (dot(b, s.dpdv) < 0.0) b = -b;
 }
 
-/// The shading normal bent by normal map `index`; unchanged where the map's
-/// normal is zero or points below the surface.
-vec3 apply_normal_map(uint index, SurfaceHit s) {
-  vec3 c = surface_texture(index, s).rgb;
+/// The shading normal bent by a normal map's colour c; unchanged where the
+/// map's normal is zero or points below the surface.
+vec3 apply_normal_map(vec3 c, SurfaceHit s) {
   precise vec3 local = c * 2.0 - 1.0;
   vec3 t, b;
   tangent_frame(s, t, b);
@@ -73,20 +82,9 @@ vec2 bump_step(uint index) {
   return vec2(BUMP_PROCEDURAL_STEP);
 }
 
-/// The bump map's red channel at s moved by duv in uv (and by duv times
-/// dp/du, dp/dv in object space).
-float bump_height(uint index, SurfaceHit s, vec2 duv) {
-  precise vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
-  precise vec2 uv = s.uv + duv;
-  return evaluate_texture(index, uv, p).r;
-}
-
-/// The shading normal bent by bump map `index` of height `scale` (Blinn 1978).
-vec3 apply_bump_map(uint index, float scale, SurfaceHit s) {
-  vec2 step = bump_step(index);
-  float h = bump_height(index, s, vec2(0.0));
-  float h_u = bump_height(index, s, vec2(step.x, 0.0));
-  float h_v = bump_height(index, s, vec2(0.0, step.y));
+/// The shading normal bent by a bump map of height `scale` (Blinn 1978),
+/// from its heights h at s and h_u, h_v one step along u and v.
+vec3 apply_bump_map(float h, float h_u, float h_v, vec2 step, float scale, SurfaceHit s) {
   precise float dhdu = scale * (h_u - h) / step.x;
   precise float dhdv = scale * (h_v - h) / step.y;
   vec3 n = s.shading_normal;
@@ -101,18 +99,32 @@ vec3 apply_bump_map(uint index, float scale, SurfaceHit s) {
   return normalize(bent);
 }
 
+/// The texture reads of a hit, in this order: diffuse, specular, emission,
+/// normal map, then the bump map at s, one step along u, one along v.
+const uint TEXTURE_READS = 7u;
+
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
 /// empty or textures are off (globals.sampling.z == 0, --no-textures).
 void apply_textures(inout MaterialData m, inout SurfaceHit s) {
-  if (globals.sampling.z == 0u) return;
-  uvec4 slots = m.textures;
-  if (slots.x != TEXTURE_NONE) m.diffuse.rgb = surface_texture(slots.x, s).rgb;
-  if (slots.y != TEXTURE_NONE) m.specular.rgb = surface_texture(slots.y, s).rgb;
-  if (slots.z != TEXTURE_NONE) m.emission.rgb *= surface_texture(slots.z, s).rgb;
-  if (slots.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(slots.w, s);
-  if (m.bump.x != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(m.bump.x, uintBitsToFloat(m.bump.y), s);
+  if (textures_enabled == 0u || globals.sampling.z == 0u) return;
+  uint bump = m.bump.x;
+  vec2 step = bump != TEXTURE_NONE ? bump_step(bump) : vec2(0.0);
+  vec4 value[TEXTURE_READS];
+  [[dont_unroll]] for (uint k = 0u; k < TEXTURE_READS; ++k) {
+    uint index = k < 4u ? m.textures[k] : bump;
+    value[k] = vec4(0.0);
+    if (index == TEXTURE_NONE) continue;
+    vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
+    value[k] = surface_texture(index, s, duv);
+  }
+  if (m.textures.x != TEXTURE_NONE) m.diffuse.rgb = value[0].rgb;
+  if (m.textures.y != TEXTURE_NONE) m.specular.rgb = value[1].rgb;
+  if (m.textures.z != TEXTURE_NONE) m.emission.rgb *= value[2].rgb;
+  if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
+  if (bump != TEXTURE_NONE)
+    s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, step,
+                                      uintBitsToFloat(m.bump.y), s);
 }
 
 #endif

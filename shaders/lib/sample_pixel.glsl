@@ -12,7 +12,6 @@
 #include "lib/rng.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
-#include "lib/scene_intersect.glsl"
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE, local_size_z = 1) in;
 
@@ -53,24 +52,13 @@ float time_sample(uint pixel_index, uint sample_index) {
   return min(mix(shutter.x, shutter.y, u), shutter.y);
 }
 
-/// The distance to focus at: the camera's, or (autofocus) how far along the
-/// view direction the surface under the image centre lies at shutter open;
-/// the scene's far side of its bounds when the centre sees no surface.
-float focus_distance() {
-  if (globals.camera.lens.y > 0.0) return globals.camera.lens.y;
-  Ray centre = Ray(globals.camera.origin.xyz, globals.camera.forward.xyz, globals.shutter.x);
-  Hit hit;
-  if (intersect_scene(centre, 0.0, 1e30, hit)) return hit.t;
-  return 1e3;
-}
-
 void main() {
   uvec2 local = gl_GlobalInvocationID.xy;
   if (local.x >= push.tile.z || local.y >= push.tile.w) return;
   uvec2 pixel = push.tile.xy + local;
   uint pixel_index = pixel.y * globals.image.x + pixel.x;
   CameraData camera = globals.camera;
-  float focus = camera.lens.x > 0.0 ? focus_distance() : 1.0;
+  float focus = camera.lens.y; // autofocus was resolved on the host (cpu::resolve_autofocus)
 
   // trace this invocation's samples
   vec3 sum = vec3(0.0);

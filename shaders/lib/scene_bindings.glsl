@@ -41,6 +41,9 @@ layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
   vec4 film[];  // rgb = sum of radiance, a = number of samples
 };
 
+layout(constant_id = SPEC_MOTION) const uint motion_enabled = 1u;
+layout(constant_id = SPEC_TEXTURES) const uint textures_enabled = 1u;
+
 layout(std430, set = 0, binding = BINDING_MOTIONS) readonly buffer MotionBuffer {
   MotionData motions[];
 };

@@ -37,7 +37,7 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
 /// for a moving instance its motion at that time (lib/motion.glsl).
 void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
   uint motion = instances[i].info.w;
-  if (motion == MOTION_NONE) {
+  if (motion_enabled == 0u || motion == MOTION_NONE) {
     r0 = instances[i].world_to_object[0];
     r1 = instances[i].world_to_object[1];
     r2 = instances[i].world_to_object[2];
@@ -49,7 +49,7 @@ void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out 
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
   uint motion = instances[i].info.w;
-  if (motion == MOTION_NONE) {
+  if (motion_enabled == 0u || motion == MOTION_NONE) {
     r0 = instances[i].object_to_world[0];
     r1 = instances[i].object_to_world[1];
     r2 = instances[i].object_to_world[2];

@@ -104,6 +104,12 @@ VKRAY_CONST uint SPEC_SHADOWS = 1u;    ///< whitted.comp: 1 traces shadow rays, 
 VKRAY_CONST uint SPEC_USE_BVH = 2u;    ///< 1 traverses the BVHs, 0 tests every primitive (--accel none)
 VKRAY_CONST uint SPEC_STACK_SIZE = 3u; ///< traversal stack entries, from the trees' depths
 VKRAY_CONST uint SPEC_MESH_BOUNDS = 4u; ///< 1 draws each mesh as its bounding box (`bounds` view)
+/// 0 when no instance moves, 1 when some do: the motion code is compiled out
+/// of scenes without it (lavapipe's LLVM compile time grows with every
+/// inlined copy). Changes no result, only which code is compiled.
+VKRAY_CONST uint SPEC_MOTION = 5u;
+/// 0 when the scene reads no texture (none, or --no-textures), else 1; as SPEC_MOTION.
+VKRAY_CONST uint SPEC_TEXTURES = 6u;
 
 /// Largest traversal stack; the host rejects trees that would need more.
 VKRAY_CONST uint MAX_STACK_SIZE = 128u;
