@@ -17,6 +17,7 @@ include(shaders)
 # ---- Shaders: SPIR-V compiled at build time, embedded in the binary --------
 vkray_add_shader(whitted SOURCE shaders/whitted.comp)
 vkray_add_shader(debug SOURCE shaders/debug.comp)
+vkray_add_shader(path SOURCE shaders/path.comp)
 # a -D variant: the test kernel's workgroup size, shared with the test (tests/CMakeLists.txt)
 set(VKRAY_RNG_TEST_GROUP_SIZE 32)
 vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp

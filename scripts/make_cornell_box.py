@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Writes scenes/cornell-box.json: the geometry, reflectances and camera of
-Mitsuba 3's mi.cornell_box(), lit by a point light under the ceiling (the
-area light comes with the path tracer).
+"""Writes scenes/cornell-box.json: the geometry, reflectances, area light and
+camera of Mitsuba 3's mi.cornell_box(), path traced; and
+scenes/cornell-box-whitted.json: the same box for the Whitted integrator, lit
+by a point light under the ceiling (the area light shows, but lights nothing).
 
 Mitsuba's shapes are unit primitives with to_world transforms; here they are
 expanded into vkray's quads and triangle meshes. Run from the repository root.
@@ -45,8 +46,12 @@ def main():
 
     def material(kd):
         return {"ambient": [round(0.1 * c, 6) for c in kd], "diffuse": kd}
+    # mi.cornell_box()'s light: a rectangle [-1, 1]^2 under translate(0, 0.99,
+    # 0.01) rotate(x, 90) scale(0.23, 0.19, 0.19), facing down, radiance below
+    light = {"diffuse": white, "emission": [18.387, 13.9873, 6.75357]}
 
     shapes = [
+        quad([-0.23, 0.99, -0.18], [0.46, 0, 0], [0, 0, 0.38], "light"),  # normal -y
         quad([-1, -1, -1], [0, 0, 2], [2, 0, 0], "white"),  # floor, normal +y
         quad([-1, 1, -1], [2, 0, 0], [0, 0, 2], "white"),   # ceiling, normal -y
         quad([-1, -1, -1], [2, 0, 0], [0, 2, 0], "white"),  # back, normal +z
@@ -66,16 +71,22 @@ def main():
         "background": [0, 0, 0],
         "ambient_light": [1, 1, 1],
         "materials": {"white": material(white), "green": material(green),
-                      "red": material(red)},
-        "lights": [{"type": "point", "position": [0, 0.9, 0.01], "intensity": [2.6, 2.4, 2.1]}],
+                      "red": material(red), "light": light},
         "shapes": shapes,
-        "render": {"spp": 16, "max_depth": 5, "integrator": "whitted", "seed": 0},
+        "render": {"spp": 256, "max_depth": 8, "integrator": "path", "seed": 0},
     }
+    write(scene, "scenes/cornell-box.json")
+    scene["lights"] = [{"type": "point", "position": [0, 0.9, 0.01], "intensity": [2.6, 2.4, 2.1]}]
+    scene["render"] = {"spp": 16, "max_depth": 5, "integrator": "whitted", "seed": 0}
+    write(scene, "scenes/cornell-box-whitted.json")
+
+
+def write(scene, path):
     text = json.dumps(scene, indent=2)
     # one line per vector of numbers
     text = re.sub(r"\[\s+([-0-9.e,\s]+?)\s+\]",
                   lambda m: "[" + ", ".join(m.group(1).split()).replace(",,", ",") + "]", text)
-    with open("scenes/cornell-box.json", "w") as f:
+    with open(path, "w") as f:
         f.write(text + "\n")
 
 

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/effect_options.h"
+#include "app/path_options.h"
 #include "app/render_command.h"
 #include "core/error.h"
 
@@ -34,9 +35,10 @@ int main(int argc, char** argv) {
                                        "(default: the scene's, else 5)")
                         ->check(CLI::Range(1, 16));
   render->add_option("--integrator", r.integrator,
-                     "whitted | normals | heatmap (BVH nodes visited) | bounds (meshes as their\n"
-                     "bounding boxes); default: the scene's")
-      ->check(CLI::IsMember({"whitted", "normals", "heatmap", "bounds"}));
+                     "whitted (Whitted and distribution ray tracing) | path (path tracing: NEE,\n"
+                     "MIS, Russian roulette) | normals | heatmap (BVH nodes visited) | bounds\n"
+                     "(meshes as their bounding boxes); default: the scene's")
+      ->check(CLI::IsMember({"whitted", "path", "normals", "heatmap", "bounds"}));
   render->add_option("--accel", r.accel, "bvh | none (brute force, for comparisons)")
       ->check(CLI::IsMember({"bvh", "none"}))
       ->capture_default_str();
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
   render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
   app::add_effect_options(*render, r.effects);
+  app::add_path_options(*render, r.path);
 
   // vkray devices
   bool devices_json = false;

@@ -60,6 +60,7 @@ int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
   apply_effect_options(o.effects, scene.camera, settings);
+  apply_path_options(o.path, settings);
   SceneBuffers buffers = compile_scene(scene, settings);
   std::fprintf(stderr,
                "vkray: scene %s: %zu instances, %zu meshes (%zu triangles), %zu lights, %zu "
@@ -77,6 +78,7 @@ int run_render(const RenderCommandOptions& o) {
   if (o.accel != "bvh" && o.accel != "none")
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
+  apply_path_switches(o.path, kernel);
   if (buffers.globals.camera.lens.x > 0) {
     bool autofocus = cpu::needs_autofocus(buffers);
     cpu::resolve_autofocus(buffers);
@@ -147,9 +149,13 @@ int run_render(const RenderCommandOptions& o) {
         {"samples_per_second", render_s > 0 ? double(stats.samples) / render_s : 0.0},
         {"kernel_seconds", stats.kernel_ms ? nlohmann::json(*stats.kernel_ms / 1000) : nullptr},
         {"validation_messages", stats.validation_messages},
+        {"nonfinite_samples", stats.nonfinite_samples},
     };
     std::printf("%s\n", summary.dump().c_str());
   }
+  if (stats.nonfinite_samples > 0)
+    std::fprintf(stderr, "vkray: warning: %llu samples came out NaN or infinite and were dropped\n",
+                 static_cast<unsigned long long>(stats.nonfinite_samples));
   if (stats.validation_messages > 0) {
     std::fprintf(stderr, "vkray: error: %u Vulkan validation messages (see above)\n",
                  stats.validation_messages);

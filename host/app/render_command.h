@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/effect_options.h"
+#include "app/path_options.h"
 
 namespace vkray::app {
 
@@ -25,6 +26,7 @@ struct RenderCommandOptions {
   bool no_shadows = false;
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
+  PathOptions path;         ///< --nee, --mis, --rr, --rr-depth, --clamp
   EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
 };
 

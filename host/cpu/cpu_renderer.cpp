@@ -14,7 +14,10 @@ namespace vkray::cpu {
 namespace {
 
 IntegrateFn integrate_for(const KernelSpec& spec) {
-  return std::string_view(spec.kernel) == "debug" ? debug : whitted;
+  std::string_view name(spec.kernel);
+  if (name == "debug") return debug;
+  if (name == "path") return path;
+  return whitted;
 }
 
 } // namespace
@@ -29,7 +32,8 @@ CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOption
 
 void CpuRenderer::render_samples(uint32_t count) {
   auto start = std::chrono::steady_clock::now();
-  Kernel kernel{scene_, options_, kernel_spec(integrator_)};
+  std::atomic<uint32_t> nonfinite{0};
+  Kernel kernel{scene_, options_, kernel_spec(integrator_), &nonfinite};
   IntegrateFn integrate = integrate_for(kernel.spec);
   uint32_t first = next_sample_;
 
@@ -49,6 +53,7 @@ void CpuRenderer::render_samples(uint32_t count) {
   pool.clear();
 
   next_sample_ += count;
+  stats_.nonfinite_samples += nonfinite.load();
   stats_.samples += uint64_t(count) * film_.width * film_.height;
   stats_.wall_ms +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -2,6 +2,8 @@
 // whitted() of shaders/whitted.comp, debug() of shaders/debug.comp.
 #pragma once
 
+#include <atomic>
+
 #include "cpu/ray.h"
 #include "cpu/scene_intersect.h"
 #include "render/kernel_options.h"
@@ -14,12 +16,18 @@ struct Kernel {
   const SceneBuffers& scene;
   KernelOptions options;
   KernelSpec spec;
+  std::atomic<uint32_t>* nonfinite = nullptr; ///< COUNTER_NONFINITE
   TraversalOptions traversal() const { return {options.use_bvh, spec.mesh_bounds}; }
 };
 
 /// Direct lighting: ambient + Blinn–Phong from each point light, hard shadows.
 glm::vec3 whitted(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
                   uint32_t sample_index);
+/// Path tracing with NEE, MIS and Russian roulette (shaders/path.comp).
+glm::vec3 path(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
+               uint32_t sample_index);
+/// Veach's power heuristic (beta = 2) for the strategy with pdf a against b.
+float power_heuristic(float a, float b);
 /// Debug views: shading normals, or BVH nodes visited as a heatmap.
 glm::vec3 debug(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
                 uint32_t sample_index);

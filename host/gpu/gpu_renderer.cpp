@@ -36,7 +36,10 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_MESH_BOUNDS, spec.mesh_bounds ? 1u : 0u},
                          {SPEC_DEBUG_MODE, spec.debug_mode},
                          {SPEC_MOTION, scene.motions.empty() ? 0u : 1u},
-                         {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u}};
+                         {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u},
+                         {SPEC_NEE, options.nee ? 1u : 0u},
+                         {SPEC_MIS, options.mis ? 1u : 0u},
+                         {SPEC_RR, options.rr ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;
@@ -119,6 +122,9 @@ void GpuRenderer::render_samples(uint32_t count) {
 
   next_sample_ += count;
   film_stale_ = true;
+  uint32_t nonfinite = 0;
+  scene_.counters().download(&nonfinite, sizeof(nonfinite), COUNTER_NONFINITE * sizeof(uint32_t));
+  stats_.nonfinite_samples = nonfinite;
   stats_.samples += uint64_t(count) * width_ * height_;
   stats_.wall_ms += ms_since(start);
   if (timed) stats_.kernel_ms = stats_.kernel_ms.value_or(0) + kernel_ms;
@@ -134,6 +140,7 @@ const Film& GpuRenderer::film() {
 
 void GpuRenderer::reset() {
   scene_.film().fill_zero();
+  scene_.counters().fill_zero();
   film_ = Film(width_, height_);
   film_stale_ = false;
   next_sample_ = 0;

@@ -30,6 +30,10 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
       motions_(Buffer::from_vector(context, "motions", scene.motions)),
       textures_(Buffer::from_vector(context, "textures", scene.textures)),
       texels_(Buffer::from_vector(context, "texels", scene.texels)),
+      env_distribution_(Buffer::from_vector(context, "environment distribution", scene.env_distribution)),
+      emitters_(Buffer::from_vector(context, "emitters", scene.emitters)),
+      instance_emitters_(Buffer::from_vector(context, "instance emitters", scene.instance_emitters)),
+      counters_(context, "counters", COUNTER_COUNT * sizeof(uint32_t)),
       blas_(Buffer::from_vector_with_device_address(context, "blas", scene.blas)),
       triangles_(Buffer::from_vector_with_device_address(context, "triangles", scene.triangles)),
       attributes_(Buffer::from_vector_with_device_address(context, "triangle attributes",
@@ -38,11 +42,13 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
           context, "globals",
           std::vector<SceneGlobals>{with_addresses(scene.globals, blas_, triangles_, attributes_)})) {
   film_.fill_zero();
+  counters_.fill_zero();
 }
 
 std::vector<const Buffer*> GpuScene::bindings() const {
-  return {&globals_, &materials_, &lights_,  &instances_, &shapes_, &meshes_,
-          &tlas_,    &film_,      &motions_, &textures_,  &texels_};
+  return {&globals_,  &materials_, &lights_,   &instances_, &shapes_,
+          &meshes_,   &tlas_,      &film_,     &motions_,   &textures_,
+          &texels_,   &env_distribution_, &emitters_, &instance_emitters_, &counters_};
 }
 
 } // namespace vkray::gpu

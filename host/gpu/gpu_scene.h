@@ -19,11 +19,12 @@ public:
   /// The buffers for bindings 0 .. BINDING_COUNT - 1, in BINDING_* order.
   std::vector<const Buffer*> bindings() const;
   Buffer& film() { return film_; }
+  Buffer& counters() { return counters_; }
 
 private:
   // by binding
   Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_;
-  Buffer motions_, textures_, texels_;
+  Buffer motions_, textures_, texels_, env_distribution_, emitters_, instance_emitters_, counters_;
   // by device address (their addresses go into the globals)
   Buffer blas_, triangles_, attributes_;
   Buffer globals_;

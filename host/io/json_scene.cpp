@@ -266,7 +266,10 @@ Light read_light(const JsonReader& reader) {
 void read_render(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
                       "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
-                      "soft_shadows", "glossy_samples", "shutter", "motion_blur"});
+                      "soft_shadows", "glossy_samples", "shutter", "motion_blur", "rr_depth",
+                      "clamp"});
+  settings.rr_depth = reader.optional_uint32("rr_depth", settings.rr_depth, 1, MAX_RAY_DEPTH);
+  if (auto clamp = reader.optional("clamp")) settings.clamp = positive_float(*clamp);
   settings.width = reader.optional_uint32("width", settings.width, 1);
   settings.height = reader.optional_uint32("height", settings.height, 1);
   settings.spp = reader.optional_uint32("spp", settings.spp, 1);
@@ -277,7 +280,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
     auto value = integrator_from_name(name);
     if (!value)
       integrator->fail("unknown integrator \"" + name +
-                       "\" (expected one of: whitted, normals, heatmap, bounds)");
+                       "\" (expected one of: whitted, path, normals, heatmap, bounds)");
     settings.integrator = *value;
   }
   if (auto aa = reader.optional("aa")) {

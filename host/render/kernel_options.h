@@ -14,6 +14,9 @@ namespace vkray {
 struct KernelOptions {
   bool shadows = true; ///< whitted.comp SPEC_SHADOWS (--no-shadows)
   bool use_bvh = true; ///< SPEC_USE_BVH (--accel bvh | none)
+  bool nee = true;     ///< path.comp SPEC_NEE (--no-nee)
+  bool mis = true;     ///< path.comp SPEC_MIS (--no-mis)
+  bool rr = true;      ///< path.comp SPEC_RR (--no-rr)
 };
 
 /// The kernel of an integrator and its mode constants.
@@ -29,6 +32,7 @@ inline KernelSpec kernel_spec(Integrator integrator) {
   case Integrator::bounds: return {"whitted", DEBUG_NORMALS, true};
   case Integrator::normals: return {"debug", DEBUG_NORMALS, false};
   case Integrator::heatmap: return {"debug", DEBUG_HEATMAP, false};
+  case Integrator::path: return {"path", DEBUG_NORMALS, false};
   }
   return {"whitted", DEBUG_NORMALS, false};
 }

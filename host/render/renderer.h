@@ -19,6 +19,7 @@ struct RenderStats {
   std::optional<double> kernel_ms;   ///< GPU time from timestamp queries, when known
   double setup_ms = 0;               ///< pipeline creation and upload
   uint32_t validation_messages = 0;  ///< Vulkan validation layer messages (with --validate)
+  uint64_t nonfinite_samples = 0;    ///< samples dropped as NaN or infinite (path tracer)
 };
 
 class Renderer {

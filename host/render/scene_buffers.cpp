@@ -12,6 +12,7 @@
 #include "cpu/motion.h"
 #include "cpu/shape_bounds.h"
 #include "render/motion.h"
+#include "render/scene_emitters.h"
 #include "render/scene_textures.h"
 
 namespace vkray {
@@ -27,7 +28,8 @@ static_assert(sizeof(MeshData) == 48);
 static_assert(sizeof(BvhNode) == 64);
 static_assert(sizeof(TriangleData) == 48);
 static_assert(sizeof(TriangleAttributes) == 64);
-static_assert(sizeof(SceneGlobals) == 80 + 10 * 16 + 16);
+static_assert(sizeof(SceneGlobals) == 80 + 12 * 16 + 16);
+static_assert(sizeof(EmitterData) == 32);
 static_assert(sizeof(PushConstants) == 32);
 
 namespace {
@@ -330,6 +332,10 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                   settings.gaussian_sigma);
   float close = settings.motion_blur ? settings.shutter_close : settings.shutter_open;
   g.shutter = vec4(settings.shutter_open, close, 0, 0);
+  g.path = uvec4(0, settings.rr_depth, 0, 0);
+  g.path_params = vec4(settings.clamp, 0, 0, 0);
+  if (settings.integrator == Integrator::path) compile_emitters(scene, out);
+  else out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   return out;
 }
 

@@ -44,6 +44,9 @@ struct SceneBuffers {
   std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
   std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
   std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)
+  std::vector<float> env_distribution;   ///< an image environment's CDFs (environment_layout.h)
+  std::vector<EmitterData> emitters;     ///< what next-event estimation samples
+  std::vector<uint32_t> instance_emitters; ///< per instance: its first emitter, or EMITTER_NONE
   uint32_t stack_size = 4;               ///< SPEC_STACK_SIZE the trees need
   AccelStats tlas_stats, blas_stats;
 

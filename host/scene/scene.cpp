@@ -16,6 +16,7 @@ constexpr IntegratorName integrator_names[] = {
     {Integrator::normals, "normals"},
     {Integrator::heatmap, "heatmap"},
     {Integrator::bounds, "bounds"},
+    {Integrator::path, "path"},
 };
 
 } // namespace

@@ -172,7 +172,7 @@ struct Mesh {
 
 // ---- Render settings -----------------------------------------------------------
 
-enum class Integrator { whitted, normals, heatmap, bounds };
+enum class Integrator { whitted, normals, heatmap, bounds, path };
 enum class AaMode { jitter, grid, none };
 enum class PixelFilter { box, tent, gaussian };
 
@@ -195,6 +195,9 @@ struct RenderSettings {
   float shutter_open = 0, shutter_close = 1;
   bool motion_blur = true;     ///< false renders every ray at shutter_open
   bool textures = true;        ///< false leaves the texture slots and background images unread
+  // path tracer
+  uint32_t rr_depth = 3;       ///< Russian roulette from this path depth on
+  float clamp = 0;             ///< radiance clamp per sample; 0: none
 };
 
 // ---- Scene -------------------------------------------------------------------

@@ -31,7 +31,11 @@ VKRAY_CONST uint BINDING_FILM = 7u;       ///< vec4[] radiance sums, row-major
 VKRAY_CONST uint BINDING_MOTIONS = 8u;    ///< MotionData[]: instances that move during the shutter
 VKRAY_CONST uint BINDING_SCENE_TEXTURES = 9u; ///< TextureData[] (texture_layout.h)
 VKRAY_CONST uint BINDING_SCENE_TEXELS = 10u;  ///< vec4[]: every image texture's texels
-VKRAY_CONST uint BINDING_COUNT = 11u;
+VKRAY_CONST uint BINDING_ENV_DISTRIBUTION = 11u; ///< float[]: the environment map's CDFs (environment_layout.h)
+VKRAY_CONST uint BINDING_EMITTERS = 12u;  ///< EmitterData[]: what the path tracer samples for NEE
+VKRAY_CONST uint BINDING_INSTANCE_EMITTERS = 13u; ///< uint[] per instance: its first emitter or EMITTER_NONE
+VKRAY_CONST uint BINDING_COUNTERS = 14u;  ///< uint[]: COUNTER_* totals the kernels add to
+VKRAY_CONST uint BINDING_COUNT = 15u;
 // The arrays that grow with the triangle count are reached by buffer device
 // address (SceneGlobals.addresses), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
@@ -60,6 +64,26 @@ VKRAY_CONST uint LIGHT_POINT = 0u;  ///< at position
 VKRAY_CONST uint LIGHT_SPHERE = 1u; ///< a point light with a radius: soft shadows
 VKRAY_CONST uint LIGHT_QUAD = 2u;   ///< position + (a - 1/2) edge_u + (b - 1/2) edge_v, a, b in [0, 1]
 VKRAY_CONST uint LIGHT_DISK = 3u;   ///< position + x edge_u + y edge_v, x^2 + y^2 <= 1
+
+/// What the path tracer's next-event estimation samples (EmitterData.info.x).
+VKRAY_CONST uint EMITTER_POINT = 0u;    ///< lights[info.y], a point light (intensity / d^2)
+VKRAY_CONST uint EMITTER_SHAPE = 1u;    ///< instance info.y, an emissive quad, disk or sphere
+VKRAY_CONST uint EMITTER_TRIANGLE = 2u; ///< triangle info.z of mesh instance info.y
+VKRAY_CONST uint EMITTER_NONE = 0xffffffffu;
+/// Kernel counters (BINDING_COUNTERS).
+VKRAY_CONST uint COUNTER_NONFINITE = 0u; ///< samples that came out NaN or infinite (dropped)
+VKRAY_CONST uint COUNTER_COUNT = 4u;
+/// RNG dimensions of path vertex k: block DIM_CAMERA_COUNT + k * DIM_PATH_BLOCK.
+VKRAY_CONST uint DIM_PATH_LIGHT = 0u;   ///< which light
+VKRAY_CONST uint DIM_PATH_LIGHT_U = 1u; ///< where on it (2)
+VKRAY_CONST uint DIM_PATH_LOBE = 3u;    ///< BSDF lobe
+VKRAY_CONST uint DIM_PATH_BSDF_U = 4u;  ///< BSDF direction (2)
+VKRAY_CONST uint DIM_PATH_ROULETTE = 6u;
+VKRAY_CONST uint DIM_PATH_BLOCK = 8u;
+/// Specialization constants of path.comp.
+VKRAY_CONST uint SPEC_NEE = 7u; ///< 1: next-event estimation (--nee / --no-nee)
+VKRAY_CONST uint SPEC_MIS = 8u; ///< 1: MIS between BSDF and light sampling (--mis / --no-mis)
+VKRAY_CONST uint SPEC_RR = 9u;  ///< 1: Russian roulette (--rr / --no-rr)
 
 /// An instance without motion (InstanceData.info.w).
 VKRAY_CONST uint MOTION_NONE = 0xffffffffu;
@@ -243,6 +267,14 @@ struct TriangleAttributes {
   vec4 uv;
 };
 
+/// One thing next-event estimation may pick, with probability in proportion
+/// to its power (an emissive triangle or shape: emission x area; a point
+/// light: 4 pi intensity).
+struct EmitterData {
+  uvec4 info; ///< x = EMITTER_*, y = instance (or light), z = triangle (EMITTER_TRIANGLE)
+  vec4 pick;  ///< x = probability of picking it, y = CDF up to and including it, z = world area
+};
+
 /// Everything per scene that is not an array.
 struct SceneGlobals {
   CameraData camera;
@@ -259,6 +291,8 @@ struct SceneGlobals {
   vec4 params;        ///< x = shadow ray epsilon, y = heatmap full scale in nodes,
                       ///< z = filter radius in pixels, w = Gaussian filter sigma
   vec4 shutter;       ///< x = open, y = close (equal: no motion blur)
+  uvec4 path;         ///< x = emitters, y = Russian roulette from this depth, z = 1 when an image environment is sampled
+  vec4 path_params;   ///< x = radiance clamp (0: none)
   uvec4 blas_triangles_addresses; ///< device addresses (lo, hi) of the BLAS nodes and triangles
   uvec4 attributes_address;       ///< xy = device address of the triangle attributes
 };

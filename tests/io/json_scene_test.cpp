@@ -489,7 +489,7 @@ const std::map<std::string, std::string> bad_scenes = {
     {"transform-end-singular.json",
      ": shapes[1].transform_end: the transform is singular (determinant 0)"},
     {"unknown-integrator.json",
-     R"(: render.integrator: unknown integrator "path" (expected one of: whitted, normals, heatmap, bounds))"},
+     R"(: render.integrator: unknown integrator "photon-mapping" (expected one of: whitted, path, normals, heatmap, bounds))"},
     {"unknown-key-nested.json",
      ": shapes[1].radiuss: unknown key (expected one of: type, material, transform, transform_end, "
      "velocity, center, radius)"},

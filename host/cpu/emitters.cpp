@@ -1,0 +1,120 @@
+// emitters.cpp — see emitters.h; the same steps as shaders/lib/emitters.glsl.
+#include "cpu/emitters.h"
+
+#include <cmath>
+
+#include "cpu/constants.h"
+#include "cpu/sampling.h"
+#include "cpu/transform.h"
+
+namespace vkray::cpu {
+
+namespace {
+
+glm::vec4 emitter_sphere(const InstanceData& inst, const ShapeData& s) {
+  glm::vec3 centre = transform_point(inst.object_to_world, glm::vec3(s.p0));
+  float scale = glm::length(glm::vec3(inst.object_to_world[0].x, inst.object_to_world[1].x,
+                                      inst.object_to_world[2].x));
+  return {centre, s.p0.w * scale};
+}
+
+} // namespace
+
+uint32_t pick_emitter(const SceneBuffers& scene, float u) {
+  uint32_t lo = 0, hi = scene.globals.path.x - 1;
+  for (uint32_t step = 0; step < 32 && lo < hi; ++step) {
+    uint32_t mid = (lo + hi) / 2;
+    if (u < scene.emitters[mid].pick.y) hi = mid;
+    else lo = mid + 1;
+  }
+  return lo;
+}
+
+glm::vec3 emitted(glm::vec3 emission, glm::vec3 n, glm::vec3 w) {
+  return glm::dot(n, w) > 0 ? emission : glm::vec3(0);
+}
+
+float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq) {
+  glm::vec3 d = p - q;
+  float d2 = glm::dot(d, d);
+  float cos_q = std::fabs(glm::dot(nq, d)) / std::sqrt(d2);
+  return cos_q > 0 ? pdf_area * d2 / cos_q : 0.0f;
+}
+
+EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
+  const EmitterData& e = scene.emitters[index];
+  EmitterSample s;
+  if (e.info.x == EMITTER_POINT) {
+    const LightData& light = scene.lights[e.info.y];
+    s.position = light.position;
+    glm::vec3 d = s.position - p;
+    s.radiance = glm::vec3(light.intensity) / glm::dot(d, d);
+    s.pdf = e.pick.x;
+    s.delta = true;
+    return s;
+  }
+  const InstanceData& inst = scene.instances[e.info.y];
+  const MaterialData& m = scene.materials[inst.info.z];
+  glm::vec3 local_p, local_n;
+  if (e.info.x == EMITTER_TRIANGLE) {
+    const TriangleData& tri = scene.triangles[e.info.z];
+    glm::vec2 b = sample_uniform_triangle(u);
+    glm::vec3 v0 = tri.v0, v1 = tri.v1, v2 = tri.v2;
+    local_p = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
+    local_n = glm::cross(v1 - v0, v2 - v0);
+  } else {
+    const ShapeData& shape = scene.shapes[inst.info.y];
+    if (shape.info.x == SHAPE_SPHERE) {
+      glm::vec4 sphere = emitter_sphere(inst, shape);
+      glm::vec3 to_centre = glm::vec3(sphere) - p;
+      float d2 = glm::dot(to_centre, to_centre);
+      float r2 = sphere.w * sphere.w;
+      if (d2 <= r2) return s;
+      float d = std::sqrt(d2);
+      float cos_max = std::sqrt(std::fmax(0.0f, 1.0f - r2 / d2));
+      glm::vec3 dir = to_world(sample_uniform_cone(u, cos_max), to_centre / d);
+      float b = glm::dot(dir, to_centre);
+      float t = b - std::sqrt(std::fmax(b * b - (d2 - r2), 0.0f));
+      s.position = p + t * dir;
+      s.normal = glm::normalize(s.position - glm::vec3(sphere));
+      s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);
+      s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
+      return s;
+    }
+    if (shape.info.x == SHAPE_QUAD) {
+      local_p = glm::vec3(shape.p0) + u.x * glm::vec3(shape.p1) + u.y * glm::vec3(shape.p2);
+      local_n = glm::cross(glm::vec3(shape.p1), glm::vec3(shape.p2));
+    } else {
+      float r_outer = shape.p0.x, r_inner = shape.p0.y;
+      float r = std::sqrt(r_inner * r_inner + u.x * (r_outer * r_outer - r_inner * r_inner));
+      float phi = two_pi * u.y;
+      local_p = {r * std::cos(phi), 0.0f, r * std::sin(phi)};
+      local_n = {0, 1, 0};
+    }
+  }
+  s.position = transform_point(inst.object_to_world, local_p);
+  s.normal = glm::normalize(transform_normal(inst.world_to_object, local_n));
+  s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position));
+  s.pdf = e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, s.position, s.normal);
+  return s;
+}
+
+float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec3 q,
+                  glm::vec3 nq) {
+  const EmitterData& e = scene.emitters[index];
+  if (e.info.x == EMITTER_SHAPE) {
+    const InstanceData& inst = scene.instances[e.info.y];
+    const ShapeData& shape = scene.shapes[inst.info.y];
+    if (shape.info.x == SHAPE_SPHERE) {
+      glm::vec4 sphere = emitter_sphere(inst, shape);
+      glm::vec3 to_centre = glm::vec3(sphere) - p;
+      float d2 = glm::dot(to_centre, to_centre);
+      float r2 = sphere.w * sphere.w;
+      if (d2 <= r2) return 0;
+      return e.pick.x * uniform_cone_pdf(std::sqrt(std::fmax(0.0f, 1.0f - r2 / d2)));
+    }
+  }
+  return e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, q, nq);
+}
+
+} // namespace vkray::cpu

@@ -1,0 +1,34 @@
+// emitters.h — C++ twin of shaders/lib/emitters.glsl: the point lights and
+// emissive shapes and triangles that next-event estimation samples.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "render/scene_buffers.h"
+
+namespace vkray::cpu {
+
+/// A point on an emitter seen from p.
+struct EmitterSample {
+  glm::vec3 position{0};
+  glm::vec3 normal{0};   ///< zero for a point light
+  glm::vec3 radiance{0}; ///< arriving at p before the BRDF
+  float pdf = 0;         ///< per steradian at p, the pick included; 0: no sample
+  bool delta = false;    ///< a point light
+};
+
+/// The emitter whose CDF interval holds u.
+uint32_t pick_emitter(const SceneBuffers& scene, float u);
+/// One-sided emission: `emission` when w leaves on n's side, else 0.
+glm::vec3 emitted(glm::vec3 emission, glm::vec3 n, glm::vec3 w);
+/// An area pdf at q (normal nq) per steradian at p; 0 when grazing.
+float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq);
+/// Samples emitter `index` from p with u in [0, 1)^2.
+EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u);
+/// The pdf per steradian at p of sample_emitter picking point q (normal nq) of emitter `index`.
+float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec3 q,
+                  glm::vec3 nq);
+
+} // namespace vkray::cpu

@@ -1,0 +1,144 @@
+// path.cpp — C++ twin of shaders/path.comp: unidirectional path tracing
+// (Kajiya 1986) with next-event estimation, MIS by the power heuristic
+// (Veach 1997) and Russian roulette (Arvo and Kirk 1990), step for step as
+// the kernel does it.
+#include <cmath>
+
+#include "cpu/background.h"
+#include "cpu/emitters.h"
+#include "cpu/integrators.h"
+#include "cpu/material_textures.h"
+#include "cpu/path_material.h"
+#include "cpu/rng.h"
+#include "cpu/sampling.h"
+#include "cpu/surface.h"
+
+namespace vkray::cpu {
+
+namespace {
+
+uint32_t path_dimension(uint32_t depth, uint32_t offset) {
+  return DIM_CAMERA_COUNT + depth * DIM_PATH_BLOCK + offset;
+}
+
+bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
+
+uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
+  uint32_t first = scene.instance_emitters[hit.instance];
+  if (first == EMITTER_NONE) return first;
+  const InstanceData& inst = scene.instances[hit.instance];
+  if (inst.info.x == INSTANCE_MESH) return first + (hit.primitive - scene.meshes[inst.info.y].info.y);
+  return first;
+}
+
+} // namespace
+
+float power_heuristic(float a, float b) {
+  float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0f;
+}
+
+glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point,
+               uint32_t pixel_index, uint32_t sample_index) {
+  const SceneBuffers& scene = kernel.scene;
+  const SceneGlobals& g = scene.globals;
+  TraversalOptions traversal = kernel.traversal();
+  const KernelOptions& o = kernel.options;
+  uint32_t seed = g.image.w;
+  uint32_t max_depth = g.settings.y;
+  float epsilon = g.params.x;
+  glm::vec3 radiance(0), beta(1);
+  bool specular = true;
+  float previous_pdf = 0;
+  glm::vec3 previous_point = camera_ray.origin;
+  Ray ray = camera_ray;
+  for (uint32_t depth = 0; depth < max_depth; ++depth) {
+    Hit hit;
+    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit)) {
+      radiance += beta * background(scene, ray.direction, film_point);
+      break;
+    }
+    SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
+    MaterialData m = scene.materials[s.material];
+
+    // emission reached by this ray, weighted against having sampled it by NEE
+    glm::vec3 le = emitted(glm::vec3(m.emission), s.normal, -ray.direction);
+    if (positive(le)) {
+      float w = 1;
+      uint32_t e = hit_emitter(scene, hit);
+      if (!specular && o.nee && e != EMITTER_NONE) {
+        w = o.mis ? power_heuristic(previous_pdf,
+                                    emitter_pdf(scene, e, previous_point, s.position, s.normal))
+                  : 0.0f;
+      }
+      radiance += beta * le * w;
+    }
+    if (depth + 1 >= max_depth) break;
+
+    face_forward(s, ray.direction);
+    apply_textures(scene, m, s);
+    Bsdf bsdf = make_bsdf(m);
+    glm::vec3 n = s.shading_normal;
+    glm::vec3 t, b;
+    make_frame(n, t, b);
+    glm::vec3 wo_world = -ray.direction;
+    glm::vec3 wo(glm::dot(wo_world, t), glm::dot(wo_world, b), glm::dot(wo_world, n));
+
+    // next-event estimation: one emitter, one point on it
+    if (o.nee && g.path.x > 0 && !bsdf_is_delta(bsdf)) {
+      float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
+      glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
+                  rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1), seed));
+      uint32_t e = pick_emitter(scene, u_pick);
+      EmitterSample es = sample_emitter(scene, e, s.position, u);
+      if (es.pdf > 0 && positive(es.radiance)) {
+        glm::vec3 to_light = es.position - s.position;
+        float distance = glm::length(to_light);
+        glm::vec3 wi_world = to_light / distance;
+        glm::vec3 wi(glm::dot(wi_world, t), glm::dot(wi_world, b), glm::dot(wi_world, n));
+        glm::vec3 f = bsdf_eval(bsdf, wo, wi) * std::fabs(wi.z);
+        float side = glm::dot(wi_world, s.normal) >= 0 ? 1.0f : -1.0f;
+        if (positive(f)) {
+          glm::vec3 origin = s.position + side * epsilon * s.normal;
+          glm::vec3 to_point = es.position - origin;
+          float length_to_point = glm::length(to_point);
+          Ray shadow{origin, to_point / length_to_point, ray.time};
+          if (!occluded(scene, traversal, shadow, 0.0f, length_to_point * (1.0f - 1e-4f))) {
+            float w = es.delta || !o.mis ? 1.0f : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
+            radiance += beta * f * es.radiance * (w / es.pdf);
+          }
+        }
+      }
+    }
+
+    // continue along a BSDF sample
+    float u_lobe = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LOBE), seed);
+    glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U), seed),
+                rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U + 1), seed));
+    BsdfSample bs = bsdf_sample(bsdf, wo, u_lobe, u);
+    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0))) break;
+    beta *= bs.weight;
+    specular = bs.delta;
+    previous_pdf = bs.pdf;
+    previous_point = s.position;
+    glm::vec3 wi_world = bs.wi.x * t + bs.wi.y * b + bs.wi.z * n;
+    float side = glm::dot(wi_world, s.normal) >= 0 ? 1.0f : -1.0f;
+    ray = Ray{s.position + side * epsilon * s.normal, wi_world, ray.time};
+
+    // Russian roulette
+    if (o.rr && depth + 1 >= g.path.y) {
+      float q = std::fmax(0.05f, 1.0f - std::fmax(beta.x, std::fmax(beta.y, beta.z)));
+      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
+      beta /= 1.0f - q;
+    }
+  }
+
+  if (g.path_params.x > 0) radiance = glm::min(radiance, glm::vec3(g.path_params.x));
+  if (!std::isfinite(radiance.x) || !std::isfinite(radiance.y) || !std::isfinite(radiance.z)) {
+    if (kernel.nonfinite) kernel.nonfinite->fetch_add(1);
+    radiance = glm::vec3(0);
+  }
+  return radiance;
+}
+
+} // namespace vkray::cpu

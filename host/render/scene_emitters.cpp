@@ -1,0 +1,98 @@
+// scene_emitters.cpp — see scene_emitters.h.
+#include "render/scene_emitters.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+
+namespace vkray {
+
+namespace {
+
+float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+glm::vec3 linear_part(const vec4 rows[3], glm::vec3 v) {
+  return {glm::dot(glm::vec3(rows[0]), v), glm::dot(glm::vec3(rows[1]), v),
+          glm::dot(glm::vec3(rows[2]), v)};
+}
+
+} // namespace
+
+void compile_emitters(const Scene& scene, SceneBuffers& out) {
+  std::vector<EmitterData> emitters;
+  std::vector<float> power;
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    if (l.type == LightType::quad || l.type == LightType::disk)
+      throw InputError("lights[" + std::to_string(i) +
+                       "]: the path tracer takes area lights as emissive shapes (a quad or disk "
+                       "with an \"emission\" material), not as square, rectangle or disk lights");
+    emitters.push_back({uvec4(EMITTER_POINT, uint32_t(i), 0, 0), vec4(0)});
+    power.push_back(4 * float(M_PI) * luminance(l.intensity));
+  }
+  out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
+  for (size_t i = 0; i < out.instances.size(); ++i) {
+    const InstanceData& inst = out.instances[i];
+    glm::vec3 emission = out.materials.at(inst.info.z).emission;
+    float radiance = luminance(emission);
+    if (!(radiance > 0) || inst.info.w != MOTION_NONE) continue;
+    auto add = [&](uint32_t kind, uint32_t triangle, float area) {
+      if (!(area > 0)) return;
+      if (out.instance_emitters[i] == EMITTER_NONE) out.instance_emitters[i] = uint32_t(emitters.size());
+      emitters.push_back({uvec4(kind, uint32_t(i), triangle, 0), vec4(0, 0, area, 0)});
+      power.push_back(float(M_PI) * radiance * area);
+    };
+    if (inst.info.x == INSTANCE_MESH) {
+      const MeshData& mesh = out.meshes[inst.info.y];
+      for (uint32_t k = mesh.info.y; k < mesh.info.y + mesh.info.z; ++k) {
+        const TriangleData& t = out.triangles[k];
+        glm::vec3 e1 = linear_part(inst.object_to_world, glm::vec3(t.v1 - t.v0));
+        glm::vec3 e2 = linear_part(inst.object_to_world, glm::vec3(t.v2 - t.v0));
+        // every triangle of the mesh gets an entry, so that hit_emitter's
+        // offset from the first one holds; degenerate ones with probability 0
+        float area = 0.5f * glm::length(glm::cross(e1, e2));
+        if (out.instance_emitters[i] == EMITTER_NONE) out.instance_emitters[i] = uint32_t(emitters.size());
+        emitters.push_back({uvec4(EMITTER_TRIANGLE, uint32_t(i), k, 0), vec4(0, 0, area, 0)});
+        power.push_back(float(M_PI) * radiance * area);
+      }
+      continue;
+    }
+    const ShapeData& s = out.shapes[inst.info.y];
+    if (s.info.x == SHAPE_QUAD) {
+      add(EMITTER_SHAPE, 0, glm::length(glm::cross(linear_part(inst.object_to_world, s.p1),
+                                                    linear_part(inst.object_to_world, s.p2))));
+    } else if (s.info.x == SHAPE_DISK) {
+      glm::vec3 ex = linear_part(inst.object_to_world, {1, 0, 0});
+      glm::vec3 ez = linear_part(inst.object_to_world, {0, 0, 1});
+      float ring = float(M_PI) * (s.p0.x * s.p0.x - s.p0.y * s.p0.y);
+      add(EMITTER_SHAPE, 0, ring * glm::length(glm::cross(ex, ez)));
+    } else if (s.info.x == SHAPE_SPHERE) {
+      float sx = glm::length(linear_part(inst.object_to_world, {1, 0, 0}));
+      float sy = glm::length(linear_part(inst.object_to_world, {0, 1, 0}));
+      float sz = glm::length(linear_part(inst.object_to_world, {0, 0, 1}));
+      if (std::fabs(sx - sy) > 1e-4f * sx || std::fabs(sx - sz) > 1e-4f * sx)
+        throw InputError("an emissive sphere must be scaled uniformly for the path tracer to "
+                         "sample it (scale " + std::to_string(sx) + ", " + std::to_string(sy) +
+                         ", " + std::to_string(sz) + ")");
+      float r = s.p0.w * sx;
+      add(EMITTER_SHAPE, 0, 4 * float(M_PI) * r * r);
+    }
+  }
+  double total = 0;
+  for (float p : power) total += p;
+  double running = 0;
+  for (size_t k = 0; k < emitters.size(); ++k) {
+    running += power[k];
+    emitters[k].pick.x = total > 0 ? float(power[k] / total) : 0.0f;
+    emitters[k].pick.y = total > 0 ? float(running / total) : 0.0f;
+  }
+  if (!emitters.empty()) emitters.back().pick.y = 1.0f;
+  // a table with no power samples nothing
+  if (!(total > 0)) emitters.clear();
+  if (emitters.empty()) out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
+  out.emitters = std::move(emitters);
+  out.globals.path.x = uint32_t(out.emitters.size());
+}
+
+} // namespace vkray

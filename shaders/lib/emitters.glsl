@@ -1,0 +1,149 @@
+// emitters.glsl — what the path tracer's next-event estimation samples:
+// point lights, and emissive quads, disks, spheres and mesh triangles, each
+// picked with probability in proportion to its power (the host's CDF in
+// EmitterData.pick). Area emitters are sampled uniformly by area (quads,
+// disks, triangles: Heitz 2019's square-to-triangle map) and spheres by the
+// cone they subtend (pbrt-v4 SphereShape::Sample, Shirley et al. 1996);
+// pdfs are per steradian at the shading point. Emission is one-sided, on
+// the side the geometric normal points to. C++ twin: host/cpu/emitters.cpp.
+#ifndef VKRAY_LIB_EMITTERS_GLSL
+#define VKRAY_LIB_EMITTERS_GLSL
+
+#include "lib/sampling.glsl"
+#include "lib/scene_bindings.glsl"
+#include "lib/transform.glsl"
+
+layout(std430, set = 0, binding = BINDING_EMITTERS) readonly buffer EmitterBuffer {
+  EmitterData emitters[];
+};
+layout(std430, set = 0, binding = BINDING_INSTANCE_EMITTERS) readonly buffer InstanceEmitterBuffer {
+  uint instance_emitters[];
+};
+
+/// A point on an emitter seen from p.
+struct EmitterSample {
+  vec3 position;
+  vec3 normal;    ///< the emitter's geometric normal there (zero for a point light)
+  vec3 radiance;  ///< what arrives at p before the BRDF (emitted radiance, or I / d^2)
+  float pdf;      ///< per steradian at p, the pick included; 0: no sample
+  bool delta;     ///< a point light: no MIS
+};
+
+/// The emitter whose CDF interval holds u (binary search, fixed steps).
+uint pick_emitter(float u) {
+  uint lo = 0u, hi = globals.path.x - 1u;
+  for (uint step = 0u; step < 32u && lo < hi; ++step) {
+    uint mid = (lo + hi) / 2u;
+    if (u < emitters[mid].pick.y) hi = mid;
+    else lo = mid + 1u;
+  }
+  return lo;
+}
+
+/// The radiance an emissive material sends from a point with geometric
+/// normal n towards direction w (unit, away from it): one-sided.
+vec3 emitted(vec3 emission, vec3 n, vec3 w) {
+  return dot(n, w) > 0.0 ? emission : vec3(0.0);
+}
+
+/// Converts an area pdf at q (normal nq) to solid angle at p; 0 when grazing.
+float area_to_solid_angle(float pdf_area, vec3 p, vec3 q, vec3 nq) {
+  vec3 d = p - q;
+  float d2 = dot(d, d);
+  float cos_q = abs(dot(nq, d)) / sqrt(d2);
+  return cos_q > 0.0 ? pdf_area * d2 / cos_q : 0.0;
+}
+
+/// Sphere emitter i in world space: centre, radius (uniformly scaled only).
+vec4 emitter_sphere(InstanceData inst, ShapeData s) {
+  vec3 centre = transform_point(inst.object_to_world[0], inst.object_to_world[1],
+                                inst.object_to_world[2], s.p0.xyz);
+  float scale = length(vec3(inst.object_to_world[0].x, inst.object_to_world[1].x,
+                            inst.object_to_world[2].x));
+  return vec4(centre, s.p0.w * scale);
+}
+
+/// Samples emitter `index` from p with u in [0, 1)^2.
+EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
+  EmitterData e = emitters[index];
+  EmitterSample s;
+  s.delta = false;
+  s.pdf = 0.0;
+  s.normal = vec3(0.0);
+  s.radiance = vec3(0.0);
+  if (e.info.x == EMITTER_POINT) {
+    LightData light = lights[e.info.y];
+    s.position = light.position.xyz;
+    vec3 d = s.position - p;
+    s.radiance = light.intensity.rgb / dot(d, d);
+    s.pdf = e.pick.x;
+    s.delta = true;
+    return s;
+  }
+  InstanceData inst = instances[e.info.y];
+  MaterialData m = materials[inst.info.z];
+  vec3 local_p, local_n;
+  if (e.info.x == EMITTER_TRIANGLE) {
+    TriangleData tri = load_triangle(e.info.z);
+    vec2 b = sample_uniform_triangle(u);
+    local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
+    local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
+  } else {
+    ShapeData shape = shapes[inst.info.y];
+    if (shape.info.x == SHAPE_SPHERE) {
+      vec4 sphere = emitter_sphere(inst, shape);
+      vec3 to_centre = sphere.xyz - p;
+      float d2 = dot(to_centre, to_centre);
+      float r2 = sphere.w * sphere.w;
+      if (d2 <= r2) return s; // inside: BSDF sampling alone
+      float d = sqrt(d2);
+      float cos_max = sqrt(max(0.0, 1.0 - r2 / d2));
+      vec3 dir = to_world(sample_uniform_cone(u, cos_max), to_centre / d);
+      float b = dot(dir, to_centre);
+      float t = b - sqrt(max(b * b - (d2 - r2), 0.0));
+      s.position = p + t * dir;
+      s.normal = normalize(s.position - sphere.xyz);
+      s.radiance = emitted(m.emission.rgb, s.normal, -dir);
+      s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
+      return s;
+    }
+    if (shape.info.x == SHAPE_QUAD) {
+      local_p = shape.p0.xyz + u.x * shape.p1.xyz + u.y * shape.p2.xyz;
+      local_n = cross(shape.p1.xyz, shape.p2.xyz);
+    } else { // SHAPE_DISK: uniform in the annulus, plane y = 0
+      float r_outer = shape.p0.x, r_inner = shape.p0.y;
+      float r = sqrt(r_inner * r_inner + u.x * (r_outer * r_outer - r_inner * r_inner));
+      float phi = TWO_PI * u.y;
+      local_p = vec3(r * cos(phi), 0.0, r * sin(phi));
+      local_n = vec3(0.0, 1.0, 0.0);
+    }
+  }
+  s.position = transform_point(inst.object_to_world[0], inst.object_to_world[1],
+                               inst.object_to_world[2], local_p);
+  s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
+                                        inst.world_to_object[2], local_n));
+  s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position));
+  s.pdf = e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, s.position, s.normal);
+  return s;
+}
+
+/// The pdf per steradian at p with which sample_emitter would have picked
+/// the point q (normal nq) of emitter `index`: for MIS when a BSDF ray hits it.
+float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
+  EmitterData e = emitters[index];
+  if (e.info.x == EMITTER_SHAPE) {
+    InstanceData inst = instances[e.info.y];
+    ShapeData shape = shapes[inst.info.y];
+    if (shape.info.x == SHAPE_SPHERE) {
+      vec4 sphere = emitter_sphere(inst, shape);
+      vec3 to_centre = sphere.xyz - p;
+      float d2 = dot(to_centre, to_centre);
+      float r2 = sphere.w * sphere.w;
+      if (d2 <= r2) return 0.0;
+      return e.pick.x * uniform_cone_pdf(sqrt(max(0.0, 1.0 - r2 / d2)));
+    }
+  }
+  return e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, q, nq);
+}
+
+#endif

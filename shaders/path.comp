@@ -1,0 +1,160 @@
+// path.comp — unidirectional path tracing (Kajiya, "The Rendering
+// Equation", SIGGRAPH 1986) in a loop: at each vertex next-event estimation
+// towards one emitter picked by power, and a BSDF-sampled continuation;
+// the two estimates of emitted light are combined by multiple importance
+// sampling with the power heuristic (Veach, "Robust Monte Carlo Methods for
+// Light Transport Simulation", 1997, ch. 9); Russian roulette on the
+// throughput from globals.path.y bounces on (Arvo and Kirk 1990). Samples
+// that come out NaN or infinite are dropped and counted. Each vertex k draws
+// from its own block of RNG dimensions (scene_layout.h DIM_PATH_*).
+// C++ twin: host/cpu/path.cpp.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_EXT_control_flow_attributes : require
+
+#include "shared/scene_layout.h"
+
+layout(constant_id = SPEC_NEE) const uint nee_enabled = 1u;
+layout(constant_id = SPEC_MIS) const uint mis_enabled = 1u;
+layout(constant_id = SPEC_RR) const uint rr_enabled = 1u;
+
+#include "lib/background.glsl"
+#include "lib/emitters.glsl"
+#include "lib/material_textures.glsl"
+#include "lib/path_material.glsl"
+#include "lib/rng.glsl"
+#include "lib/sampling.glsl"
+#include "lib/scene_intersect.glsl"
+#include "lib/surface.glsl"
+
+layout(std430, set = 0, binding = BINDING_COUNTERS) buffer CounterBuffer {
+  uint counters[];
+};
+
+/// Veach's power heuristic (beta = 2) for the strategy with pdf a against b.
+float power_heuristic(float a, float b) {
+  float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0.0 ? a2 / (a2 + b2) : 0.0;
+}
+
+/// Dimension `offset` of path vertex `depth`'s block.
+uint path_dimension(uint depth, uint offset) {
+  return DIM_CAMERA_COUNT + depth * DIM_PATH_BLOCK + offset;
+}
+
+bool positive(vec3 c) { return any(greaterThan(c, vec3(0.0))); }
+
+/// The emitter entry of the surface a ray hit, EMITTER_NONE if it is not one.
+uint hit_emitter(Hit hit) {
+  uint first = instance_emitters[hit.instance];
+  if (first == EMITTER_NONE) return first;
+  InstanceData inst = instances[hit.instance];
+  if (inst.info.x == INSTANCE_MESH) return first + (hit.primitive - meshes[inst.info.y].info.y);
+  return first;
+}
+
+vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
+  uint seed = globals.image.w;
+  uint max_depth = globals.settings.y;
+  float epsilon = globals.params.x;
+  vec3 radiance = vec3(0.0);
+  vec3 beta = vec3(1.0);
+  bool specular = true; // the camera ray counts as specular: emission seen directly is not MIS-weighted
+  float previous_pdf = 0.0;
+  vec3 previous_point = ray.origin;
+  for (uint depth = 0u; depth < max_depth; ++depth) {
+    Hit hit;
+    if (!intersect_scene(ray, 0.0, 1e30, hit)) {
+      radiance += beta * background(ray.direction, film_point);
+      break;
+    }
+    SurfaceHit s = surface_at(ray, hit);
+    MaterialData m = materials[s.material];
+
+    // emission reached by this ray, weighted against having sampled it by NEE
+    vec3 le = emitted(m.emission.rgb, s.normal, -ray.direction);
+    if (positive(le)) {
+      float w = 1.0;
+      uint e = hit_emitter(hit);
+      if (!specular && nee_enabled != 0u && e != EMITTER_NONE) {
+        w = mis_enabled != 0u
+                ? power_heuristic(previous_pdf, emitter_pdf(e, previous_point, s.position, s.normal))
+                : 0.0;
+      }
+      radiance += beta * le * w;
+    }
+    if (depth + 1u >= max_depth) break;
+
+    face_forward(s, ray.direction);
+    apply_textures(m, s);
+    Bsdf bsdf = make_bsdf(m);
+    vec3 n = s.shading_normal;
+    vec3 t, b;
+    make_frame(n, t, b);
+    vec3 wo_world = -ray.direction;
+    vec3 wo = vec3(dot(wo_world, t), dot(wo_world, b), dot(wo_world, n));
+
+    // next-event estimation: one emitter, one point on it
+    if (nee_enabled != 0u && globals.path.x > 0u && !bsdf_is_delta(bsdf)) {
+      float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
+      vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
+                    rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1u), seed));
+      uint e = pick_emitter(u_pick);
+      EmitterSample es = sample_emitter(e, s.position, u);
+      if (es.pdf > 0.0 && positive(es.radiance)) {
+        vec3 to_light = es.position - s.position;
+        float distance = length(to_light);
+        vec3 wi_world = to_light / distance;
+        vec3 wi = vec3(dot(wi_world, t), dot(wi_world, b), dot(wi_world, n));
+        vec3 f = bsdf_eval(bsdf, wo, wi) * abs(wi.z);
+        float side = dot(wi_world, s.normal) >= 0.0 ? 1.0 : -1.0;
+        if (positive(f)) {
+          // from the offset origin to the light point, stopping short of the
+          // emitter's own surface by a relative margin
+          vec3 origin = s.position + side * epsilon * s.normal;
+          vec3 to_point = es.position - origin;
+          float length_to_point = length(to_point);
+          Ray shadow = Ray(origin, to_point / length_to_point, ray.time);
+          if (!occluded(shadow, 0.0, length_to_point * (1.0 - 1e-4))) {
+            float w = es.delta || mis_enabled == 0u ? 1.0
+                                                    : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
+            radiance += beta * f * es.radiance * (w / es.pdf);
+          }
+        }
+      }
+    }
+
+    // continue along a BSDF sample
+    float u_lobe = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LOBE), seed);
+    vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U), seed),
+                  rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U + 1u), seed));
+    BsdfSample bs = bsdf_sample(bsdf, wo, u_lobe, u);
+    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0.0))) break;
+    beta *= bs.weight;
+    specular = bs.delta;
+    previous_pdf = bs.pdf;
+    previous_point = s.position;
+    vec3 wi_world = bs.wi.x * t + bs.wi.y * b + bs.wi.z * n;
+    float side = dot(wi_world, s.normal) >= 0.0 ? 1.0 : -1.0;
+    ray = Ray(s.position + side * epsilon * s.normal, wi_world, ray.time);
+
+    // Russian roulette
+    if (rr_enabled != 0u && depth + 1u >= globals.path.y) {
+      float q = max(0.05, 1.0 - max(beta.r, max(beta.g, beta.b)));
+      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
+      beta /= 1.0 - q;
+    }
+  }
+
+  // clamp, then drop what is not finite, counting it
+  if (globals.path_params.x > 0.0) radiance = min(radiance, vec3(globals.path_params.x));
+  if (any(isnan(radiance)) || any(isinf(radiance))) {
+    atomicAdd(counters[COUNTER_NONFINITE], 1u);
+    radiance = vec3(0.0);
+  }
+  return radiance;
+}
+
+#include "lib/sample_pixel.glsl"

@@ -1,0 +1,118 @@
+// path_analytic_test.cpp — the path tracer against values known in closed
+// form, on lavapipe and on the CPU reference:
+//  - furnace: a white Lambertian sphere in a uniform white environment has
+//    radiance 1 (every ray leaving a convex object escapes);
+//  - pbrt-v4's analytic scene: inside a unit sphere with Kd = 0.5 and a point
+//    light of intensity pi at its centre, radiance is 1 (direct 0.5, and the
+//    interreflections sum the geometric series 0.5 / (1 - 0.5));
+//  - an emissive quad seen directly has its radiance; with NEE and MIS the
+//    emission of the box's light comes out the same as without NEE (in expectation).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "app/make_renderer.h"
+#include "render/scene_buffers.h"
+
+using namespace vkray;
+
+namespace {
+
+Image render(const Scene& scene, const std::string& device, const KernelOptions& options = {}) {
+  SceneBuffers b = compile_scene(scene, scene.settings);
+  auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
+  renderer->render_samples(scene.settings.spp);
+  EXPECT_EQ(renderer->stats().validation_messages, 0u);
+  EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
+  return renderer->film().resolve();
+}
+
+double mean_red(const Image& image) {
+  double sum = 0;
+  for (const glm::vec4& p : image.pixels) sum += p.x;
+  return sum / double(image.pixels.size());
+}
+
+Scene sphere_scene(float kd) {
+  Scene s;
+  s.camera.fov_y_degrees = 20;
+  s.settings.integrator = Integrator::path;
+  s.settings.width = s.settings.height = 8;
+  s.settings.max_depth = 16;
+  Material white;
+  white.diffuse = glm::vec3(kd);
+  s.materials = {white};
+  Shape ball;
+  ball.center = {0, 0, 0};
+  ball.radius = 1;
+  ball.material = 0;
+  s.shapes = {ball};
+  return s;
+}
+
+class PathAnalytic : public ::testing::TestWithParam<std::string> {};
+
+} // namespace
+
+TEST_P(PathAnalytic, FurnaceWhiteSphereInWhiteEnvironmentIsOne) {
+  Scene s = sphere_scene(1.0f);
+  s.camera.position = {0, 0, 4};
+  s.background.color = glm::vec3(1);
+  s.settings.spp = 4;
+  Image image = render(s, GetParam());
+  for (const glm::vec4& p : image.pixels) EXPECT_NEAR(p.x, 1.0f, 1e-5f);
+}
+
+TEST_P(PathAnalytic, InsideADiffuseSphereWithAPointLightRadianceIsOne) {
+  Scene s = sphere_scene(0.5f);
+  s.camera.position = {0, 0, 0.5f};
+  s.camera.forward = {0, 0, -1};
+  s.lights = {{.position = {0, 0, 0}, .intensity = glm::vec3(float(M_PI))}};
+  s.settings.spp = 256;
+  KernelOptions no_rr;
+  no_rr.rr = false; // depth 16 truncates the series at 1 - 0.5^15: 3e-5 low
+  double mean = mean_red(render(s, GetParam(), no_rr));
+  EXPECT_NEAR(mean, 1.0, 0.01);
+  // Russian roulette keeps it unbiased
+  EXPECT_NEAR(mean_red(render(s, GetParam())), 1.0, 0.015);
+}
+
+TEST_P(PathAnalytic, EmissionSeenDirectlyAndThroughNeeAgree) {
+  // a diffuse floor under an emissive quad: NEE + MIS, and BSDF sampling alone,
+  // estimate the same image
+  Scene s;
+  s.camera.position = {0, 1.5f, 2.5f};
+  s.camera.forward = glm::normalize(glm::vec3(0, -0.6f, -1));
+  s.settings.integrator = Integrator::path;
+  s.settings.width = 16;
+  s.settings.height = 12;
+  s.settings.spp = 256;
+  s.settings.max_depth = 2;
+  Material grey;
+  grey.diffuse = glm::vec3(0.5f);
+  Material lamp;
+  lamp.diffuse = glm::vec3(0);
+  lamp.emission = glm::vec3(4);
+  s.materials = {grey, lamp};
+  Shape floor;
+  floor.type = ShapeType::quad;
+  floor.corner = {-2, 0, -2};
+  floor.edge_u = {0, 0, 4};
+  floor.edge_v = {4, 0, 0};
+  floor.material = 0;
+  Shape light;
+  light.type = ShapeType::quad;
+  light.corner = {-0.5f, 1, -0.5f};
+  light.edge_u = {1, 0, 0};
+  light.edge_v = {0, 0, 1}; // normal -y: facing the floor
+  light.material = 1;
+  s.shapes = {floor, light};
+  KernelOptions no_nee;
+  no_nee.nee = false;
+  double with_nee = mean_red(render(s, GetParam()));
+  double without = mean_red(render(s, GetParam(), no_nee));
+  EXPECT_GT(with_nee, 0.05);
+  EXPECT_NEAR(with_nee, without, 0.03 * with_nee);
+}
+
+INSTANTIATE_TEST_SUITE_P(Devices, PathAnalytic, ::testing::Values("lavapipe", "cpu"));
