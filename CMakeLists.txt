@@ -25,6 +25,7 @@ vkray_add_shader(primitives_test SOURCE tests/shaders/primitives_test.comp)
 vkray_add_shader(sampling_test SOURCE tests/shaders/sampling_test.comp)
 vkray_add_shader(motion_test SOURCE tests/shaders/motion_test.comp)
 vkray_add_shader(texture_test SOURCE tests/shaders/texture_test.comp)
+vkray_add_shader(environment_test SOURCE tests/shaders/environment_test.comp)
 vkray_add_shader(raycast_bench SOURCE bench/shaders/raycast.comp)
 vkray_embed_shaders(vkray_shaders)
 
