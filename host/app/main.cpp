@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/effect_options.h"
+#include "app/tonemap_options.h"
 #include "app/render_command.h"
 #include "core/error.h"
 
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "Render a scene to an image file");
   render->add_option("scene", r.scene, "Scene file (.json, see docs/scene-format.md)")->required();
   render->add_option("-o,--output", r.output,
-                     "Output image: .png, .jpg, .exr (linear float) or .ppm; default SCENE-NAME.png");
+                     "Output image: .png, .jpg, .exr (linear float radiance, never tone mapped) or\n.ppm; default SCENE-NAME.png");
   auto* width = render->add_option("--width", r.width, "Image width in pixels (default: the scene's)");
   auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
   auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
   render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
   app::add_effect_options(*render, r.effects);
+  app::add_tone_map_options(*render, r.tone_map);
 
   // vkray devices
   bool devices_json = false;

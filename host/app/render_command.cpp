@@ -16,6 +16,7 @@
 #include "core/image_io.h"
 #include "io/load_scene.h"
 #include "render/scene_buffers.h"
+#include "render/tonemap.h"
 
 namespace vkray::app {
 
@@ -55,7 +56,9 @@ int run_render(const RenderCommandOptions& o) {
   auto start = Clock::now();
   std::filesystem::path output =
       o.output.empty() ? default_output(o.scene) : std::filesystem::path(o.output);
-  image_format_for(output, o.ppm_ascii); // a bad extension fails before the render
+  // a bad extension or tone-mapping switch fails before the render
+  const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
+  const ToneMapSettings tone = tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
@@ -121,8 +124,20 @@ int run_render(const RenderCommandOptions& o) {
                  interrupted() ? "interrupted" : "time limit reached", done, settings.spp);
   }
 
+  // EXR gets the linear radiance; 8-bit formats the tone-mapped, encoded image
   Image image = renderer->film().resolve();
-  write_image(output, image, o.ppm_ascii);
+  if (linear_output) {
+    write_image(output, image, o.ppm_ascii);
+  } else {
+    if (tone.op == ToneMapOperator::reinhard) {
+      Image exposed = image;
+      for (glm::vec4& p : exposed.pixels) p *= std::exp2(tone.exposure_stops);
+      ReinhardStats r = reinhard_stats(exposed, tone.key, tone.burn_percent);
+      std::fprintf(stderr, "vkray: tone mapping: reinhard, log-average luminance %g, L_white %g\n",
+                   r.log_average, r.white);
+    }
+    write_display_image(output, tone_map(image, tone), o.ppm_ascii);
+  }
 
   RenderStats stats = renderer->stats();
   double msamples = render_s > 0 ? double(stats.samples) / render_s / 1e6 : 0;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/effect_options.h"
+#include "app/tonemap_options.h"
 
 namespace vkray::app {
 
@@ -26,6 +27,7 @@ struct RenderCommandOptions {
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
   EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
+  ToneMapOptions tone_map;  ///< --tonemap, --exposure, --key, --burn, --gamma
 };
 
 /// Runs the command; returns the exit status. Throws InputError for bad

@@ -46,6 +46,17 @@ const char* oiio_format_name(ImageFormat format) {
   return "";
 }
 
+/// One display-encoded channel as an 8-bit code value: clamped to [0, 1]
+/// (NaN to 0), rounded to nearest.
+uint8_t quantise8(float encoded) {
+  if (!(encoded > 0.0f))
+    return 0;
+  if (encoded >= 1.0f)
+    return 255;
+  const float code = std::round(encoded * 255.0f);
+  return uint8_t(std::clamp(code, 0.0f, 255.0f));
+}
+
 /// One channel of linear colour as an 8-bit sRGB code value: clamped to
 /// [0, 1] (NaN to 0), encoded, rounded to nearest.
 uint8_t to_srgb8(float linear) {
@@ -53,18 +64,17 @@ uint8_t to_srgb8(float linear) {
     return 0;
   if (linear >= 1.0f)
     return 255;
-  const float code = std::round(srgb_encode(linear) * 255.0f);
-  return uint8_t(std::clamp(code, 0.0f, 255.0f));
+  return quantise8(srgb_encode(linear));
 }
 
-/// The pixels as tightly packed 8-bit sRGB RGB, top row first.
-std::vector<uint8_t> srgb8_rgb(const Image& image) {
+/// The pixels as tightly packed 8-bit RGB, top row first: sRGB-encoded from
+/// linear, or quantised as they are when `encoded` is set.
+std::vector<uint8_t> rgb8(const Image& image, bool encoded) {
   std::vector<uint8_t> bytes(image.pixel_count() * 3);
   for (size_t i = 0; i < image.pixel_count(); ++i) {
     const glm::vec4& p = image.pixels[i];
-    bytes[3 * i + 0] = to_srgb8(p.x);
-    bytes[3 * i + 1] = to_srgb8(p.y);
-    bytes[3 * i + 2] = to_srgb8(p.z);
+    for (int c = 0; c < 3; ++c)
+      bytes[3 * i + size_t(c)] = encoded ? quantise8(p[c]) : to_srgb8(p[c]);
   }
   return bytes;
 }
@@ -97,7 +107,8 @@ std::string or_unknown(std::string message) {
 }
 
 /// Writes `image` to `tmp` in `format`. Returns "" on success, else the error.
-std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat format) {
+std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat format,
+                            bool encoded) {
   auto out = OIIO::ImageOutput::create(oiio_format_name(format));
   if (!out)
     return "no OpenImageIO writer for " + std::string(oiio_format_name(format)) + ": " +
@@ -126,7 +137,7 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
   if (is_exr) {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
   } else {
-    const std::vector<uint8_t> bytes = srgb8_rgb(image);
+    const std::vector<uint8_t> bytes = rgb8(image, encoded);
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
   if (!ok) {
@@ -159,7 +170,11 @@ ImageFormat image_format_for(const fs::path& path, bool ppm_ascii) {
                    "' (use .png, .jpg, .exr or .ppm)");
 }
 
-void write_image(const fs::path& path, const Image& image, bool ppm_ascii) {
+namespace {
+
+/// write_image and write_display_image: `encoded` says the pixels are
+/// display-encoded already.
+void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, bool encoded) {
   const ImageFormat format = image_format_for(path, ppm_ascii);
   const std::string what = "cannot write image " + quoted(path) + ": ";
   if (image.empty())
@@ -182,7 +197,7 @@ void write_image(const fs::path& path, const Image& image, bool ppm_ascii) {
   const fs::path tmp = temporary_path_for(path);
   std::string error;
   try {
-    error = write_with_oiio(tmp, image, format);
+    error = write_with_oiio(tmp, image, format, encoded);
     if (error.empty()) {
       fs::rename(tmp, path, ec);
       if (ec)
@@ -196,6 +211,19 @@ void write_image(const fs::path& path, const Image& image, bool ppm_ascii) {
     fs::remove(tmp, ec);
     throw RuntimeError(what + error);
   }
+}
+
+} // namespace
+
+void write_image(const fs::path& path, const Image& image, bool ppm_ascii) {
+  write_any_image(path, image, ppm_ascii, false);
+}
+
+void write_display_image(const fs::path& path, const Image& display, bool ppm_ascii) {
+  if (image_format_for(path, ppm_ascii) == ImageFormat::exr)
+    throw RuntimeError("cannot write image " + quoted(path) +
+                       ": EXR holds linear radiance, not display-encoded pixels (use write_image)");
+  write_any_image(path, display, ppm_ascii, true);
 }
 
 Image read_image(const fs::path& path) {

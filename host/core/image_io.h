@@ -38,6 +38,15 @@ ImageFormat image_format_for(const std::filesystem::path& path, bool ppm_ascii =
 /// after removing the temporary file.
 void write_image(const std::filesystem::path& path, const Image& image, bool ppm_ascii = false);
 
+/// Writes display-encoded pixels (render/tonemap.h's tone_map) to an 8-bit
+/// format (PNG, JPEG, PPM): RGB clamped to [0, 1] (NaN to 0) and rounded to
+/// 8 bits, with no further encoding; alpha is dropped. Otherwise as
+/// write_image. tone_map's default (clamp, no exposure, sRGB) followed by
+/// this writes the same bytes as write_image of the linear image. Throws
+/// RuntimeError for an .exr path: EXR holds linear radiance (write_image).
+void write_display_image(const std::filesystem::path& path, const Image& display,
+                         bool ppm_ascii = false);
+
 /// Reads the image at `path` (any format OpenImageIO reads) into linear RGBA
 /// float. Integer-valued files (PNG, JPEG, PPM ...) are taken as sRGB and
 /// decoded, unless the file declares itself linear; float files (EXR) are

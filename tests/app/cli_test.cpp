@@ -223,3 +223,46 @@ TEST_F(Cli, ContradictoryEffectSwitchesExitTwo) {
     EXPECT_FALSE(fs::exists(dir_ / "x.png")) << args;
   }
 }
+
+TEST_F(Cli, EachToneMapOperatorRendersAndExrStaysLinear) {
+  CliRun help = run_vkray("render --help");
+  for (const char* option : {"--tonemap", "--exposure", "--key", "--burn", "--gamma"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  EXPECT_NE(help.out.find("EXR is always linear radiance"), std::string::npos);
+
+  const std::string base = "render " + scenes + "spheres.json --device cpu --width 40 --height 30 --spp 2 -o ";
+  std::vector<vkray::Image> images;
+  for (const char* args : {"", "--tonemap clamp", "--tonemap reinhard", "--tonemap reinhard --key 0.36 --burn 5",
+                           "--tonemap aces", "--exposure 1", "--gamma 2.2"}) {
+    fs::path out = dir_ / ("tonemap-" + std::to_string(images.size()) + ".png");
+    CliRun run = run_vkray(base + out.string() + " " + args);
+    ASSERT_EQ(run.status, 0) << args << ": " << run.err;
+    images.push_back(vkray::read_image(out));
+    if (std::string(args).find("reinhard") != std::string::npos) {
+      EXPECT_NE(run.err.find("log-average luminance"), std::string::npos) << run.err;
+    }
+  }
+  EXPECT_EQ(differing_pixels(images[0], images[1]), 0u) << "clamp is the default";
+  for (size_t i = 2; i < images.size(); ++i)
+    EXPECT_GT(differing_pixels(images[0], images[i]), images[0].pixels.size() / 10) << i;
+
+  // the EXR is the linear radiance whatever the tone-mapping switches say
+  vkray::Image plain = render_small(dir_, "spheres.json", "");
+  vkray::Image mapped = render_small(dir_, "spheres.json", "--tonemap reinhard --exposure 2 --burn 10 --gamma 1.8");
+  ASSERT_EQ(plain.pixels.size(), mapped.pixels.size());
+  EXPECT_TRUE(plain.pixels == mapped.pixels);
+}
+
+TEST_F(Cli, BadToneMapSwitchesExitTwo) {
+  for (const char* args : {"--tonemap reinhard --burn 150", "--tonemap reinhard --burn -1", "--tonemap filmic",
+                           "--tonemap reinhard --key 0", "--gamma 0", "--tonemap aces --key 0.3",
+                           "--burn 10"}) {
+    CliRun run = run_vkray("render " + scenes + "spheres.json --device cpu -o " + (dir_ / "x.png").string() +
+                           " " + args);
+    EXPECT_EQ(run.status, 2) << args << ": " << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x.png")) << args;
+  }
+  CliRun burn = run_vkray("render " + scenes + "spheres.json --device cpu --tonemap reinhard --burn 150 -o " +
+                          (dir_ / "x.png").string());
+  EXPECT_NE(burn.err.find("--burn"), std::string::npos) << burn.err;
+}
