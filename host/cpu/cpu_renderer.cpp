@@ -38,8 +38,8 @@ void CpuRenderer::render_samples(uint32_t count) {
   auto work = [&] {
     for (uint32_t y; (y = next_row.fetch_add(1)) < film_.height;) {
       for (uint32_t x = 0; x < film_.width; ++x) {
-        film_.sums[size_t(y) * film_.width + x] +=
-            sample_pixel(kernel, integrate, {x, y}, first, count);
+        glm::vec4& sum = film_.sums[size_t(y) * film_.width + x];
+        sum = sample_pixel(kernel, integrate, {x, y}, first, count, sum);
       }
     }
   };

@@ -43,12 +43,12 @@ float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t samp
 }
 
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
-                       uint32_t first, uint32_t count) {
+                       uint32_t first, uint32_t count, const glm::vec4& film_sum) {
   const SceneBuffers& scene = kernel.scene;
   const CameraData& camera = scene.globals.camera;
   uint32_t pixel_index = pixel.y * scene.globals.image.x + pixel.x;
   float focus = camera.lens.y; // autofocus was resolved on the host (resolve_autofocus)
-  glm::vec3 sum(0);
+  glm::vec3 sum(film_sum);
   for (uint32_t k = 0; k < count; ++k) {
     uint32_t sample_index = first + k;
     glm::vec2 film_point = film_sample(scene, pixel, pixel_index, sample_index);
@@ -63,7 +63,7 @@ glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 p
                          time_sample(scene, pixel_index, sample_index));
     sum += integrate(kernel, ray, film_point, pixel_index, sample_index);
   }
-  return glm::vec4(sum, float(count));
+  return glm::vec4(sum, film_sum.w + float(count));
 }
 
 } // namespace vkray::cpu

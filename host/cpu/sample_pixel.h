@@ -19,8 +19,10 @@ glm::vec2 film_sample(const SceneBuffers& scene, glm::uvec2 pixel, uint32_t pixe
 /// The sample's time in the shutter interval.
 float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t sample_index);
 
-/// Sum of samples [first, first + count) of one pixel, and count in alpha.
+/// The pixel's film sum with samples [first, first + count) added, each onto
+/// the running sum in sample order (so batching never changes the float
+/// sums), and count added to alpha. As the GPU kernel's sample_pixel.glsl.
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
-                       uint32_t first, uint32_t count);
+                       uint32_t first, uint32_t count, const glm::vec4& film_sum);
 
 } // namespace vkray::cpu

@@ -60,8 +60,11 @@ void main() {
   CameraData camera = globals.camera;
   float focus = camera.lens.y; // autofocus was resolved on the host (cpu::resolve_autofocus)
 
-  // trace this invocation's samples
-  vec3 sum = vec3(0.0);
+  // trace this invocation's samples, adding each onto the pixel's running
+  // sum in sample order: N samples now and M later then give the same float
+  // sums, bit for bit, as N + M at once, however the samples are batched
+  vec4 film_sum = film[pixel_index];
+  vec3 sum = film_sum.rgb;
   for (uint k = 0u; k < push.samples.y; ++k) {
     uint sample_index = push.samples.x + k;
     vec2 film_point = film_sample(pixel, pixel_index, sample_index);
@@ -75,7 +78,7 @@ void main() {
     Ray ray = camera_ray(camera, film_point, lens, focus, time_sample(pixel_index, sample_index));
     sum += integrate(ray, film_point, pixel_index, sample_index);
   }
-  film[pixel_index] += vec4(sum, float(push.samples.y));
+  film[pixel_index] = vec4(sum, film_sum.a + float(push.samples.y));
 }
 
 #endif

@@ -1,0 +1,102 @@
+// progressive_test.cpp — the film is progressive: N samples now and M more
+// later give the same image, bit for bit, as N + M at once, on lavapipe and
+// on the CPU reference. Samples are numbered on from the last call, and each
+// one is added onto the pixel's running sum in sample order, so the float
+// additions are the same however the samples are batched.
+#include <gtest/gtest.h>
+
+#include "app/make_renderer.h"
+#include "render/scene_buffers.h"
+
+using namespace vkray;
+
+namespace {
+
+/// A glossy and a diffuse sphere on a floor under a disk light: jittered
+/// anti-aliasing, soft shadows and glossy rays all draw random numbers.
+Scene progressive_scene(uint32_t spp) {
+  Scene s;
+  s.camera.position = {0, 1.5f, 5};
+  s.camera.forward = glm::normalize(glm::vec3(0, -0.3f, -1));
+  s.settings.width = 24;
+  s.settings.height = 16;
+  s.settings.spp = spp;
+  s.settings.aa = AaMode::jitter;
+  s.settings.light_samples = 2;
+  s.background.color = {0.2f, 0.3f, 0.5f};
+  Material red;
+  red.diffuse = {0.8f, 0.2f, 0.1f};
+  red.specular = glm::vec3(0.5f);
+  Material glossy;
+  glossy.diffuse = glm::vec3(0.3f);
+  glossy.reflectivity = glm::vec3(0.6f);
+  glossy.glossiness = 50;
+  s.materials = {red, glossy};
+  Shape floor;
+  floor.type = ShapeType::quad;
+  floor.corner = {-5, 0, -5};
+  floor.edge_u = {0, 0, 10};
+  floor.edge_v = {10, 0, 0};
+  floor.material = 1;
+  Shape ball;
+  ball.center = {-0.8f, 0.7f, 0};
+  ball.radius = 0.7f;
+  ball.material = 0;
+  Shape mirror_ball = ball;
+  mirror_ball.center = {0.9f, 0.6f, -0.5f};
+  mirror_ball.radius = 0.6f;
+  mirror_ball.material = 1;
+  s.shapes = {floor, ball, mirror_ball};
+  Light disk;
+  disk.type = LightType::disk;
+  disk.position = {0, 4, 1};
+  disk.normal = {0, -1, 0};
+  disk.radius = 1;
+  disk.intensity = glm::vec3(8);
+  s.lights = {disk};
+  return s;
+}
+
+/// The film after rendering `batches` one after the other.
+Film render_in_batches(const std::string& device, const std::vector<uint32_t>& batches) {
+  uint32_t total = 0;
+  for (uint32_t n : batches) total += n;
+  Scene scene = progressive_scene(total);
+  SceneBuffers b = compile_scene(scene, scene.settings);
+  auto renderer = app::make_renderer(b, Integrator::whitted, {}, {device, true, false});
+  for (uint32_t n : batches) renderer->render_samples(n);
+  EXPECT_EQ(renderer->stats().validation_messages, 0u);
+  return renderer->film();
+}
+
+size_t differing_pixels(const Film& a, const Film& b) {
+  size_t n = 0;
+  for (size_t i = 0; i < a.sums.size(); ++i)
+    if (a.sums[i] != b.sums[i]) ++n;
+  return n;
+}
+
+class Progressive : public ::testing::TestWithParam<std::string> {};
+
+} // namespace
+
+TEST_P(Progressive, NThenMEqualsNPlusMAtOnce) {
+  Film at_once = render_in_batches(GetParam(), {8});
+  ASSERT_EQ(at_once.sums.size(), 24u * 16u);
+  EXPECT_EQ(at_once.min_samples(), 8u);
+  for (const std::vector<uint32_t>& batches :
+       {std::vector<uint32_t>{3, 5}, std::vector<uint32_t>{1, 7}, std::vector<uint32_t>{1, 1, 2, 4}}) {
+    Film split = render_in_batches(GetParam(), batches);
+    EXPECT_EQ(split.min_samples(), 8u);
+    EXPECT_EQ(differing_pixels(split, at_once), 0u) << batches.size() << " batches, first " << batches[0];
+  }
+  // and the samples do differ from one another: the image is not trivially the same
+  Film fewer = render_in_batches(GetParam(), {3});
+  Image a = at_once.resolve(), b = fewer.resolve();
+  size_t changed = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    if (glm::length(a.pixels[i] - b.pixels[i]) > 1e-4f) ++changed;
+  EXPECT_GT(changed, a.pixels.size() / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Devices, Progressive, ::testing::Values("lavapipe", "cpu"));
