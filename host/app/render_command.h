@@ -6,6 +6,7 @@
 
 #include "app/effect_options.h"
 #include "app/path_options.h"
+#include "app/tonemap_options.h"
 
 namespace vkray::app {
 
@@ -28,6 +29,7 @@ struct RenderCommandOptions {
   double time_limit_s = 0; ///< 0: none
   PathOptions path;         ///< --nee, --mis, --rr, --rr-depth, --clamp
   EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
+  ToneMapOptions tone_map;  ///< --tonemap, --exposure, --key, --burn, --gamma
 };
 
 /// Runs the command; returns the exit status. Throws InputError for bad
