@@ -23,6 +23,7 @@ vkray_add_shader(rng_test SOURCE tests/shaders/rng_test.comp
                  DEFINES RNG_TEST_GROUP_SIZE=${VKRAY_RNG_TEST_GROUP_SIZE})
 vkray_add_shader(primitives_test SOURCE tests/shaders/primitives_test.comp)
 vkray_add_shader(sampling_test SOURCE tests/shaders/sampling_test.comp)
+vkray_add_shader(bsdf_test SOURCE tests/shaders/bsdf_test.comp)
 vkray_add_shader(motion_test SOURCE tests/shaders/motion_test.comp)
 vkray_add_shader(texture_test SOURCE tests/shaders/texture_test.comp)
 vkray_add_shader(raycast_bench SOURCE bench/shaders/raycast.comp)

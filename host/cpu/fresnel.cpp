@@ -2,6 +2,7 @@
 // (Pharr, Jakob, Humphreys, PBR 4th ed. 9.3; Schlick 1994; pbrt-v3 FrConductor).
 #include "cpu/fresnel.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vkray::cpu {
@@ -23,6 +24,12 @@ float fresnel_schlick(float cos_i, float eta) {
   float c = eta >= 1.0f ? cos_i : std::sqrt(1.0f - sin2_t);
   float m = 1.0f - c;
   return r0 + (1.0f - r0) * m * m * m * m * m;
+}
+
+glm::vec3 fresnel_schlick_rgb(float cos_i, glm::vec3 f0) {
+  float m = std::clamp(1.0f - cos_i, 0.0f, 1.0f);
+  float m5 = m * m * m * m * m;
+  return f0 + (glm::vec3(1.0f) - f0) * m5;
 }
 
 glm::vec3 fresnel_conductor(float cos_i, glm::vec3 eta, glm::vec3 k) {

@@ -9,6 +9,8 @@ namespace vkray::cpu {
 float fresnel_dielectric(float cos_i, float eta);
 /// Schlick's approximation of fresnel_dielectric.
 float fresnel_schlick(float cos_i, float eta);
+/// Schlick's approximation from the reflectance f0 at normal incidence, per channel.
+glm::vec3 fresnel_schlick_rgb(float cos_i, glm::vec3 f0);
 /// Conductor reflectance for the complex index eta + i k, per channel.
 glm::vec3 fresnel_conductor(float cos_i, glm::vec3 eta, glm::vec3 k);
 /// Refraction with eta = n_incident / n_transmitted; false on total internal reflection.

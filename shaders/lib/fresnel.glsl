@@ -29,6 +29,15 @@ float fresnel_schlick(float cos_i, float eta) {
   return r0 + (1.0 - r0) * m * m * m * m * m;
 }
 
+/// Schlick's approximation from the reflectance f0 at normal incidence, per
+/// channel (Schlick 1994, eq. 15; glTF 2.0's metallic-roughness model):
+/// f0 + (1 - f0) (1 - cos_i)^5.
+vec3 fresnel_schlick_rgb(float cos_i, vec3 f0) {
+  float m = clamp(1.0 - cos_i, 0.0, 1.0);
+  float m5 = m * m * m * m * m;
+  return f0 + (vec3(1.0) - f0) * m5;
+}
+
 /// Unpolarized reflectance of a conductor with complex index eta + i k, per
 /// channel (the exact equations as in pbrt-v3's FrConductor).
 vec3 fresnel_conductor(float cos_i, vec3 eta, vec3 k) {
