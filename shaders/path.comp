@@ -87,7 +87,10 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
     }
     if (depth + 1u >= max_depth) break;
 
-    face_forward(s, ray.direction);
+    // reflection models are two-sided; dielectrics read the side from the
+    // outward frame (wo.z < 0: inside), so only they keep it
+    uint model = uint(m.ambient.w);
+    if (model != BSDF_DIELECTRIC && model != BSDF_ROUGH_DIELECTRIC) face_forward(s, ray.direction);
     apply_textures(m, s);
     Bsdf bsdf = make_bsdf(m);
     vec3 n = s.shading_normal;

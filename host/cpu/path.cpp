@@ -12,6 +12,7 @@
 #include "cpu/rng.h"
 #include "cpu/sampling.h"
 #include "cpu/surface.h"
+#include "shared/bsdf_layout.h"
 
 namespace vkray::cpu {
 
@@ -75,7 +76,9 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     }
     if (depth + 1 >= max_depth) break;
 
-    face_forward(s, ray.direction);
+    // reflection models are two-sided; dielectrics keep the outward frame
+    auto model = uint32_t(m.ambient.w);
+    if (model != BSDF_DIELECTRIC && model != BSDF_ROUGH_DIELECTRIC) face_forward(s, ray.direction);
     apply_textures(scene, m, s);
     Bsdf bsdf = make_bsdf(m);
     glm::vec3 n = s.shading_normal;

@@ -159,7 +159,8 @@ Material read_material(const std::string& name, const JsonReader& reader,
   reader.expect_keys({"type", "ambient", "diffuse", "specular", "shininess", "reflectivity",
                       "transparency", "ior", "absorption", "fresnel", "eta", "k", "glossiness",
                       "roughness", "diffuse_texture", "specular_texture", "emission_texture",
-                      "normal_map", "bump_map", "bump_scale", "emission"});
+                      "normal_map", "bump_map", "bump_scale", "emission", "bsdf", "metallic",
+                      "sigma"});
   Material material;
   material.name = name;
   if (auto type = reader.optional("type")) {
@@ -197,7 +198,25 @@ Material read_material(const std::string& name, const JsonReader& reader,
     float r = roughness->as_float();
     if (!(r >= 0 && r <= 1)) roughness->fail("must be in [0, 1], got " + format_number(r));
     material.glossiness = r > 0 ? std::max(2 / (r * r) - 2, 1e-3f) : 0;
+    material.roughness = r;
   }
+  if (auto bsdf = reader.optional("bsdf")) {
+    std::string name = bsdf->as_enum({"lambert", "glossy", "phong", "blinn_phong", "conductor",
+                                      "dielectric", "rough_dielectric", "metallic_roughness"});
+    static const std::pair<const char*, PathBsdf> models[] = {
+        {"lambert", PathBsdf::lambert},       {"glossy", PathBsdf::glossy},
+        {"phong", PathBsdf::phong},           {"blinn_phong", PathBsdf::blinn_phong},
+        {"conductor", PathBsdf::conductor},   {"dielectric", PathBsdf::dielectric},
+        {"rough_dielectric", PathBsdf::rough_dielectric},
+        {"metallic_roughness", PathBsdf::metallic_roughness}};
+    for (const auto& [n, model] : models)
+      if (name == n) material.bsdf = model;
+  }
+  for (auto [key, field] : {std::pair{"metallic", &material.metallic}, std::pair{"sigma", &material.sigma}})
+    if (auto value = reader.optional(key)) {
+      *field = value->as_float();
+      if (!(*field >= 0 && *field <= 1)) value->fail("must be in [0, 1], got " + format_number(*field));
+    }
   read_material_textures(reader, textures, material);
   return material;
 }

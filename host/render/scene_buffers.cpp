@@ -12,6 +12,7 @@
 #include "cpu/motion.h"
 #include "cpu/shape_bounds.h"
 #include "render/motion.h"
+#include "shared/bsdf_layout.h"
 #include "render/scene_emitters.h"
 #include "render/scene_textures.h"
 
@@ -85,15 +86,31 @@ MaterialData compile_material(const Material& m) {
               : m.type == MaterialType::conductor ? MATERIAL_CONDUCTOR
                                                   : MATERIAL_PHONG;
   uint fresnel = m.fresnel == FresnelMode::schlick ? FRESNEL_SCHLICK : FRESNEL_EXACT;
+  uint32_t bsdf = BSDF_LAMBERT;
+  switch (m.bsdf) {
+  case PathBsdf::automatic:
+    bsdf = m.type == MaterialType::dielectric
+               ? (m.roughness > 0 ? BSDF_ROUGH_DIELECTRIC : BSDF_DIELECTRIC)
+               : m.type == MaterialType::conductor ? BSDF_CONDUCTOR : BSDF_LAMBERT;
+    break;
+  case PathBsdf::lambert: bsdf = BSDF_LAMBERT; break;
+  case PathBsdf::glossy: bsdf = BSDF_GLOSSY; break;
+  case PathBsdf::phong: bsdf = BSDF_PHONG; break;
+  case PathBsdf::blinn_phong: bsdf = BSDF_BLINN_PHONG; break;
+  case PathBsdf::conductor: bsdf = BSDF_CONDUCTOR; break;
+  case PathBsdf::dielectric: bsdf = BSDF_DIELECTRIC; break;
+  case PathBsdf::rough_dielectric: bsdf = BSDF_ROUGH_DIELECTRIC; break;
+  case PathBsdf::metallic_roughness: bsdf = BSDF_METALLIC_ROUGHNESS; break;
+  }
   MaterialData d{};
-  d.ambient = v4(m.ambient);
-  d.diffuse = v4(m.diffuse);
+  d.ambient = v4(m.ambient, float(bsdf));
+  d.diffuse = v4(m.diffuse, m.roughness * m.roughness);
   d.specular = v4(m.specular, m.shininess);
   d.reflectivity = v4(m.reflectivity, float(type));
   d.transparency = v4(m.transparency, m.ior);
   d.absorption = v4(m.absorption, float(fresnel));
-  d.eta = v4(m.eta);
-  d.k = v4(m.k);
+  d.eta = v4(m.eta, m.metallic);
+  d.k = v4(m.k, m.sigma);
   d.emission = v4(m.emission, m.glossiness);
   d.textures = uvec4(texture_slot(m.diffuse_texture), texture_slot(m.specular_texture),
                      texture_slot(m.emission_texture), texture_slot(m.normal_texture));

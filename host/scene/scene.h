@@ -45,6 +45,13 @@ struct Camera {
 enum class MaterialType { phong, dielectric, conductor };
 enum class FresnelMode { exact, schlick };
 
+/// The path tracer's BSDF models (shaders/shared/bsdf_layout.h BSDF_*);
+/// automatic: Lambert for phong, the (rough) dielectric, the GGX conductor.
+enum class PathBsdf {
+  automatic, lambert, glossy, phong, blinn_phong, conductor, dielectric, rough_dielectric,
+  metallic_roughness
+};
+
 /// Whitted material: Blinn–Phong local shading plus mirror reflection and
 /// refraction, weighted by colours (phong) or by Fresnel (dielectric, conductor).
 struct Material {
@@ -72,6 +79,11 @@ struct Material {
   int32_t normal_texture = invalid_id;   ///< tangent-space normal map
   int32_t bump_texture = invalid_id;     ///< height map (its red channel)
   float bump_scale = 1;                  ///< height of the bump map's 1
+  // path tracer
+  PathBsdf bsdf = PathBsdf::automatic; ///< the BSDF model; automatic follows `type`
+  float roughness = 0;                 ///< microfacet roughness r (GGX alpha = r^2)
+  float metallic = 0;                  ///< metallic_roughness
+  float sigma = 0;                     ///< glossy: the probability of a mirror bounce
 };
 
 enum class LightType { point, sphere, quad, disk };

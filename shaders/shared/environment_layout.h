@@ -31,14 +31,14 @@
 #define VKRAY_SHARED_ENVIRONMENT_LAYOUT_H
 
 #include "glsl_cpp.h"
+#include "scene_layout.h"
 
 VKRAY_BEGIN_NAMESPACE
 
 // ---- Default binding (set 0) ---------------------------------------------------
 // shaders/lib/environment_bindings.glsl puts the buffer at the binding a kernel
-// #defines as ENV_DISTRIBUTION_BINDING, or at this one.
-
-VKRAY_CONST uint BINDING_ENV_DISTRIBUTION = 11u; ///< EnvironmentData, then float env_cdf[]
+// #defines as ENV_DISTRIBUTION_BINDING, or at BINDING_ENV_DISTRIBUTION of
+// scene_layout.h (11): an EnvironmentData header, then float env_cdf[].
 
 // ---- Limits --------------------------------------------------------------------
 

@@ -175,16 +175,18 @@ struct CameraData {
   vec4 lens;    ///< x = aperture radius (0: pinhole), y = focus distance (0: autofocus)
 };
 
-/// Blinn–Phong material of the Whitted integrator.
+/// A material: Blinn–Phong and the reflection and refraction weights of the
+/// Whitted integrator, and the path tracer's BSDF (its BSDF_* type in
+/// ambient.w, GGX alpha in diffuse.w, metallic in eta.w, glossy sigma in k.w).
 struct MaterialData {
-  vec4 ambient;      ///< rgb ambient reflectance (times the scene's ambient light)
-  vec4 diffuse;      ///< rgb kd
+  vec4 ambient;      ///< rgb ambient reflectance (times the scene's ambient light), w = BSDF_* type
+  vec4 diffuse;      ///< rgb kd (the path tracer's albedo or base colour), w = GGX alpha
   vec4 specular;     ///< rgb ks, w = shininess (Blinn–Phong exponent)
   vec4 reflectivity; ///< rgb mirror colour, w = MATERIAL_* type tag
   vec4 transparency; ///< rgb transmission colour, w = index of refraction
   vec4 absorption;   ///< rgb Beer absorption per unit length inside, w = FRESNEL_*
-  vec4 eta;          ///< conductor: rgb real part of the complex IOR
-  vec4 k;            ///< conductor: rgb imaginary part (extinction)
+  vec4 eta;          ///< conductor: rgb real part of the complex IOR, w = metallic
+  vec4 k;            ///< conductor: rgb imaginary part (extinction), w = glossy sigma
   vec4 emission;     ///< rgb emitted radiance, w = glossy exponent of the reflection lobe (0: mirror)
   uvec4 textures;    ///< textures of diffuse, specular, emission, normal map (TEXTURE_NONE: none)
   uvec4 bump;        ///< x = bump map texture, y = floatBitsToUint(bump height scale)
