@@ -580,13 +580,15 @@ TEST(JsonSceneBad, ReadmeListsEveryFile) {
 
 TEST(SceneNames, IntegratorRoundTrip) {
   for (Integrator integrator :
-       {Integrator::whitted, Integrator::normals, Integrator::heatmap, Integrator::bounds})
+       {Integrator::whitted, Integrator::path, Integrator::normals, Integrator::heatmap,
+        Integrator::bounds})
     EXPECT_EQ(integrator_from_name(integrator_name(integrator)), integrator);
   EXPECT_STREQ(integrator_name(Integrator::whitted), "whitted");
   EXPECT_STREQ(integrator_name(Integrator::normals), "normals");
   EXPECT_STREQ(integrator_name(Integrator::heatmap), "heatmap");
   EXPECT_STREQ(integrator_name(Integrator::bounds), "bounds");
-  EXPECT_EQ(integrator_from_name("path"), std::nullopt);
+  EXPECT_STREQ(integrator_name(Integrator::path), "path");
+  EXPECT_EQ(integrator_from_name("photon-mapping"), std::nullopt);
   EXPECT_EQ(integrator_from_name("Whitted"), std::nullopt);
 }
 
