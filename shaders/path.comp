@@ -22,6 +22,7 @@ layout(constant_id = SPEC_RR) const uint rr_enabled = 1u;
 
 #include "lib/background.glsl"
 #include "lib/emitters.glsl"
+#include "lib/environment.glsl"
 #include "lib/material_textures.glsl"
 #include "lib/path_material.glsl"
 #include "lib/rng.glsl"
@@ -55,8 +56,15 @@ uint hit_emitter(Hit hit) {
   return first;
 }
 
+/// The probability that NEE samples the environment rather than an emitter.
+float environment_probability() {
+  if (globals.path.z == 0u) return 0.0;
+  return globals.path.x > 0u ? 0.5 : 1.0;
+}
+
 vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
   uint seed = globals.image.w;
+  float p_env = environment_probability();
   uint max_depth = globals.settings.y;
   float epsilon = globals.params.x;
   vec3 radiance = vec3(0.0);
@@ -67,7 +75,11 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
   for (uint depth = 0u; depth < max_depth; ++depth) {
     Hit hit;
     if (!intersect_scene(ray, 0.0, 1e30, hit)) {
-      radiance += beta * background(ray.direction, film_point);
+      float w = 1.0;
+      if (!specular && nee_enabled != 0u && p_env > 0.0)
+        w = mis_enabled != 0u ? power_heuristic(previous_pdf, p_env * environment_pdf(ray.direction))
+                              : 0.0;
+      radiance += beta * background(ray.direction, film_point) * w;
       break;
     }
     SurfaceHit s = surface_at(ray, hit);
@@ -80,7 +92,8 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
       uint e = hit_emitter(hit);
       if (!specular && nee_enabled != 0u && e != EMITTER_NONE) {
         w = mis_enabled != 0u
-                ? power_heuristic(previous_pdf, emitter_pdf(e, previous_point, s.position, s.normal))
+                ? power_heuristic(previous_pdf, (1.0 - p_env) *
+                                                    emitter_pdf(e, previous_point, s.position, s.normal))
                 : 0.0;
       }
       radiance += beta * le * w;
@@ -99,13 +112,24 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
     vec3 wo_world = -ray.direction;
     vec3 wo = vec3(dot(wo_world, t), dot(wo_world, b), dot(wo_world, n));
 
-    // next-event estimation: one emitter, one point on it
-    if (nee_enabled != 0u && globals.path.x > 0u && !bsdf_is_delta(bsdf)) {
+    // next-event estimation: the environment (its importance-sampled
+    // distribution) or one emitter and one point on it
+    if (nee_enabled != 0u && (globals.path.x > 0u || p_env > 0.0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
                     rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1u), seed));
-      uint e = pick_emitter(u_pick);
-      EmitterSample es = sample_emitter(e, s.position, u);
+      EmitterSample es;
+      if (u_pick < p_env) {
+        EnvironmentSample env = sample_environment(u);
+        es.position = s.position + 1e18 * env.direction; // far, yet |d|^2 fits a float
+        es.normal = vec3(0.0);
+        es.radiance = env.pdf > 0.0 ? background(env.direction, film_point) : vec3(0.0);
+        es.pdf = p_env * env.pdf;
+        es.delta = false;
+      } else {
+        es = sample_emitter(pick_emitter((u_pick - p_env) / (1.0 - p_env)), s.position, u);
+        es.pdf *= 1.0 - p_env;
+      }
       if (es.pdf > 0.0 && positive(es.radiance)) {
         vec3 to_light = es.position - s.position;
         float distance = length(to_light);

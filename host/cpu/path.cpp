@@ -6,6 +6,7 @@
 
 #include "cpu/background.h"
 #include "cpu/emitters.h"
+#include "cpu/environment.h"
 #include "cpu/integrators.h"
 #include "cpu/material_textures.h"
 #include "cpu/path_material.h"
@@ -32,6 +33,11 @@ uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   return first;
 }
 
+float environment_probability(const SceneGlobals& g) {
+  if (g.path.z == 0) return 0;
+  return g.path.x > 0 ? 0.5f : 1.0f;
+}
+
 } // namespace
 
 float power_heuristic(float a, float b) {
@@ -46,6 +52,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   TraversalOptions traversal = kernel.traversal();
   const KernelOptions& o = kernel.options;
   uint32_t seed = g.image.w;
+  float p_env = environment_probability(g);
   uint32_t max_depth = g.settings.y;
   float epsilon = g.params.x;
   glm::vec3 radiance(0), beta(1);
@@ -56,7 +63,13 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   for (uint32_t depth = 0; depth < max_depth; ++depth) {
     Hit hit;
     if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit)) {
-      radiance += beta * background(scene, ray.direction, film_point);
+      float w = 1;
+      if (!specular && o.nee && p_env > 0)
+        w = o.mis ? power_heuristic(previous_pdf,
+                                    p_env * environment_pdf(scene.environment, scene.env_cdf,
+                                                            ray.direction))
+                  : 0.0f;
+      radiance += beta * background(scene, ray.direction, film_point) * w;
       break;
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
@@ -69,7 +82,8 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       uint32_t e = hit_emitter(scene, hit);
       if (!specular && o.nee && e != EMITTER_NONE) {
         w = o.mis ? power_heuristic(previous_pdf,
-                                    emitter_pdf(scene, e, previous_point, s.position, s.normal))
+                                    (1.0f - p_env) *
+                                        emitter_pdf(scene, e, previous_point, s.position, s.normal))
                   : 0.0f;
       }
       radiance += beta * le * w;
@@ -87,13 +101,22 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     glm::vec3 wo_world = -ray.direction;
     glm::vec3 wo(glm::dot(wo_world, t), glm::dot(wo_world, b), glm::dot(wo_world, n));
 
-    // next-event estimation: one emitter, one point on it
-    if (o.nee && g.path.x > 0 && !bsdf_is_delta(bsdf)) {
+    // next-event estimation: the environment or one emitter
+    if (o.nee && (g.path.x > 0 || p_env > 0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
                   rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1), seed));
-      uint32_t e = pick_emitter(scene, u_pick);
-      EmitterSample es = sample_emitter(scene, e, s.position, u);
+      EmitterSample es;
+      if (u_pick < p_env) {
+        EnvironmentSample env = sample_environment(scene.environment, scene.env_cdf, u);
+        es.position = s.position + 1e18f * env.direction; // far, yet |d|^2 fits a float
+        es.radiance = env.pdf > 0 ? background(scene, env.direction, film_point) : glm::vec3(0);
+        es.pdf = p_env * env.pdf;
+      } else {
+        es = sample_emitter(scene, pick_emitter(scene, (u_pick - p_env) / (1.0f - p_env)),
+                            s.position, u);
+        es.pdf *= 1.0f - p_env;
+      }
       if (es.pdf > 0 && positive(es.radiance)) {
         glm::vec3 to_light = es.position - s.position;
         float distance = glm::length(to_light);

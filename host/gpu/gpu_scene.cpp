@@ -1,6 +1,8 @@
 // gpu_scene.cpp — see gpu_scene.h.
 #include "gpu/gpu_scene.h"
 
+#include "render/environment.h"
+
 namespace vkray::gpu {
 
 namespace {
@@ -30,7 +32,8 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
       motions_(Buffer::from_vector(context, "motions", scene.motions)),
       textures_(Buffer::from_vector(context, "textures", scene.textures)),
       texels_(Buffer::from_vector(context, "texels", scene.texels)),
-      env_distribution_(Buffer::from_vector(context, "environment distribution", scene.env_distribution)),
+      env_distribution_(Buffer::from_vector(context, "environment distribution",
+                                            environment_buffer({scene.environment, scene.env_cdf}))),
       emitters_(Buffer::from_vector(context, "emitters", scene.emitters)),
       instance_emitters_(Buffer::from_vector(context, "instance emitters", scene.instance_emitters)),
       counters_(context, "counters", COUNTER_COUNT * sizeof(uint32_t)),

@@ -13,6 +13,7 @@
 #include "cpu/shape_bounds.h"
 #include "render/motion.h"
 #include "shared/bsdf_layout.h"
+#include "render/environment.h"
 #include "render/scene_emitters.h"
 #include "render/scene_textures.h"
 
@@ -351,7 +352,18 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   g.shutter = vec4(settings.shutter_open, close, 0, 0);
   g.path = uvec4(0, settings.rr_depth, 0, 0);
   g.path_params = vec4(settings.clamp, 0, 0, 0);
-  if (settings.integrator == Integrator::path) compile_emitters(scene, out);
+  if (settings.integrator == Integrator::path) {
+    compile_emitters(scene, out);
+    // the background as a light for NEE, unless it is black
+    bool black = g.image.z <= BACKGROUND_GRADIENT && g.background_a == vec4(0) &&
+                 g.background_b == vec4(0);
+    if (!black) {
+      EnvironmentDistribution env = build_scene_environment(out);
+      out.environment = env.data;
+      out.env_cdf = std::move(env.cdf);
+      g.path.z = 1;
+    }
+  }
   else out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   return out;
 }

@@ -10,6 +10,7 @@
 
 #include "scene/scene.h"
 #include "shared/scene_layout.h"
+#include "shared/environment_layout.h"
 #include "shared/texture_layout.h"
 
 namespace vkray {
@@ -44,7 +45,8 @@ struct SceneBuffers {
   std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
   std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
   std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)
-  std::vector<float> env_distribution;   ///< an image environment's CDFs (environment_layout.h)
+  EnvironmentData environment{};         ///< the path tracer's environment distribution (globals.path.z)
+  std::vector<float> env_cdf;            ///< its CDFs, row bounds and cell pdfs (environment_layout.h)
   std::vector<EmitterData> emitters;     ///< what next-event estimation samples
   std::vector<uint32_t> instance_emitters; ///< per instance: its first emitter, or EMITTER_NONE
   uint32_t stack_size = 4;               ///< SPEC_STACK_SIZE the trees need

@@ -59,8 +59,43 @@ TEST_P(PathAnalytic, FurnaceWhiteSphereInWhiteEnvironmentIsOne) {
   s.camera.position = {0, 0, 4};
   s.background.color = glm::vec3(1);
   s.settings.spp = 4;
+  // by BSDF sampling alone every path is worth exactly 1
+  KernelOptions no_nee;
+  no_nee.nee = false;
+  for (const glm::vec4& p : render(s, GetParam(), no_nee).pixels) EXPECT_NEAR(p.x, 1.0f, 1e-5f);
+  // with the environment sampled by NEE and MIS, 1 in expectation
+  s.settings.spp = 256;
   Image image = render(s, GetParam());
-  for (const glm::vec4& p : image.pixels) EXPECT_NEAR(p.x, 1.0f, 1e-5f);
+  EXPECT_NEAR(mean_red(image), 1.0, 0.005);
+  for (const glm::vec4& p : image.pixels) EXPECT_NEAR(p.x, 1.0f, 0.05f);
+}
+
+TEST_P(PathAnalytic, SkyLightWithAndWithoutNeeAgree) {
+  // a diffuse floor under a gradient sky, bright at the zenith: the sky
+  // sampled by its distribution (NEE + MIS) and by BSDF sampling alone
+  Scene s = sphere_scene(0.7f);
+  s.camera.position = {0, 2, 4};
+  s.camera.forward = glm::normalize(glm::vec3(0, -0.5f, -1));
+  s.background.type = BackgroundType::gradient;
+  s.background.top = {3, 3, 3};
+  s.background.bottom = {0, 0, 0};
+  Shape floor;
+  floor.type = ShapeType::quad;
+  floor.corner = {-4, -1, -4};
+  floor.edge_u = {0, 0, 8};
+  floor.edge_v = {8, 0, 0};
+  floor.material = 0;
+  s.shapes.push_back(floor);
+  s.settings.width = 16;
+  s.settings.height = 12;
+  s.settings.spp = 256;
+  s.settings.max_depth = 3;
+  KernelOptions no_nee;
+  no_nee.nee = false;
+  double with_nee = mean_red(render(s, GetParam()));
+  double without = mean_red(render(s, GetParam(), no_nee));
+  EXPECT_GT(with_nee, 0.3);
+  EXPECT_NEAR(with_nee, without, 0.02 * with_nee);
 }
 
 TEST_P(PathAnalytic, InsideADiffuseSphereWithAPointLightRadianceIsOne) {
