@@ -218,27 +218,10 @@ TEST(BsdfChi2, SamplesMatchPdf) {
         total += e;
         expected[size_t(i) * res_p + j] = e * double(samples);
       }
-    // Pearson's statistic, cells with < 5 expected pooled in ascending order
-    std::vector<size_t> order(expected.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](size_t a, size_t b) { return expected[a] < expected[b]; });
-    double chi2 = 0, pool_e = 0, pool_o = 0;
-    int cells = 0;
-    for (size_t k : order) {
-      if (expected[k] == 0) {
-        EXPECT_EQ(observed[k], 0) << c.name << ": samples where the pdf is 0";
-        continue;
-      }
-      pool_e += expected[k];
-      pool_o += observed[k];
-      if (pool_e < 5) continue;
-      chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
-      ++cells;
-      pool_e = pool_o = 0;
-    }
-    if (pool_e > 0) chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e, ++cells;
-    double p = gamma_q(0.5 * (cells - 1), 0.5 * chi2);
+    vkray::test::ChiSquare pearson = vkray::test::pooled_chi_square(c.name, observed, expected);
+    double chi2 = pearson.chi2;
+    int cells = pearson.cells;
+    double p = pearson.p_value();
     double fraction = double(valid) / double(samples);
     std::printf("[ bsdf chi2 ] %-24s chi2 = %8.1f dof = %4d p = %.4f  pdf total %.5f valid "
                 "%.5f\n",

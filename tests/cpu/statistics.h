@@ -2,11 +2,16 @@
 // lib/rng.glsl makes them, and the chi-square p-value.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 namespace vkray::test {
 
@@ -41,6 +46,40 @@ inline double gamma_q(double a, double x) {
     if (std::abs(d * c - 1) < 1e-15) break;
   }
   return std::exp(log_prefix) * h;
+}
+
+/// Pearson's chi-square statistic of observed against expected counts.
+struct ChiSquare {
+  double chi2 = 0;
+  int cells = 0; ///< after pooling; the degrees of freedom are cells - 1
+  double p_value() const { return gamma_q(0.5 * (cells - 1), 0.5 * chi2); }
+};
+
+/// Pearson's statistic with cells of fewer than 5 expected samples pooled
+/// in ascending order of expectation (as Mitsuba 3's chi2 tests do); fails
+/// the calling test, naming `name`, for samples where the expectation is 0.
+inline ChiSquare pooled_chi_square(const std::string& name, const std::vector<double>& observed,
+                                   const std::vector<double>& expected) {
+  std::vector<size_t> order(expected.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return expected[a] < expected[b]; });
+  ChiSquare result;
+  double pool_e = 0, pool_o = 0;
+  for (size_t k : order) {
+    if (expected[k] == 0) {
+      EXPECT_EQ(observed[k], 0) << name << ": samples where the pdf is 0";
+      continue;
+    }
+    pool_e += expected[k];
+    pool_o += observed[k];
+    if (pool_e < 5) continue;
+    result.chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
+    ++result.cells;
+    pool_e = pool_o = 0;
+  }
+  if (pool_e > 0) result.chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e, ++result.cells;
+  return result;
 }
 
 } // namespace vkray::test

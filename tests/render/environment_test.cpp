@@ -109,26 +109,10 @@ const double chi2_alpha = 1 - std::pow(1 - 0.01, 1.0 / chi2_test_count);
 /// calling test on samples where the expectation is 0.
 double chi2_p_value(const char* name, const std::vector<double>& observed,
                     const std::vector<double>& expected) {
-  std::vector<size_t> order(expected.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](size_t a, size_t b) { return expected[a] < expected[b]; });
-  double chi2 = 0, pool_e = 0, pool_o = 0;
-  int bins = 0;
-  for (size_t k : order) {
-    if (expected[k] == 0) {
-      EXPECT_EQ(observed[k], 0) << name << ": samples where the pdf is 0";
-      continue;
-    }
-    pool_e += expected[k];
-    pool_o += observed[k];
-    if (pool_e < 5) continue;
-    chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
-    ++bins;
-    pool_e = pool_o = 0;
-  }
-  if (pool_e > 0) chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e, ++bins;
-  double p = gamma_q(0.5 * (bins - 1), 0.5 * chi2);
+  vkray::test::ChiSquare pearson = vkray::test::pooled_chi_square(name, observed, expected);
+  double chi2 = pearson.chi2;
+  int bins = pearson.cells;
+  double p = pearson.p_value();
   std::printf("[ chi2     ] %-26s chi2 = %9.2f  dof = %4d  p = %.4f  (alpha %.5f)\n", name, chi2,
               bins - 1, p, chi2_alpha);
   return p;
