@@ -86,19 +86,27 @@ struct Material {
   float sigma = 0;                     ///< glossy: the probability of a mirror bounce
 };
 
-enum class LightType { point, sphere, quad, disk };
+enum class LightType { point, sphere, quad, disk, spot, directional };
 
-/// A light of the Whitted integrator. Point and sphere lights have an
-/// intensity; quad and disk area lights a radiance (emitted on both sides).
+/// A light of both integrators. Point, sphere and spot lights have an
+/// intensity; quad and disk area lights a radiance (emitted on both sides);
+/// a directional light an irradiance (on a surface facing it).
 struct Light {
   LightType type = LightType::point;
-  glm::vec3 position{0, 0, 0};  ///< the centre
-  glm::vec3 intensity{1, 1, 1}; ///< point, sphere: intensity; quad, disk: radiance
+  glm::vec3 position{0, 0, 0};  ///< the centre (not used by directional)
+  glm::vec3 intensity{1, 1, 1}; ///< point, sphere, spot: intensity; quad, disk: radiance; directional: irradiance
   glm::vec3 attenuation{0, 0, 1}; ///< c0, c1, c2; default inverse square
   float radius = 0;             ///< sphere, disk
   glm::vec3 edge_u{1, 0, 0};    ///< quad: the full edges through the centre
   glm::vec3 edge_v{0, 0, 1};
   glm::vec3 normal{0, -1, 0};   ///< disk
+  // spot and directional
+  glm::vec3 direction{0, -1, 0}; ///< unit; the way the light travels (spot: the cone's axis)
+  /// Spot falloff: t = clamp((cos θ - cos_outer) / (cos_inner - cos_outer), 0, 1),
+  /// scaled by t^spot_exponent (glTF: 2, CENG795: 4); full intensity inside the inner cone.
+  float cos_inner = 0.9238795f;  ///< cos 22.5 degrees
+  float cos_outer = 0.7071068f;  ///< cos 45 degrees
+  float spot_exponent = 2;
 };
 
 // ---- Textures ------------------------------------------------------------------
