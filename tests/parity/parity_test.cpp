@@ -43,7 +43,7 @@ struct ParityCase {
 
 std::vector<ParityCase> parity_cases() {
   std::vector<std::string> scenes;
-  for (const char* folder : {"", "features/"})
+  for (const char* folder : {"", "features/", "parity/"})
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(VKRAY_SOURCE_DIR "/scenes/") + folder))
       if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
@@ -53,6 +53,9 @@ std::vector<ParityCase> parity_cases() {
   for (const std::string& s : scenes) {
     cases.push_back({s, 1, std::nullopt});
     cases.push_back({s, 16, std::nullopt});
+    // scenes/parity/ holds one scene per BSDF and light type: their own
+    // integrator is what they are there for.
+    if (s.rfind("parity/", 0) == 0) continue;
     for (Integrator i : {Integrator::normals, Integrator::heatmap, Integrator::bounds})
       cases.push_back({s, 1, i});
     cases.push_back({s, 2, std::nullopt, true});
