@@ -9,6 +9,9 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(assimp REQUIRED)
+# Lua 5.4 (CS488 scene scripts): Debian's liblua5.4-dev has no CMake config
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories, which exists only with libopencv-dev; drop directories that do

@@ -24,9 +24,9 @@ int main(int argc, char** argv) {
   // vkray render
   app::RenderCommandOptions r;
   CLI::App* render = app.add_subcommand("render", "Render a scene to an image file");
-  render->add_option("scene", r.scene, "Scene file (.json, see docs/scene-format.md)")->required();
+  render->add_option("scene", r.scene, "Scene file: .json (docs/scene-format.md) or .lua (CS488 script,\ndocs/cs488-lua.md)")->required();
   render->add_option("-o,--output", r.output,
-                     "Output image: .png, .jpg, .exr (linear float radiance, never tone mapped) or\n.ppm; default SCENE-NAME.png");
+                     "Output image: .png, .jpg, .exr (linear float radiance, never tone mapped) or\n.ppm; default: the name a .lua script gives gr.render, else SCENE-NAME.png");
   auto* width = render->add_option("--width", r.width, "Image width in pixels (default: the scene's)");
   auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
   auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");

@@ -46,21 +46,25 @@ RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions
   return s;
 }
 
-std::filesystem::path default_output(const std::string& scene) {
-  return std::filesystem::path(scene).stem().string() + ".png";
+/// What the scene file names (CS488's gr.render), else the scene's name with
+/// .png; both in the working directory.
+std::filesystem::path default_output(const std::string& scene_file, const Scene& scene) {
+  if (!scene.output.empty()) return scene.output;
+  return std::filesystem::path(scene_file).stem().string() + ".png";
 }
 
 } // namespace
 
 int run_render(const RenderCommandOptions& o) {
   auto start = Clock::now();
-  std::filesystem::path output =
-      o.output.empty() ? default_output(o.scene) : std::filesystem::path(o.output);
-  // a bad extension or tone-mapping switch fails before the render
-  const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
+  // a bad -o extension or tone-mapping switch fails before the scene loads
+  if (!o.output.empty()) image_format_for(o.output, o.ppm_ascii);
   const ToneMapSettings tone = tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
+  std::filesystem::path output =
+      o.output.empty() ? default_output(o.scene, scene) : std::filesystem::path(o.output);
+  const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
   RenderSettings settings = effective_settings(scene, o);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);

@@ -8,8 +8,9 @@
 namespace vkray {
 
 /// Loads the scene at `path`, choosing the importer by the file's extension
-/// (case-insensitive): .json → load_json_scene(). Any other extension throws
-/// InputError "FILE: unsupported scene format '.xyz' (supported: .json)".
+/// (case-insensitive): .json → load_json_scene(), .lua → load_lua_scene()
+/// (CS488 scripts). Any other extension throws InputError "FILE: unsupported
+/// scene format '.xyz' (supported: .json, .lua)".
 Scene load_scene(const std::filesystem::path& path);
 
 } // namespace vkray

@@ -232,6 +232,9 @@ struct Scene {
   std::vector<Shape> shapes;
   std::vector<Mesh> meshes;
   RenderSettings settings;
+  /// The image the scene file asks for (CS488's gr.render file name),
+  /// relative to the working directory; empty: none. `vkray render -o` wins.
+  std::string output;
 };
 
 /// Names used in files and on the command line.

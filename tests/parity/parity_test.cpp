@@ -43,10 +43,11 @@ struct ParityCase {
 
 std::vector<ParityCase> parity_cases() {
   std::vector<std::string> scenes;
-  for (const char* folder : {"", "features/", "parity/"})
+  for (const char* folder : {"", "features/", "parity/", "lua/"})
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(VKRAY_SOURCE_DIR "/scenes/") + folder))
-      if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
+      if ((entry.path().extension() == ".json" || entry.path().extension() == ".lua") &&
+          entry.path().filename() != "schema.json")
         scenes.push_back(folder + entry.path().filename().string());
   std::sort(scenes.begin(), scenes.end());
   std::vector<ParityCase> cases;

@@ -1,0 +1,42 @@
+// lua_api.h — the CS488 `gr` table and node methods (docs/cs488-lua.md),
+// bound to Lua 5.4 through its C API.
+//
+// The functions fill a LuaSceneBuilder as the script runs: gr.material and
+// gr.light append to the scene's materials and the builder's lights, node
+// constructors append to the node graph (io/lua_nodes.h), and the first
+// gr.render call fills the camera, the image size, the ambient light, the
+// lights and the shapes (the tree under root flattened at that moment).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <lua.hpp>
+
+#include "io/lua_nodes.h"
+#include "scene/scene.h"
+
+namespace vkray {
+
+struct LuaSceneBuilder {
+  std::string filename;          ///< the script, as the user spelled it
+  std::filesystem::path base_dir; ///< mesh paths are relative to it
+  Scene scene;
+  LuaNodes graph;
+  std::vector<Light> lights;     ///< every gr.light, by handle index
+  /// gr.mesh files by canonical path: their meshes in scene.meshes
+  std::unordered_map<std::string, std::vector<int32_t>> mesh_files;
+  int render_line = 0;           ///< the line of the gr.render call rendered; 0: none yet
+  std::vector<int> ignored_render_lines; ///< later gr.render calls
+};
+
+/// Registers the global `gr` and the metatables of nodes, materials and
+/// lights in `L`; `builder` must outlive the state.
+void open_gr(lua_State* L, LuaSceneBuilder& builder);
+
+/// The names of gr's functions, sorted, for messages.
+const std::vector<std::string>& gr_function_names();
+
+} // namespace vkray

@@ -1,0 +1,153 @@
+// lua_scene.cpp — see lua_scene.h: runs a CS488 script in a sandboxed Lua
+// 5.4 state and reports its errors at the script's lines.
+#include "io/lua_scene.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include <lua.hpp>
+
+#include "core/error.h"
+#include "core/file.h"
+#include "io/lua_api.h"
+
+namespace vkray {
+
+namespace {
+
+/// The chunk name the script runs under. Lua prefixes its messages with
+/// "NAME:LINE:", and shortens long names; a fixed short one is recognised
+/// and replaced by the file name as the user spelled it, however long.
+constexpr const char* chunk_name = "=vkray-cs488-script";
+constexpr const char* chunk_prefix = "vkray-cs488-script:";
+
+struct StateCloser {
+  void operator()(lua_State* L) const { lua_close(L); }
+};
+
+/// print, to stderr: stdout carries only vkray's --json summary.
+int print_to_stderr(lua_State* L) {
+  int n = lua_gettop(L);
+  for (int i = 1; i <= n; ++i) {
+    size_t length = 0;
+    const char* text = luaL_tolstring(L, i, &length);
+    if (i > 1) std::fputc('\t', stderr);
+    std::fwrite(text, 1, length, stderr);
+    lua_pop(L, 1);
+  }
+  std::fputc('\n', stderr);
+  return 0;
+}
+
+/// The safe standard libraries: no io, os, package or debug, and no way to
+/// read files or load bytecode from the base library.
+void open_safe_libraries(lua_State* L) {
+  const luaL_Reg libraries[] = {{LUA_GNAME, luaopen_base},        {LUA_TABLIBNAME, luaopen_table},
+                                {LUA_STRLIBNAME, luaopen_string}, {LUA_MATHLIBNAME, luaopen_math},
+                                {LUA_UTF8LIBNAME, luaopen_utf8},  {LUA_COLIBNAME, luaopen_coroutine}};
+  for (const luaL_Reg& library : libraries) {
+    luaL_requiref(L, library.name, library.func, 1);
+    lua_pop(L, 1);
+  }
+  for (const char* unsafe : {"dofile", "loadfile", "load"}) {
+    lua_pushnil(L);
+    lua_setglobal(L, unsafe);
+  }
+  lua_pushcfunction(L, print_to_stderr);
+  lua_setglobal(L, "print");
+}
+
+/// The message handler of lua_pcall: prepends "LINE\n" to the message,
+/// LINE being the innermost script line on the stack (0 if none), for
+/// errors whose message carries no position (error(x, 0), error objects).
+/// Uses no C++ objects: anything here may raise a Lua error.
+int message_handler(lua_State* L) {
+  const char* message = nullptr;
+  if (lua_type(L, 1) == LUA_TSTRING) {
+    message = lua_tostring(L, 1);
+  } else if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) {
+    message = lua_tostring(L, -1);
+  } else {
+    message = lua_pushfstring(L, "error object is a %s value", luaL_typename(L, 1));
+  }
+  int line = 0;
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); ++level) {
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0 && std::strcmp(ar.source, chunk_name) == 0) {
+      line = ar.currentline;
+      break;
+    }
+  }
+  lua_pushfstring(L, "%d\n%s", line, message);
+  return 1;
+}
+
+/// "FILE:LINE: problem" from a Lua message that starts "chunk:LINE: "
+/// (or, without that, at `fallback_line`).
+std::string located(std::string message, const std::string& filename, int fallback_line) {
+  const size_t prefix = std::strlen(chunk_prefix);
+  if (message.compare(0, prefix, chunk_prefix) == 0) {
+    size_t colon = message.find(':', prefix);
+    if (colon != std::string::npos && colon > prefix) {
+      std::string rest = message.substr(colon + 1);
+      if (rest.compare(0, 1, " ") == 0) rest.erase(0, 1);
+      return filename + ":" + message.substr(prefix, colon - prefix) + ": " + rest;
+    }
+  }
+  if (fallback_line > 0) return filename + ":" + std::to_string(fallback_line) + ": " + message;
+  return filename + ": " + message;
+}
+
+} // namespace
+
+Background cs488_background() {
+  Background background;
+  background.type = BackgroundType::gradient;
+  background.top = {0.2f, 0.35f, 0.75f};
+  background.bottom = {0.95f, 0.95f, 1.0f};
+  return background;
+}
+
+Scene parse_lua_scene(std::string_view text, const std::string& filename) {
+  LuaSceneBuilder builder;
+  builder.filename = filename;
+  builder.base_dir = std::filesystem::path(filename).parent_path();
+  builder.scene.background = cs488_background();
+  builder.scene.settings.integrator = Integrator::whitted;
+
+  std::unique_ptr<lua_State, StateCloser> state(luaL_newstate());
+  if (!state) throw RuntimeError(filename + ": cannot create a Lua state (out of memory)");
+  lua_State* L = state.get();
+  open_safe_libraries(L);
+  open_gr(L, builder);
+
+  // the script, as text only (binary chunks are refused)
+  if (luaL_loadbufferx(L, text.data(), text.size(), chunk_name, "t") != LUA_OK)
+    throw InputError(located(lua_tostring(L, -1), filename, 0));
+  lua_pushcfunction(L, message_handler);
+  lua_insert(L, -2);
+  if (lua_pcall(L, 0, 0, -2) != LUA_OK) {
+    std::string raw = lua_tostring(L, -1);
+    size_t newline = raw.find('\n');
+    int line = std::atoi(raw.substr(0, newline).c_str());
+    throw InputError(located(raw.substr(newline + 1), filename, line));
+  }
+
+  if (builder.render_line == 0)
+    throw InputError(filename +
+                     ": the script never calls gr.render (it hands over the root node, the "
+                     "camera, the ambient light and the lights)");
+  for (int line : builder.ignored_render_lines)
+    std::fprintf(stderr, "vkray: %s:%d: note: another gr.render call; vkray renders the first (line %d)\n",
+                 filename.c_str(), line, builder.render_line);
+  return std::move(builder.scene);
+}
+
+Scene load_lua_scene(const std::filesystem::path& path) {
+  const std::string filename = path.string();
+  return parse_lua_scene(read_input_file(path, filename), filename);
+}
+
+} // namespace vkray

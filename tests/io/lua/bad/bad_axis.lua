@@ -1,0 +1,3 @@
+-- bad_axis.lua: there is no w axis
+root = gr.node('root')
+root:rotate('w', 30)

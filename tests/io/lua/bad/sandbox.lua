@@ -1,0 +1,2 @@
+-- sandbox.lua: the io library is not there
+f = io.open('/etc/passwd')

@@ -1,0 +1,3 @@
+-- unknown_method.lua: nodes cannot shear
+root = gr.node('root')
+root:shear(1, 0, 0)
