@@ -80,8 +80,13 @@ bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2
 }
 
 glm::vec3 box_normal(glm::vec3 box_min, glm::vec3 box_max, glm::vec3 p) {
+  // a flat box (a planar mesh's bounds) is all face: its first flat axis
+  glm::vec3 half_extent = 0.5f * (box_max - box_min);
+  if (half_extent.x <= 0) return {1, 0, 0};
+  if (half_extent.y <= 0) return {0, 1, 0};
+  if (half_extent.z <= 0) return {0, 0, 1};
   glm::vec3 centre = 0.5f * (box_min + box_max);
-  glm::vec3 local = (p - centre) / (0.5f * (box_max - box_min));
+  glm::vec3 local = (p - centre) / half_extent;
   glm::vec3 a = glm::abs(local);
   if (a.x >= a.y && a.x >= a.z) return {glm::sign(local.x), 0, 0};
   if (a.y >= a.z) return {0, glm::sign(local.y), 0};

@@ -90,10 +90,16 @@ bool intersect_triangle(Ray ray, vec3 v0, vec3 v1, vec3 v2, float t_min, float t
 }
 
 /// Outward normal of an axis-aligned box at a point on its surface: the axis
-/// along which the point lies farthest out, relative to the half extent.
+/// along which the point lies farthest out, relative to the half extent. A
+/// flat box (the bounds of a planar mesh) is all face: +axis of its first
+/// flat axis, which the integrators turn towards the ray.
 vec3 box_normal(vec3 box_min, vec3 box_max, vec3 p) {
+  vec3 half_extent = 0.5 * (box_max - box_min);
+  if (half_extent.x <= 0.0) return vec3(1.0, 0.0, 0.0);
+  if (half_extent.y <= 0.0) return vec3(0.0, 1.0, 0.0);
+  if (half_extent.z <= 0.0) return vec3(0.0, 0.0, 1.0);
   vec3 centre = 0.5 * (box_min + box_max);
-  vec3 local = (p - centre) / (0.5 * (box_max - box_min));
+  vec3 local = (p - centre) / half_extent;
   vec3 a = abs(local);
   if (a.x >= a.y && a.x >= a.z) return vec3(sign(local.x), 0.0, 0.0);
   if (a.y >= a.z) return vec3(0.0, sign(local.y), 0.0);

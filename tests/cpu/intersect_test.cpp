@@ -67,6 +67,17 @@ TEST(IntersectBox, FromInsideGivesExit) {
   EXPECT_FLOAT_EQ(t, 1.0f);
   EXPECT_EQ(box_normal({-1, -1, -1}, {1, 2, 3}, ray_at(r, t)), vec3(1, 0, 0));
 }
+TEST(IntersectBox, FlatBoxNormalIsItsFlatAxis) {
+  // the bounds of a planar mesh (CS488's plane.obj): y extent 0, so the
+  // point's offset over the half extent would be 0/0 or +-inf
+  float t;
+  Ray r = ray({0.3f, 5, 0.2f}, {0, -1, 0});
+  ASSERT_TRUE(intersect_box(r, {-1, 0, -1}, {1, 0, 1}, 0, inf, t));
+  EXPECT_FLOAT_EQ(t, 5.0f);
+  EXPECT_EQ(box_normal({-1, 0, -1}, {1, 0, 1}, ray_at(r, t)), vec3(0, 1, 0));
+  EXPECT_EQ(box_normal({-1, 0, -1}, {1, 0, 1}, {0.3f, 1e-7f, 0.2f}), vec3(0, 1, 0));
+  EXPECT_EQ(box_normal({2, -1, -1}, {2, 1, 1}, {2, 0.5f, 0}), vec3(1, 0, 0));
+}
 TEST(IntersectBox, BehindOriginIsNoHit) {
   float t;
   EXPECT_FALSE(intersect_box(ray({0, 0, 5}, {0, 0, 1}), {-1, -1, -1}, {1, 1, 1}, 0, inf, t));
