@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <exception>
 
 #include "core/error.h"
@@ -153,10 +154,63 @@ std::vector<int32_t> load_mesh(LuaSceneBuilder& b, const LuaArgs& args, const st
   return b.mesh_files[key.string()] = meshes;
 }
 
+/// The older course form gr.mesh(name, {{x, y, z}, ...}, {{i, j, k, ...}, ...}):
+/// vertices and polygons of 0-based vertex indices, fanned into triangles.
+Mesh read_inline_mesh(const LuaArgs& args, const std::string& name) {
+  lua_State* L = args.state();
+  Mesh mesh;
+  mesh.name = name;
+  int vertices = args.stack_index(2), faces = args.stack_index(3);
+  for (lua_Integer k = 1; k <= lua_Integer(lua_rawlen(L, vertices)); ++k) {
+    lua_rawgeti(L, vertices, k);
+    mesh.positions.push_back(glm::vec3(
+        args.vec3_at(lua_gettop(L), "argument 2 (vertices): vertex " + std::to_string(k))));
+    lua_pop(L, 1);
+  }
+  if (lua_type(L, faces) != LUA_TTABLE)
+    args.fail(3, "faces", "expected a list of faces {i, j, k, ...} (0-based vertex indices), got " +
+                              describe_lua_value(L, faces));
+  for (lua_Integer f = 1; f <= lua_Integer(lua_rawlen(L, faces)); ++f) {
+    lua_rawgeti(L, faces, f);
+    int face = lua_gettop(L);
+    const std::string label = "face " + std::to_string(f);
+    if (lua_type(L, face) != LUA_TTABLE || lua_rawlen(L, face) < 3)
+      args.fail(3, "faces", label + ": expected a list of at least 3 vertex indices, got " +
+                                (lua_type(L, face) == LUA_TTABLE
+                                     ? "a table of " + std::to_string(lua_rawlen(L, face)) + " elements"
+                                     : describe_lua_value(L, face)));
+    std::vector<uint32_t> polygon;
+    for (lua_Integer k = 1; k <= lua_Integer(lua_rawlen(L, face)); ++k) {
+      lua_rawgeti(L, face, k);
+      double index = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : -1;
+      std::string got = describe_lua_value(L, -1);
+      lua_pop(L, 1);
+      if (!(index >= 0 && index < double(mesh.positions.size()) && index == std::floor(index)))
+        args.fail(3, "faces", label + ": vertex index " +
+                                  (got == "a number" ? format_lua_number(index) : got) +
+                                  " out of range (the mesh has " +
+                                  std::to_string(mesh.positions.size()) +
+                                  " vertices; indices are 0-based)");
+      polygon.push_back(uint32_t(index));
+    }
+    lua_pop(L, 1);
+    for (size_t k = 1; k + 1 < polygon.size(); ++k)
+      mesh.triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
+  }
+  if (mesh.triangles.empty()) args.fail(3, "faces", "the mesh has no faces");
+  return mesh;
+}
+
 int gr_mesh(LuaSceneBuilder& b, lua_State* L) {
   LuaArgs args(L, "gr.mesh");
-  args.string(1, "name");
-  std::vector<int32_t> meshes = load_mesh(b, args, args.string(2, "objfile"));
+  std::string name = args.string(1, "name");
+  std::vector<int32_t> meshes;
+  if (lua_type(L, args.stack_index(2)) == LUA_TTABLE) {
+    meshes.push_back(int32_t(b.scene.meshes.size()));
+    b.scene.meshes.push_back(read_inline_mesh(args, b.filename + ":" + name));
+  } else {
+    meshes = load_mesh(b, args, args.string(2, "objfile"));
+  }
   add_node(b, args, LuaNodeKind::mesh).meshes = std::move(meshes);
   return 1;
 }

@@ -73,13 +73,17 @@ uint32_t LuaArgs::positive_integer(int n, const char* what) const {
 }
 
 glm::dvec3 LuaArgs::vec3(int n, const char* what, const char* form) const {
-  int i = stack_index(n);
+  return vec3_at(stack_index(n), "argument " + std::to_string(n) + " (" + what + ")", form);
+}
+
+glm::dvec3 LuaArgs::vec3_at(int i, const std::string& label, const char* form) const {
+  auto fail_here = [&](const std::string& problem) { fail(label + ": " + problem); };
   const std::string expected = std::string("expected ") + form + ", a table of 3 numbers, got ";
-  if (lua_type(L_, i) != LUA_TTABLE) fail(n, what, expected + describe_lua_value(L_, i));
+  if (lua_type(L_, i) != LUA_TTABLE) fail_here(expected + describe_lua_value(L_, i));
   auto length = lua_rawlen(L_, i);
   if (length != 3)
-    fail(n, what, expected + "a table of " + std::to_string(length) +
-                      (length == 1 ? " element" : " elements"));
+    fail_here(expected + "a table of " + std::to_string(length) +
+              (length == 1 ? " element" : " elements"));
   glm::dvec3 v;
   for (int k = 0; k < 3; ++k) {
     lua_rawgeti(L_, i, k + 1);
@@ -87,11 +91,9 @@ glm::dvec3 LuaArgs::vec3(int n, const char* what, const char* form) const {
     std::string got = numeric ? "" : describe_lua_value(L_, -1);
     v[k] = numeric ? lua_tonumber(L_, -1) : 0;
     lua_pop(L_, 1);
-    if (!numeric)
-      fail(n, what, "element " + std::to_string(k + 1) + " is " + got + ", expected a number");
+    if (!numeric) fail_here("element " + std::to_string(k + 1) + " is " + got + ", expected a number");
     if (!std::isfinite(v[k]))
-      fail(n, what, "element " + std::to_string(k + 1) + " must be finite, got " +
-                        format_lua_number(v[k]));
+      fail_here("element " + std::to_string(k + 1) + " must be finite, got " + format_lua_number(v[k]));
   }
   return v;
 }

@@ -48,6 +48,9 @@ public:
   uint32_t positive_integer(int n, const char* what) const;
   /// A table of exactly 3 finite numbers; `form` names them, e.g. "{x, y, z}".
   glm::dvec3 vec3(int n, const char* what, const char* form = "{x, y, z}") const;
+  /// As vec3(), for the value at stack index `index`; messages say
+  /// "FUNCTION: LABEL: problem".
+  glm::dvec3 vec3_at(int index, const std::string& label, const char* form = "{x, y, z}") const;
   /// A colour {r, g, b}, each >= 0.
   glm::vec3 color(int n, const char* what) const;
   /// The index behind a handle of metatable `type` (lua_node_type ...).

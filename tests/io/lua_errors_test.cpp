@@ -119,6 +119,12 @@ TEST(LuaSceneErrors, ArgumentChecks) {
   EXPECT_EQ(error("n = gr.node('n')\nn:add_child(n)"),
             "bad.lua:2: node:add_child: argument 1 (child): adding 'n' under 'n' would make a cycle "
             "('n' is that node itself)");
+  EXPECT_EQ(error("m = gr.mesh('m', {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 3}})"),
+            "bad.lua:1: gr.mesh: argument 3 (faces): face 1: vertex index 3 out of range (the mesh "
+            "has 3 vertices; indices are 0-based)");
+  EXPECT_EQ(error("m = gr.mesh('m', {{0, 0, 0}, {1, 0}, {0, 1, 0}}, {{0, 1, 2}})"),
+            "bad.lua:1: gr.mesh: argument 2 (vertices): vertex 2: expected {x, y, z}, a table of 3 "
+            "numbers, got a table of 2 elements");
   EXPECT_EQ(error("error({})"), "bad.lua:1: error object is a table value");
   EXPECT_EQ(error("\x1bLua"), "bad.lua: attempt to load a binary chunk (mode is 't')");
 }

@@ -201,3 +201,18 @@ TEST(LuaScene, Cs488SampleSceneLoads) {
   EXPECT_EQ(cows, 3u);
   EXPECT_EQ(s.output, "cows.png");
 }
+
+TEST(LuaScene, InlineMeshOfTheOlderCourseForm) {
+  // gr.mesh(name, vertices, faces): 0-based polygons, fanned into triangles
+  Scene s = run("root = gr.mesh('quad', {{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}},\n"
+                "                {{3, 2, 1, 0}})\n" +
+                std::string(render_call));
+  ASSERT_EQ(s.meshes.size(), 1u);
+  EXPECT_EQ(s.meshes[0].positions.size(), 4u);
+  ASSERT_EQ(s.meshes[0].triangles.size(), 2u);
+  EXPECT_EQ(s.meshes[0].triangles[0], glm::uvec3(3, 2, 1));
+  EXPECT_EQ(s.meshes[0].triangles[1], glm::uvec3(3, 1, 0));
+  EXPECT_TRUE(s.meshes[0].normals.empty());
+  ASSERT_EQ(s.shapes.size(), 1u);
+  EXPECT_EQ(s.shapes[0].type, ShapeType::mesh);
+}
