@@ -439,14 +439,4 @@ void open_gr(lua_State* L, LuaSceneBuilder& builder) {
   lua_setglobal(L, "gr");
 }
 
-const std::vector<std::string>& gr_function_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const luaL_Reg* r = gr_functions; r->name; ++r) n.push_back(r->name);
-    std::sort(n.begin(), n.end());
-    return n;
-  }();
-  return names;
-}
-
 } // namespace vkray

@@ -36,7 +36,4 @@ struct LuaSceneBuilder {
 /// lights in `L`; `builder` must outlive the state.
 void open_gr(lua_State* L, LuaSceneBuilder& builder);
 
-/// The names of gr's functions, sorted, for messages.
-const std::vector<std::string>& gr_function_names();
-
 } // namespace vkray
