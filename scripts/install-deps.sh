@@ -68,6 +68,24 @@ mesa_ok() {
   v=$(dpkg-query -W -f='${Version}' mesa-vulkan-drivers 2>/dev/null) || return 1
   dpkg --compare-versions "$v" ge 24
 }
+# Python packages for the optional test labels (`blender`): not Debian packages, so
+# they come from PyPI with the python3 on PATH. A failure only skips those tests
+# (each prints why), so it is reported, not fatal; `--check` does not ask for them.
+PY_PACKAGES=(bpy==5.0.1)
+py_has() { python3 -c "import $1" >/dev/null 2>&1; }
+install_python_packages() {
+  local spec module want=()
+  for spec in "${PY_PACKAGES[@]}"; do
+    module=${spec%%==*}
+    py_has "$module" || want+=("$spec")
+  done
+  [ "${#want[@]}" -eq 0 ] && return 0
+  say "pip installing ${want[*]} (for the optional blender tests)"
+  python3 -m pip install --quiet --disable-pip-version-check "${want[@]}" 2>/dev/null \
+    || python3 -m pip install --quiet --disable-pip-version-check --break-system-packages "${want[@]}" \
+    || say "warning: could not pip install ${want[*]}; the tests that need them will be skipped"
+}
+
 if [ "$CHECK_ONLY" -eq 1 ]; then
   m=$(missing_now)
   if [ -z "$m" ] && mesa_ok; then exit 0; fi
@@ -87,7 +105,8 @@ fi
 mapfile -t missing < <(missing_now)
 
 if [ "${#missing[@]}" -eq 0 ] && mesa_ok; then
-  say "all dependencies are installed"
+  say "all Debian packages are installed"
+  install_python_packages
   exit 0
 fi
 
@@ -108,3 +127,5 @@ if ! mesa_ok; then
   mesa_ok || die "mesa-vulkan-drivers is $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers) but >= 24 is needed"
 fi
 say "done; mesa-vulkan-drivers $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers)"
+install_python_packages
+

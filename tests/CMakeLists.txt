@@ -37,3 +37,13 @@ vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
 add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
+
+# The Blender exporter against Blender's own render (label "blender"): needs
+# Blender's Python module in the python3 on PATH (`pip install bpy`, which
+# scripts/install-deps.sh tries); without it the test prints why and is skipped.
+find_program(VKRAY_PYTHON3 python3 REQUIRED)
+add_test(NAME Blender.ExportMatchesBlenderMask
+         COMMAND ${VKRAY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_mask_test.py
+                 $<TARGET_FILE:vkray> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/blender)
+set_tests_properties(Blender.ExportMatchesBlenderMask PROPERTIES
+  LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${TEST_ENV}")
