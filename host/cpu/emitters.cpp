@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cpu/constants.h"
+#include "cpu/lights.h"
 #include "cpu/sampling.h"
 #include "cpu/transform.h"
 
@@ -44,11 +45,10 @@ float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq
 EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
   const EmitterData& e = scene.emitters[index];
   EmitterSample s;
-  if (e.info.x == EMITTER_POINT) {
-    const LightData& light = scene.lights[e.info.y];
-    s.position = light.position;
-    glm::vec3 d = s.position - p;
-    s.radiance = glm::vec3(light.intensity) / glm::dot(d, d);
+  if (e.info.x == EMITTER_LIGHT) {
+    LightSample ls = sample_light(scene.lights[e.info.y], p, u, true);
+    s.position = ls.position;
+    s.radiance = ls.radiance;
     s.pdf = e.pick.x;
     s.delta = true;
     return s;

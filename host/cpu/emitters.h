@@ -1,5 +1,5 @@
-// emitters.h — C++ twin of shaders/lib/emitters.glsl: the point lights and
-// emissive shapes and triangles that next-event estimation samples.
+// emitters.h — C++ twin of shaders/lib/emitters.glsl: the lights of
+// `lights` and the emissive shapes and triangles that next-event estimation samples.
 #pragma once
 
 #include <cstdint>
@@ -13,10 +13,10 @@ namespace vkray::cpu {
 /// A point on an emitter seen from p.
 struct EmitterSample {
   glm::vec3 position{0};
-  glm::vec3 normal{0};   ///< zero for a point light
+  glm::vec3 normal{0};   ///< zero for a light of `lights`
   glm::vec3 radiance{0}; ///< arriving at p before the BRDF
   float pdf = 0;         ///< per steradian at p, the pick included; 0: no sample
-  bool delta = false;    ///< a point light
+  bool delta = false;    ///< a light of `lights` (no MIS)
 };
 
 /// The emitter whose CDF interval holds u.

@@ -19,6 +19,14 @@ glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3
   return glm::vec3(m.diffuse) * glm::dot(n, l) + glm::vec3(m.specular) * specular;
 }
 
+float spot_falloff(const LightData& light, glm::vec3 w) {
+  float cos_theta = glm::dot(w, glm::vec3(light.edge_u));
+  float cos_inner = light.edge_u.w, cos_outer = light.edge_v.x;
+  if (cos_theta >= cos_inner) return 1.0f;
+  if (cos_theta <= cos_outer) return 0.0f;
+  return std::pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.edge_v.y);
+}
+
 uint32_t light_sample_count(const LightData& light, uint32_t samples) {
   auto type = uint32_t(light.position.w);
   bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
@@ -30,6 +38,11 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
   auto type = uint32_t(light.position.w);
   glm::vec3 centre = light.position;
   LightSample s;
+  if (type == LIGHT_DIRECTIONAL) {
+    s.position = p - 1e18f * glm::vec3(light.edge_u);
+    s.radiance = glm::vec3(light.intensity);
+    return s;
+  }
   s.position = centre;
   if (type == LIGHT_QUAD || type == LIGHT_DISK) {
     glm::vec3 eu = light.edge_u, ev = light.edge_v;
@@ -60,7 +73,9 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
     float t = b - std::sqrt(std::fmax(b * b - (d2 - r * r), 0.0f));
     s.position = p + t * dir;
   }
-  s.radiance = glm::vec3(light.intensity) * light_attenuation(light, std::sqrt(d2));
+  float d = std::sqrt(d2);
+  s.radiance = glm::vec3(light.intensity) * light_attenuation(light, d);
+  if (type == LIGHT_SPOT) s.radiance *= spot_falloff(light, -to_centre / d);
   return s;
 }
 

@@ -1,5 +1,6 @@
-// lights.h — C++ twin of shaders/lib/lights.glsl: point, sphere, quad and
-// disk lights of the Whitted integrator and its Blinn–Phong reflection.
+// lights.h — C++ twin of shaders/lib/lights.glsl: point, spot, directional,
+// sphere, quad and disk lights, which both integrators sample, and the
+// Whitted integrator's Blinn–Phong reflection.
 #pragma once
 
 #include "cpu/scene_intersect.h"
@@ -12,6 +13,10 @@ float light_attenuation(const LightData& light, float distance);
 /// kd (n.l) + ks (n.h)^shininess for unit n, l, v with n.l > 0.
 glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3 v);
 
+/// A spot light's falloff towards unit direction w (leaving the light):
+/// t^exponent, t = clamp((cos θ - cos_outer) / (cos_inner - cos_outer), 0, 1).
+float spot_falloff(const LightData& light, glm::vec3 w);
+
 /// Shadow samples per shading point: `samples` for lights with an extent,
 /// else (point lights, samples 0) one.
 uint32_t light_sample_count(const LightData& light, uint32_t samples);
@@ -21,7 +26,8 @@ struct LightSample {
   glm::vec3 position{0};
   glm::vec3 radiance{0};
 };
-/// The light's point for u in [0, 1)^2 (its centre unless `soft`).
+/// The light's point for u in [0, 1)^2 (its centre unless `soft`; for a
+/// directional light a point 1e18 back along its direction).
 LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool soft);
 
 /// Is the segment from p (offset along n by the shadow epsilon) to the light blocked at `time`?

@@ -2,6 +2,7 @@
 // read into a Scene, checking every field.
 #include "io/json_scene.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -229,13 +230,71 @@ glm::vec3 unit_vector(const JsonReader& reader) {
   return v / length;
 }
 
+/// An angle in degrees within [min, max] (min excluded when `open_min`).
+float angle_degrees(const JsonReader& reader, float min, float max, bool open_min) {
+  float a = reader.as_float();
+  if (!((open_min ? a > min : a >= min) && a <= max))
+    reader.fail("must be in " + std::string(open_min ? "(" : "[") + format_number(min) + ", " +
+                format_number(max) + "] degrees, got " + format_number(a));
+  return a;
+}
+
+/// A spot light's keys after its position: the axis (direction or look_at),
+/// intensity, the cone's half-angles (0 <= inner <= outer <= 90, outer > 0)
+/// and the falloff exponent (>= 0).
+void read_spot_light(const JsonReader& reader, Light& light) {
+  reader.expect_keys({"type", "position", "direction", "look_at", "intensity", "attenuation",
+                      "inner_angle", "outer_angle", "falloff_exponent"});
+  light.type = LightType::spot;
+  light.intensity = reader.required("intensity").as_color();
+  auto look_at = reader.optional("look_at");
+  auto direction = reader.optional("direction");
+  if (look_at && direction) reader.fail("give either look_at or direction, not both");
+  if (!look_at && !direction) reader.fail("missing look_at or direction (give exactly one)");
+  if (direction) {
+    light.direction = unit_vector(*direction);
+  } else {
+    glm::vec3 axis = look_at->as_vec3() - light.position;
+    float length = glm::length(axis);
+    if (!(length > 0)) look_at->fail("must differ from position");
+    if (!std::isfinite(length)) look_at->fail("is too far away to represent in single precision");
+    light.direction = axis / length;
+  }
+  float outer = 45, inner = 22.5f;
+  if (auto o = reader.optional("outer_angle")) outer = angle_degrees(*o, 0, 90, true);
+  if (auto i = reader.optional("inner_angle")) {
+    inner = angle_degrees(*i, 0, 90, false);
+    if (inner > outer)
+      i->fail("must not be more than outer_angle (" + format_number(outer) + " degrees), got " +
+              format_number(inner));
+  } else {
+    inner = std::min(inner, outer);
+  }
+  light.cos_inner = std::cos(glm::radians(inner));
+  light.cos_outer = std::cos(glm::radians(outer));
+  if (auto e = reader.optional("falloff_exponent")) {
+    light.spot_exponent = e->as_float();
+    if (!(light.spot_exponent >= 0)) e->fail("must be >= 0, got " + format_number(light.spot_exponent));
+  }
+}
+
 Light read_light(const JsonReader& reader) {
   reader.expect_object();
-  std::string type =
-      reader.required("type").as_enum({"point", "sphere", "square", "rectangle", "disk"});
+  std::string type = reader.required("type").as_enum(
+      {"point", "sphere", "spot", "directional", "square", "rectangle", "disk"});
   Light light;
+  if (type == "directional") {
+    // at infinity: no position and no attenuation
+    reader.expect_keys({"type", "direction", "irradiance"});
+    light.type = LightType::directional;
+    light.direction = unit_vector(reader.required("direction"));
+    light.intensity = reader.required("irradiance").as_color();
+    return light;
+  }
   light.position = reader.required("position").as_vec3();
-  if (type == "point" || type == "sphere") {
+  if (type == "spot") {
+    read_spot_light(reader, light);
+  } else if (type == "point" || type == "sphere") {
     reader.expect_keys({"type", "position", "intensity", "attenuation", "radius"});
     if (type == "point" && reader.has("radius"))
       throw_input_error(reader.filename(), reader.member_path("radius"),

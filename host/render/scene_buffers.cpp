@@ -119,7 +119,9 @@ MaterialData compile_material(const Material& m) {
   return d;
 }
 
-/// A light in the GPU layout: area lights get their area, disks a frame.
+/// A light in the GPU layout: area lights get their area, disks a frame,
+/// spot and directional lights their direction (and spots their cone) in
+/// the edge slots (scene_layout.h LightData).
 LightData compile_light(const Light& l) {
   LightData d{};
   d.intensity = v4(l.intensity, l.type == LightType::sphere ? l.radius : 0.0f);
@@ -144,6 +146,15 @@ LightData compile_light(const Light& l) {
     d.attenuation.w = float(M_PI) * l.radius * l.radius;
     break;
   }
+  case LightType::spot:
+    d.position = v4(l.position, float(LIGHT_SPOT));
+    d.edge_u = v4(glm::normalize(l.direction), l.cos_inner);
+    d.edge_v = vec4(l.cos_outer, l.spot_exponent, 0, 0);
+    break;
+  case LightType::directional:
+    d.position = v4(glm::vec3(0), float(LIGHT_DIRECTIONAL));
+    d.edge_u = v4(glm::normalize(l.direction));
+    break;
   }
   return d;
 }
@@ -353,7 +364,11 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   g.path = uvec4(0, settings.rr_depth, 0, 0);
   g.path_params = vec4(settings.clamp, 0, 0, 0);
   if (settings.integrator == Integrator::path) {
-    compile_emitters(scene, out);
+    // the radius of a sphere about the scene's bounds (directional lights' power)
+    bvh::Bounds3 all;
+    for (const bvh::Bounds3& b : world_bounds) all.grow(b);
+    float radius = world_bounds.empty() ? 0.0f : 0.5f * glm::length(all.extent());
+    compile_emitters(scene, out, radius);
     // the background as a light for NEE, unless it is black
     bool black = g.image.z <= BACKGROUND_GRADIENT && g.background_a == vec4(0) &&
                  g.background_b == vec4(0);

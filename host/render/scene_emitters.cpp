@@ -19,17 +19,32 @@ glm::vec3 linear_part(const vec4 rows[3], glm::vec3 v) {
 
 } // namespace
 
-void compile_emitters(const Scene& scene, SceneBuffers& out) {
+float light_power(const Light& l, float scene_radius) {
+  const float pi = float(M_PI);
+  float y = luminance(l.intensity);
+  switch (l.type) {
+  case LightType::point:
+  case LightType::sphere: return 4 * pi * y;
+  case LightType::spot: {
+    // 2 pi I times the integral of the falloff over cos θ: 1 - cos_inner in
+    // the inner cone, (cos_inner - cos_outer) / (exponent + 1) in the band
+    float band = (l.cos_inner - l.cos_outer) / (l.spot_exponent + 1);
+    return 2 * pi * y * ((1 - l.cos_inner) + band);
+  }
+  // pbrt-v4 DistantLight::Phi: the irradiance over the scene's disk
+  case LightType::directional: return pi * scene_radius * scene_radius * y;
+  case LightType::quad: return 2 * pi * y * glm::length(glm::cross(l.edge_u, l.edge_v));
+  case LightType::disk: return 2 * pi * y * pi * l.radius * l.radius;
+  }
+  return 0;
+}
+
+void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius) {
   std::vector<EmitterData> emitters;
   std::vector<float> power;
   for (size_t i = 0; i < scene.lights.size(); ++i) {
-    const Light& l = scene.lights[i];
-    if (l.type == LightType::quad || l.type == LightType::disk)
-      throw InputError("lights[" + std::to_string(i) +
-                       "]: the path tracer takes area lights as emissive shapes (a quad or disk "
-                       "with an \"emission\" material), not as square, rectangle or disk lights");
-    emitters.push_back({uvec4(EMITTER_POINT, uint32_t(i), 0, 0), vec4(0)});
-    power.push_back(4 * float(M_PI) * luminance(l.intensity));
+    emitters.push_back({uvec4(EMITTER_LIGHT, uint32_t(i), 0, 0), vec4(0)});
+    power.push_back(light_power(scene.lights[i], scene_radius));
   }
   out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   for (size_t i = 0; i < out.instances.size(); ++i) {

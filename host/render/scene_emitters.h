@@ -1,20 +1,29 @@
-// scene_emitters.h — the emitters table of the path tracer: every point
-// light and every emissive quad, disk, sphere and mesh triangle, with the
-// CDF that picks one in proportion to its power (shaders/lib/emitters.glsl).
+// scene_emitters.h — the emitters table of the path tracer: every light of
+// the scene's `lights` and every emissive quad, disk, sphere and mesh
+// triangle, with the CDF that picks one in proportion to its power
+// (shaders/lib/emitters.glsl).
 #pragma once
 
 #include "render/scene_buffers.h"
 
 namespace vkray {
 
+/// The power of a light of `lights` in luminance, for picking it:
+/// 4 pi I for point and sphere lights; 2 pi I ((1 - cos_inner) +
+/// (cos_inner - cos_outer) / (exponent + 1)) for a spot light (its falloff
+/// integrated over the sphere); pi R^2 E for a directional light, R the
+/// scene's bounding-sphere radius (pbrt-v4 DistantLight::Phi); 2 pi L A for
+/// the two-sided quad and disk lights.
+float light_power(const Light& light, float scene_radius);
+
 /// Fills out.emitters, out.instance_emitters and out.globals.path.x from the
 /// scene's lights and the instances (already in TLAS order) whose material
 /// emits. Power: pi x luminance(emission) x world area for surfaces,
-/// 4 pi x luminance(intensity) for point lights. Emissive boxes, cylinders,
-/// cones, tori and moving instances still emit where rays hit them, but are
-/// not sampled. Throws InputError for a Whitted area light (square,
-/// rectangle, disk: make it an emissive shape) and for an emissive sphere
-/// scaled non-uniformly, which the cone sampling cannot take.
-void compile_emitters(const Scene& scene, SceneBuffers& out);
+/// light_power() for lights. Emissive boxes, cylinders, cones, tori and
+/// moving instances still emit where rays hit them, but are not sampled.
+/// `scene_radius` bounds the scene (directional lights' power). Throws
+/// InputError for an emissive sphere scaled non-uniformly, which the cone
+/// sampling cannot take.
+void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius);
 
 } // namespace vkray

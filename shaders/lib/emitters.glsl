@@ -1,5 +1,7 @@
 // emitters.glsl — what the path tracer's next-event estimation samples:
-// point lights, and emissive quads, disks, spheres and mesh triangles, each
+// the scene's lights (point, spot, directional, sphere, quad and disk, by
+// lights.glsl's sample_light: delta lights to MIS, since no BSDF ray can hit
+// them), and emissive quads, disks, spheres and mesh triangles, each
 // picked with probability in proportion to its power (the host's CDF in
 // EmitterData.pick). Area emitters are sampled uniformly by area (quads,
 // disks, triangles: Heitz 2019's square-to-triangle map) and spheres by the
@@ -9,6 +11,7 @@
 #ifndef VKRAY_LIB_EMITTERS_GLSL
 #define VKRAY_LIB_EMITTERS_GLSL
 
+#include "lib/lights.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/transform.glsl"
@@ -23,10 +26,10 @@ layout(std430, set = 0, binding = BINDING_INSTANCE_EMITTERS) readonly buffer Ins
 /// A point on an emitter seen from p.
 struct EmitterSample {
   vec3 position;
-  vec3 normal;    ///< the emitter's geometric normal there (zero for a point light)
-  vec3 radiance;  ///< what arrives at p before the BRDF (emitted radiance, or I / d^2)
-  float pdf;      ///< per steradian at p, the pick included; 0: no sample
-  bool delta;     ///< a point light: no MIS
+  vec3 normal;    ///< the emitter's geometric normal there (zero for a light of `lights`)
+  vec3 radiance;  ///< what arrives at p before the BRDF (emitted radiance, or sample_light's)
+  float pdf;      ///< per steradian at p, the pick included (a light: the pick); 0: no sample
+  bool delta;     ///< a light of `lights`: no MIS
 };
 
 /// The emitter whose CDF interval holds u (binary search, fixed steps).
@@ -71,11 +74,11 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   s.pdf = 0.0;
   s.normal = vec3(0.0);
   s.radiance = vec3(0.0);
-  if (e.info.x == EMITTER_POINT) {
-    LightData light = lights[e.info.y];
-    s.position = light.position.xyz;
-    vec3 d = s.position - p;
-    s.radiance = light.intensity.rgb / dot(d, d);
+  if (e.info.x == EMITTER_LIGHT) {
+    // what arrives from a point of the light, as the Whitted integrator sees it
+    LightSample ls = sample_light(lights[e.info.y], p, u, true);
+    s.position = ls.position;
+    s.radiance = ls.radiance;
     s.pdf = e.pick.x;
     s.delta = true;
     return s;

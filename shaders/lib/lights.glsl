@@ -1,5 +1,9 @@
-// lights.glsl — the lights of the Whitted integrator and the Blinn–Phong
-// reflection it shades with. Point lights; sphere lights, which are point
+// lights.glsl — the lights of the scene's `lights` array, which both
+// integrators sample (the path tracer through emitters.glsl), and the
+// Blinn–Phong reflection the Whitted integrator shades with. Point lights;
+// spot lights, point lights whose intensity falls off about an axis (the
+// smooth cone of glTF's KHR_lights_punctual and CENG795); directional
+// lights, at infinity (pbrt-v4 DistantLight); sphere lights, which are point
 // lights whose shadow rays aim at points of the sphere (soft shadows); and
 // quad and disk area lights, sampled by area (Cook, Porter and Carpenter,
 // "Distributed Ray Tracing", SIGGRAPH 1984). C++ twin: host/cpu/lights.cpp.
@@ -24,9 +28,22 @@ vec3 blinn_phong(MaterialData m, vec3 n, vec3 l, vec3 v) {
   return m.diffuse.rgb * dot(n, l) + m.specular.rgb * specular;
 }
 
+/// A spot light's falloff towards unit direction w (leaving the light):
+/// t^exponent, t = clamp((cos θ - cos_outer) / (cos_inner - cos_outer), 0, 1)
+/// with θ the angle from the axis: 1 inside the inner cone, 0 outside the
+/// outer one, a hard edge when the two are equal.
+float spot_falloff(LightData light, vec3 w) {
+  float cos_theta = dot(w, light.edge_u.xyz);
+  float cos_inner = light.edge_u.w, cos_outer = light.edge_v.x;
+  if (cos_theta >= cos_inner) return 1.0;
+  if (cos_theta <= cos_outer) return 0.0;
+  return pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.edge_v.y);
+}
+
 /// How many shadow samples a light takes at each shading point: `samples`
 /// (--soft-shadows) for lights with an extent, 1 for point lights and when
-/// samples is 0 (--no-soft-shadows: every light is a point at its centre).
+/// samples is 0 (--no-soft-shadows: every light is a point at its centre);
+/// spot and directional lights are delta lights: 1.
 uint light_sample_count(LightData light, uint samples) {
   uint type = uint(light.position.w);
   bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
@@ -46,10 +63,18 @@ struct LightSample {
 /// Spheres: a direction uniform in the cone the sphere subtends from p
 /// (pbrt-v4 SphereShape::Sample), the point where it meets the sphere, and
 /// the point light's intensity x attenuation at the centre's distance.
+/// Spot lights: their centre, intensity x attenuation x spot_falloff.
+/// Directional lights: a point 1e18 back along the direction (far, yet its
+/// squared distance fits a float), the irradiance unattenuated.
 LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
   uint type = uint(light.position.w);
   vec3 centre = light.position.xyz;
   LightSample s;
+  if (type == LIGHT_DIRECTIONAL) {
+    s.position = p - 1e18 * light.edge_u.xyz;
+    s.radiance = light.intensity.rgb;
+    return s;
+  }
   s.position = centre;
   if (type == LIGHT_QUAD || type == LIGHT_DISK) {
     if (soft) {
@@ -79,7 +104,9 @@ LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
     float t = b - sqrt(max(b * b - (d2 - r * r), 0.0));
     s.position = p + t * dir;
   }
-  s.radiance = light.intensity.rgb * light_attenuation(light, sqrt(d2));
+  float d = sqrt(d2);
+  s.radiance = light.intensity.rgb * light_attenuation(light, d);
+  if (type == LIGHT_SPOT) s.radiance *= spot_falloff(light, -to_centre / d);
   return s;
 }
 

@@ -58,15 +58,18 @@ VKRAY_CONST uint SHAPE_TORUS = 6u;    ///< around the y axis in the xz plane: p0
 VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.info.y indexes shapes[]
 VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.info.y indexes meshes[]
 
-/// Light types (LightData.position.w). Point and sphere lights have an
-/// intensity; area lights (quad, disk) a radiance, emitted from both sides.
+/// Light types (LightData.position.w). Point, sphere and spot lights have an
+/// intensity; area lights (quad, disk) a radiance, emitted from both sides;
+/// a directional light an irradiance.
 VKRAY_CONST uint LIGHT_POINT = 0u;  ///< at position
 VKRAY_CONST uint LIGHT_SPHERE = 1u; ///< a point light with a radius: soft shadows
 VKRAY_CONST uint LIGHT_QUAD = 2u;   ///< position + (a - 1/2) edge_u + (b - 1/2) edge_v, a, b in [0, 1]
 VKRAY_CONST uint LIGHT_DISK = 3u;   ///< position + x edge_u + y edge_v, x^2 + y^2 <= 1
+VKRAY_CONST uint LIGHT_SPOT = 4u;   ///< a point light at position whose intensity falls off about an axis
+VKRAY_CONST uint LIGHT_DIRECTIONAL = 5u; ///< light from infinitely far along one direction
 
 /// What the path tracer's next-event estimation samples (EmitterData.info.x).
-VKRAY_CONST uint EMITTER_POINT = 0u;    ///< lights[info.y], a point light (intensity / d^2)
+VKRAY_CONST uint EMITTER_LIGHT = 0u;    ///< lights[info.y], any light of the scene's `lights` (sample_light)
 VKRAY_CONST uint EMITTER_SHAPE = 1u;    ///< instance info.y, an emissive quad, disk or sphere
 VKRAY_CONST uint EMITTER_TRIANGLE = 2u; ///< triangle info.z of mesh instance info.y
 VKRAY_CONST uint EMITTER_NONE = 0xffffffffu;
@@ -192,16 +195,23 @@ struct MaterialData {
   uvec4 bump;        ///< x = bump map texture, y = floatBitsToUint(bump height scale)
 };
 
-/// A light of the Whitted integrator. What arrives at distance d from a
-/// point or sphere light is intensity / (c0 + c1 d + c2 d^2) (d to the
-/// centre); from a point q of an area light it is radiance x area x |cos at
-/// q| / (c0 + c1 d + c2 d^2), averaged over the light's samples.
+/// A light of both integrators (the path tracer samples it as EMITTER_LIGHT).
+/// What arrives at distance d from a point or sphere light is intensity /
+/// (c0 + c1 d + c2 d^2) (d to the centre); from a spot light the same times
+/// its falloff t^exponent, t = clamp((cos θ - cos_outer) / (cos_inner -
+/// cos_outer), 0, 1), θ from the axis; from a point q of an area light it is
+/// radiance x area x |cos at q| / (c0 + c1 d + c2 d^2), averaged over the
+/// light's samples; from a directional light its irradiance, unattenuated.
 struct LightData {
-  vec4 position;    ///< xyz (the centre), w = type tag (LIGHT_*)
-  vec4 intensity;   ///< rgb intensity (point, sphere) or radiance (quad, disk), w = sphere radius
-  vec4 attenuation; ///< c0, c1, c2, w = area (quad, disk)
-  vec4 edge_u;      ///< quad: edge vector; disk: radius x tangent
-  vec4 edge_v;      ///< quad: edge vector; disk: radius x bitangent (normal = edge_u x edge_v)
+  vec4 position;    ///< xyz (the centre; unused by directional), w = type tag (LIGHT_*)
+  vec4 intensity;   ///< rgb intensity (point, sphere, spot), radiance (quad, disk) or irradiance
+                    ///< (directional), w = sphere radius
+  vec4 attenuation; ///< c0, c1, c2 (unused by directional), w = area (quad, disk)
+  vec4 edge_u;      ///< quad: edge vector; disk: radius x tangent;
+                    ///< spot, directional: xyz = unit direction the light travels (spot: the axis),
+                    ///< spot: w = cos_inner
+  vec4 edge_v;      ///< quad: edge vector; disk: radius x bitangent (normal = edge_u x edge_v);
+                    ///< spot: x = cos_outer, y = falloff exponent
 };
 
 /// One analytic shape's parameters in its object space (SHAPE_* says which p* count).
@@ -270,8 +280,8 @@ struct TriangleAttributes {
 };
 
 /// One thing next-event estimation may pick, with probability in proportion
-/// to its power (an emissive triangle or shape: emission x area; a point
-/// light: 4 pi intensity).
+/// to its power (an emissive triangle or shape: pi x emission x area; a
+/// light of `lights`: its power, see host/render/scene_emitters.h).
 struct EmitterData {
   uvec4 info; ///< x = EMITTER_*, y = instance (or light), z = triangle (EMITTER_TRIANGLE)
   vec4 pick;  ///< x = probability of picking it, y = CDF up to and including it, z = world area

@@ -216,6 +216,40 @@ TEST(JsonSceneDefaults, MaterialAndLight) {
   expect_vec3(scene.lights[0].attenuation, {0, 0, 1});
 }
 
+TEST(JsonSceneLights, SpotAndDirectional) {
+  Scene scene = parse_json_scene(
+      scene_text(R"(, "lights": [)"
+                 R"({"type": "spot", "position": [0, 4, 0], "look_at": [0, 0, 0], "intensity": [8, 8, 8]},)"
+                 R"({"type": "spot", "position": [1, 2, 3], "direction": [0, 0, -2], "intensity": [1, 2, 3],)"
+                 R"( "inner_angle": 10, "outer_angle": 30, "falloff_exponent": 4, "attenuation": [1, 0, 0]},)"
+                 R"({"type": "spot", "position": [0, 0, 0], "direction": [1, 0, 0], "intensity": [1, 1, 1],)"
+                 R"( "outer_angle": 15},)"
+                 R"({"type": "directional", "direction": [0, -3, 4], "irradiance": [2, 3, 4]}])"),
+      "x.json");
+  ASSERT_EQ(scene.lights.size(), 4u);
+  const Light& a = scene.lights[0];
+  EXPECT_EQ(a.type, LightType::spot);
+  expect_vec3(a.position, {0, 4, 0});
+  expect_vec3(a.direction, {0, -1, 0});
+  expect_vec3(a.intensity, {8, 8, 8});
+  expect_vec3(a.attenuation, {0, 0, 1});
+  EXPECT_FLOAT_EQ(a.cos_inner, std::cos(glm::radians(22.5f))) << "default inner_angle 22.5";
+  EXPECT_FLOAT_EQ(a.cos_outer, std::cos(glm::radians(45.0f))) << "default outer_angle 45";
+  EXPECT_FLOAT_EQ(a.spot_exponent, 2) << "default: glTF's";
+  const Light& b = scene.lights[1];
+  expect_vec3(b.direction, {0, 0, -1});
+  EXPECT_FLOAT_EQ(b.cos_inner, std::cos(glm::radians(10.0f)));
+  EXPECT_FLOAT_EQ(b.cos_outer, std::cos(glm::radians(30.0f)));
+  EXPECT_FLOAT_EQ(b.spot_exponent, 4);
+  expect_vec3(b.attenuation, {1, 0, 0});
+  EXPECT_FLOAT_EQ(scene.lights[2].cos_inner, std::cos(glm::radians(15.0f)))
+      << "the default inner angle is clamped to a smaller outer one";
+  const Light& d = scene.lights[3];
+  EXPECT_EQ(d.type, LightType::directional);
+  expect_vec3(d.direction, {0, -0.6f, 0.8f});
+  expect_vec3(d.intensity, {2, 3, 4}); // the irradiance
+}
+
 TEST(JsonSceneDefaults, DefaultMaterialAddedOnceWhenUsed) {
   Scene scene = parse_json_scene(
       scene_text(R"(, "materials": {"red": {"diffuse": [1, 0, 0]}}, "shapes": [)"
@@ -349,8 +383,29 @@ TEST(JsonSceneErrors, Inline) {
        R"(x.json: materials["a b"].shininess: must be > 0, got 0)"},
       {scene_text(R"(, "materials": [])"),
        "x.json: materials: expected an object, got an empty array"},
-      {scene_text(R"(, "lights": [{"type": "spot"}])"),
-       R"(x.json: lights[0].type: unknown value "spot" (expected one of: point, sphere, square, rectangle, disk))"},
+      {scene_text(R"(, "lights": [{"type": "laser"}])"),
+       R"(x.json: lights[0].type: unknown value "laser" (expected one of: point, sphere, spot, directional, square, rectangle, disk))"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "intensity": [1, 1, 1]}])"),
+       "x.json: lights[0]: missing look_at or direction (give exactly one)"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "look_at": [0, 1, 0], "intensity": [1, 1, 1]}])"),
+       "x.json: lights[0].look_at: must differ from position"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0],)"
+                  R"( "intensity": [1, 1, 1], "outer_angle": 0}])"),
+       "x.json: lights[0].outer_angle: must be in (0, 90] degrees, got 0"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0],)"
+                  R"( "intensity": [1, 1, 1], "inner_angle": -5}])"),
+       "x.json: lights[0].inner_angle: must be in [0, 90] degrees, got -5"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0],)"
+                  R"( "intensity": [1, 1, 1], "falloff_exponent": -1}])"),
+       "x.json: lights[0].falloff_exponent: must be >= 0, got -1"},
+      {scene_text(R"(, "lights": [{"type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0],)"
+                  R"( "intensity": [1, 1, 1], "radius": 1}])"),
+       "x.json: lights[0].radius: unknown key (expected one of: type, position, direction, look_at, "
+       "intensity, attenuation, inner_angle, outer_angle, falloff_exponent)"},
+      {scene_text(R"(, "lights": [{"type": "directional", "direction": [0, 0, 0], "irradiance": [1, 1, 1]}])"),
+       "x.json: lights[0].direction: must be a nonzero vector"},
+      {scene_text(R"(, "lights": [{"type": "directional", "direction": [0, -1, 0], "intensity": [1, 1, 1]}])"),
+       "x.json: lights[0].intensity: unknown key (expected one of: type, direction, irradiance)"},
       {scene_text(
            R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}])"),
        R"(x.json: shapes[0].material: unknown material "m" (no materials are defined))"},
@@ -441,6 +496,11 @@ TEST(JsonSceneErrors, LoadSceneDispatchesOnExtension) {
 /// JSON path (or line:column) and the problem.
 const std::map<std::string, std::string> bad_scenes = {
     {"attenuation-all-zero.json", ": lights[0].attenuation: must not be all zero"},
+    {"directional-with-attenuation.json",
+     ": lights[1].attenuation: unknown key (expected one of: type, direction, irradiance)"},
+    {"spot-inner-above-outer.json",
+     ": lights[0].inner_angle: must not be more than outer_angle (30 degrees), got 40"},
+    {"spot-outer-angle-too-wide.json", ": lights[0].outer_angle: must be in (0, 90] degrees, got 120"},
     {"bad-format.json", R"(: format: expected "vkray-scene", got string "vkray")"},
     {"bad-version.json", ": version: unsupported version 2 (this vkray reads version 1)"},
     {"box-min-not-below-max.json",
