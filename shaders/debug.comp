@@ -1,7 +1,8 @@
 // debug.comp — debug views, chosen by the SPEC_DEBUG_MODE specialization
 // constant: DEBUG_NORMALS shows 0.5 n + 0.5 of the shading normal facing
 // the viewer, black for misses; DEBUG_HEATMAP the BVH nodes visited by the
-// camera ray on a colour ramp from 0 to globals.params.y nodes.
+// camera ray on a colour ramp from 0 to globals.params.y nodes. They write
+// no AOVs (the host refuses --aov with them).
 // C++ twin: host/cpu/debug.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -12,10 +13,11 @@
 
 layout(constant_id = SPEC_DEBUG_MODE) const uint debug_mode = DEBUG_NORMALS;
 
+#include "lib/aov.glsl"
 #include "lib/heatmap.glsl"
 #include "lib/surface.glsl"
 
-vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
+vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, inout AovSample aov) {
   Hit hit;
   uint visited;
   bool found = intersect_scene_counted(ray, 0.0, 1e30, hit, visited);

@@ -6,7 +6,10 @@
 // Light Transport Simulation", 1997, ch. 9); Russian roulette on the
 // throughput from globals.path.y bounces on (Arvo and Kirk 1990). Samples
 // that come out NaN or infinite are dropped and counted. Each vertex k draws
-// from its own block of RNG dimensions (scene_layout.h DIM_PATH_*).
+// from its own block of RNG dimensions (scene_layout.h DIM_PATH_*). With
+// SPEC_AOVS the camera hit gives the normal and depth AOVs, and the first
+// vertex whose BSDF is not delta gives the albedo, times the throughput of
+// the delta bounces before it (lib/aov.glsl).
 // C++ twin: host/cpu/path.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -20,6 +23,8 @@ layout(constant_id = SPEC_NEE) const uint nee_enabled = 1u;
 layout(constant_id = SPEC_MIS) const uint mis_enabled = 1u;
 layout(constant_id = SPEC_RR) const uint rr_enabled = 1u;
 
+#include "lib/aov.glsl"
+#include "lib/aov_albedo.glsl"
 #include "lib/background.glsl"
 #include "lib/emitters.glsl"
 #include "lib/environment.glsl"
@@ -62,7 +67,7 @@ float environment_probability() {
   return globals.path.x > 0u ? 0.5 : 1.0;
 }
 
-vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
+vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, inout AovSample aov) {
   uint seed = globals.image.w;
   float p_env = environment_probability();
   uint max_depth = globals.settings.y;
@@ -72,6 +77,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
   bool specular = true; // the camera ray counts as specular: emission seen directly is not MIS-weighted
   float previous_pdf = 0.0;
   vec3 previous_point = ray.origin;
+  bool aov_albedo_pending = aovs_enabled != 0u; // only delta bounces so far
   for (uint depth = 0u; depth < max_depth; ++depth) {
     Hit hit;
     if (!intersect_scene(ray, 0.0, 1e30, hit)) {
@@ -79,7 +85,9 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
       if (!specular && nee_enabled != 0u && p_env > 0.0)
         w = mis_enabled != 0u ? power_heuristic(previous_pdf, p_env * environment_pdf(ray.direction))
                               : 0.0;
-      radiance += beta * background(ray.direction, film_point) * w;
+      vec3 le = background(ray.direction, film_point);
+      radiance += beta * le * w;
+      if (aov_albedo_pending) aov.albedo = beta * aov_background_albedo(le);
       break;
     }
     SurfaceHit s = surface_at(ray, hit);
@@ -98,7 +106,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
       }
       radiance += beta * le * w;
     }
-    if (depth + 1u >= max_depth) break;
+    if (depth + 1u >= max_depth && aovs_enabled == 0u) break;
 
     // reflection models are two-sided; dielectrics read the side from the
     // outward frame (wo.z < 0: inside), so only they keep it
@@ -111,6 +119,19 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
     make_frame(n, t, b);
     vec3 wo_world = -ray.direction;
     vec3 wo = vec3(dot(wo_world, t), dot(wo_world, b), dot(wo_world, n));
+
+    // AOVs: normal and depth at the camera hit, albedo at the first non-delta BSDF
+    if (aovs_enabled != 0u) {
+      if (depth == 0u) {
+        aov.normal = dot(s.normal, ray.direction) > 0.0 ? -n : n; // dielectrics keep the outward frame
+        aov.depth = hit.t;
+      }
+      if (aov_albedo_pending && !bsdf_is_delta(bsdf)) {
+        aov.albedo = beta * bsdf_albedo(bsdf);
+        aov_albedo_pending = false;
+      }
+      if (depth + 1u >= max_depth) break;
+    }
 
     // next-event estimation: the environment (its importance-sampled
     // distribution) or one emitter and one point on it

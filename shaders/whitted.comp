@@ -8,7 +8,11 @@
 // conductor Fresnel. GLSL has no recursion: the ray tree is walked with an
 // explicit stack, its rays numbered as a binary heap (root 1, reflection 2i,
 // refraction 2i + 1) for the RNG. Beer's law attenuates rays travelling
-// inside a material; points inside a medium get no direct shading.
+// inside a material; points inside a medium get no direct shading. With
+// SPEC_AOVS the camera hit gives the normal and depth AOVs, and the rays on
+// the chain of perfect specular hits from the camera (RayTask.aov) add the
+// albedo of the surfaces or background they reach, weighted by their
+// throughput (lib/aov.glsl).
 // C++ twin: host/cpu/whitted.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -20,6 +24,8 @@
 
 layout(constant_id = SPEC_SHADOWS) const uint shadows_enabled = 1u;
 
+#include "lib/aov.glsl"
+#include "lib/aov_albedo.glsl"
 #include "lib/background.glsl"
 #include "lib/fresnel.glsl"
 #include "lib/lights.glsl"
@@ -37,6 +43,7 @@ struct RayTask {
   uint depth;      ///< 1 for the camera ray
   uint heap;       ///< its number in the ray tree
   uint branch;     ///< which glossy sample of the camera hit it descends from
+  bool aov;        ///< every hit before it was perfect specular: it adds to the albedo AOV
 };
 
 /// The ray's RNG key (scene_layout.h "RNG dimensions").
@@ -76,10 +83,11 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, ui
 
 bool positive(vec3 c) { return any(greaterThan(c, vec3(0.0))); }
 
-vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_index) {
+vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_index,
+               inout AovSample aov) {
   RayTask stack[MAX_RAY_DEPTH + MAX_GLOSSY_SAMPLES + 2u];
   uint sp = 0u;
-  stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u, 0u);
+  stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u, 0u, aovs_enabled != 0u);
   vec3 radiance = vec3(0.0);
   uint max_depth = globals.settings.y;
   float epsilon = globals.params.x;
@@ -92,7 +100,9 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     // intersect next point
     Hit hit;
     if (!intersect_scene(task.ray, 0.0, 1e30, hit)) {
-      radiance += task.throughput * background(d, film_point);
+      vec3 le = background(d, film_point);
+      radiance += task.throughput * le;
+      if (aovs_enabled != 0u && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);
       continue;
     }
     SurfaceHit surface = surface_at(task.ray, hit);
@@ -106,6 +116,19 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     // Beer's law over the segment just travelled inside this material
     vec3 throughput = task.throughput;
     if (!entering) throughput *= exp(-m.absorption.rgb * distance(surface.position, task.start));
+
+    // AOVs: normal and depth at the camera hit; the albedo here, or looked
+    // through a perfect specular surface by the rays it spawns
+    bool glossy = m.emission.w > 0.0 && globals.sampling.y > 0u;
+    bool aov_chain = false;
+    if (aovs_enabled != 0u && task.aov) {
+      if (task.depth == 1u) {
+        aov.normal = surface.shading_normal;
+        aov.depth = hit.t;
+      }
+      aov_chain = whitted_is_specular(m, glossy);
+      if (!aov_chain) aov.albedo += throughput * whitted_albedo(m, glossy);
+    }
     if (entering || !transmissive) {
       uint key = ray_key(task.heap, task.branch);
       radiance += throughput * (m.emission.rgb + local_shading(surface, m, -d, time, key,
@@ -140,7 +163,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     if (refracts) {
       Ray r = Ray(surface.position - epsilon * surface.normal, refracted, time);
       stack[sp++] = RayTask(r, surface.position, throughput * kt, task.depth + 1u,
-                            2u * task.heap + 1u, task.branch);
+                            2u * task.heap + 1u, task.branch, aov_chain);
     }
     if (!positive(kr)) continue;
     vec3 mirror = reflect(d, surface.normal);
@@ -149,7 +172,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     uint glossy_samples = globals.sampling.y;
     if (exponent <= 0.0 || glossy_samples == 0u) {
       stack[sp++] = RayTask(Ray(origin, mirror, time), surface.position, throughput * kr,
-                            task.depth + 1u, 2u * task.heap, task.branch);
+                            task.depth + 1u, 2u * task.heap, task.branch, aov_chain);
       continue;
     }
     // glossy: directions about the mirror one, importance sampled from the
@@ -165,7 +188,8 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
       vec3 direction = to_world(sample_power_cosine(u, exponent), mirror);
       if (dot(direction, surface.normal) <= 0.0) continue;
       stack[sp++] = RayTask(Ray(origin, direction, time), surface.position,
-                            throughput * kr / float(count), task.depth + 1u, 2u * task.heap, branch);
+                            throughput * kr / float(count), task.depth + 1u, 2u * task.heap, branch,
+                            false);
     }
   }
   return radiance;

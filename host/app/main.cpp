@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/aov_options.h"
 #include "app/effect_options.h"
 #include "app/path_options.h"
 #include "app/tonemap_options.h"
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
                    "Enable the Khronos validation layer; any message fails the render");
   render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
   render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
+  app::add_aov_option(*render, r.aovs);
   app::add_effect_options(*render, r.effects);
   app::add_path_options(*render, r.path);
   app::add_tone_map_options(*render, r.tone_map);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/aov_options.h"
 #include "app/make_renderer.h"
 #include "app/progress.h"
 #include "core/error.h"
@@ -41,6 +42,7 @@ RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions
     if (!integrator) throw InputError("--integrator: unknown integrator '" + o.integrator + "'");
     s.integrator = *integrator;
   }
+  if (o.aovs) s.aovs = parse_aov_names(*o.aovs);
   if (s.width == 0 || s.height == 0 || s.spp == 0)
     throw InputError("--width, --height and --spp must be at least 1");
   return s;
@@ -62,6 +64,7 @@ int run_render(const RenderCommandOptions& o) {
 
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
+  check_aovs_supported(settings.aovs, settings.integrator);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);
   SceneBuffers buffers = compile_scene(scene, settings);
@@ -82,6 +85,7 @@ int run_render(const RenderCommandOptions& o) {
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
   apply_path_switches(o.path, kernel);
+  kernel.aovs = !settings.aovs.empty();
   if (buffers.globals.camera.lens.x > 0) {
     bool autofocus = cpu::needs_autofocus(buffers);
     cpu::resolve_autofocus(buffers);
@@ -127,7 +131,8 @@ int run_render(const RenderCommandOptions& o) {
   }
 
   // EXR gets the linear radiance; 8-bit formats the tone-mapped, encoded image
-  Image image = renderer->film().resolve();
+  const Film& film = renderer->film();
+  Image image = film.resolve();
   if (linear_output) {
     write_image(output, image, o.ppm_ascii);
   } else {
@@ -148,6 +153,12 @@ int run_render(const RenderCommandOptions& o) {
   if (stats.kernel_ms) std::fprintf(stderr, ", kernel %.3f s", *stats.kernel_ms / 1000);
   std::fprintf(stderr, "), %.3f s in all\n", seconds_since(start));
   std::fprintf(stderr, "vkray: wrote %s\n", output.string().c_str());
+  std::vector<std::filesystem::path> aov_paths = write_aovs(output, film, settings.aovs);
+  nlohmann::json aov_summary = nlohmann::json::object();
+  for (size_t i = 0; i < aov_paths.size(); ++i) {
+    std::fprintf(stderr, "vkray: wrote %s\n", aov_paths[i].string().c_str());
+    aov_summary[aov_name(settings.aovs[i])] = aov_paths[i].string();
+  }
 
   if (o.json) {
     nlohmann::json summary = {
@@ -165,6 +176,7 @@ int run_render(const RenderCommandOptions& o) {
         {"kernel_seconds", stats.kernel_ms ? nlohmann::json(*stats.kernel_ms / 1000) : nullptr},
         {"validation_messages", stats.validation_messages},
         {"nonfinite_samples", stats.nonfinite_samples},
+        {"aovs", aov_summary},
     };
     std::printf("%s\n", summary.dump().c_str());
   }

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/effect_options.h"
 #include "app/path_options.h"
@@ -27,6 +29,7 @@ struct RenderCommandOptions {
   bool no_shadows = false;
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
+  std::optional<std::vector<std::string>> aovs; ///< --aov names; unset: the scene's
   PathOptions path;         ///< --nee, --mis, --rr, --rr-depth, --clamp
   EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
   ToneMapOptions tone_map;  ///< --tonemap, --exposure, --key, --burn, --gamma

@@ -106,9 +106,11 @@ std::string or_unknown(std::string message) {
   return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
-/// Writes `image` to `tmp` in `format`. Returns "" on success, else the error.
+/// Writes `image` to `tmp` in `format`. Returns "" on success, else the
+/// error. `channels` names the EXR channels to write, the first
+/// channels.size() of RGBA (empty: all four, R, G, B, A).
 std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat format,
-                            bool encoded) {
+                            bool encoded, const std::vector<std::string>& channels) {
   auto out = OIIO::ImageOutput::create(oiio_format_name(format));
   if (!out)
     return "no OpenImageIO writer for " + std::string(oiio_format_name(format)) + ": " +
@@ -117,7 +119,10 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
   const int w = int(image.width), h = int(image.height);
   const bool is_exr = format == ImageFormat::exr;
   const OIIO::TypeDesc type = is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-  OIIO::ImageSpec spec(w, h, is_exr ? 4 : 3, type);
+  const int exr_channels = channels.empty() ? 4 : int(channels.size());
+  OIIO::ImageSpec spec(w, h, is_exr ? exr_channels : 3, type);
+  if (is_exr && !channels.empty())
+    spec.channelnames = channels;
   switch (format) {
   case ImageFormat::exr: spec.attribute("compression", "zip"); break;
   case ImageFormat::jpeg:
@@ -134,8 +139,14 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
   if (!out->open(tmp.string(), spec))
     return or_unknown(out->geterror());
   bool ok = false;
-  if (is_exr) {
+  if (is_exr && exr_channels == 4) {
     ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+  } else if (is_exr) {
+    std::vector<float> packed(image.pixel_count() * size_t(exr_channels));
+    for (size_t i = 0; i < image.pixel_count(); ++i)
+      for (int c = 0; c < exr_channels; ++c)
+        packed[i * size_t(exr_channels) + size_t(c)] = image.pixels[i][c];
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, packed.data());
   } else {
     const std::vector<uint8_t> bytes = rgb8(image, encoded);
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
@@ -172,9 +183,10 @@ ImageFormat image_format_for(const fs::path& path, bool ppm_ascii) {
 
 namespace {
 
-/// write_image and write_display_image: `encoded` says the pixels are
-/// display-encoded already.
-void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, bool encoded) {
+/// write_image, write_display_image and write_exr_channels: `encoded` says
+/// the pixels are display-encoded already; `channels` as write_with_oiio.
+void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, bool encoded,
+                     const std::vector<std::string>& channels = {}) {
   const ImageFormat format = image_format_for(path, ppm_ascii);
   const std::string what = "cannot write image " + quoted(path) + ": ";
   if (image.empty())
@@ -197,7 +209,7 @@ void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, b
   const fs::path tmp = temporary_path_for(path);
   std::string error;
   try {
-    error = write_with_oiio(tmp, image, format, encoded);
+    error = write_with_oiio(tmp, image, format, encoded, channels);
     if (error.empty()) {
       fs::rename(tmp, path, ec);
       if (ec)
@@ -224,6 +236,24 @@ void write_display_image(const fs::path& path, const Image& display, bool ppm_as
     throw RuntimeError("cannot write image " + quoted(path) +
                        ": EXR holds linear radiance, not display-encoded pixels (use write_image)");
   write_any_image(path, display, ppm_ascii, true);
+}
+
+void write_exr_channels(const fs::path& path, const Image& image,
+                        const std::vector<std::string>& channel_names) {
+  if (image_format_for(path) != ImageFormat::exr)
+    throw InputError("OUT: '" + path.string() + "' is not an .exr file (channels " +
+                     std::to_string(channel_names.size()) + " of linear float)");
+  if (channel_names.empty() || channel_names.size() > 4)
+    throw RuntimeError("cannot write image " + quoted(path) + ": " +
+                       std::to_string(channel_names.size()) + " channels (1 to 4 are written)");
+  write_any_image(path, image, false, false, channel_names);
+}
+
+bool can_write_exr() {
+  auto out = OIIO::ImageOutput::create(oiio_format_name(ImageFormat::exr));
+  if (!out)
+    OIIO::geterror(); // clear it: the caller reports
+  return bool(out);
 }
 
 Image read_image(const fs::path& path) {

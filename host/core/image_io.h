@@ -8,6 +8,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/image.h"
 
@@ -46,6 +48,17 @@ void write_image(const std::filesystem::path& path, const Image& image, bool ppm
 /// RuntimeError for an .exr path: EXR holds linear radiance (write_image).
 void write_display_image(const std::filesystem::path& path, const Image& display,
                          bool ppm_ascii = false);
+
+/// Writes the first channel_names.size() (1 to 4) channels of `image` to an
+/// OpenEXR file as linear 32-bit float, named as given ({"R", "G", "B"},
+/// {"Z"} ...), zip compressed; otherwise as write_image (temporary file,
+/// rename). Throws InputError unless `path` ends in .exr, RuntimeError for
+/// a bad channel count or a failed write.
+void write_exr_channels(const std::filesystem::path& path, const Image& image,
+                        const std::vector<std::string>& channel_names);
+
+/// Whether this build of OpenImageIO can write OpenEXR files.
+bool can_write_exr();
 
 /// Reads the image at `path` (any format OpenImageIO reads) into linear RGBA
 /// float. Integer-valued files (PNG, JPEG, PPM ...) are taken as sRGB and

@@ -26,7 +26,7 @@ CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOption
                          uint32_t threads)
     : scene_(std::move(scene)), integrator_(integrator), options_(options),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
-      film_(scene_.width(), scene_.height()) {
+      film_(scene_.width(), scene_.height(), options_.aovs) {
   check_focus_resolved(scene_);
 }
 
@@ -42,8 +42,9 @@ void CpuRenderer::render_samples(uint32_t count) {
   auto work = [&] {
     for (uint32_t y; (y = next_row.fetch_add(1)) < film_.height;) {
       for (uint32_t x = 0; x < film_.width; ++x) {
-        glm::vec4& sum = film_.sums[size_t(y) * film_.width + x];
-        sum = sample_pixel(kernel, integrate, {x, y}, first, count, sum);
+        size_t i = size_t(y) * film_.width + x;
+        glm::vec4* aov_sums = film_.has_aovs() ? &film_.aov_sums[AOV_FILM_STRIDE * i] : nullptr;
+        film_.sums[i] = sample_pixel(kernel, integrate, {x, y}, first, count, film_.sums[i], aov_sums);
       }
     }
   };
@@ -60,7 +61,7 @@ void CpuRenderer::render_samples(uint32_t count) {
 }
 
 void CpuRenderer::reset() {
-  film_ = Film(film_.width, film_.height);
+  film_ = Film(film_.width, film_.height, options_.aovs);
   next_sample_ = 0;
   stats_ = {};
 }

@@ -6,7 +6,7 @@
 namespace vkray::cpu {
 
 glm::vec3 debug(const Kernel& kernel, const Ray& ray, glm::vec2 /*film_point*/, uint32_t /*pixel_index*/,
-                uint32_t /*sample_index*/) {
+                uint32_t /*sample_index*/, AovSample& /*aov*/) {
   const SceneBuffers& scene = kernel.scene;
   Hit hit;
   uint32_t visited;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 
+#include "cpu/aov.h"
 #include "cpu/ray.h"
 #include "cpu/scene_intersect.h"
 #include "render/kernel_options.h"
@@ -20,16 +21,20 @@ struct Kernel {
   TraversalOptions traversal() const { return {options.use_bvh, spec.mesh_bounds}; }
 };
 
+// Each integrator returns the sample's radiance and, when kernel.options.aovs
+// is set, fills in `aov` (cpu/aov.h), which starts as aov_miss().
+
 /// Direct lighting: ambient + Blinn–Phong from each point light, hard shadows.
 glm::vec3 whitted(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
-                  uint32_t sample_index);
+                  uint32_t sample_index, AovSample& aov);
 /// Path tracing with NEE, MIS and Russian roulette (shaders/path.comp).
 glm::vec3 path(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
-               uint32_t sample_index);
+               uint32_t sample_index, AovSample& aov);
 /// Veach's power heuristic (beta = 2) for the strategy with pdf a against b.
 float power_heuristic(float a, float b);
 /// Debug views: shading normals, or BVH nodes visited as a heatmap.
+/// They write no AOVs.
 glm::vec3 debug(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
-                uint32_t sample_index);
+                uint32_t sample_index, AovSample& aov);
 
 } // namespace vkray::cpu

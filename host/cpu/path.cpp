@@ -4,6 +4,7 @@
 // the kernel does it.
 #include <cmath>
 
+#include "cpu/aov_albedo.h"
 #include "cpu/background.h"
 #include "cpu/emitters.h"
 #include "cpu/environment.h"
@@ -46,7 +47,7 @@ float power_heuristic(float a, float b) {
 }
 
 glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point,
-               uint32_t pixel_index, uint32_t sample_index) {
+               uint32_t pixel_index, uint32_t sample_index, AovSample& aov) {
   const SceneBuffers& scene = kernel.scene;
   const SceneGlobals& g = scene.globals;
   TraversalOptions traversal = kernel.traversal();
@@ -60,6 +61,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   float previous_pdf = 0;
   glm::vec3 previous_point = camera_ray.origin;
   Ray ray = camera_ray;
+  bool aov_albedo_pending = o.aovs; // only delta bounces so far
   for (uint32_t depth = 0; depth < max_depth; ++depth) {
     Hit hit;
     if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit)) {
@@ -69,7 +71,9 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
                                     p_env * environment_pdf(scene.environment, scene.env_cdf,
                                                             ray.direction))
                   : 0.0f;
-      radiance += beta * background(scene, ray.direction, film_point) * w;
+      glm::vec3 le = background(scene, ray.direction, film_point);
+      radiance += beta * le * w;
+      if (aov_albedo_pending) aov.albedo = beta * aov_background_albedo(le);
       break;
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
@@ -88,7 +92,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       }
       radiance += beta * le * w;
     }
-    if (depth + 1 >= max_depth) break;
+    if (depth + 1 >= max_depth && !o.aovs) break;
 
     // reflection models are two-sided; dielectrics keep the outward frame
     auto model = uint32_t(m.ambient.w);
@@ -100,6 +104,19 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     make_frame(n, t, b);
     glm::vec3 wo_world = -ray.direction;
     glm::vec3 wo(glm::dot(wo_world, t), glm::dot(wo_world, b), glm::dot(wo_world, n));
+
+    // AOVs: normal and depth at the camera hit, albedo at the first non-delta BSDF
+    if (o.aovs) {
+      if (depth == 0) {
+        aov.normal = glm::dot(s.normal, ray.direction) > 0 ? -n : n; // dielectrics keep the outward frame
+        aov.depth = hit.t;
+      }
+      if (aov_albedo_pending && !bsdf_is_delta(bsdf)) {
+        aov.albedo = beta * bsdf_albedo(bsdf);
+        aov_albedo_pending = false;
+      }
+      if (depth + 1 >= max_depth) break;
+    }
 
     // next-event estimation: the environment or one emitter
     if (o.nee && (g.path.x > 0 || p_env > 0) && !bsdf_is_delta(bsdf)) {

@@ -43,12 +43,19 @@ float time_sample(const SceneBuffers& scene, uint32_t pixel_index, uint32_t samp
 }
 
 glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 pixel,
-                       uint32_t first, uint32_t count, const glm::vec4& film_sum) {
+                       uint32_t first, uint32_t count, const glm::vec4& film_sum,
+                       glm::vec4* aov_sums) {
   const SceneBuffers& scene = kernel.scene;
   const CameraData& camera = scene.globals.camera;
   uint32_t pixel_index = pixel.y * scene.globals.image.x + pixel.x;
   float focus = camera.lens.y; // autofocus was resolved on the host (resolve_autofocus)
   glm::vec3 sum(film_sum);
+  bool aovs = kernel.options.aovs && aov_sums;
+  glm::vec4 albedo_depth_sum(0), normal_sum(0);
+  if (aovs) {
+    albedo_depth_sum = aov_sums[AOV_FILM_ALBEDO_DEPTH];
+    normal_sum = aov_sums[AOV_FILM_NORMAL];
+  }
   for (uint32_t k = 0; k < count; ++k) {
     uint32_t sample_index = first + k;
     glm::vec2 film_point = film_sample(scene, pixel, pixel_index, sample_index);
@@ -61,7 +68,16 @@ glm::vec4 sample_pixel(const Kernel& kernel, IntegrateFn integrate, glm::uvec2 p
     }
     Ray ray = camera_ray(camera, film_point, lens, focus,
                          time_sample(scene, pixel_index, sample_index));
-    sum += integrate(kernel, ray, film_point, pixel_index, sample_index);
+    AovSample aov = aov_miss();
+    sum += integrate(kernel, ray, film_point, pixel_index, sample_index, aov);
+    if (aovs) {
+      albedo_depth_sum += glm::vec4(glm::clamp(aov.albedo, glm::vec3(0.0f), glm::vec3(1.0f)), aov.depth);
+      normal_sum += glm::vec4(aov.normal, 0.0f);
+    }
+  }
+  if (aovs) {
+    aov_sums[AOV_FILM_ALBEDO_DEPTH] = albedo_depth_sum;
+    aov_sums[AOV_FILM_NORMAL] = normal_sum;
   }
   return glm::vec4(sum, film_sum.w + float(count));
 }

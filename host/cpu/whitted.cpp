@@ -4,6 +4,7 @@
 // the same order as the kernel.
 #include <cmath>
 
+#include "cpu/aov_albedo.h"
 #include "cpu/background.h"
 #include "cpu/fresnel.h"
 #include "cpu/integrators.h"
@@ -25,6 +26,7 @@ struct RayTask {
   uint32_t depth = 1;
   uint32_t heap = 1;
   uint32_t branch = 0;     ///< which glossy sample of the camera hit it descends from
+  bool aov = false;        ///< every hit before it was perfect specular: it adds to the albedo AOV
 };
 
 uint32_t ray_key(uint32_t heap, uint32_t branch) { return branch * 65536u + heap; }
@@ -68,12 +70,13 @@ bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 } // namespace
 
 glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point,
-                  uint32_t pixel_index, uint32_t sample_index) {
+                  uint32_t pixel_index, uint32_t sample_index, AovSample& aov) {
   const SceneBuffers& scene = kernel.scene;
   TraversalOptions traversal = kernel.traversal();
   RayTask stack[MAX_RAY_DEPTH + MAX_GLOSSY_SAMPLES + 2];
   uint32_t sp = 0;
-  stack[sp++] = RayTask{camera_ray, camera_ray.origin, glm::vec3(1), 1, 1, 0};
+  const bool aovs = kernel.options.aovs;
+  stack[sp++] = RayTask{camera_ray, camera_ray.origin, glm::vec3(1), 1, 1, 0, aovs};
   glm::vec3 radiance(0);
   uint32_t max_depth = scene.globals.settings.y;
   float epsilon = scene.globals.params.x;
@@ -86,7 +89,9 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     // intersect next point
     Hit hit;
     if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, hit)) {
-      radiance += task.throughput * background(scene, d, film_point);
+      glm::vec3 le = background(scene, d, film_point);
+      radiance += task.throughput * le;
+      if (aovs && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);
       continue;
     }
     SurfaceHit surface = surface_at(scene, traversal.mesh_bounds, task.ray, hit);
@@ -101,6 +106,19 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     glm::vec3 throughput = task.throughput;
     if (!entering)
       throughput *= glm::exp(-glm::vec3(m.absorption) * glm::distance(surface.position, task.start));
+
+    // AOVs: normal and depth at the camera hit; the albedo here, or looked
+    // through a perfect specular surface by the rays it spawns
+    bool glossy = m.emission.w > 0 && scene.globals.sampling.y > 0;
+    bool aov_chain = false;
+    if (aovs && task.aov) {
+      if (task.depth == 1) {
+        aov.normal = surface.shading_normal;
+        aov.depth = hit.t;
+      }
+      aov_chain = whitted_is_specular(m, glossy);
+      if (!aov_chain) aov.albedo += throughput * whitted_albedo(m, glossy);
+    }
     if (entering || !transmissive) {
       uint32_t key = ray_key(task.heap, task.branch);
       radiance += throughput * (glm::vec3(m.emission) +
@@ -136,7 +154,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     if (refracts) {
       Ray r{surface.position - epsilon * surface.normal, refracted, time};
       stack[sp++] = RayTask{r, surface.position, throughput * kt, task.depth + 1,
-                            2 * task.heap + 1, task.branch};
+                            2 * task.heap + 1, task.branch, aov_chain};
     }
     if (!positive(kr)) continue;
     glm::vec3 mirror = glm::reflect(d, surface.normal);
@@ -145,7 +163,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     uint32_t glossy_samples = scene.globals.sampling.y;
     if (exponent <= 0 || glossy_samples == 0) {
       stack[sp++] = RayTask{Ray{origin, mirror, time}, surface.position, throughput * kr,
-                            task.depth + 1, 2 * task.heap, task.branch};
+                            task.depth + 1, 2 * task.heap, task.branch, aov_chain};
       continue;
     }
     // glossy: Phong-lobe directions about the mirror one (Lafortune and
@@ -161,7 +179,8 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
       glm::vec3 direction = to_world(sample_power_cosine(u, exponent), mirror);
       if (glm::dot(direction, surface.normal) <= 0) continue;
       stack[sp++] = RayTask{Ray{origin, direction, time}, surface.position,
-                            throughput * kr / float(count), task.depth + 1, 2 * task.heap, branch};
+                            throughput * kr / float(count), task.depth + 1, 2 * task.heap, branch,
+                            false};
     }
   }
   return radiance;

@@ -39,7 +39,8 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u},
                          {SPEC_NEE, options.nee ? 1u : 0u},
                          {SPEC_MIS, options.mis ? 1u : 0u},
-                         {SPEC_RR, options.rr ? 1u : 0u}};
+                         {SPEC_RR, options.rr ? 1u : 0u},
+                         {SPEC_AOVS, options.aovs ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;
@@ -56,9 +57,9 @@ struct WorkItem {
 GpuRenderer::GpuRenderer(const SceneBuffers& scene, Integrator integrator,
                          const KernelOptions& kernel, const ContextOptions& options)
     : context_(make_context(options)), width_(scene.width()), height_(scene.height()),
-      scene_(*context_, scene),
+      aovs_(kernel.aovs), scene_(*context_, scene, kernel.aovs),
       pipeline_(*context_, pipeline_desc(scene, integrator, kernel)), timer_(*context_),
-      film_(width_, height_) {
+      film_(width_, height_, kernel.aovs) {
   auto start = Clock::now();
   pipeline_.bind_buffers(scene_.bindings());
   // lavapipe compiles the kernel with LLVM at its first dispatch: do that
@@ -133,6 +134,8 @@ void GpuRenderer::render_samples(uint32_t count) {
 const Film& GpuRenderer::film() {
   if (film_stale_) {
     scene_.film().download(film_.sums.data(), film_.sums.size() * sizeof(glm::vec4));
+    if (aovs_)
+      scene_.aov_film().download(film_.aov_sums.data(), film_.aov_sums.size() * sizeof(glm::vec4));
     film_stale_ = false;
   }
   return film_;
@@ -141,7 +144,8 @@ const Film& GpuRenderer::film() {
 void GpuRenderer::reset() {
   scene_.film().fill_zero();
   scene_.counters().fill_zero();
-  film_ = Film(width_, height_);
+  scene_.aov_film().fill_zero();
+  film_ = Film(width_, height_, aovs_);
   film_stale_ = false;
   next_sample_ = 0;
   stats_ = RenderStats{.setup_ms = stats_.setup_ms};

@@ -37,6 +37,7 @@ public:
 private:
   std::unique_ptr<Context> context_; // first: destroyed last
   uint32_t width_, height_;
+  bool aovs_; ///< the kernel accumulates the AOV film
   GpuScene scene_;
   ComputePipeline pipeline_;
   GpuTimer timer_;

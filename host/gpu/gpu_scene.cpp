@@ -21,7 +21,7 @@ SceneGlobals with_addresses(SceneGlobals globals, const Buffer& blas, const Buff
 
 } // namespace
 
-GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
+GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
     : materials_(Buffer::from_vector(context, "materials", scene.materials)),
       lights_(Buffer::from_vector(context, "lights", scene.lights)),
       instances_(Buffer::from_vector(context, "instances", scene.instances)),
@@ -37,6 +37,9 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
       emitters_(Buffer::from_vector(context, "emitters", scene.emitters)),
       instance_emitters_(Buffer::from_vector(context, "instance emitters", scene.instance_emitters)),
       counters_(context, "counters", COUNTER_COUNT * sizeof(uint32_t)),
+      aov_film_(context, "aov film",
+                aovs ? size_t(scene.width()) * scene.height() * AOV_FILM_STRIDE * sizeof(glm::vec4)
+                     : 0),
       blas_(Buffer::from_vector_with_device_address(context, "blas", scene.blas)),
       triangles_(Buffer::from_vector_with_device_address(context, "triangles", scene.triangles)),
       attributes_(Buffer::from_vector_with_device_address(context, "triangle attributes",
@@ -46,12 +49,14 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene)
           std::vector<SceneGlobals>{with_addresses(scene.globals, blas_, triangles_, attributes_)})) {
   film_.fill_zero();
   counters_.fill_zero();
+  aov_film_.fill_zero();
 }
 
 std::vector<const Buffer*> GpuScene::bindings() const {
   return {&globals_,  &materials_, &lights_,   &instances_, &shapes_,
           &meshes_,   &tlas_,      &film_,     &motions_,   &textures_,
-          &texels_,   &env_distribution_, &emitters_, &instance_emitters_, &counters_};
+          &texels_,   &env_distribution_, &emitters_, &instance_emitters_, &counters_,
+          &aov_film_};
 }
 
 } // namespace vkray::gpu

@@ -13,18 +13,22 @@ namespace vkray::gpu {
 /// Owns the scene's buffers on one Context (which must outlive it).
 class GpuScene {
 public:
-  /// Uploads every array of `scene`; the film buffer holds width x height vec4s.
-  GpuScene(Context& context, const SceneBuffers& scene);
+  /// Uploads every array of `scene`; the film buffer holds width x height
+  /// vec4s, the AOV film AOV_FILM_STRIDE times as many when `aovs` is set
+  /// (else it is a placeholder the kernels never read).
+  GpuScene(Context& context, const SceneBuffers& scene, bool aovs = false);
 
   /// The buffers for bindings 0 .. BINDING_COUNT - 1, in BINDING_* order.
   std::vector<const Buffer*> bindings() const;
   Buffer& film() { return film_; }
   Buffer& counters() { return counters_; }
+  Buffer& aov_film() { return aov_film_; }
 
 private:
   // by binding
   Buffer materials_, lights_, instances_, shapes_, meshes_, tlas_, film_;
   Buffer motions_, textures_, texels_, env_distribution_, emitters_, instance_emitters_, counters_;
+  Buffer aov_film_;
   // by device address (their addresses go into the globals)
   Buffer blas_, triangles_, attributes_;
   Buffer globals_;

@@ -2,6 +2,7 @@
 // read into a Scene, checking every field.
 #include "io/json_scene.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -286,7 +287,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
                       "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
                       "soft_shadows", "glossy_samples", "shutter", "motion_blur", "rr_depth",
-                      "clamp"});
+                      "clamp", "aovs"});
   settings.rr_depth = reader.optional_uint32("rr_depth", settings.rr_depth, 1, MAX_RAY_DEPTH);
   if (auto clamp = reader.optional("clamp")) settings.clamp = positive_float(*clamp);
   settings.width = reader.optional_uint32("width", settings.width, 1);
@@ -327,6 +328,17 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
                     ", " + format_number(settings.shutter_close) + "]");
   }
   if (auto motion = reader.optional("motion_blur")) settings.motion_blur = motion->as_bool();
+  if (auto aovs = reader.optional("aovs")) {
+    aovs->expect_array();
+    settings.aovs.clear();
+    for (size_t i = 0; i < aovs->size(); ++i) {
+      JsonReader element = aovs->element(i);
+      Aov aov = *aov_from_name(element.as_enum({"albedo", "normal", "depth"}));
+      if (std::find(settings.aovs.begin(), settings.aovs.end(), aov) != settings.aovs.end())
+        element.fail(std::string("\"") + aov_name(aov) + "\" is listed twice");
+      settings.aovs.push_back(aov);
+    }
+  }
   if (auto epsilon = reader.optional("shadow_epsilon")) {
     settings.shadow_epsilon = epsilon->as_float();
     if (settings.shadow_epsilon < 0)

@@ -17,6 +17,7 @@ struct KernelOptions {
   bool nee = true;     ///< path.comp SPEC_NEE (--no-nee)
   bool mis = true;     ///< path.comp SPEC_MIS (--no-mis)
   bool rr = true;      ///< path.comp SPEC_RR (--no-rr)
+  bool aovs = false;   ///< SPEC_AOVS: also accumulate the albedo, normal and depth AOVs (--aov)
 };
 
 /// The kernel of an integrator and its mode constants.

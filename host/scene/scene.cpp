@@ -2,6 +2,8 @@
 // command line spell them.
 #include "scene/scene.h"
 
+#include <utility>
+
 namespace vkray {
 
 namespace {
@@ -19,7 +21,34 @@ constexpr IntegratorName integrator_names[] = {
     {Integrator::path, "path"},
 };
 
+constexpr std::pair<Aov, const char*> aov_table[] = {
+    {Aov::albedo, "albedo"},
+    {Aov::normal, "normal"},
+    {Aov::depth, "depth"},
+};
+
 } // namespace
+
+const char* aov_name(Aov aov) {
+  for (const auto& [value, name] : aov_table)
+    if (value == aov) return name;
+  return "unknown";
+}
+
+std::optional<Aov> aov_from_name(std::string_view name) {
+  for (const auto& [value, entry] : aov_table)
+    if (name == entry) return value;
+  return std::nullopt;
+}
+
+std::string aov_names() {
+  std::string names;
+  for (const auto& [value, name] : aov_table) {
+    if (!names.empty()) names += ", ";
+    names += name;
+  }
+  return names;
+}
 
 const char* integrator_name(Integrator integrator) {
   for (const auto& entry : integrator_names)

@@ -195,6 +195,9 @@ struct Mesh {
 enum class Integrator { whitted, normals, heatmap, bounds, path };
 enum class AaMode { jitter, grid, none };
 enum class PixelFilter { box, tent, gaussian };
+/// An auxiliary image for denoisers (shaders/lib/aov.glsl), written beside
+/// the render as STEM.NAME.exr.
+enum class Aov { albedo, normal, depth };
 
 struct RenderSettings {
   uint32_t width = 512;
@@ -218,6 +221,7 @@ struct RenderSettings {
   // path tracer
   uint32_t rr_depth = 3;       ///< Russian roulette from this path depth on
   float clamp = 0;             ///< radiance clamp per sample; 0: none
+  std::vector<Aov> aovs;       ///< AOVs to write, in the order given, each once; empty: none
 };
 
 // ---- Scene -------------------------------------------------------------------
@@ -238,5 +242,11 @@ struct Scene {
 const char* integrator_name(Integrator integrator);
 /// The integrator called `name` ("whitted", "normals"), or nullopt if none is.
 std::optional<Integrator> integrator_from_name(std::string_view name);
+/// "albedo", "normal" or "depth".
+const char* aov_name(Aov aov);
+/// The AOV called `name`, or nullopt if none is.
+std::optional<Aov> aov_from_name(std::string_view name);
+/// Every AOV name, comma separated: "albedo, normal, depth".
+std::string aov_names();
 
 } // namespace vkray

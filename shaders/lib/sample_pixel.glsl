@@ -2,12 +2,15 @@
 // the pixel, on the lens and in the shutter interval each camera sample lies.
 //
 // The kernel defines `vec3 integrate(Ray ray, vec2 film_point, uint
-// pixel_index, uint sample_index)` and then includes this file. One invocation is one
-// pixel of the dispatch's tile; it traces samples [first, first + count) and
-// adds their sum to the film. C++ twin: host/cpu/sample_pixel.cpp.
+// pixel_index, uint sample_index, inout AovSample aov)` (lib/aov.glsl: it
+// fills `aov` in when aovs_enabled) and then includes this file. One
+// invocation is one pixel of the dispatch's tile; it traces samples [first,
+// first + count) and adds their sum to the film, and their AOVs to the AOV
+// film. C++ twin: host/cpu/sample_pixel.cpp.
 #ifndef VKRAY_LIB_SAMPLE_PIXEL_GLSL
 #define VKRAY_LIB_SAMPLE_PIXEL_GLSL
 
+#include "lib/aov.glsl"
 #include "lib/camera.glsl"
 #include "lib/rng.glsl"
 #include "lib/sampling.glsl"
@@ -65,6 +68,12 @@ void main() {
   // sums, bit for bit, as N + M at once, however the samples are batched
   vec4 film_sum = film[pixel_index];
   vec3 sum = film_sum.rgb;
+  uint aov_index = AOV_FILM_STRIDE * pixel_index;
+  vec4 albedo_depth_sum = vec4(0.0), normal_sum = vec4(0.0);
+  if (aovs_enabled != 0u) {
+    albedo_depth_sum = aov_film[aov_index + AOV_FILM_ALBEDO_DEPTH];
+    normal_sum = aov_film[aov_index + AOV_FILM_NORMAL];
+  }
   for (uint k = 0u; k < push.samples.y; ++k) {
     uint sample_index = push.samples.x + k;
     vec2 film_point = film_sample(pixel, pixel_index, sample_index);
@@ -76,9 +85,18 @@ void main() {
       lens = sample_thin_lens(u, camera.lens.x);
     }
     Ray ray = camera_ray(camera, film_point, lens, focus, time_sample(pixel_index, sample_index));
-    sum += integrate(ray, film_point, pixel_index, sample_index);
+    AovSample aov = aov_miss();
+    sum += integrate(ray, film_point, pixel_index, sample_index, aov);
+    if (aovs_enabled != 0u) {
+      albedo_depth_sum += vec4(clamp(aov.albedo, vec3(0.0), vec3(1.0)), aov.depth);
+      normal_sum += vec4(aov.normal, 0.0);
+    }
   }
   film[pixel_index] = vec4(sum, film_sum.a + float(push.samples.y));
+  if (aovs_enabled != 0u) {
+    aov_film[aov_index + AOV_FILM_ALBEDO_DEPTH] = albedo_depth_sum;
+    aov_film[aov_index + AOV_FILM_NORMAL] = normal_sum;
+  }
 }
 
 #endif

@@ -35,7 +35,8 @@ VKRAY_CONST uint BINDING_ENV_DISTRIBUTION = 11u; ///< float[]: the environment m
 VKRAY_CONST uint BINDING_EMITTERS = 12u;  ///< EmitterData[]: what the path tracer samples for NEE
 VKRAY_CONST uint BINDING_INSTANCE_EMITTERS = 13u; ///< uint[] per instance: its first emitter or EMITTER_NONE
 VKRAY_CONST uint BINDING_COUNTERS = 14u;  ///< uint[]: COUNTER_* totals the kernels add to
-VKRAY_CONST uint BINDING_COUNT = 15u;
+VKRAY_CONST uint BINDING_AOV_FILM = 15u;  ///< vec4[AOV_FILM_STRIDE per pixel]: AOV sums (SPEC_AOVS)
+VKRAY_CONST uint BINDING_COUNT = 16u;
 // The arrays that grow with the triangle count are reached by buffer device
 // address (SceneGlobals.addresses), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
@@ -84,6 +85,15 @@ VKRAY_CONST uint DIM_PATH_BLOCK = 8u;
 VKRAY_CONST uint SPEC_NEE = 7u; ///< 1: next-event estimation (--nee / --no-nee)
 VKRAY_CONST uint SPEC_MIS = 8u; ///< 1: MIS between BSDF and light sampling (--mis / --no-mis)
 VKRAY_CONST uint SPEC_RR = 9u;  ///< 1: Russian roulette (--rr / --no-rr)
+/// 1: the integrators also write each sample's albedo, normal and depth
+/// (lib/aov.glsl) onto the AOV film (--aov); 0 compiles that code out.
+VKRAY_CONST uint SPEC_AOVS = 10u;
+
+/// The AOV film (BINDING_AOV_FILM): AOV_FILM_STRIDE vec4 sums per pixel,
+/// row-major, over the same samples as the radiance film's (its alpha).
+VKRAY_CONST uint AOV_FILM_ALBEDO_DEPTH = 0u; ///< rgb = albedo, a = depth (camera-ray distance)
+VKRAY_CONST uint AOV_FILM_NORMAL = 1u;       ///< xyz = world-space shading normal, w = 0
+VKRAY_CONST uint AOV_FILM_STRIDE = 2u;
 
 /// An instance without motion (InstanceData.info.w).
 VKRAY_CONST uint MOTION_NONE = 0xffffffffu;

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <OpenImageIO/imageio.h>
 
 #include "core/image_io.h"
 
@@ -265,4 +266,67 @@ TEST_F(Cli, BadToneMapSwitchesExitTwo) {
   CliRun burn = run_vkray("render " + scenes + "spheres.json --device cpu --tonemap reinhard --burn 150 -o " +
                           (dir_ / "x.png").string());
   EXPECT_NE(burn.err.find("--burn"), std::string::npos) << burn.err;
+}
+
+// ---- AOVs (--aov) ------------------------------------------------------------------
+
+namespace {
+
+/// The channel names of an image file, as OpenImageIO reads them.
+std::vector<std::string> channel_names(const fs::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) return {};
+  return in->spec().channelnames;
+}
+
+} // namespace
+
+TEST_F(Cli, AovsAreWrittenBesideTheImageAsExr) {
+  fs::path out = dir_ / "box.png";
+  CliRun run = run_vkray("render " + scenes + "cornell-box.json --device cpu --width 24 --height 16 --spp 2 "
+                         "--aov albedo,normal,depth --json -o " + out.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(fs::exists(out));
+  const std::vector<std::string> rgb{"R", "G", "B"}, z{"Z"};
+  EXPECT_EQ(channel_names(dir_ / "box.albedo.exr"), rgb);
+  EXPECT_EQ(channel_names(dir_ / "box.normal.exr"), rgb);
+  EXPECT_EQ(channel_names(dir_ / "box.depth.exr"), z);
+  vkray::Image depth = vkray::read_image(dir_ / "box.depth.exr");
+  EXPECT_EQ(depth.width, 24u);
+  EXPECT_EQ(depth.height, 16u);
+  EXPECT_GT(depth.at(12, 8).x, 1.0f) << "the back wall is some way off";
+  nlohmann::json summary = nlohmann::json::parse(run.out);
+  EXPECT_EQ(summary["aovs"]["albedo"], (dir_ / "box.albedo.exr").string());
+  EXPECT_EQ(summary["aovs"]["depth"], (dir_ / "box.depth.exr").string());
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "no temporary file left: " << entry.path();
+
+  // a subset: nothing else is written
+  fs::path only = dir_ / "only" / "normals.exr";
+  run = run_vkray("render " + scenes + "spheres.json --device cpu --width 8 --height 8 --aov normal -o " +
+                  only.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir_ / "only" / "normals.normal.exr"));
+  EXPECT_FALSE(fs::exists(dir_ / "only" / "normals.albedo.exr"));
+  EXPECT_FALSE(fs::exists(dir_ / "only" / "normals.depth.exr"));
+}
+
+TEST_F(Cli, BadAovsExitTwoListingTheValidNames) {
+  fs::path out = dir_ / "x.png";
+  CliRun bad = run_vkray("render " + scenes + "spheres.json --device cpu --aov albedo,position -o " + out.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--aov: unknown AOV 'position' (expected one of: albedo, normal, depth)"),
+            std::string::npos)
+      << bad.err;
+  CliRun twice = run_vkray("render " + scenes + "spheres.json --device cpu --aov depth,depth -o " + out.string());
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find("--aov: 'depth' is given twice"), std::string::npos) << twice.err;
+  CliRun debug = run_vkray("render " + scenes + "spheres.json --device cpu --integrator heatmap --aov depth -o " +
+                           out.string());
+  EXPECT_EQ(debug.status, 2);
+  EXPECT_NE(debug.err.find("--aov: the heatmap integrator writes no AOVs (use whitted, path or bounds)"),
+            std::string::npos)
+      << debug.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
+  EXPECT_FALSE(fs::exists(dir_ / "x.depth.exr"));
 }

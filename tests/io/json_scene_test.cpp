@@ -169,6 +169,15 @@ TEST(JsonSceneDefaults, ResolutionThenRenderOverrides) {
   EXPECT_EQ(scene.settings.height, 100u);
 }
 
+TEST(JsonSceneDefaults, RenderAovs) {
+  Scene scene = parse_json_scene(scene_text(), "x.json");
+  EXPECT_TRUE(scene.settings.aovs.empty()) << "no AOVs unless asked for";
+  scene = parse_json_scene(scene_text(R"(, "render": {"aovs": ["depth", "albedo"]})"), "x.json");
+  EXPECT_EQ(scene.settings.aovs, (std::vector<Aov>{Aov::depth, Aov::albedo})) << "in the order given";
+  scene = parse_json_scene(scene_text(R"(, "render": {"aovs": []})"), "x.json");
+  EXPECT_TRUE(scene.settings.aovs.empty());
+}
+
 TEST(JsonSceneDefaults, Render) {
   Scene scene = parse_json_scene(
       scene_text(R"(, "render": {"width": 2.0, "height": 3, "spp": 16, "max_depth": 2,)"
@@ -370,6 +379,16 @@ TEST(JsonSceneErrors, Inline) {
        "x.json: render.max_depth: must be >= 1, got 0"},
       {scene_text(R"(, "render": {"spp": true})"),
        "x.json: render.spp: expected an integer, got boolean true"},
+      {scene_text(R"(, "render": {"aovs": ["albedo", "position"]})"),
+       R"(x.json: render.aovs[1]: unknown value "position" (expected one of: albedo, normal, depth))"},
+      {scene_text(R"(, "render": {"aovs": ["normal", "normal"]})"),
+       R"(x.json: render.aovs[1]: "normal" is listed twice)"},
+      {scene_text(R"(, "render": {"aovs": "albedo"})"),
+       R"(x.json: render.aovs: expected an array, got string "albedo")"},
+      {scene_text(R"(, "render": {"aov": ["albedo"]})"),
+       "x.json: render.aov: unknown key (expected one of: width, height, spp, max_depth, integrator, "
+       "seed, shadow_epsilon, aa, filter, filter_radius, gaussian_sigma, soft_shadows, glossy_samples, "
+       "shutter, motion_blur, rr_depth, clamp, aovs)"},
       {scene_text(
            R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}, [1, {"a": 1, "a": 2}]])"),
        "x.json: shapes[1][1].a: duplicate key"},
