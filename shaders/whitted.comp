@@ -9,10 +9,10 @@
 // explicit stack, its rays numbered as a binary heap (root 1, reflection 2i,
 // refraction 2i + 1) for the RNG. Beer's law attenuates rays travelling
 // inside a material; points inside a medium get no direct shading. With
-// SPEC_AOVS the camera hit gives the normal and depth AOVs, and the rays on
-// the chain of perfect specular hits from the camera (RayTask.aov) add the
-// albedo of the surfaces or background they reach, weighted by their
-// throughput (lib/aov.glsl).
+// SPEC_AOVS the camera hit gives the normal and depth AOVs, and the rays
+// that descend from the camera ray by mirror reflections and refractions
+// only (RayTask.aov) add the albedo of the surfaces or background they
+// reach, weighted by their throughput (lib/aov_albedo.glsl).
 // C++ twin: host/cpu/whitted.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
@@ -43,7 +43,7 @@ struct RayTask {
   uint depth;      ///< 1 for the camera ray
   uint heap;       ///< its number in the ray tree
   uint branch;     ///< which glossy sample of the camera hit it descends from
-  bool aov;        ///< every hit before it was perfect specular: it adds to the albedo AOV
+  bool aov;        ///< no glossy bounce before it: it adds to the albedo AOV
 };
 
 /// The ray's RNG key (scene_layout.h "RNG dimensions").
@@ -117,8 +117,8 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     vec3 throughput = task.throughput;
     if (!entering) throughput *= exp(-m.absorption.rgb * distance(surface.position, task.start));
 
-    // AOVs: normal and depth at the camera hit; the albedo here, or looked
-    // through a perfect specular surface by the rays it spawns
+    // AOVs: normal and depth at the camera hit; the albedo of this surface,
+    // and, through its mirror reflection and refraction, of what they reach
     bool glossy = m.emission.w > 0.0 && globals.sampling.y > 0u;
     bool aov_chain = false;
     if (aovs_enabled != 0u && task.aov) {
@@ -126,8 +126,8 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
         aov.normal = surface.shading_normal;
         aov.depth = hit.t;
       }
-      aov_chain = whitted_is_specular(m, glossy);
-      if (!aov_chain) aov.albedo += throughput * whitted_albedo(m, glossy);
+      aov.albedo += throughput * whitted_albedo(m, glossy);
+      aov_chain = !glossy;
     }
     if (entering || !transmissive) {
       uint key = ray_key(task.heap, task.branch);

@@ -20,11 +20,6 @@ glm::vec3 bsdf_albedo(const Bsdf& b) {
   return b.albedo; // BSDF_LAMBERT
 }
 
-bool whitted_is_specular(const MaterialData& m, bool glossy) {
-  bool diffuse = m.diffuse.x > 0 || m.diffuse.y > 0 || m.diffuse.z > 0;
-  return !diffuse && !glossy;
-}
-
 glm::vec3 whitted_albedo(const MaterialData& m, bool glossy) {
   glm::vec3 albedo(m.diffuse);
   if (glossy) {

@@ -14,11 +14,12 @@ namespace vkray::cpu {
 /// The path tracer's BSDF (not delta): its lobes' reflectances summed, at
 /// normal incidence for the Fresnel ones.
 glm::vec3 bsdf_albedo(const Bsdf& b);
-/// A Whitted surface the albedo looks through: no diffuse colour and a
-/// perfect (not glossy) reflection.
-bool whitted_is_specular(const MaterialData& m, bool glossy);
-/// A Whitted surface's albedo: its diffuse colour, plus a glossy lobe's
-/// colour at normal incidence (1 in all for a dielectric).
+/// What a Whitted surface adds to the albedo itself: its diffuse colour,
+/// plus, when its reflection is a glossy lobe, that lobe's colour at normal
+/// incidence (1 in all for a dielectric). A mirror reflection and a
+/// refraction add the albedo of what they reach instead, times their
+/// weights, as they add radiance (whitted.comp), so a perfect mirror or
+/// smooth glass is looked through.
 glm::vec3 whitted_albedo(const MaterialData& m, bool glossy);
 
 } // namespace vkray::cpu

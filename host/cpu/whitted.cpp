@@ -26,7 +26,7 @@ struct RayTask {
   uint32_t depth = 1;
   uint32_t heap = 1;
   uint32_t branch = 0;     ///< which glossy sample of the camera hit it descends from
-  bool aov = false;        ///< every hit before it was perfect specular: it adds to the albedo AOV
+  bool aov = false;        ///< no glossy bounce before it: it adds to the albedo AOV
 };
 
 uint32_t ray_key(uint32_t heap, uint32_t branch) { return branch * 65536u + heap; }
@@ -107,8 +107,8 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     if (!entering)
       throughput *= glm::exp(-glm::vec3(m.absorption) * glm::distance(surface.position, task.start));
 
-    // AOVs: normal and depth at the camera hit; the albedo here, or looked
-    // through a perfect specular surface by the rays it spawns
+    // AOVs: normal and depth at the camera hit; the albedo of this surface,
+    // and, through its mirror reflection and refraction, of what they reach
     bool glossy = m.emission.w > 0 && scene.globals.sampling.y > 0;
     bool aov_chain = false;
     if (aovs && task.aov) {
@@ -116,8 +116,8 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
         aov.normal = surface.shading_normal;
         aov.depth = hit.t;
       }
-      aov_chain = whitted_is_specular(m, glossy);
-      if (!aov_chain) aov.albedo += throughput * whitted_albedo(m, glossy);
+      aov.albedo += throughput * whitted_albedo(m, glossy);
+      aov_chain = !glossy;
     }
     if (entering || !transmissive) {
       uint32_t key = ray_key(task.heap, task.branch);

@@ -26,16 +26,12 @@ vec3 bsdf_albedo(Bsdf b) {
   return b.albedo; // BSDF_LAMBERT
 }
 
-/// A Whitted surface the albedo looks through: no diffuse colour and a
-/// perfect (not glossy) reflection; what it reflects and refracts is
-/// weighted as the radiance is.
-bool whitted_is_specular(MaterialData m, bool glossy) {
-  return !any(greaterThan(m.diffuse.rgb, vec3(0.0))) && !glossy;
-}
-
-/// A Whitted surface's albedo: its diffuse colour, plus, when its reflection
-/// is a glossy lobe, that lobe's colour at normal incidence (1 in all for a
-/// dielectric).
+/// What a Whitted surface adds to the albedo itself: its diffuse colour,
+/// plus, when its reflection is a glossy lobe, that lobe's colour at normal
+/// incidence (1 in all for a dielectric). A mirror reflection and a
+/// refraction add the albedo of what they reach instead, times their
+/// weights, as they add radiance (whitted.comp), so a perfect mirror or
+/// smooth glass is looked through.
 vec3 whitted_albedo(MaterialData m, bool glossy) {
   vec3 albedo = m.diffuse.rgb;
   if (glossy) {

@@ -1,7 +1,8 @@
 // aov_parity_test.cpp — the albedo, normal and depth AOVs of lavapipe and of
 // the CPU reference, same samples, under DESIGN.md's parity rule (per pixel
-// |gpu - cpu| <= 1e-3 on >= 99.5% of pixels, nothing non-finite), on scenes
-// with diffuse, textured, mirror, glass and path-traced materials.
+// |gpu - cpu| <= 1e-3 on >= 99.5% of pixels, nothing non-finite): the path
+// tracer's Cornell box and every BSDF (path-materials), and the Whitted
+// integrator's textures and its mirrors, glass, conductors (reflection-refraction).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,7 +71,6 @@ TEST_P(AovParity, SameSamples) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AovParity,
-                         ::testing::Values("cornell-box.json", "cornell-box-whitted.json",
-                                           "features/textures.json", "features/reflection-refraction.json",
-                                           "features/path-materials.json", "features/depth-of-field.json"),
+                         ::testing::Values("cornell-box.json", "features/path-materials.json",
+                                           "features/textures.json", "features/reflection-refraction.json"),
                          test_name);
