@@ -5,7 +5,8 @@
 // sampling with the power heuristic (Veach, "Robust Monte Carlo Methods for
 // Light Transport Simulation", 1997, ch. 9); Russian roulette on the
 // throughput from globals.path.y bounces on (Arvo and Kirk 1990). Samples
-// that come out NaN or infinite are dropped and counted. Each vertex k draws
+// that come out NaN or infinite are dropped and counted. Inside dielectrics
+// the throughput follows Beer's law (Material absorption per unit length). Each vertex k draws
 // from its own block of RNG dimensions (scene_layout.h DIM_PATH_*).
 // C++ twin: host/cpu/path.cpp.
 #version 460
@@ -84,6 +85,13 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
     }
     SurfaceHit s = surface_at(ray, hit);
     MaterialData m = materials[s.material];
+    uint model = uint(m.ambient.w);
+    bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
+
+    // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
+    // inner side ran inside it, and is attenuated by exp(-sigma_a t)
+    if (dielectric && dot(ray.direction, s.normal) > 0.0)
+      beta *= exp(-m.absorption.rgb * distance(s.position, ray.origin));
 
     // emission reached by this ray, weighted against having sampled it by NEE
     vec3 le = emitted(m.emission.rgb, s.normal, -ray.direction);
@@ -102,8 +110,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
 
     // reflection models are two-sided; dielectrics read the side from the
     // outward frame (wo.z < 0: inside), so only they keep it
-    uint model = uint(m.ambient.w);
-    if (model != BSDF_DIELECTRIC && model != BSDF_ROUGH_DIELECTRIC) face_forward(s, ray.direction);
+    if (!dielectric) face_forward(s, ray.direction);
     apply_textures(m, s);
     Bsdf bsdf = make_bsdf(m);
     vec3 n = s.shading_normal;

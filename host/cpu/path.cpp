@@ -25,6 +25,8 @@ uint32_t path_dimension(uint32_t depth, uint32_t offset) {
 
 bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 
+} // namespace
+
 uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   uint32_t first = scene.instance_emitters[hit.instance];
   if (first == EMITTER_NONE) return first;
@@ -74,6 +76,13 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
     MaterialData m = scene.materials[s.material];
+    auto model = uint32_t(m.ambient.w);
+    bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
+
+    // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
+    // inner side ran inside it, and is attenuated by exp(-sigma_a t)
+    if (dielectric && glm::dot(ray.direction, s.normal) > 0)
+      beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, ray.origin));
 
     // emission reached by this ray, weighted against having sampled it by NEE
     glm::vec3 le = emitted(glm::vec3(m.emission), s.normal, -ray.direction);
@@ -91,8 +100,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     if (depth + 1 >= max_depth) break;
 
     // reflection models are two-sided; dielectrics keep the outward frame
-    auto model = uint32_t(m.ambient.w);
-    if (model != BSDF_DIELECTRIC && model != BSDF_ROUGH_DIELECTRIC) face_forward(s, ray.direction);
+    if (!dielectric) face_forward(s, ray.direction);
     apply_textures(scene, m, s);
     Bsdf bsdf = make_bsdf(m);
     glm::vec3 n = s.shading_normal;
