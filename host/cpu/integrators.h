@@ -28,6 +28,11 @@ glm::vec3 path(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint3
                uint32_t sample_index);
 /// Veach's power heuristic (beta = 2) for the strategy with pdf a against b.
 float power_heuristic(float a, float b);
+/// The emitter entry of the surface a ray hit, EMITTER_NONE if it is not one.
+uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit);
+/// The probability that the path tracer's NEE samples the environment rather
+/// than an emitter: 0 without an environment light, 1 with nothing else, else 1/2.
+float environment_probability(const SceneGlobals& globals);
 /// Debug views: shading normals, or BVH nodes visited as a heatmap.
 glm::vec3 debug(const Kernel& kernel, const Ray& ray, glm::vec2 film_point, uint32_t pixel_index,
                 uint32_t sample_index);

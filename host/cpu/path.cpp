@@ -40,8 +40,6 @@ float environment_probability(const SceneGlobals& g) {
   return g.path.x > 0 ? 0.5f : 1.0f;
 }
 
-} // namespace
-
 float power_heuristic(float a, float b) {
   float a2 = a * a, b2 = b * b;
   return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0f;
