@@ -11,6 +11,8 @@ The output is deterministic; the generated files are committed.
   dimples_normal.png 64 x 64  tangent-space normal map of 4 x 4 hemispherical dimples (linear)
   bricks_height.png  64 x 64  height map of bricks and mortar grooves (linear)
   sky_latlong.png   256 x 128 lat-long sky: gradient, a sun, hills on the horizon (sRGB)
+  sun_sky.hdr        64 x 32  lat-long HDR sky (Radiance RGBE, linear): a blue gradient, a dark
+                              ground and a sun 8 degrees wide of radiance ~100 (scenes/parity/path-env-latlong.json)
 """
 import math
 import os
@@ -38,6 +40,34 @@ def write_png(path, width, height, pixel):
     png += chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b"")
     with open(path, "wb") as f:
         f.write(png)
+
+
+def write_hdr(path, width, height, pixel):
+    """pixel(x, y) -> (r, g, b) linear floats >= 0, y = 0 the TOP row; Radiance RGBE
+    (Ward, "Real Pixels", Graphics Gems II, 1991), each scanline in the adaptive run-length
+    form as literal runs of at most 128 bytes."""
+    out = bytearray(b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n")
+    out += f"-Y {height} +X {width}\n".encode()
+    for y in range(height):
+        rgbe = []
+        for x in range(width):
+            r, g, b = pixel(x, y)
+            m = max(r, g, b)
+            if m < 1e-32:
+                rgbe.append((0, 0, 0, 0))
+                continue
+            mantissa, exponent = math.frexp(m)  # m = mantissa 2^exponent, mantissa in [0.5, 1)
+            scale = mantissa * 256.0 / m
+            rgbe.append((int(r * scale), int(g * scale), int(b * scale), exponent + 128))
+        out += bytes((2, 2, width >> 8, width & 255))
+        for c in range(4):
+            channel = bytes(p[c] for p in rgbe)
+            for start in range(0, width, 128):
+                run = channel[start:start + 128]
+                out.append(len(run))
+                out += run
+    with open(path, "wb") as f:
+        f.write(bytes(out))
 
 
 def srgb_encode(c):
@@ -163,6 +193,27 @@ def sky_latlong(x, y):
     return tuple(srgb_encode(c) for c in linear)
 
 
+def sun_sky(x, y):
+    w, h = 64, 32
+    u = (x + 0.5) / w
+    v = 1 - (y + 0.5) / h  # 1 at the top
+    elevation = (v - 0.5) * math.pi
+    azimuth = (u - 0.5) * 2 * math.pi  # 0 straight ahead (-z)
+    d = (math.cos(elevation) * math.sin(azimuth), math.sin(elevation), -math.cos(elevation) * math.cos(azimuth))
+    sun = (-0.5, 0.6, -0.6)
+    length = math.sqrt(sum(c * c for c in sun))
+    sun = tuple(c / length for c in sun)
+    cos_sun = sum(a * b for a, b in zip(d, sun))
+    if cos_sun > math.cos(math.radians(8)):
+        return (100.0, 90.0, 70.0)
+    if elevation < 0:
+        return (0.08, 0.07, 0.06)
+    t = min(1.0, elevation / (math.pi / 2))
+    sky = lerp((0.9, 0.95, 1.1), (0.2, 0.35, 0.9), t ** 0.6)
+    glow = max(0.0, cos_sun) ** 16 * 2.0
+    return tuple(c + glow for c in sky)
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for name, w, h, f in [
@@ -175,6 +226,9 @@ def main():
         path = os.path.join(OUT, name)
         write_png(path, w, h, f)
         print(os.path.relpath(path))
+    path = os.path.join(OUT, "sun_sky.hdr")
+    write_hdr(path, 64, 32, sun_sky)
+    print(os.path.relpath(path))
 
 
 if __name__ == "__main__":

@@ -6,8 +6,8 @@
 // Light Transport Simulation", 1997, ch. 9); Russian roulette on the
 // throughput from globals.path.y bounces on (Arvo and Kirk 1990). Samples
 // that come out NaN or infinite are dropped and counted. Inside dielectrics
-// the throughput follows Beer's law (Material absorption per unit length). Each vertex k draws
-// from its own block of RNG dimensions (scene_layout.h DIM_PATH_*).
+// the throughput follows Beer's law (Material absorption per unit length).
+// Each vertex k draws from its own block of RNG dimensions (DIM_PATH_*).
 // C++ twin: host/cpu/path.cpp.
 #version 460
 #extension GL_GOOGLE_include_directive : require
