@@ -58,10 +58,11 @@ int run_render(const RenderCommandOptions& o) {
       o.output.empty() ? default_output(o.scene) : std::filesystem::path(o.output);
   // a bad extension or tone-mapping switch fails before the render
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
-  const ToneMapSettings tone = tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
   RenderSettings settings = effective_settings(scene, o);
+  // the switches given override the scene's render.tonemap
+  const ToneMapSettings tone = tone_map_settings(o.tone_map, settings.tone_map);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);
   SceneBuffers buffers = compile_scene(scene, settings);

@@ -8,7 +8,8 @@ namespace vkray::app {
 void add_tone_map_options(CLI::App& render, ToneMapOptions& o) {
   const char* group = "Tone mapping (PNG, JPEG and PPM only: EXR is always linear radiance)";
   render.add_option("--tonemap", o.tonemap,
-                    "clamp (each channel to [0, 1]; the default) | reinhard (Reinhard et al. 2002,\n"
+                    "clamp (each channel to [0, 1]; the default unless the scene's render.tonemap\n"
+                    "says otherwise) | reinhard (Reinhard et al. 2002,\n"
                     "global photographic operator) | aces (Narkowicz 2015 ACES filmic fit)")
       ->check(CLI::IsMember({"clamp", "reinhard", "aces"}))
       ->group(group);
@@ -31,16 +32,18 @@ void add_tone_map_options(CLI::App& render, ToneMapOptions& o) {
       ->group(group);
 }
 
-ToneMapSettings tone_map_settings(const ToneMapOptions& o) {
-  ToneMapSettings s;
-  if (o.tonemap == "clamp") s.op = ToneMapOperator::clamp;
-  else if (o.tonemap == "reinhard") s.op = ToneMapOperator::reinhard;
-  else if (o.tonemap == "aces") s.op = ToneMapOperator::aces;
-  else throw InputError("--tonemap: expected clamp, reinhard or aces, got '" + o.tonemap + "'");
+ToneMapSettings tone_map_settings(const ToneMapOptions& o, const ToneMapSettings& scene) {
+  ToneMapSettings s = scene;
+  if (o.tonemap) {
+    if (*o.tonemap == "clamp") s.op = ToneMapOperator::clamp;
+    else if (*o.tonemap == "reinhard") s.op = ToneMapOperator::reinhard;
+    else if (*o.tonemap == "aces") s.op = ToneMapOperator::aces;
+    else throw InputError("--tonemap: expected clamp, reinhard or aces, got '" + *o.tonemap + "'");
+  }
   if (s.op != ToneMapOperator::reinhard && (o.key || o.burn))
     throw InputError(std::string(o.key ? "--key" : "--burn") +
-                     " applies to --tonemap reinhard only, not " + o.tonemap);
-  s.exposure_stops = o.exposure_stops;
+                     " applies to --tonemap reinhard only, not " + tone_map_operator_name(s.op));
+  if (o.exposure_stops) s.exposure_stops = *o.exposure_stops;
   if (o.key) s.key = *o.key;
   if (o.burn) s.burn_percent = *o.burn;
   if (o.gamma) {

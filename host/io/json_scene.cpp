@@ -282,11 +282,42 @@ Light read_light(const JsonReader& reader) {
 
 // ---- Render settings ------------------------------------------------------------
 
+/// render.tonemap: the operator, exposure in stops, Reinhard's key and burn
+/// percentage, and a gamma (absent: the sRGB transfer function).
+void read_tone_map(const JsonReader& reader, ToneMapSettings& tone) {
+  reader.expect_keys({"operator", "exposure", "key", "burn", "gamma"});
+  std::string name = "clamp";
+  if (auto op = reader.optional("operator")) {
+    name = op->as_enum({"clamp", "reinhard", "aces"});
+    tone.op = name == "reinhard" ? ToneMapOperator::reinhard
+              : name == "aces"   ? ToneMapOperator::aces
+                                 : ToneMapOperator::clamp;
+  }
+  for (const char* key : {"key", "burn"})
+    if (tone.op != ToneMapOperator::reinhard && reader.has(key))
+      reader.optional(key)->fail("applies to operator \"reinhard\" only, not \"" + name + "\"");
+  tone.exposure_stops = reader.optional_float("exposure", tone.exposure_stops);
+  if (auto key = reader.optional("key")) tone.key = positive_float(*key);
+  if (auto burn = reader.optional("burn")) {
+    tone.burn_percent = burn->as_float();
+    if (!(tone.burn_percent >= 0 && tone.burn_percent <= 100))
+      burn->fail("must be in [0, 100], got " + format_number(tone.burn_percent));
+  }
+  if (auto gamma = reader.optional("gamma")) {
+    tone.encoding = DisplayEncoding::gamma;
+    tone.gamma = positive_float(*gamma);
+  }
+}
+
 void read_render(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
                       "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
                       "soft_shadows", "glossy_samples", "shutter", "motion_blur", "rr_depth",
-                      "clamp"});
+                      "clamp", "tonemap"});
+  if (auto tone = reader.optional("tonemap")) {
+    tone->expect_object();
+    read_tone_map(*tone, settings.tone_map);
+  }
   settings.rr_depth = reader.optional_uint32("rr_depth", settings.rr_depth, 1, MAX_RAY_DEPTH);
   if (auto clamp = reader.optional("clamp")) settings.clamp = positive_float(*clamp);
   settings.width = reader.optional_uint32("width", settings.width, 1);

@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/tone_map_settings.h"
+
 namespace vkray {
 
 inline constexpr int32_t invalid_id = -1;
@@ -218,6 +220,9 @@ struct RenderSettings {
   // path tracer
   uint32_t rr_depth = 3;       ///< Russian roulette from this path depth on
   float clamp = 0;             ///< radiance clamp per sample; 0: none
+  /// How 8-bit outputs are tone mapped (EXR stays linear); the command
+  /// line's --tonemap, --exposure, --key, --burn and --gamma override it.
+  ToneMapSettings tone_map;
 };
 
 // ---- Scene -------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <sys/wait.h>
@@ -251,6 +252,57 @@ TEST_F(Cli, EachToneMapOperatorRendersAndExrStaysLinear) {
   vkray::Image mapped = render_small(dir_, "spheres.json", "--tonemap reinhard --exposure 2 --burn 10 --gamma 1.8");
   ASSERT_EQ(plain.pixels.size(), mapped.pixels.size());
   EXPECT_TRUE(plain.pixels == mapped.pixels);
+}
+
+TEST_F(Cli, SceneToneMapAppliesAndSwitchesOverrideIt) {
+  // spheres.json with render.tonemap set, written beside the outputs
+  std::ifstream in(scenes + "spheres.json");
+  nlohmann::ordered_json scene = nlohmann::ordered_json::parse(in);
+  scene.erase("$schema");
+  auto write_scene = [&](const nlohmann::ordered_json& tonemap) {
+    scene["render"]["tonemap"] = tonemap;
+    fs::path path = dir_ / "tonemapped.json";
+    std::ofstream(path) << scene.dump();
+    return path.string();
+  };
+  const std::string base = " --device cpu --width 40 --height 30 --spp 2 -o ";
+  auto render = [&](const std::string& scene_file, const std::string& args, int expected = 0) {
+    fs::path out = dir_ / "out.png";
+    fs::remove(out);
+    CliRun run = run_vkray("render " + scene_file + base + out.string() + " " + args);
+    EXPECT_EQ(run.status, expected) << args << ": " << run.err;
+    if (expected != 0) {
+      EXPECT_FALSE(fs::exists(out)) << args;
+      return std::make_pair(vkray::Image{}, run.err);
+    }
+    return std::make_pair(vkray::read_image(out), run.err);
+  };
+  const std::string plain = scenes + "spheres.json";
+  auto [cli_reinhard, cli_err] = render(plain, "--tonemap reinhard --key 0.36 --gamma 1.8");
+  auto [cli_clamp, clamp_err] = render(plain, "");
+
+  // the scene's settings give what the same switches give
+  std::string reinhard = write_scene({{"operator", "reinhard"}, {"key", 0.36}, {"gamma", 1.8}});
+  auto [from_scene, scene_err] = render(reinhard, "");
+  EXPECT_EQ(differing_pixels(from_scene, cli_reinhard), 0u);
+  EXPECT_NE(scene_err.find("reinhard, log-average luminance"), std::string::npos) << scene_err;
+  ASSERT_GT(differing_pixels(from_scene, cli_clamp), from_scene.pixels.size() / 10);
+
+  // each switch overrides its own field: --tonemap clamp with the scene's gamma
+  auto [overridden, err1] = render(reinhard, "--tonemap clamp");
+  auto [cli_clamp_gamma, err2] = render(plain, "--gamma 1.8");
+  EXPECT_EQ(differing_pixels(overridden, cli_clamp_gamma), 0u);
+  // --key over the scene's reinhard is allowed, and changes the image
+  auto [rekeyed, err3] = render(reinhard, "--key 0.09");
+  EXPECT_GT(differing_pixels(rekeyed, from_scene), from_scene.pixels.size() / 10);
+  // --key where neither the switches nor the scene ask for reinhard
+  std::string aces = write_scene({{"operator", "aces"}});
+  auto [none, err] = render(aces, "--key 0.3", 2);
+  EXPECT_NE(err.find("--key applies to --tonemap reinhard only, not aces"), std::string::npos) << err;
+  // a bad scene value is reported with its JSON path
+  std::string bad = write_scene({{"operator", "reinhard"}, {"burn", 101}});
+  auto [none2, bad_err] = render(bad, "", 2);
+  EXPECT_NE(bad_err.find("render.tonemap.burn: must be in [0, 100], got 101"), std::string::npos) << bad_err;
 }
 
 TEST_F(Cli, BadToneMapSwitchesExitTwo) {

@@ -183,6 +183,28 @@ TEST(JsonSceneDefaults, Render) {
   EXPECT_FLOAT_EQ(scene.settings.shadow_epsilon, 0.01f);
 }
 
+TEST(JsonSceneDefaults, ToneMap) {
+  Scene scene = parse_json_scene(scene_text(""), "x.json");
+  EXPECT_EQ(scene.settings.tone_map.op, ToneMapOperator::clamp);
+  EXPECT_EQ(scene.settings.tone_map.encoding, DisplayEncoding::srgb);
+  EXPECT_EQ(scene.settings.tone_map.exposure_stops, 0.0f);
+  scene = parse_json_scene(
+      scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "exposure": -1.5,)"
+                 R"( "key": 0.36, "burn": 5, "gamma": 1.8}})"),
+      "x.json");
+  const ToneMapSettings& t = scene.settings.tone_map;
+  EXPECT_EQ(t.op, ToneMapOperator::reinhard);
+  EXPECT_FLOAT_EQ(t.exposure_stops, -1.5f);
+  EXPECT_FLOAT_EQ(t.key, 0.36f);
+  EXPECT_FLOAT_EQ(t.burn_percent, 5.0f);
+  EXPECT_EQ(t.encoding, DisplayEncoding::gamma);
+  EXPECT_FLOAT_EQ(t.gamma, 1.8f);
+  scene = parse_json_scene(scene_text(R"(, "render": {"tonemap": {"operator": "aces"}})"), "x.json");
+  EXPECT_EQ(scene.settings.tone_map.op, ToneMapOperator::aces);
+  EXPECT_EQ(scene.settings.tone_map.encoding, DisplayEncoding::srgb) << "no gamma: sRGB";
+  EXPECT_FLOAT_EQ(scene.settings.tone_map.key, 0.18f);
+}
+
 TEST(JsonSceneDefaults, Backgrounds) {
   Scene scene = parse_json_scene(scene_text(R"(, "background": [0.1, 0.2, 0.3])"), "x.json");
   EXPECT_EQ(scene.background.type, BackgroundType::constant);
@@ -370,6 +392,24 @@ TEST(JsonSceneErrors, Inline) {
        "x.json: render.max_depth: must be >= 1, got 0"},
       {scene_text(R"(, "render": {"spp": true})"),
        "x.json: render.spp: expected an integer, got boolean true"},
+      {scene_text(R"(, "render": {"tonemap": "reinhard"})"),
+       R"(x.json: render.tonemap: expected an object, got string "reinhard")"},
+      {scene_text(R"(, "render": {"tonemap": {"operator": "filmic"}})"),
+       R"(x.json: render.tonemap.operator: unknown value "filmic" (expected one of: clamp, reinhard, aces))"},
+      {scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "white": 2}})"),
+       "x.json: render.tonemap.white: unknown key (expected one of: operator, exposure, key, burn, gamma)"},
+      {scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "key": 0}})"),
+       "x.json: render.tonemap.key: must be > 0, got 0"},
+      {scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "burn": 150}})"),
+       "x.json: render.tonemap.burn: must be in [0, 100], got 150"},
+      {scene_text(R"(, "render": {"tonemap": {"gamma": -2.2}})"),
+       "x.json: render.tonemap.gamma: must be > 0, got -2.2"},
+      {scene_text(R"(, "render": {"tonemap": {"exposure": "1"}})"),
+       R"(x.json: render.tonemap.exposure: expected a number, got string "1")"},
+      {scene_text(R"(, "render": {"tonemap": {"operator": "aces", "key": 0.3}})"),
+       R"(x.json: render.tonemap.key: applies to operator "reinhard" only, not "aces")"},
+      {scene_text(R"(, "render": {"tonemap": {"burn": 10}})"),
+       R"(x.json: render.tonemap.burn: applies to operator "reinhard" only, not "clamp")"},
       {scene_text(
            R"(, "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1}, [1, {"a": 1, "a": 2}]])"),
        "x.json: shapes[1][1].a: duplicate key"},
