@@ -89,9 +89,10 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index) {
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
     // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
-    // inner side ran inside it, and is attenuated by exp(-sigma_a t)
+    // inner side ran inside it, and is attenuated by exp(-sigma_a t), t from
+    // the vertex it left (not the offset origin)
     if (dielectric && dot(ray.direction, s.normal) > 0.0)
-      beta *= exp(-m.absorption.rgb * distance(s.position, ray.origin));
+      beta *= exp(-m.absorption.rgb * distance(s.position, previous_point));
 
     // emission reached by this ray, weighted against having sampled it by NEE
     vec3 le = emitted(m.emission.rgb, s.normal, -ray.direction);

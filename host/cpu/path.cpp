@@ -78,9 +78,10 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
     // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
-    // inner side ran inside it, and is attenuated by exp(-sigma_a t)
+    // inner side ran inside it, and is attenuated by exp(-sigma_a t), t from
+    // the vertex it left (not the offset origin)
     if (dielectric && glm::dot(ray.direction, s.normal) > 0)
-      beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, ray.origin));
+      beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, previous_point));
 
     // emission reached by this ray, weighted against having sampled it by NEE
     glm::vec3 le = emitted(glm::vec3(m.emission), s.normal, -ray.direction);

@@ -67,7 +67,7 @@ Scene emitter_scene(bool latlong) {
   Mesh panel;
   panel.name = "panel";
   panel.positions = {{3, -1, -1}, {3, -1, 1}, {3, 1, 1}, {3, 1, -1}};
-  panel.triangles = {{0, 2, 1}, {0, 3, 2}}; // normal -x
+  panel.triangles = {{0, 1, 2}, {0, 2, 3}}; // normal -x
   s.meshes = {panel};
   Shape mesh;
   mesh.type = ShapeType::mesh;
@@ -240,4 +240,4 @@ TEST_P(MisWeights, LightAndBsdfStrategiesSeeTheSamePdfs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Skies, MisWeights, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "LatLong" : "Gradient"; });
+                         [](const auto& param_info) { return param_info.param ? "LatLong" : "Gradient"; });

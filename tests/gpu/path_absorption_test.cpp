@@ -112,6 +112,6 @@ INSTANTIATE_TEST_SUITE_P(
                       SlabCase{"cpu", PathBsdf::dielectric, 0},
                       SlabCase{"lavapipe", PathBsdf::rough_dielectric, 0.04f},
                       SlabCase{"cpu", PathBsdf::rough_dielectric, 0.04f}),
-    [](const auto& info) {
-      return info.param.device + (info.param.bsdf == PathBsdf::dielectric ? "Smooth" : "Rough");
+    [](const auto& param_info) {
+      return param_info.param.device + (param_info.param.bsdf == PathBsdf::dielectric ? "Smooth" : "Rough");
     });

@@ -7,8 +7,8 @@
 // at that pixel's view angle. Smith's masking-shadowing loses energy (the
 // single-scattering GGX misses what bounces between microfacets; Heitz,
 // Hanika, d'Eon, Dachsbacher, "Multiple-Scattering Microfacet BSDFs with the
-// Smith Model", SIGGRAPH 2016), more with roughness and towards grazing, so
-// rho < 1 and never above. rho is computed here by an independent quadrature
+// Smith Model", SIGGRAPH 2016), more with roughness (alpha 1: 0.31 at normal
+// view), so rho < 1 and never above. rho is computed here by an independent quadrature
 // in double precision (its own D and Lambda, not the BSDF code), and the
 // rendered pixel must match it within its noise, with and without NEE.
 #include <cmath>
@@ -114,15 +114,22 @@ class PathFurnace : public ::testing::TestWithParam<FurnaceCase> {};
 
 } // namespace
 
-TEST(GgxAlbedoQuadrature, IsOneForASmoothSurfaceAndBelowOneWhenRough) {
+TEST(GgxAlbedoQuadrature, IsOneForASmoothSurfaceAndFallsWithRoughness) {
   EXPECT_NEAR(ggx_albedo(0.8, 1e-3), 1.0, 1e-4) << "a near-mirror keeps all the energy";
-  double previous = 1;
+  double previous_normal = 1, previous_grazing = 1;
   for (double alpha : {0.04, 0.25, 0.64, 1.0}) {
     double normal = ggx_albedo(1.0, alpha), grazing = ggx_albedo(0.2, alpha);
-    EXPECT_LT(normal, 1.0);
-    EXPECT_LT(grazing, normal) << "masking grows towards grazing";
-    EXPECT_LT(grazing, previous) << "and with roughness";
-    previous = grazing;
+    EXPECT_LT(normal, previous_normal) << "alpha " << alpha;
+    EXPECT_LT(grazing, previous_grazing) << "alpha " << alpha;
+    EXPECT_GT(grazing, 0.0);
+    // a smooth-ish surface loses more towards grazing (masking); a very
+    // rough one more at normal view, where half its microfacets (tan^2 > 1
+    // for alpha 1) mirror the view below the horizon
+    if (alpha <= 0.25) {
+      EXPECT_LT(grazing, normal) << "alpha " << alpha;
+    }
+    previous_normal = normal;
+    previous_grazing = grazing;
     std::printf("GGX albedo, alpha %.2f: %.5f at normal view, %.5f at cos 0.2\n", alpha, normal,
                 grazing);
   }
@@ -179,6 +186,6 @@ TEST_P(PathFurnace, RoughConductorSphereShowsItsDirectionalAlbedo) {
 INSTANTIATE_TEST_SUITE_P(Devices, PathFurnace,
                          ::testing::Values(FurnaceCase{"lavapipe", true}, FurnaceCase{"cpu", true},
                                            FurnaceCase{"lavapipe", false}, FurnaceCase{"cpu", false}),
-                         [](const auto& info) {
-                           return info.param.device + (info.param.nee ? "Nee" : "NoNee");
+                         [](const auto& param_info) {
+                           return param_info.param.device + (param_info.param.nee ? "Nee" : "NoNee");
                          });
