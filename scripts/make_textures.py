@@ -12,7 +12,7 @@ The output is deterministic; the generated files are committed.
   bricks_height.png  64 x 64  height map of bricks and mortar grooves (linear)
   sky_latlong.png   256 x 128 lat-long sky: gradient, a sun, hills on the horizon (sRGB)
   sun_sky.hdr        64 x 32  lat-long HDR sky (Radiance RGBE, linear): a blue gradient, a dark
-                              ground and a sun 8 degrees wide of radiance ~100 (scenes/parity/path-env-latlong.json)
+                              ground and a sun of radiance 6 (10 x the sky), 5 degrees wide, fading out by 25 (scenes/parity/path-env-latlong.json)
 """
 import math
 import os
@@ -204,14 +204,21 @@ def sun_sky(x, y):
     length = math.sqrt(sum(c * c for c in sun))
     sun = tuple(c / length for c in sun)
     cos_sun = sum(a * b for a, b in zip(d, sun))
-    if cos_sun > math.cos(math.radians(8)):
-        return (100.0, 90.0, 70.0)
+    # a sun of radiance 6 out to 5 degrees, fading smoothly to the sky by 25:
+    # the soft edge keeps the texel-to-texel contrast moderate, which a
+    # bilinear lookup multiplies direction rounding by (lavapipe's sin and
+    # cos are not the CPU's, and parity wants 1e-3)
+    angle = math.degrees(math.acos(max(-1.0, min(1.0, cos_sun))))
+    sun_weight = max(0.0, min(1.0, (25.0 - angle) / 20.0))
+    sun_weight = sun_weight * sun_weight * (3 - 2 * sun_weight)
     if elevation < 0:
-        return (0.08, 0.07, 0.06)
-    t = min(1.0, elevation / (math.pi / 2))
-    sky = lerp((0.9, 0.95, 1.1), (0.2, 0.35, 0.9), t ** 0.6)
-    glow = max(0.0, cos_sun) ** 16 * 2.0
-    return tuple(c + glow for c in sky)
+        sky = (0.08, 0.07, 0.06)
+    else:
+        t = min(1.0, elevation / (math.pi / 2))
+        sky = lerp((0.9, 0.95, 1.1), (0.2, 0.35, 0.9), t ** 0.6)
+        glow = max(0.0, cos_sun) ** 16 * 2.0
+        sky = tuple(c + glow for c in sky)
+    return tuple(0.5 * c for c in lerp(sky, (12.0, 11.0, 8.5), sun_weight))
 
 
 def main():
