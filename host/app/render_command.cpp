@@ -59,9 +59,8 @@ std::filesystem::path default_output(const std::string& scene_file, const Scene&
 
 int run_render(const RenderCommandOptions& o) {
   auto start = Clock::now();
-  // a bad -o extension or tone-mapping switch fails before the scene loads
+  // a bad -o extension fails before the scene loads
   if (!o.output.empty()) image_format_for(o.output, o.ppm_ascii);
-  const ToneMapSettings tone = tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
   std::filesystem::path output =
@@ -69,6 +68,8 @@ int run_render(const RenderCommandOptions& o) {
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
   RenderSettings settings = effective_settings(scene, o);
   check_aovs_supported(settings.aovs, settings.integrator);
+  // the switches given override the scene's render.tonemap
+  const ToneMapSettings tone = tone_map_settings(o.tone_map, settings.tone_map);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);
   SceneBuffers buffers = compile_scene(scene, settings);

@@ -26,6 +26,8 @@ uint32_t path_dimension(uint32_t depth, uint32_t offset) {
 
 bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 
+} // namespace
+
 uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   uint32_t first = scene.instance_emitters[hit.instance];
   if (first == EMITTER_NONE) return first;
@@ -38,8 +40,6 @@ float environment_probability(const SceneGlobals& g) {
   if (g.path.z == 0) return 0;
   return g.path.x > 0 ? 0.5f : 1.0f;
 }
-
-} // namespace
 
 float power_heuristic(float a, float b) {
   float a2 = a * a, b2 = b * b;
@@ -78,6 +78,14 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
     MaterialData m = scene.materials[s.material];
+    auto model = uint32_t(m.ambient.w);
+    bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
+
+    // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
+    // inner side ran inside it, and is attenuated by exp(-sigma_a t), t from
+    // the vertex it left (not the offset origin)
+    if (dielectric && glm::dot(ray.direction, s.normal) > 0)
+      beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, previous_point));
 
     // emission reached by this ray, weighted against having sampled it by NEE
     glm::vec3 le = emitted(glm::vec3(m.emission), s.normal, -ray.direction);
@@ -95,8 +103,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     if (depth + 1 >= max_depth && !o.aovs) break;
 
     // reflection models are two-sided; dielectrics keep the outward frame
-    auto model = uint32_t(m.ambient.w);
-    if (model != BSDF_DIELECTRIC && model != BSDF_ROUGH_DIELECTRIC) face_forward(s, ray.direction);
+    if (!dielectric) face_forward(s, ray.direction);
     apply_textures(scene, m, s);
     Bsdf bsdf = make_bsdf(m);
     glm::vec3 n = s.shading_normal;
