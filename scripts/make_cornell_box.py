@@ -63,17 +63,24 @@ def main():
         v, i = cube_mesh(t, deg, s)
         shapes.append({"type": "mesh", "vertices": v, "indices": i, "material": "white"})
 
+    # mi.cornell_box()'s sensor: look_at (0, 0, 3.9) -> origin, fov 39.3077 on
+    # the smaller axis (vkray's fov is vertical: the same on a square film),
+    # film 256 x 256
     scene = {
         "format": "vkray-scene",
         "version": 1,
         "camera": {"position": [0, 0, 3.9], "look_at": [0, 0, 0], "up": [0, 1, 0],
-                   "fov": 39.3077, "resolution": [512, 512]},
+                   "fov": 39.3077, "resolution": [256, 256]},
         "background": [0, 0, 0],
         "ambient_light": [1, 1, 1],
         "materials": {"white": material(white), "green": material(green),
                       "red": material(red), "light": light},
         "shapes": shapes,
-        "render": {"spp": 256, "max_depth": 8, "integrator": "path", "seed": 0},
+        # mi.cornell_box()'s film: hdrfilm with a Gaussian rfilter (stddev 0.5
+        # px, radius 4 stddev); its path integrator's max_depth 8 (Mitsuba and
+        # vkray count depth alike: 1 is the emitters seen directly)
+        "render": {"spp": 256, "max_depth": 8, "integrator": "path", "seed": 0,
+                   "filter": "gaussian", "filter_radius": 2, "gaussian_sigma": 0.5},
     }
     write(scene, "scenes/cornell-box.json")
     scene["lights"] = [{"type": "point", "position": [0, 0.9, 0.01], "intensity": [2.6, 2.4, 2.1]}]
