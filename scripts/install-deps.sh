@@ -5,6 +5,11 @@
 set -euo pipefail
 # Usage: scripts/install-deps.sh [--check]
 #   --check  only report: exit 0 when everything is installed, 1 otherwise.
+# Besides the Debian packages it installs Mitsuba 3 (pinned, from PyPI) into a
+# virtual environment of its own, $VKRAY_REFERENCE_VENV (default
+# ~/.local/share/vkray/reference-venv), for the reference test and the
+# benchmark; set VKRAY_NO_MITSUBA=1 to leave it out (the reference test is then
+# skipped). A failed pip install only warns.
 CHECK_ONLY=0
 [ "${1:-}" = "--check" ] && CHECK_ONLY=1
 
@@ -25,8 +30,14 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
-  libembree-dev
+  libembree-dev python3-venv libllvm19
 )
+# Mitsuba 3 for tests/reference/ and bench/mitsuba_cornell.py; the versions are
+# those of scripts/mitsuba_env.py. libllvm19 (above) is the LLVM its
+# llvm_ad_rgb variant needs (Debian's LLVM 15 aborts in instruction selection).
+MITSUBA_VERSION=3.9.1
+NUMPY_VERSION=2.4.6
+REFERENCE_VENV=${VKRAY_REFERENCE_VENV:-$HOME/.local/share/vkray/reference-venv}
 # Packages taken from bookworm-backports (Mesa >= 24 lavapipe).
 BACKPORTS=(mesa-vulkan-drivers)
 
@@ -68,10 +79,26 @@ mesa_ok() {
   v=$(dpkg-query -W -f='${Version}' mesa-vulkan-drivers 2>/dev/null) || return 1
   dpkg --compare-versions "$v" ge 24
 }
+mitsuba_ok() {
+  [ "${VKRAY_NO_MITSUBA:-0}" = 1 ] && return 0
+  compgen -G "$REFERENCE_VENV/lib/python3*/site-packages/mitsuba-$MITSUBA_VERSION.dist-info" >/dev/null &&
+    compgen -G "$REFERENCE_VENV/lib/python3*/site-packages/numpy-$NUMPY_VERSION.dist-info" >/dev/null
+}
+install_mitsuba() {
+  mitsuba_ok && return 0
+  say "installing mitsuba==$MITSUBA_VERSION numpy==$NUMPY_VERSION into $REFERENCE_VENV"
+  if /usr/bin/python3 -m venv "$REFERENCE_VENV" &&
+     "$REFERENCE_VENV/bin/python3" -m pip install -q --disable-pip-version-check --timeout 30 \
+       "mitsuba==$MITSUBA_VERSION" "numpy==$NUMPY_VERSION"; then
+    say "installed Mitsuba $MITSUBA_VERSION"
+  else
+    say "warning: could not install Mitsuba $MITSUBA_VERSION from PyPI; the reference test will be skipped"
+  fi
+}
 if [ "$CHECK_ONLY" -eq 1 ]; then
   m=$(missing_now)
-  if [ -z "$m" ] && mesa_ok; then exit 0; fi
-  say "missing: $(echo $m) $(mesa_ok || echo 'mesa-vulkan-drivers>=24')"
+  if [ -z "$m" ] && mesa_ok && mitsuba_ok; then exit 0; fi
+  say "missing: $(echo $m) $(mesa_ok || echo 'mesa-vulkan-drivers>=24') $(mitsuba_ok || echo "mitsuba==$MITSUBA_VERSION in $REFERENCE_VENV")"
   exit 1
 fi
 
@@ -87,6 +114,7 @@ fi
 mapfile -t missing < <(missing_now)
 
 if [ "${#missing[@]}" -eq 0 ] && mesa_ok; then
+  install_mitsuba
   say "all dependencies are installed"
   exit 0
 fi
@@ -107,4 +135,5 @@ if ! mesa_ok; then
     || die "could not install ${BACKPORTS[*]} from bookworm-backports"
   mesa_ok || die "mesa-vulkan-drivers is $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers) but >= 24 is needed"
 fi
+install_mitsuba
 say "done; mesa-vulkan-drivers $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers)"
