@@ -1,6 +1,7 @@
 # Two GoogleTest binaries discovered by CTest:
 #   vkray_unit_tests  (label "unit")  everything that needs no Vulkan device
 #   vkray_gpu_tests   (label "gpu")   tests/gpu/ and tests/parity/: lavapipe, validation layer on
+# and a Python driver, tests/reference/ (label "reference"): vkray against Mitsuba 3.
 include(GoogleTest)
 
 file(GLOB_RECURSE ALL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -37,3 +38,15 @@ vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
 add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
+
+# vkray's Cornell box on lavapipe against Mitsuba 3's mi.cornell_box(), by the
+# statistical rule of DESIGN.md; also checks that a 5% brighter light is
+# rejected. Skipped, with the reason printed, when Mitsuba 3 is not installed
+# (scripts/install-deps.sh installs it into a virtual environment of its own,
+# which the driver finds by itself).
+add_test(NAME Reference.MitsubaCornellBox
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/mitsuba_cornell_test.py
+                 --vkray $<TARGET_FILE:vkray>
+                 --out-dir ${CMAKE_BINARY_DIR}/test-output/reference)
+set_tests_properties(Reference.MitsubaCornellBox PROPERTIES
+  LABELS reference SKIP_RETURN_CODE 77 TIMEOUT 1200 ENVIRONMENT "${TEST_ENV}")
