@@ -13,6 +13,7 @@ endif()
 
 add_executable(vkray_bench
   main.cpp
+  cornell_bench.cpp
   cpu_raycast.cpp
   embree_raycast.cpp
   gpu_raycast.cpp
@@ -23,5 +24,6 @@ add_executable(vkray_bench
 target_include_directories(vkray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkray_bench PRIVATE vkray_lib embree)
 # the shared folder (scenes/external/) sits beside the repository
-target_compile_definitions(vkray_bench PRIVATE VKRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+target_compile_definitions(vkray_bench PRIVATE VKRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+                                               VKRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 vkray_warnings(vkray_bench)

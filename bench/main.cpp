@@ -2,7 +2,7 @@
 // fail on speed). Prints one JSON document on stdout; progress goes to stderr.
 //
 //   vkray_bench [--quick] [--json-out FILE] [--only PART...] [--shared-dir DIR]
-//               [--threads N] [--shader-cache]
+//               [--threads N] [--shader-cache] [--mitsuba-python PY] [--no-mitsuba]
 //
 // Figures (bench/README.md says what each means):
 //   ray_casting     per mesh scene (cow, Duck, a 2M-triangle terrain): BVH build
@@ -11,6 +11,9 @@
 //                   to Embree
 //   brute_force_vs_bvh  Whitted renders of 10 and 1000 shapes, both back ends
 //   blas_leaf_size  lavapipe primary rays with BLAS leaves of 2, 4 and 8
+//   cornell_box     the path-traced Cornell box, 256², 256 spp, on lavapipe and
+//                   the CPU reference, beside Mitsuba 3 llvm_ad_rgb rendering
+//                   mi.cornell_box() alike (bench/mitsuba_cornell.py)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_common.h"
+#include "cornell_bench.h"
 #include "core/error.h"
 #include "embree_raycast.h"
 #include "gpu_raycast.h"
@@ -70,6 +74,7 @@ struct Sizes {
   uint32_t terrain_n;                   ///< terrain grid: (n - 1)^2 * 2 triangles
   uint32_t render_width, render_height; ///< brute force vs BVH renders
   uint32_t repetitions;
+  uint32_t cornell_size, cornell_spp;   ///< the path-traced Cornell box
 };
 
 } // namespace
@@ -78,7 +83,8 @@ int main(int argc, char** argv) {
   CLI::App app{"vkray_bench: ray-casting and rendering benchmarks of vkray on lavapipe, the "
                "CPU reference and Embree. Prints one JSON document on stdout.",
                "vkray_bench"};
-  bool quick = false, shader_cache = false;
+  bool quick = false, shader_cache = false, no_mitsuba = false;
+  std::string mitsuba_python = "/usr/bin/python3";
   std::string json_out;
   std::vector<std::string> only;
   std::filesystem::path shared_dir = VKRAY_SHARED_DIR;
@@ -87,7 +93,7 @@ int main(int argc, char** argv) {
   app.add_option("--json-out", json_out, "Also write the JSON document to this file");
   app.add_option("--only", only,
                  "Run only these parts: cow, duck, terrain (ray casting and leaf sizes), "
-                 "renders (brute force vs BVH)");
+                 "renders (brute force vs BVH), cornell (the path-traced Cornell box and Mitsuba 3)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -97,6 +103,11 @@ int main(int argc, char** argv) {
   app.add_flag("--shader-cache", shader_cache,
                "Keep Mesa's on-disk shader cache (default: disabled, so that the first "
                "dispatch times a cold JIT compile)");
+  app.add_option("--mitsuba-python", mitsuba_python,
+                 "Interpreter of bench/mitsuba_cornell.py (it finds the Mitsuba environment "
+                 "of scripts/install-deps.sh by itself)")
+      ->capture_default_str();
+  app.add_flag("--no-mitsuba", no_mitsuba, "Leave Mitsuba 3 out of the Cornell box figures");
   CLI11_PARSE(app, argc, argv);
 
   // before the first Vulkan call: Mesa reads these when the device is created.
@@ -106,7 +117,8 @@ int main(int argc, char** argv) {
   if (!lp_threads_given) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   // full: 0.79 M primary rays per scene (three dispatches of at most 2^18
   // rays); the terrain has two million triangles
-  const Sizes sizes = quick ? Sizes{96, 72, 301, 48, 36, 1} : Sizes{1024, 768, 1001, 128, 96, 5};
+  const Sizes sizes = quick ? Sizes{96, 72, 301, 48, 36, 1, 64, 16}
+                            : Sizes{1024, 768, 1001, 128, 96, 5, 256, 256};
   auto start = Clock::now();
 
   try {
@@ -193,6 +205,19 @@ int main(int argc, char** argv) {
       if (s.name == "cow" || s.name == "terrain")
         leaves.push_back(bench_leaf_sizes(context, kernels, s, {2, 4, 8}, 4, raycast));
     doc["blas_leaf_size"] = leaves;
+
+    // ---- the path-traced Cornell box against Mitsuba 3 ----
+    if (wanted("cornell")) {
+      CornellBenchOptions cornell{
+          .scene = std::filesystem::path(VKRAY_SOURCE_DIR) / "scenes" / "cornell-box.json",
+          .size = sizes.cornell_size,
+          .spp = sizes.cornell_spp,
+          .repetitions = quick ? 1u : 2u,
+          .threads = threads,
+          .python = no_mitsuba ? "" : mitsuba_python,
+          .mitsuba_script = std::filesystem::path(VKRAY_SOURCE_DIR) / "bench" / "mitsuba_cornell.py"};
+      doc["cornell_box"] = bench_cornell(cornell);
+    }
 
     doc["peak_rss_mib"] = peak_rss_mib();
     doc["total_s"] = ms_since(start) / 1000;

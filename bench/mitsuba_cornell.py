@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Times Mitsuba 3 rendering mi.cornell_box() for vkray_bench (bench/README.md).
+
+Renders mi.cornell_box() with the path integrator at --size x --size pixels,
+--spp samples per pixel and max_depth --max-depth, the figures vkray_bench
+renders vkray's scenes/cornell-box.json with, and prints one JSON object on
+stdout. The first render JIT-compiles Mitsuba's kernels (llvm variants) and is
+reported apart (`first_render_s`); then --repetitions timed renders follow,
+with other seeds, and the fastest is the headline (`render_s`,
+`msamples_per_s`), as in vkray_bench. When Mitsuba cannot be had the object is
+{"skipped": REASON} and the exit status is still 0: a benchmark notes what it
+could not run.
+
+The llvm variants need DRJIT_LIBLLVM_PATH to name Debian's libLLVM-19.so
+(scripts/mitsuba_env.py sets it): Debian 12's LLVM 15 aborts in instruction
+selection.
+"""
+import argparse
+import json
+import os
+import pathlib
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "scripts"))
+import mitsuba_env  # noqa: E402
+
+
+def parse_args():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--variant", default="llvm_ad_rgb")
+    p.add_argument("--size", type=int, default=256)
+    p.add_argument("--spp", type=int, default=256)
+    p.add_argument("--max-depth", type=int, default=8)
+    p.add_argument("--threads", type=int, default=0, help="Dr.Jit's threads (0: its default)")
+    p.add_argument("--repetitions", type=int, default=2, help="timed renders after the first")
+    return p.parse_args()
+
+
+def main():
+    args = parse_args()
+    mi, reason = mitsuba_env.import_mitsuba(args.variant)  # may re-execute this script
+    if mi is None:
+        print(json.dumps({"skipped": reason}))
+        return 0
+    # stdout carries only the JSON object: Mitsuba's log (warnings included)
+    # writes to file descriptor 1, which from here on goes to stderr
+    sys.stdout.flush()
+    out_fd = os.dup(1)
+    os.dup2(2, 1)
+
+    def emit(obj):
+        os.write(out_fd, (json.dumps(obj) + "\n").encode())
+    import drjit as dr
+    import numpy as np
+    if args.threads > 0:
+        dr.set_thread_count(args.threads)
+    scene_dict = mitsuba_env.cornell_box_dict(mi, args.size, args.spp, args.max_depth)
+    start = time.perf_counter()
+    scene = mi.load_dict(scene_dict)
+    load_s = time.perf_counter() - start
+
+    def render(seed):
+        start = time.perf_counter()
+        image = mi.render(scene, spp=args.spp, seed=seed)
+        dr.eval(image)
+        dr.sync_thread()
+        return time.perf_counter() - start, np.array(image)
+
+    first_s, image = render(0)
+    runs = [render(seed)[0] for seed in range(1, 1 + args.repetitions)]
+    best = min(runs) if runs else first_s
+    samples = args.size * args.size * args.spp
+    out = {
+        "renderer": "mitsuba3",
+        "mitsuba_version": mi.__version__,
+        "variant": args.variant,
+        "drjit_libllvm_path": os.environ.get("DRJIT_LIBLLVM_PATH", ""),
+        "threads": dr.thread_count() if hasattr(dr, "thread_count") else None,
+        "image": [args.size, args.size],
+        "spp": args.spp,
+        "max_depth": args.max_depth,
+        "rfilter": scene_dict["sensor"]["film"]["rfilter"]["type"],
+        "load_s": load_s,
+        "first_render_s": first_s,
+        "render_s": best,
+        "median_render_s": sorted(runs)[len(runs) // 2] if runs else first_s,
+        "runs_s": runs,
+        "msamples_per_s": samples / best / 1e6,
+        "mean_rgb": [float(c) for c in image.reshape(-1, image.shape[-1])[:, :3].mean(axis=0)],
+    }
+    emit(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
