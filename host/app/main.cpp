@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/convert_command.h"
 #include "app/effect_options.h"
 #include "app/path_options.h"
 #include "app/tonemap_options.h"
@@ -75,6 +76,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   info->add_flag("--json", info_json, "Print the figures as JSON on stdout");
 
+  // vkray convert
+  std::string convert_input, convert_output;
+  CLI::App* convert = app.add_subcommand(
+      "convert", "Write a scene in vkray's JSON format, its meshes as PLY files beside it");
+  convert->add_option("scene", convert_input, "Scene file to read")->required();
+  convert->add_option("-o,--output", convert_output,
+                      "The JSON scene to write; meshes go to OUT-STEM-meshN.ply beside it")
+      ->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -91,6 +101,7 @@ int main(int argc, char** argv) {
     if (*render) return app::run_render(r);
     if (*devices) return app::run_devices(devices_json);
     if (*info) return app::run_info(info_scene, info_leaf_size, info_json);
+    if (*convert) return app::run_convert(convert_input, convert_output);
   } catch (const InputError& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_bad_input;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -29,6 +30,13 @@ std::string format_vec3(glm::vec3 v) {
   for (int i = 0; i < 3; ++i)
     text.append(i ? ", " : "").append(format_number(v[i]));
   return text.append("]");
+}
+
+/// `v` (of length `length` > 0) scaled to unit length, unless it is unit
+/// already within float rounding (a file written by `vkray convert`): then
+/// `v` as it is, so that a unit vector reads back bit for bit.
+glm::vec3 unit_length(glm::vec3 v, float length) {
+  return std::abs(length - 1) <= 2 * std::numeric_limits<float>::epsilon() ? v : v / length;
 }
 
 // ---- Header -------------------------------------------------------------------
@@ -71,14 +79,14 @@ Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
   const JsonReader& view = look_at ? *look_at : *direction;
   if (!(length > 0)) view.fail(look_at ? "must differ from camera.position" : "must be nonzero");
   if (!std::isfinite(length)) view.fail("is too far away to represent in single precision");
-  camera.forward = forward / length;
+  camera.forward = unit_length(forward, length);
 
   auto up = reader.optional("up");
   if (up) {
     glm::vec3 value = up->as_vec3();
     float up_length = glm::length(value);
     if (!(up_length > 0) || !std::isfinite(up_length)) up->fail("must be nonzero");
-    camera.up = value / up_length;
+    camera.up = unit_length(value, up_length);
   }
   if (glm::length(glm::cross(camera.up, camera.forward)) < 1e-5f)
     throw_input_error(reader.filename(), reader.member_path("up"),
@@ -226,7 +234,7 @@ glm::vec3 unit_vector(const JsonReader& reader) {
   glm::vec3 v = reader.as_vec3();
   float length = glm::length(v);
   if (!(length > 0) || !std::isfinite(length)) reader.fail("must be a nonzero vector");
-  return v / length;
+  return unit_length(v, length);
 }
 
 Light read_light(const JsonReader& reader) {

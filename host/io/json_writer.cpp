@@ -1,0 +1,65 @@
+// json_writer.cpp — write_json_scene(): the PLY files and the JSON document
+// of a Scene, staged and renamed together (see json_writer.h).
+#include "io/json_writer.h"
+
+#include <fstream>
+#include <system_error>
+
+#include "core/error.h"
+#include "core/staged_files.h"
+#include "io/ply_writer.h"
+
+namespace vkray {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The path of `file` as seen from the folder `from`: relative where one
+/// exists, else absolute; '/'-separated.
+std::string path_from(const fs::path& file, const fs::path& from) {
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  const fs::path relative = fs::relative(target, fs::weakly_canonical(from, ec), ec);
+  return (ec || relative.empty() ? target : relative).generic_string();
+}
+
+void write_text(const std::string& text, const fs::path& path, const fs::path& target) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw RuntimeError("cannot write '" + target.string() + "'");
+}
+
+} // namespace
+
+fs::path mesh_file_path(const fs::path& json_path, std::size_t mesh) {
+  return json_path.parent_path() /
+         (json_path.stem().string() + "-mesh" + std::to_string(mesh) + ".ply");
+}
+
+JsonWriteResult write_json_scene(const Scene& scene, const fs::path& json_path) {
+  std::error_code ec;
+  const fs::path folder = fs::absolute(json_path, ec).parent_path();
+  JsonFileNames names;
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i)
+    names.mesh_files.push_back(mesh_file_path(json_path, i).filename().string());
+  for (const Texture& t : scene.textures)
+    names.texture_files.push_back(t.type == TextureType::image ? path_from(t.file, folder) : "");
+
+  JsonWriteResult result;
+  const Json document = scene_to_json(scene, names, result.warnings);
+
+  StagedFiles staged;
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const fs::path target = mesh_file_path(json_path, i);
+    write_ply_mesh(scene.meshes[i], staged.stage(target));
+  }
+  // as scripts/ write scenes: two-space indents, UTF-8 kept, a final newline
+  write_text(document.dump(2, ' ', false) + "\n", staged.stage(json_path), json_path);
+  staged.commit();
+  result.files = staged.targets();
+  return result;
+}
+
+} // namespace vkray
