@@ -1,13 +1,17 @@
 # vkray — the two commands of the README, and a few more.
 #   make render   renders scenes/cornell-box.json on lavapipe to out/cornell-box.png
-#   make test     builds and runs every test (ctest)
+#   make test     builds and runs every test (ctest), then fuzzes each importer (make fuzz)
+#   make fuzz     builds the importers' libFuzzer targets with clang in build-fuzz/ and runs
+#                 each for FUZZ_SECONDS (tests/fuzz/README.md)
 #   make bench    builds and runs the benchmarks: build/bench-results.json (bench/README.md)
 BUILD   ?= build
 DEVICE  ?= lavapipe
 CMAKE   ?= cmake
+FUZZ_BUILD   ?= $(BUILD)-fuzz
+FUZZ_SECONDS ?= 20
 export MESA_SHADER_CACHE_DIR ?= $(CURDIR)/$(BUILD)/mesa-shader-cache
 
-.PHONY: all deps configure build render test bench clean
+.PHONY: all deps configure build render test fuzz bench clean
 
 all: build
 
@@ -30,10 +34,26 @@ render: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure --timeout 600 -j $$(nproc)
+	@$(MAKE) --no-print-directory fuzz
+
+# A second, small build: only the importers, with clang's ASan, UBSan and libFuzzer.
+# Without clang (scripts/install-deps.sh installs it) the fuzzers are skipped, saying so;
+# `make test` has then replayed their seeds only (ctest's fuzz_replay.* tests).
+fuzz: deps
+	@if ! command -v clang++ >/dev/null; then \
+	  echo "make fuzz: clang++ is missing (scripts/install-deps.sh installs clang): not fuzzing;" \
+	       "the seeds were replayed by ctest's fuzz_replay.* tests"; exit 0; fi; \
+	set -e; \
+	launcher=$$(command -v ccache >/dev/null && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache || true); \
+	$(CMAKE) -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ $$launcher \
+	  -DVKRAY_FUZZ=ON -DVKRAY_FUZZ_SECONDS=$(FUZZ_SECONDS) -DVKRAY_BUILD_BENCH=OFF >/dev/null; \
+	$(CMAKE) --build $(FUZZ_BUILD) --target vkray_fuzzers; \
+	cd $(FUZZ_BUILD) && ctest -L fuzz --output-on-failure
 
 bench: configure
 	$(CMAKE) --build $(BUILD) --target vkray_bench
 	$(BUILD)/bench/vkray_bench --json-out $(BUILD)/bench-results.json
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) out

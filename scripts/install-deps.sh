@@ -26,6 +26,7 @@ PACKAGES=(
   liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
   libembree-dev
+  clang libclang-rt-14-dev
 )
 # Packages taken from bookworm-backports (Mesa >= 24 lavapipe).
 BACKPORTS=(mesa-vulkan-drivers)

@@ -37,3 +37,5 @@ vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
 add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
+# The importers' fuzz targets (tests/fuzz/README.md): seed replays here, libFuzzer with VKRAY_FUZZ=ON.
+add_subdirectory(fuzz)
