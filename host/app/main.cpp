@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
       "convert", "Write a scene in vkray's JSON format, its meshes as PLY files beside it");
   convert->add_option("scene", convert_input, "Scene file to read")->required();
   convert->add_option("-o,--output", convert_output,
-                      "The JSON scene to write; meshes go to OUT-STEM-meshN.ply beside it")
+                      "The JSON scene to write (OUT.json); its meshes go beside it as OUT-meshN.ply")
       ->required();
 
   try {
