@@ -31,6 +31,7 @@ PACKAGES=(
   liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
   libembree-dev python3-venv libllvm19
+  clang libclang-rt-14-dev
 )
 # Mitsuba 3 for tests/reference/ and bench/mitsuba_cornell.py; the versions are
 # those of scripts/mitsuba_env.py. libllvm19 (above) is the LLVM its

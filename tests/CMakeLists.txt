@@ -60,3 +60,6 @@ add_test(NAME Reference.MitsubaCornellBox
                  --out-dir ${CMAKE_BINARY_DIR}/test-output/reference)
 set_tests_properties(Reference.MitsubaCornellBox PROPERTIES
   LABELS reference SKIP_RETURN_CODE 77 TIMEOUT 1200 ENVIRONMENT "${TEST_ENV}")
+
+# The importers' fuzz targets (tests/fuzz/README.md): seed replays here, libFuzzer with VKRAY_FUZZ=ON.
+add_subdirectory(fuzz)
