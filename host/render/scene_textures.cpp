@@ -33,6 +33,11 @@ uint32_t noise_mode(NoiseMode mode) {
 uint32_t add_texture(TextureTable& table, const Texture& t) {
   switch (t.type) {
   case TextureType::image:
+    if (!t.embedded.empty())
+      return table.add_image_bytes(t.file, t.embedded, wrap_mode(t.wrap),
+                                   t.filter == TextureFilter::nearest ? FILTER_NEAREST
+                                                                      : FILTER_BILINEAR,
+                                   t.srgb);
     return table.add_image(t.file, wrap_mode(t.wrap),
                            t.filter == TextureFilter::nearest ? FILTER_NEAREST : FILTER_BILINEAR,
                            t.srgb);

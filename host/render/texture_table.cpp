@@ -13,6 +13,7 @@
 #include <cmath>
 #include <system_error>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/color.h"
@@ -116,30 +117,66 @@ uint32_t image_flags(uint32_t wrap, uint32_t filter) {
 
 // ---- Reading files ---------------------------------------------------------------
 
-Image read_texture_image(const fs::path& path, bool srgb) {
-  const std::string what = "cannot read texture " + quoted(path.string()) + ": ";
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(what + "no such file");
-  if (fs::is_directory(path, ec)) throw InputError(what + "it is a directory");
+namespace {
 
-  // keep the colour of files with alpha as stored (straight, as PNG and glTF
-  // mean it), not multiplied by alpha, which OpenImageIO does by default
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path.string(), &config);
+/// The pixels of an opened image `in` (read_texture_image's rules); `float_file`
+/// reads a float image, which OpenImageIO's conversion takes as linear.
+template <typename ReadFloat>
+Image read_opened_texture(OIIO::ImageInput* in, const std::string& what, bool srgb,
+                          ReadFloat float_file) {
   if (!in) throw InputError(what + or_unknown(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
     throw InputError(what + "not a 2D image with pixels");
   if (spec.format.is_floating_point()) {
     in->close();
-    return read_image(path); // linear as it is
+    return float_file(); // linear as it is
   }
   const std::string colorspace = lowercase(spec.get_string_attribute("oiio:ColorSpace"));
   const bool decode = srgb && colorspace != "linear";
   if (spec.format.basetype == OIIO::TypeDesc::UINT8)
     return decode_integer_pixels<uint8_t>(*in, what, decode);
   return decode_integer_pixels<uint16_t>(*in, what, decode);
+}
+
+/// Keeps the colour of files with alpha as stored (straight, as PNG and glTF
+/// mean it), not multiplied by alpha, which OpenImageIO does by default.
+OIIO::ImageSpec straight_alpha_config() {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  return config;
+}
+
+} // namespace
+
+Image read_texture_image(const fs::path& path, bool srgb) {
+  const std::string what = "cannot read texture " + quoted(path.string()) + ": ";
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(what + "no such file");
+  if (fs::is_directory(path, ec)) throw InputError(what + "it is a directory");
+  const OIIO::ImageSpec config = straight_alpha_config();
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  return read_opened_texture(in.get(), what, srgb, [&] { return read_image(path); });
+}
+
+Image read_texture_bytes(const std::string& name, const std::vector<unsigned char>& bytes,
+                         bool srgb) {
+  const std::string what = "cannot read texture " + quoted(name) + ": ";
+  // OpenImageIO picks its reader by the file name: name the format the bytes start with
+  const bool png = bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' &&
+                   bytes[3] == 'G';
+  const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
+  if (!png && !jpeg) throw InputError(what + "the embedded image is neither PNG nor JPEG");
+  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  // with a config, OpenImageIO 2.4 takes the proxy from it ("oiio:ioproxy"),
+  // not from open()'s argument
+  OIIO::ImageSpec config = straight_alpha_config();
+  void* proxy = &reader;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  auto in = OIIO::ImageInput::open(png ? "embedded.png" : "embedded.jpg", &config);
+  return read_opened_texture(in.get(), what, srgb, [&]() -> Image {
+    throw InputError(what + "an embedded image must have 8- or 16-bit channels");
+  });
 }
 
 // ---- TextureTable ----------------------------------------------------------------
@@ -161,6 +198,23 @@ uint32_t TextureTable::add_image(const fs::path& path, uint32_t wrap, uint32_t f
     const Image image = read_texture_image(path, srgb);
     file = files_.emplace(std::make_pair(key, srgb), append_pixels(path.string(), image)).first;
   }
+  const Pixels& p = file->second;
+  const uint32_t index = push({glm::uvec4(p.offset, p.width, p.height, flags), {}, {}, {}});
+  entries_.emplace(std::make_tuple(key, srgb, flags), index);
+  return index;
+}
+
+uint32_t TextureTable::add_image_bytes(const std::string& name,
+                                       const std::vector<unsigned char>& bytes, uint32_t wrap,
+                                       uint32_t filter, bool srgb) {
+  check_wrap_filter(name, wrap, filter);
+  const std::string key = "embedded:" + name;
+  const uint32_t flags = image_flags(wrap, filter);
+  if (auto it = entries_.find({key, srgb, flags}); it != entries_.end()) return it->second;
+  auto file = files_.find({key, srgb});
+  if (file == files_.end())
+    file = files_.emplace(std::make_pair(key, srgb),
+                          append_pixels(name, read_texture_bytes(name, bytes, srgb))).first;
   const Pixels& p = file->second;
   const uint32_t index = push({glm::uvec4(p.offset, p.width, p.height, flags), {}, {}, {}});
   entries_.emplace(std::make_tuple(key, srgb, flags), index);

@@ -73,6 +73,14 @@ public:
   uint32_t add_image(const std::filesystem::path& path, uint32_t wrap = WRAP_REPEAT,
                      uint32_t filter = FILTER_BILINEAR, bool srgb = true);
 
+  /// Adds an image embedded in a scene file: `bytes` is an encoded PNG or
+  /// JPEG, `name` both names it in messages and keys the sharing, as the
+  /// canonical path does for add_image (the same name and bytes added twice
+  /// are decoded once). Throws InputError naming it as add_image does.
+  uint32_t add_image_bytes(const std::string& name, const std::vector<unsigned char>& bytes,
+                           uint32_t wrap = WRAP_REPEAT, uint32_t filter = FILTER_BILINEAR,
+                           bool srgb = true);
+
   /// Adds an image already in memory (linear RGBA, top row first, as
   /// read_image returns it); `name` is for error messages. Never shared.
   uint32_t add_image_pixels(const std::string& name, const Image& image,
@@ -122,5 +130,10 @@ private:
 /// and the file does not declare itself linear, code / max otherwise), float
 /// files through read_image. Throws InputError naming the file.
 Image read_texture_image(const std::filesystem::path& path, bool srgb);
+
+/// The same for an encoded PNG or JPEG in memory, `name` naming it in
+/// messages; float images are refused.
+Image read_texture_bytes(const std::string& name, const std::vector<unsigned char>& bytes,
+                         bool srgb);
 
 } // namespace vkray

@@ -39,6 +39,13 @@ struct Camera {
   std::optional<float> focus_distance;
 };
 
+/// A camera a scene file defines, for `--camera NAME|INDEX` (glTF cameras).
+struct NamedCamera {
+  std::string name;     ///< the file's name for it; may be empty
+  Camera camera;
+  std::string unusable; ///< why it cannot be rendered ("orthographic ..."); empty: it can
+};
+
 // ---- Appearance --------------------------------------------------------------
 
 /// Blinn–Phong material (Whitted integrator).
@@ -73,8 +80,10 @@ struct Material {
   float glossiness = 0;
   glm::vec3 emission{0, 0, 0}; ///< emitted radiance, added where the surface is seen
   // texture slots: indices into Scene::textures, invalid_id for none
-  int32_t diffuse_texture = invalid_id;  ///< replaces `diffuse`
-  int32_t specular_texture = invalid_id; ///< replaces `specular`
+  int32_t diffuse_texture = invalid_id;  ///< replaces `diffuse` (metallic_roughness: multiplies it)
+  /// replaces `specular`; metallic_roughness: glTF's metallic-roughness
+  /// texture (green multiplies `roughness`, blue `metallic`)
+  int32_t specular_texture = invalid_id;
   int32_t emission_texture = invalid_id; ///< multiplies `emission`
   int32_t normal_texture = invalid_id;   ///< tangent-space normal map
   int32_t bump_texture = invalid_id;     ///< height map (its red channel)
@@ -123,6 +132,9 @@ struct Texture {
   TextureType type = TextureType::image;
   // image
   std::string file;                   ///< path as resolved by the importer
+  /// An image embedded in the scene file (glTF data URI or buffer view): its
+  /// encoded bytes (PNG, JPEG); `file` then only names it in messages.
+  std::vector<unsigned char> embedded;
   TextureWrap wrap = TextureWrap::repeat;
   TextureFilter filter = TextureFilter::bilinear;
   bool srgb = true;                   ///< colour data (false for normal and bump maps)
@@ -223,7 +235,10 @@ struct RenderSettings {
 // ---- Scene -------------------------------------------------------------------
 
 struct Scene {
-  Camera camera;
+  Camera camera; ///< the camera rendered
+  /// Every camera the file defines, by index (glTF); empty for formats with
+  /// one camera. select_camera() copies one into `camera`.
+  std::vector<NamedCamera> cameras;
   Background background;
   glm::vec3 ambient_light{1, 1, 1};
   std::vector<Material> materials;
@@ -233,6 +248,11 @@ struct Scene {
   std::vector<Mesh> meshes;
   RenderSettings settings;
 };
+
+/// Makes scene.cameras[i] the rendered camera, `choice` being its index i or
+/// its name. Throws InputError "--camera CHOICE: ..." naming the cameras there
+/// are when none matches or the match is unusable.
+void select_camera(Scene& scene, const std::string& choice);
 
 /// Names used in files and on the command line.
 const char* integrator_name(Integrator integrator);
