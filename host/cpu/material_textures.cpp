@@ -6,6 +6,7 @@
 
 #include "cpu/sampling.h"
 #include "cpu/textures.h"
+#include "shared/bsdf_layout.h"
 
 namespace vkray::cpu {
 
@@ -75,8 +76,18 @@ void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
     value[k] = surface_texture(scene, index, s, duv);
   }
   auto set_rgb = [](vec4& to, glm::vec3 c) { to = vec4(c, to.w); };
-  if (m.textures.x != TEXTURE_NONE) set_rgb(m.diffuse, glm::vec3(value[0]));
-  if (m.textures.y != TEXTURE_NONE) set_rgb(m.specular, glm::vec3(value[1]));
+  bool metallic_roughness = uint32_t(m.ambient.w) == BSDF_METALLIC_ROUGHNESS;
+  if (m.textures.x != TEXTURE_NONE)
+    set_rgb(m.diffuse, metallic_roughness ? glm::vec3(m.diffuse) * glm::vec3(value[0])
+                                          : glm::vec3(value[0]));
+  if (m.textures.y != TEXTURE_NONE) {
+    if (metallic_roughness) {
+      m.diffuse.w *= value[1].y * value[1].y;
+      m.eta.w *= value[1].z;
+    } else {
+      set_rgb(m.specular, glm::vec3(value[1]));
+    }
+  }
   if (m.textures.z != TEXTURE_NONE) set_rgb(m.emission, glm::vec3(m.emission) * glm::vec3(value[2]));
   if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
   if (bump != TEXTURE_NONE)

@@ -5,7 +5,11 @@
 //
 // Colour slots: the diffuse and specular textures replace kd and ks (rgb; the
 // shininess in specular.w stays), the emission texture multiplies the
-// emitted radiance. Textures are read at the hit's uv, procedural textures in
+// emitted radiance. A BSDF_METALLIC_ROUGHNESS material reads them as glTF 2.0
+// does (section 3.9.2): the diffuse texture multiplies the base colour, and
+// the specular slot holds the metallic-roughness texture, whose green channel
+// multiplies the roughness r (so GGX alpha = r^2 by its square) and whose
+// blue channel multiplies the metallic. Textures are read at the hit's uv, procedural textures in
 // object space at its object-space point.
 //
 // Normal maps are tangent space: rgb * 2 - 1 in the frame (t, b, n) of the
@@ -37,6 +41,7 @@
 #include "lib/scene_bindings.glsl"
 #include "lib/surface.glsl"
 #include "lib/textures.glsl"
+#include "shared/bsdf_layout.h"
 
 /// The finite-difference step in u and v of a bump map that is not an image.
 const float BUMP_PROCEDURAL_STEP = 1.0 / 1024.0;
@@ -118,8 +123,17 @@ void apply_textures(inout MaterialData m, inout SurfaceHit s) {
     vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
     value[k] = surface_texture(index, s, duv);
   }
-  if (m.textures.x != TEXTURE_NONE) m.diffuse.rgb = value[0].rgb;
-  if (m.textures.y != TEXTURE_NONE) m.specular.rgb = value[1].rgb;
+  bool metallic_roughness = uint(m.ambient.w) == BSDF_METALLIC_ROUGHNESS;
+  if (m.textures.x != TEXTURE_NONE)
+    m.diffuse.rgb = metallic_roughness ? m.diffuse.rgb * value[0].rgb : value[0].rgb;
+  if (m.textures.y != TEXTURE_NONE) {
+    if (metallic_roughness) {
+      m.diffuse.w *= value[1].g * value[1].g;
+      m.eta.w *= value[1].b;
+    } else {
+      m.specular.rgb = value[1].rgb;
+    }
+  }
   if (m.textures.z != TEXTURE_NONE) m.emission.rgb *= value[2].rgb;
   if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
   if (bump != TEXTURE_NONE)
