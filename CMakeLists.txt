@@ -42,6 +42,8 @@ target_link_libraries(vkray_lib PUBLIC
   vkray_shaders Vulkan::Vulkan glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   CLI11::CLI11 spdlog::spdlog Threads::Threads assimp::assimp)
 vkray_warnings(vkray_lib)
+# tinygltf's header-only implementation: its own warnings are not ours
+set_source_files_properties(host/io/gltf_tinygltf.cpp PROPERTIES COMPILE_OPTIONS -w)
 
 add_executable(vkray host/app/main.cpp)
 target_link_libraries(vkray PRIVATE vkray_lib)

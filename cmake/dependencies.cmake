@@ -9,6 +9,8 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(assimp REQUIRED)
+# tinygltf: its header only (host/io/gltf_model.h says why)
+find_package(TinyGLTF REQUIRED)
 
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories, which exists only with libopencv-dev; drop directories that do
