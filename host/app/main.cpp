@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   // vkray render
   app::RenderCommandOptions r;
   CLI::App* render = app.add_subcommand("render", "Render a scene to an image file");
-  render->add_option("scene", r.scene, "Scene file (.json, see docs/scene-format.md)")->required();
+  render->add_option("scene", r.scene, "Scene file (.json, see docs/scene-format.md; .gltf, .glb, see docs/gltf.md)")->required();
   render->add_option("-o,--output", r.output,
                      "Output image: .png, .jpg, .exr (linear float radiance, never tone mapped) or\n.ppm; default SCENE-NAME.png");
   auto* width = render->add_option("--width", r.width, "Image width in pixels (default: the scene's)");
@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
                      "auto | lavapipe | cpu | INDEX | NAME-SUBSTRING; auto picks a discrete GPU,\n"
                      "then an integrated one, then lavapipe; cpu is the C++ reference tracer")
       ->capture_default_str();
+  render->add_option("--camera", r.camera,
+                     "The scene file's camera to render, by index or name (glTF); default: the\n"
+                     "first camera a node places");
   render->add_flag("--no-shadows", r.no_shadows, "Light every point as if nothing blocked the lights");
   render->add_option("--time-limit", r.time_limit_s,
                      "Stop after this many seconds and write the samples reached");

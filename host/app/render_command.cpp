@@ -61,6 +61,7 @@ int run_render(const RenderCommandOptions& o) {
   const ToneMapSettings tone = tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
+  if (!o.camera.empty()) select_camera(scene, o.camera);
   RenderSettings settings = effective_settings(scene, o);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);

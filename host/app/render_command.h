@@ -19,6 +19,7 @@ struct RenderCommandOptions {
   bool has_width = false, has_height = false, has_spp = false, has_seed = false,
        has_max_depth = false;
   std::string integrator; ///< empty: the scene's
+  std::string camera;     ///< --camera NAME|INDEX; empty: the scene's default camera
   std::string accel = "bvh"; ///< bvh | none
   std::string device = "auto";
   bool validate = false;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <sys/wait.h>
@@ -265,4 +266,45 @@ TEST_F(Cli, BadToneMapSwitchesExitTwo) {
   CliRun burn = run_vkray("render " + scenes + "spheres.json --device cpu --tonemap reinhard --burn 150 -o " +
                           (dir_ / "x.png").string());
   EXPECT_NE(burn.err.find("--burn"), std::string::npos) << burn.err;
+}
+
+// ---- glTF scenes ----------------------------------------------------------------
+
+const std::string gltf_samples = VKRAY_SHARED_DIR "/scenes/external/gltf/";
+
+TEST_F(Cli, GltfCameraSwitch) {
+  if (!fs::exists(gltf_samples)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf_samples;
+  const std::string scene = gltf_samples + "Cameras/glTF/Cameras.gltf";
+  const fs::path out = dir_ / "cameras.png";
+  const std::string args = " --device cpu --width 16 --height 16 --spp 1 -o " + out.string();
+  CliRun first = run_vkray("render " + scene + args + " --camera 0");
+  EXPECT_EQ(first.status, 0) << first.err;
+  EXPECT_TRUE(fs::exists(out));
+  // no lights in the file: the sky, with a note
+  EXPECT_NE(first.err.find("vkray: note: " + scene + ": no lights: lit by a sky"), std::string::npos)
+      << first.err;
+  fs::remove(out);
+  CliRun ortho = run_vkray("render " + scene + args + " --camera 1");
+  EXPECT_EQ(ortho.status, 2);
+  EXPECT_NE(ortho.err.find("vkray: error: --camera 1: camera 1 is orthographic: vkray renders "
+                           "perspective cameras only\n"),
+            std::string::npos)
+      << ortho.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
+  CliRun json_scene = run_vkray("render " + scenes + "spheres.json" + args + " --camera 1");
+  EXPECT_EQ(json_scene.status, 2);
+  EXPECT_NE(json_scene.err.find("--camera 1: the scene defines no cameras to choose from"),
+            std::string::npos)
+      << json_scene.err;
+}
+
+TEST_F(Cli, BadGltfExitsTwoAndWritesNothing) {
+  const fs::path bad = dir_ / "bad.gltf";
+  std::ofstream(bad) << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [3]}]})";
+  const fs::path out = dir_ / "bad.png";
+  CliRun run = run_vkray("render " + bad.string() + " --device cpu -o " + out.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "vkray: error: " + bad.string() +
+                         ": scenes[0].nodes[0]: node 3 is out of range (the file has 0)\n");
+  EXPECT_FALSE(fs::exists(out));
 }
