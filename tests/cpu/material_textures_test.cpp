@@ -22,6 +22,7 @@
 #include "cpu/surface.h"
 #include "render/scene_buffers.h"
 #include "render/texture_table.h"
+#include "shared/bsdf_layout.h"
 
 using namespace vkray;
 
@@ -114,6 +115,25 @@ TEST(ApplyTextures, SpecularKeepsShininessAndEmissionMultiplies) {
   EXPECT_EQ(m.emission, vec4(1, 0.75f, 4, 9)) << "rgb times the texture, w (glossiness) kept";
   EXPECT_EQ(m.diffuse, plain_material().diffuse);
   EXPECT_EQ(s.shading_normal, glm::vec3(0, 1, 0));
+}
+
+TEST(ApplyTextures, MetallicRoughnessReadsTheSlotsAsGltfDoes) {
+  // glTF 2.0 section 3.9.2: base colour = factor x texture; the metallic-
+  // roughness texture's green channel scales the roughness, blue the metallic
+  TextureTable table;
+  table.add_checker({.scale = 1, .color_a = glm::vec4(0.5f, 0.25f, 0.75f, 1), .color_b = glm::vec4(0)});
+  SceneBuffers b = with_textures(table);
+  MaterialData m = plain_material();
+  m.ambient.w = float(BSDF_METALLIC_ROUGHNESS);
+  m.diffuse = vec4(0.5f, 1, 0.25f, 0.64f); // w: GGX alpha = roughness 0.8 squared
+  m.eta.w = 0.5f;                          // metallic
+  m.textures = uvec4(0, 0, TEXTURE_NONE, TEXTURE_NONE);
+  cpu::SurfaceHit s = plane_point({0.5f, 0.5f});
+  cpu::apply_textures(b, m, s);
+  EXPECT_EQ(m.diffuse, vec4(0.25f, 0.25f, 0.1875f, 0.64f * 0.25f * 0.25f))
+      << "alpha = (0.8 x 0.25)^2";
+  EXPECT_EQ(m.eta.w, 0.5f * 0.75f);
+  EXPECT_EQ(m.specular, plain_material().specular) << "the slot holds no specular colour";
 }
 
 TEST(ApplyTextures, TexturesOffLeaveMaterialAndNormalUnchanged) {

@@ -7,6 +7,10 @@
 #include "gltf_test_util.h"
 #include "io/load_scene.h"
 
+#ifndef VKRAY_SOURCE_DIR
+#error "VKRAY_SOURCE_DIR must name the source tree"
+#endif
+
 namespace vkray {
 namespace {
 
@@ -227,6 +231,37 @@ TEST(GltfScene, TextureCoordinateTest) {
     EXPECT_EQ(bottom_right.name, "BottomRightMaterial");
     expect_near3(bottom_right.diffuse, {0, 1, 0});
   }
+}
+
+} // namespace
+} // namespace vkray
+
+namespace vkray {
+namespace {
+
+TEST(GltfScene, ShippedMaterialsScene) {
+  const GltfImport imported =
+      import_gltf(VKRAY_SOURCE_DIR "/scenes/gltf/materials.gltf", "materials.gltf");
+  const Scene& s = imported.scene;
+  EXPECT_TRUE(imported.notes.empty()) << imported.notes.front();
+  EXPECT_EQ(s.shapes.size(), 5u);
+  EXPECT_EQ(s.meshes.size(), 4u) << "the box drawn by two nodes is stored once";
+  ASSERT_EQ(s.materials.size(), 4u);
+  const Material& metal = s.materials[1];
+  EXPECT_EQ(metal.name, "dimpled metal");
+  ASSERT_NE(metal.specular_texture, invalid_id);
+  EXPECT_FALSE(s.textures[size_t(metal.specular_texture)].srgb);
+  EXPECT_EQ(s.textures[size_t(metal.specular_texture)].filter, TextureFilter::nearest);
+  EXPECT_EQ(s.textures[size_t(metal.specular_texture)].wrap, TextureWrap::clamp);
+  ASSERT_NE(metal.normal_texture, invalid_id);
+  EXPECT_FALSE(s.textures[size_t(metal.normal_texture)].srgb);
+  EXPECT_EQ(s.materials[2].emission, glm::vec3(4, 2, 0.8f));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].intensity, glm::vec3(1, 0.9f, 0.8f) * 12.0f);
+  ASSERT_EQ(s.cameras.size(), 1u);
+  EXPECT_EQ(s.cameras[0].name, "front");
+  EXPECT_NEAR(s.camera.fov_y_degrees, 50.0f, 1e-4f);
+  EXPECT_EQ(s.background.type, BackgroundType::constant);
 }
 
 } // namespace

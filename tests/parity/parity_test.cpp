@@ -43,10 +43,11 @@ struct ParityCase {
 
 std::vector<ParityCase> parity_cases() {
   std::vector<std::string> scenes;
-  for (const char* folder : {"", "features/", "parity/"})
+  for (const char* folder : {"", "features/", "parity/", "gltf/"})
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(VKRAY_SOURCE_DIR "/scenes/") + folder))
-      if (entry.path().extension() == ".json" && entry.path().filename() != "schema.json")
+      if ((entry.path().extension() == ".json" && entry.path().filename() != "schema.json") ||
+          entry.path().extension() == ".gltf")
         scenes.push_back(folder + entry.path().filename().string());
   std::sort(scenes.begin(), scenes.end());
   std::vector<ParityCase> cases;
@@ -55,7 +56,8 @@ std::vector<ParityCase> parity_cases() {
     cases.push_back({s, 16, std::nullopt});
     // scenes/parity/ holds one scene per BSDF and light type: their own
     // integrator is what they are there for.
-    if (s.rfind("parity/", 0) == 0) continue;
+    // so are the glTF scenes of scenes/gltf/ (their materials are the path tracer's).
+    if (s.rfind("parity/", 0) == 0 || s.rfind("gltf/", 0) == 0) continue;
     for (Integrator i : {Integrator::normals, Integrator::heatmap, Integrator::bounds})
       cases.push_back({s, 1, i});
     cases.push_back({s, 2, std::nullopt, true});
