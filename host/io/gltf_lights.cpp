@@ -54,7 +54,8 @@ Light convert_light(const GltfFile& file, int index, const glm::dmat4& world,
   const std::string where = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
   Light out;
   glm::vec3 colour(1);
-  if (g.color.size() >= 3) colour = glm::vec3(float(g.color[0]), float(g.color[1]), float(g.color[2]));
+  if (g.color.size() >= 3)
+    colour = glm::vec3(float(g.color[0]), float(g.color[1]), float(g.color[2]));
   if (!(g.intensity >= 0)) file.fail(where + ".intensity", "must be >= 0");
   out.intensity = colour * float(g.intensity);
   out.position = transform_point(world, {0, 0, 0});
@@ -68,9 +69,8 @@ Light convert_light(const GltfFile& file, int index, const glm::dmat4& world,
     out.type = LightType::spot;
     const double inner = g.spot.innerConeAngle, outer = g.spot.outerConeAngle;
     if (!(inner >= 0 && inner < outer && outer <= 3.14159265358979 / 2))
-      file.fail(where + ".spot",
-                "expected 0 <= innerConeAngle < outerConeAngle <= pi / 2, got " +
-                    std::to_string(inner) + " and " + std::to_string(outer));
+      file.fail(where + ".spot", "expected 0 <= innerConeAngle < outerConeAngle <= pi / 2, got " +
+                                     std::to_string(inner) + " and " + std::to_string(outer));
     out.cos_inner = float(std::cos(inner));
     out.cos_outer = float(std::cos(outer));
     out.spot_exponent = 2;

@@ -134,7 +134,8 @@ Material MaterialImporter::convert(int index) {
 }
 
 int32_t MaterialImporter::material(int index, glm::vec3 colour_factor, const std::string& path) {
-  if (index >= 0) check_index(file_, path + ".material", index, file_.model.materials.size(), "material");
+  if (index >= 0)
+    check_index(file_, path + ".material", index, file_.model.materials.size(), "material");
   const auto key = std::make_tuple(index, colour_factor.x, colour_factor.y, colour_factor.z);
   if (auto it = materials_.find(key); it != materials_.end()) return it->second;
   Material m = convert(index);

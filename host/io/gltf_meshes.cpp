@@ -11,13 +11,15 @@ std::vector<glm::uvec3> triangles_of(int mode, const std::vector<uint32_t>& v) {
   std::vector<glm::uvec3> out;
   const size_t n = v.size();
   if (mode == TINYGLTF_MODE_TRIANGLES) {
-    for (size_t i = 0; i + 2 < n; i += 3) out.emplace_back(v[i], v[i + 1], v[i + 2]);
+    for (size_t i = 0; i + 2 < n; i += 3)
+      out.emplace_back(v[i], v[i + 1], v[i + 2]);
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (size_t i = 0; i + 2 < n; ++i) // every other triangle reversed, keeping the winding
       out.push_back(i % 2 == 0 ? glm::uvec3(v[i], v[i + 1], v[i + 2])
                                : glm::uvec3(v[i + 1], v[i], v[i + 2]));
   } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-    for (size_t i = 1; i + 1 < n; ++i) out.emplace_back(v[i], v[i + 1], v[0]);
+    for (size_t i = 1; i + 1 < n; ++i)
+      out.emplace_back(v[i], v[i + 1], v[0]);
   }
   return out;
 }
@@ -81,8 +83,7 @@ PrimitiveMesh MeshImporter::primitive(int index, size_t p) {
   if (int colour = attribute("COLOR_0"); colour >= 0) {
     check_index(file_, path + ".attributes.COLOR_0", colour, file_.model.accessors.size(),
                 "accessor");
-    const int components =
-        file_.model.accessors[size_t(colour)].type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
+    const int components = file_.model.accessors[size_t(colour)].type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
     std::vector<glm::vec4> colours =
         read_floats(file_, colour, components, path + ".attributes.COLOR_0");
     check_count(colours.size(), "COLOR_0");
@@ -107,7 +108,8 @@ PrimitiveMesh MeshImporter::primitive(int index, size_t p) {
                                           std::to_string(i) + ") is out of range (" +
                                           std::to_string(vertices) + " vertices)");
   } else {
-    for (uint32_t i = 0; i < vertices; ++i) indices.push_back(i);
+    for (uint32_t i = 0; i < vertices; ++i)
+      indices.push_back(i);
   }
   mesh.triangles = triangles_of(mode, indices);
   if (mesh.triangles.empty()) {

@@ -65,8 +65,8 @@ AccessorView view_accessor(const GltfFile& file, int index, int components,
   if (a.sparse.isSparse) file.fail(where, "sparse accessors are not supported");
   const int expected = components == 1 ? TINYGLTF_TYPE_SCALAR : components;
   if (a.type != expected)
-    file.fail(where, std::string("expected type ") + type_name(expected) + ", got " +
-                         type_name(a.type));
+    file.fail(where,
+              std::string("expected type ") + type_name(expected) + ", got " + type_name(a.type));
   const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
   if (size <= 0) file.fail(where, "unknown componentType " + std::to_string(a.componentType));
   AccessorView v{&a, nullptr, size_t(size) * size_t(components), size};
@@ -119,8 +119,8 @@ GltfFile read_gltf_file(const fs::path& path, const std::string& name) {
                       : loader.LoadASCIIFromFile(&file.model, &error, &warning, path.string());
   if (!ok) {
     const std::string why = one_line(error.empty() ? warning : error);
-    throw InputError(name + ": cannot read the glTF file: " +
-                     (why.empty() ? "tinygltf gave no reason" : why));
+    throw InputError(
+        name + ": cannot read the glTF file: " + (why.empty() ? "tinygltf gave no reason" : why));
   }
   for (size_t i = 0; i < file.model.extensionsRequired.size(); ++i) {
     const std::string& ext = file.model.extensionsRequired[i];
@@ -160,8 +160,12 @@ std::vector<glm::vec4> read_floats(const GltfFile& file, int index, int componen
       case TINYGLTF_COMPONENT_TYPE_FLOAT: x = load<float>(q); break;
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: x = float(load<uint8_t>(q)) / 255.0f; break;
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: x = float(load<uint16_t>(q)) / 65535.0f; break;
-      case TINYGLTF_COMPONENT_TYPE_BYTE: x = std::max(float(load<int8_t>(q)) / 127.0f, -1.0f); break;
-      case TINYGLTF_COMPONENT_TYPE_SHORT: x = std::max(float(load<int16_t>(q)) / 32767.0f, -1.0f); break;
+      case TINYGLTF_COMPONENT_TYPE_BYTE:
+        x = std::max(float(load<int8_t>(q)) / 127.0f, -1.0f);
+        break;
+      case TINYGLTF_COMPONENT_TYPE_SHORT:
+        x = std::max(float(load<int16_t>(q)) / 32767.0f, -1.0f);
+        break;
       default:
         file.fail(path + " (accessor " + std::to_string(index) + ")",
                   "componentType " + std::to_string(type) + " cannot be normalized");

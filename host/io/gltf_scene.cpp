@@ -26,7 +26,8 @@ glm::dmat4 local_transform(const GltfFile& file, const tinygltf::Node& node,
     if (node.matrix.size() != 16) file.fail(path + ".matrix", "expected 16 numbers");
     glm::dmat4 m(1.0);
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[size_t(c * 4 + r)]; // column-major
+      for (int r = 0; r < 4; ++r)
+        m[c][r] = node.matrix[size_t(c * 4 + r)]; // column-major
     return m;
   }
   glm::dmat4 t(1.0), r(1.0), s(1.0);
@@ -67,7 +68,8 @@ public:
       : file_(file), out_(out), materials_(file, out.scene, out.notes),
         meshes_(file, out.scene, materials_, out.notes), on_path_(file.model.nodes.size(), false) {
     out.scene.cameras.resize(file.model.cameras.size());
-    for (NamedCamera& c : out.scene.cameras) c.unusable = "is placed by no node of the scene";
+    for (NamedCamera& c : out.scene.cameras)
+      c.unusable = "is placed by no node of the scene";
     for (size_t i = 0; i < file.model.cameras.size(); ++i)
       out.scene.cameras[i].name = file.model.cameras[i].name;
   }
@@ -90,8 +92,8 @@ public:
     on_path_[size_t(index)] = false;
   }
 
-  WorldBox bounds;            ///< of every mesh, in world space
-  int first_camera = -1;    ///< the first usable camera a node places
+  WorldBox bounds;       ///< of every mesh, in world space
+  int first_camera = -1; ///< the first usable camera a node places
 
 private:
   void add_mesh(int index, const glm::dmat4& world, const std::string& path) {

@@ -27,8 +27,7 @@ std::string camera_list(const Scene& scene) {
 
 void select_camera(Scene& scene, const std::string& choice) {
   const std::string what = "--camera " + choice + ": ";
-  if (scene.cameras.empty())
-    throw InputError(what + "the scene defines no cameras to choose from");
+  if (scene.cameras.empty()) throw InputError(what + "the scene defines no cameras to choose from");
   size_t index = scene.cameras.size();
   size_t parsed = 0;
   const char* end = choice.data() + choice.size();

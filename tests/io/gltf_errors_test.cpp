@@ -115,8 +115,7 @@ TEST_F(GltfErrors, UnknownLightType) {
               m["extensionsUsed"] = {"KHR_lights_punctual"};
               m["extensions"] =
                   json::parse(R"({"KHR_lights_punctual": {"lights": [{"type": "area"}]}})");
-              m["nodes"][0]["extensions"] =
-                  json::parse(R"({"KHR_lights_punctual": {"light": 0}})");
+              m["nodes"][0]["extensions"] = json::parse(R"({"KHR_lights_punctual": {"light": 0}})");
             }),
             "bad.gltf: extensions.KHR_lights_punctual.lights[0].type: unknown light type 'area' "
             "(expected point, spot or directional), placed by nodes[0]");

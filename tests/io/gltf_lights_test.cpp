@@ -120,7 +120,8 @@ TEST_F(GltfModel, VertexColoursAndInstancing) {
   m["accessors"].push_back(
       {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}});
   m["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 2;
-  m["materials"] = json::parse(R"([{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 1, 1, 1]}}])");
+  m["materials"] =
+      json::parse(R"([{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 1, 1, 1]}}])");
   m["meshes"][0]["primitives"][0]["material"] = 0;
   // the mesh drawn by two nodes, the second scaled by 2
   m["scenes"][0]["nodes"] = {0, 1};

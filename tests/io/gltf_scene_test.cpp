@@ -97,7 +97,8 @@ TEST(GltfScene, LoadSceneDispatchesByExtension) {
 
 TEST(GltfScene, Duck) {
   VKRAY_REQUIRE_GLTF_SAMPLES();
-  for (const char* variant : {"glTF/Duck.gltf", "glTF-Binary/Duck.glb", "glTF-Embedded/Duck.gltf"}) {
+  for (const char* variant :
+       {"glTF/Duck.gltf", "glTF-Binary/Duck.glb", "glTF-Embedded/Duck.gltf"}) {
     SCOPED_TRACE(variant);
     const GltfImport duck = import_gltf(samples / "Duck" / variant, variant);
     const Scene& scene = duck.scene;
@@ -107,10 +108,12 @@ TEST(GltfScene, Duck) {
     EXPECT_EQ(mesh.positions.size(), 2399u);
     ASSERT_EQ(mesh.normals.size(), 2399u);
     ASSERT_EQ(mesh.uvs.size(), 2399u);
-    for (glm::vec3 n : mesh.normals) EXPECT_NEAR(glm::length(n), 1.0f, 2e-3f);
+    for (glm::vec3 n : mesh.normals)
+      EXPECT_NEAR(glm::length(n), 1.0f, 2e-3f);
     // uvs flipped: glTF's v in [0.01996, 0.98004] becomes 1 - v
     float v_min = 1, v_max = 0;
-    for (glm::vec2 uv : mesh.uvs) v_min = std::min(v_min, uv.y), v_max = std::max(v_max, uv.y);
+    for (glm::vec2 uv : mesh.uvs)
+      v_min = std::min(v_min, uv.y), v_max = std::max(v_max, uv.y);
     EXPECT_NEAR(v_min, 1 - 0.9800369739532472f, 1e-6f);
     EXPECT_NEAR(v_max, 1 - 0.01996302604675293f, 1e-6f);
     // the root scales by 0.01; the mesh node has no transform of its own
@@ -131,9 +134,9 @@ TEST(GltfScene, Duck) {
     EXPECT_TRUE(scene.cameras[0].unusable.empty());
     expect_near3(scene.camera.position, {4.00113f, 4.63264f, -4.31078f}, 1e-4f);
     // looking down the node's -Z: minus its matrix's third column, normalised
-    expect_near3(scene.camera.forward, -glm::normalize(glm::vec3(0.5364750623703003f,
-                                                                 0.6211478114128113f,
-                                                                 -0.571287989616394f)));
+    expect_near3(
+        scene.camera.forward,
+        -glm::normalize(glm::vec3(0.5364750623703003f, 0.6211478114128113f, -0.571287989616394f)));
     EXPECT_NEAR(scene.camera.fov_y_degrees, 0.6605925559997559f * 180 / 3.14159265f, 1e-4f);
     EXPECT_FALSE(has_note(duck, "no perspective camera"));
   }
@@ -175,9 +178,12 @@ TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOne) {
       }
       return std::string();
     };
-    EXPECT_EQ(error("1"), "--camera 1: camera 1 is orthographic: vkray renders perspective cameras only");
-    EXPECT_EQ(error("2"), "--camera 2: no camera has that index or name (cameras: 0, 1 (unusable))");
-    EXPECT_EQ(error("front"), "--camera front: no camera has that index or name (cameras: 0, 1 (unusable))");
+    EXPECT_EQ(error("1"),
+              "--camera 1: camera 1 is orthographic: vkray renders perspective cameras only");
+    EXPECT_EQ(error("2"),
+              "--camera 2: no camera has that index or name (cameras: 0, 1 (unusable))");
+    EXPECT_EQ(error("front"),
+              "--camera front: no camera has that index or name (cameras: 0, 1 (unusable))");
   }
 }
 
@@ -200,8 +206,8 @@ TEST(GltfScene, CameraByName) {
 
 TEST(GltfScene, TextureCoordinateTest) {
   VKRAY_REQUIRE_GLTF_SAMPLES();
-  for (const char* variant : {"glTF/TextureCoordinateTest.gltf",
-                              "glTF-Embedded/TextureCoordinateTest.gltf"}) {
+  for (const char* variant :
+       {"glTF/TextureCoordinateTest.gltf", "glTF-Embedded/TextureCoordinateTest.gltf"}) {
     SCOPED_TRACE(variant);
     const GltfImport test = import_gltf(samples / "TextureCoordinateTest" / variant, variant);
     const Scene& scene = test.scene;

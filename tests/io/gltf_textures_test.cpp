@@ -34,15 +34,15 @@ TEST(GltfTextures, BoxTexturedTexelsThroughTheUvs) {
   const std::vector<unsigned char> png =
       png_texels(sample("BoxTextured", "glTF", "CesiumLogoFlat.png"), width, height);
   ASSERT_EQ(width, 256);
-  for (const char* variant : {"glTF/BoxTextured.gltf", "glTF-Binary/BoxTextured.glb",
-                              "glTF-Embedded/BoxTextured.gltf"}) {
+  for (const char* variant :
+       {"glTF/BoxTextured.gltf", "glTF-Binary/BoxTextured.glb", "glTF-Embedded/BoxTextured.gltf"}) {
     SCOPED_TRACE(variant);
     const GltfImport box = import_gltf(samples / "BoxTextured" / variant, variant);
     const Scene& scene = box.scene;
     ASSERT_EQ(scene.textures.size(), 1u);
     const Texture& t = scene.textures[0];
     EXPECT_TRUE(t.srgb);
-    EXPECT_EQ(t.wrap, TextureWrap::repeat); // sampler 0: wrapS 10497
+    EXPECT_EQ(t.wrap, TextureWrap::repeat);       // sampler 0: wrapS 10497
     EXPECT_EQ(t.filter, TextureFilter::bilinear); // magFilter 9729 (LINEAR)
     const Material& m = scene.materials[size_t(scene.shapes[0].material)];
     EXPECT_EQ(m.diffuse_texture, 0);
