@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/file.h"
+#include "io/gltf_json_types.h"
 
 namespace vkray::gltf {
 
@@ -105,6 +106,13 @@ void GltfFile::fail(const std::string& path, const std::string& problem) const {
 
 GltfFile read_gltf_file(const fs::path& path, const std::string& name) {
   check_input_file(path, name);
+  {
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string bytes = read_input_file(path, name);
+    check_json_types(extension == ".glb" ? glb_json_chunk(bytes) : bytes, name);
+  }
   GltfFile file;
   file.name = name;
   file.base_dir = path.parent_path();

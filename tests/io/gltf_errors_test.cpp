@@ -123,3 +123,29 @@ TEST_F(GltfErrors, UnknownLightType) {
 
 } // namespace
 } // namespace vkray
+
+namespace vkray {
+namespace {
+
+using GltfJsonTypes = test_gltf::GltfFileTest;
+
+TEST_F(GltfJsonTypes, WrongTypesThatTinygltfWouldIgnore) {
+  EXPECT_EQ(error_of([](test_gltf::json& m) { m["nodes"][0]["translation"] = "abc"; }),
+            "bad.gltf: nodes[0].translation: expected an array of numbers, got string \"abc\"");
+  EXPECT_EQ(error_of([](test_gltf::json& m) { m["nodes"][0]["mesh"] = "zero"; }),
+            "bad.gltf: nodes[0].mesh: expected an integer, got string \"zero\"");
+  EXPECT_EQ(error_of([](test_gltf::json& m) {
+              m["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1.5;
+            }),
+            "bad.gltf: meshes[0].primitives[0].attributes.NORMAL: expected an integer, got "
+            "number 1.5");
+  EXPECT_EQ(error_of([](test_gltf::json& m) {
+              m["materials"] =
+                  test_gltf::json::parse(R"([{"pbrMetallicRoughness": {"metallicFactor": "1"}}])");
+            }),
+            "bad.gltf: materials[0].pbrMetallicRoughness.metallicFactor: expected a number, got "
+            "string \"1\"");
+}
+
+} // namespace
+} // namespace vkray
