@@ -12,6 +12,8 @@ find_package(assimp REQUIRED)
 # Lua 5.4 (CS488 scene scripts): Debian's liblua5.4-dev has no CMake config
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+# tinygltf: its header only (host/io/gltf_model.h says why)
+find_package(TinyGLTF REQUIRED)
 
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories, which exists only with libopencv-dev; drop directories that do

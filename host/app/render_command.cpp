@@ -63,6 +63,7 @@ int run_render(const RenderCommandOptions& o) {
   if (!o.output.empty()) image_format_for(o.output, o.ppm_ascii);
 
   Scene scene = load_scene(o.scene);
+  if (!o.camera.empty()) select_camera(scene, o.camera);
   std::filesystem::path output =
       o.output.empty() ? default_output(o.scene, scene) : std::filesystem::path(o.output);
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
