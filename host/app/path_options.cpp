@@ -42,6 +42,9 @@ void apply_path_switches(const PathOptions& o, KernelOptions& k) {
   check(o.nee, o.no_nee, "nee");
   check(o.mis, o.no_mis, "mis");
   check(o.rr, o.no_rr, "rr");
+  if (o.nee) k.nee = true;
+  if (o.mis) k.mis = true;
+  if (o.rr) k.rr = true;
   if (o.no_nee) k.nee = false;
   if (o.no_mis) k.mis = false;
   if (o.no_rr) k.rr = false;

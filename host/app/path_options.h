@@ -24,7 +24,8 @@ struct PathOptions {
 void add_path_options(CLI::App& render, PathOptions& options);
 /// --rr-depth and --clamp onto the render settings.
 void apply_path_options(const PathOptions& options, RenderSettings& settings);
-/// --nee, --mis, --rr onto the kernel's specialization constants. Throws
+/// --nee, --mis, --rr onto the kernel's specialization constants (which the
+/// caller first sets from RenderSettings::nee, mis, rr: the scene's). Throws
 /// InputError for contradictory switches.
 void apply_path_switches(const PathOptions& options, KernelOptions& kernel);
 

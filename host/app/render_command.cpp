@@ -58,9 +58,12 @@ int run_render(const RenderCommandOptions& o) {
       o.output.empty() ? default_output(o.scene) : std::filesystem::path(o.output);
   // a bad extension or tone-mapping switch fails before the render
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
-  const ToneMapSettings tone = tone_map_settings(o.tone_map);
+  tone_map_settings(o.tone_map);
 
   Scene scene = load_scene(o.scene);
+  // the scene's tone mapping (CENG795 <Tonemap>, or its 0-255 clamp), the switches on top
+  const ToneMapSettings tone =
+      tone_map_settings(o.tone_map, scene.settings.tone_map.value_or(ToneMapSettings{}));
   RenderSettings settings = effective_settings(scene, o);
   apply_effect_options(o.effects, scene.camera, settings);
   apply_path_options(o.path, settings);
@@ -81,6 +84,9 @@ int run_render(const RenderCommandOptions& o) {
   if (o.accel != "bvh" && o.accel != "none")
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
+  kernel.nee = settings.nee;
+  kernel.mis = settings.mis;
+  kernel.rr = settings.rr;
   apply_path_switches(o.path, kernel);
   if (buffers.globals.camera.lens.x > 0) {
     bool autofocus = cpu::needs_autofocus(buffers);

@@ -31,16 +31,18 @@ void add_tone_map_options(CLI::App& render, ToneMapOptions& o) {
       ->group(group);
 }
 
-ToneMapSettings tone_map_settings(const ToneMapOptions& o) {
-  ToneMapSettings s;
-  if (o.tonemap == "clamp") s.op = ToneMapOperator::clamp;
-  else if (o.tonemap == "reinhard") s.op = ToneMapOperator::reinhard;
-  else if (o.tonemap == "aces") s.op = ToneMapOperator::aces;
-  else throw InputError("--tonemap: expected clamp, reinhard or aces, got '" + o.tonemap + "'");
+ToneMapSettings tone_map_settings(const ToneMapOptions& o, const ToneMapSettings& base) {
+  ToneMapSettings s = base;
+  if (o.tonemap) {
+    if (*o.tonemap == "clamp") s.op = ToneMapOperator::clamp;
+    else if (*o.tonemap == "reinhard") s.op = ToneMapOperator::reinhard;
+    else if (*o.tonemap == "aces") s.op = ToneMapOperator::aces;
+    else throw InputError("--tonemap: expected clamp, reinhard or aces, got '" + *o.tonemap + "'");
+  }
   if (s.op != ToneMapOperator::reinhard && (o.key || o.burn))
     throw InputError(std::string(o.key ? "--key" : "--burn") +
-                     " applies to --tonemap reinhard only, not " + o.tonemap);
-  s.exposure_stops = o.exposure_stops;
+                     " applies to --tonemap reinhard only, not " + tone_map_operator_name(s.op));
+  if (o.exposure_stops) s.exposure_stops = *o.exposure_stops;
   if (o.key) s.key = *o.key;
   if (o.burn) s.burn_percent = *o.burn;
   if (o.gamma) {

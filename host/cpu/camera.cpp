@@ -4,8 +4,8 @@
 namespace vkray::cpu {
 
 glm::vec3 camera_direction(const CameraData& camera, glm::vec2 film) {
-  float sx = 2.0f * film.x - 1.0f;
-  float sy = 1.0f - 2.0f * film.y;
+  float sx = 2.0f * film.x - 1.0f + camera.right.w; // window shift (asymmetric frustum)
+  float sy = 1.0f - 2.0f * film.y + camera.up.w;
   return glm::normalize(glm::vec3(camera.forward) + sx * glm::vec3(camera.right) +
                         sy * glm::vec3(camera.up));
 }

@@ -229,14 +229,22 @@ float pixel_filter_radius(const RenderSettings& settings) {
 CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height) {
   float aspect = float(width) / float(height);
   glm::vec2 tan_half = tan_half_fov(camera, aspect);
+  // a window (CENG795 NearPlane): its half-size, and its centre's shift off
+  // the view axis in half-sizes (right.w, up.w)
+  glm::vec2 shift(0);
+  if (camera.model == CameraModel::window) {
+    const glm::vec4& w = camera.window; // left, right, bottom, top
+    tan_half = glm::vec2(w.y - w.x, w.w - w.z) * 0.5f;
+    shift = glm::vec2((w.y + w.x) / (w.y - w.x), (w.w + w.z) / (w.w - w.z));
+  }
   glm::vec3 forward = glm::normalize(camera.forward);
   glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
   glm::vec3 up = glm::cross(right, forward);
   CameraData data{};
   data.origin = v4(camera.position, 1);
   data.forward = v4(forward);
-  data.right = v4(right * tan_half.x);
-  data.up = v4(up * tan_half.y);
+  data.right = v4(right * tan_half.x, shift.x);
+  data.up = v4(up * tan_half.y, shift.y);
   data.lens = vec4(camera.aperture_radius, camera.focus_distance.value_or(0.0f), 0, 0);
   return data;
 }

@@ -162,6 +162,9 @@ Image tone_map(const Image& linear, const ToneMapSettings& s) {
     }
     out.pixels[i] = glm::vec4(display_encode(mapped.x, s), display_encode(mapped.y, s),
                               display_encode(mapped.z, s), p.w);
+    if (s.truncate)
+      for (int c = 0; c < 3; ++c) // a thousandth of a code absorbs the exposure's float rounding
+        out.pixels[i][c] = std::floor(out.pixels[i][c] * 255.0f + 1e-3f) / 255.0f;
   }
   return out;
 }

@@ -18,27 +18,13 @@
 #include <cstddef>
 
 #include "core/image.h"
+#include "scene/tone_map_settings.h" // ToneMapOperator, DisplayEncoding, ToneMapSettings
 
 namespace vkray {
 
 // ---------------------------------------------------------------------------
 // Settings
 // ---------------------------------------------------------------------------
-
-/// The tone-mapping operator applied after exposure.
-enum class ToneMapOperator { clamp, reinhard, aces };
-
-/// The transfer function from the operator's linear [0, 1] to display values.
-enum class DisplayEncoding { srgb, gamma };
-
-struct ToneMapSettings {
-  ToneMapOperator op = ToneMapOperator::clamp;
-  float exposure_stops = 0;   ///< the image is multiplied by 2^exposure_stops first
-  float key = 0.18f;          ///< Reinhard: the log-average luminance maps to this (> 0)
-  float burn_percent = 0;     ///< Reinhard: this percentage of pixels reaches white, [0, 100]
-  DisplayEncoding encoding = DisplayEncoding::srgb;
-  float gamma = 2.2f;         ///< DisplayEncoding::gamma: values are raised to 1/gamma (> 0)
-};
 
 /// "clamp", "reinhard", "aces".
 const char* tone_map_operator_name(ToneMapOperator op);
@@ -90,7 +76,8 @@ float display_encode(float linear, const ToneMapSettings& settings);
 // The whole image
 // ---------------------------------------------------------------------------
 
-/// Exposure, operator and encoding applied to every pixel: RGB in [0, 1],
+/// Exposure, operator and encoding applied to every pixel (with `truncate`,
+/// each channel then rounded down to a multiple of 1/255): RGB in [0, 1],
 /// display-encoded; alpha copied. NaN and negative channels count as 0 and
 /// +inf as white. Reinhard scales each pixel's colour by L_d / L, so hues are
 /// kept (saturated colours may then clip). Throws InputError for settings

@@ -12,13 +12,15 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/tone_map_settings.h"
+
 namespace vkray {
 
 inline constexpr int32_t invalid_id = -1;
 
 // ---- Camera ----------------------------------------------------------------
 
-enum class CameraModel { fov, focal_length };
+enum class CameraModel { fov, focal_length, window };
 /// Which film axis sensor_width_mm spans, as Blender's "sensor fit".
 enum class SensorFit { automatic, horizontal, vertical };
 
@@ -32,6 +34,12 @@ struct Camera {
   float focal_length_mm = 50; ///< CameraModel::focal_length
   float sensor_width_mm = 36; ///< CameraModel::focal_length
   SensorFit sensor_fit = SensorFit::automatic;
+  /// CameraModel::window: the image's left, right, bottom and top edges on
+  /// the plane at distance 1 along `forward` (glFrustum's parameters over the
+  /// near distance; CENG795's NearPlane / NearDistance). An off-centre window
+  /// is an asymmetric frustum; left > right mirrors the image (left-handed).
+  /// The pixels take the window's aspect whatever the image's.
+  glm::vec4 window{-1, 1, -1, 1};
   /// Thin lens: 0 is a pinhole; else depth of field, sharp at focus_distance.
   float aperture_radius = 0;
   /// Distance along `forward` of the plane in focus; nullopt focuses on the
@@ -218,6 +226,13 @@ struct RenderSettings {
   // path tracer
   uint32_t rr_depth = 3;       ///< Russian roulette from this path depth on
   float clamp = 0;             ///< radiance clamp per sample; 0: none
+  bool nee = true;             ///< next-event estimation (CENG795 NextEventEstimation); --no-nee overrides
+  bool mis = true;             ///< MIS of NEE and BSDF samples; --no-mis overrides
+  bool rr = true;              ///< Russian roulette (CENG795 RussianRoulette); --no-rr overrides
+  // output (8-bit formats): the scene's tone mapping, which the command
+  // line's --tonemap, --exposure, --key, --burn and --gamma override field by
+  // field; nullopt: the defaults (clamp, sRGB). Set by the CENG795 importer.
+  std::optional<ToneMapSettings> tone_map;
 };
 
 // ---- Scene -------------------------------------------------------------------

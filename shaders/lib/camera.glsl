@@ -8,10 +8,11 @@
 #include "lib/ray.glsl"
 #include "shared/scene_layout.h"
 
-/// The pinhole direction through film point `film` in [0, 1]^2 (x right, y down).
+/// The pinhole direction through film point `film` in [0, 1]^2 (x right, y down);
+/// right.w and up.w shift the window off the axis (an asymmetric frustum).
 vec3 camera_direction(CameraData camera, vec2 film) {
-  float sx = 2.0 * film.x - 1.0;
-  float sy = 1.0 - 2.0 * film.y;
+  float sx = 2.0 * film.x - 1.0 + camera.right.w;
+  float sy = 1.0 - 2.0 * film.y + camera.up.w;
   return normalize(camera.forward.xyz + sx * camera.right.xyz + sy * camera.up.xyz);
 }
 

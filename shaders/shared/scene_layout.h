@@ -170,8 +170,8 @@ VKRAY_CONST uint DIM_RAY_BLOCK = 4u;
 struct CameraData {
   vec4 origin;  ///< xyz
   vec4 forward; ///< xyz, unit
-  vec4 right;   ///< xyz, length tan(horizontal fov / 2)
-  vec4 up;      ///< xyz, length tan(vertical fov / 2)
+  vec4 right;   ///< xyz, length tan(horizontal fov / 2); w = the window centre's shift right, in half-widths
+  vec4 up;      ///< xyz, length tan(vertical fov / 2); w = its shift up, in half-heights
   vec4 lens;    ///< x = aperture radius (0: pinhole), y = focus distance (0: autofocus)
 };
 

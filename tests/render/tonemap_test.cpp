@@ -88,6 +88,23 @@ TEST(ToneMap, GammaEncoding) {
   EXPECT_EQ(display_encode(1.0f, s), 1.0f);
 }
 
+TEST(ToneMap, TruncateRoundsCodesDown) {
+  // CENG795: 0-255 radiance, clamped, written as (unsigned char) value
+  ToneMapSettings s;
+  s.exposure_stops = float(-std::log2(255.0));
+  s.encoding = DisplayEncoding::gamma;
+  s.gamma = 1;
+  s.truncate = true;
+  Image out = tone_map(grey_row({20.0f, 100.7f, 254.99f, 300.0f, 0.4f}), s);
+  EXPECT_FLOAT_EQ(out.pixels[0].x * 255, 20);  // whole values stay, despite 1/255's rounding
+  EXPECT_FLOAT_EQ(out.pixels[1].x * 255, 100);
+  EXPECT_FLOAT_EQ(out.pixels[2].x * 255, 254);
+  EXPECT_FLOAT_EQ(out.pixels[3].x * 255, 255);
+  EXPECT_FLOAT_EQ(out.pixels[4].x * 255, 0);
+  s.truncate = false;
+  EXPECT_NEAR(tone_map(grey_row({100.7f}), s).pixels[0].x * 255, 100.7f, 1e-3f);
+}
+
 TEST(Reinhard, LogAverageLuminanceOfTwoValues) {
   // exp((log(1e-4 + 1) + log(1e-4 + 4)) / 2) = sqrt(1.0001 * 4.0001)
   EXPECT_NEAR(log_average_luminance(grey_row({1.0f, 4.0f})), 2.000124998593838, 1e-6);

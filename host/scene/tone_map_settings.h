@@ -1,0 +1,28 @@
+// tone_map_settings.h — how the 8-bit outputs are tone mapped and encoded
+// (the operators themselves are in render/tonemap.h). Here in scene/ so that
+// a scene file can ask for them (RenderSettings::tone_map; the CENG795
+// importer's <Tonemap> and its 0-255 clamp-and-write convention) and the
+// command line's switches override them field by field.
+#pragma once
+
+namespace vkray {
+
+/// The tone-mapping operator applied after exposure.
+enum class ToneMapOperator { clamp, reinhard, aces };
+
+/// The transfer function from the operator's linear [0, 1] to display values.
+enum class DisplayEncoding { srgb, gamma };
+
+struct ToneMapSettings {
+  ToneMapOperator op = ToneMapOperator::clamp;
+  float exposure_stops = 0;   ///< the image is multiplied by 2^exposure_stops first
+  float key = 0.18f;          ///< Reinhard: the log-average luminance maps to this (> 0)
+  float burn_percent = 0;     ///< Reinhard: this percentage of pixels reaches white, [0, 100]
+  DisplayEncoding encoding = DisplayEncoding::srgb;
+  float gamma = 2.2f;         ///< DisplayEncoding::gamma: values are raised to 1/gamma (> 0)
+  /// 8-bit codes are rounded down rather than to nearest, as the CENG795
+  /// homeworks write `(unsigned char) value` (tone_map returns code / 255).
+  bool truncate = false;
+};
+
+} // namespace vkray
