@@ -72,7 +72,9 @@ bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal
   float distance = glm::length(to_light);
   shadow.direction = to_light / distance;
   shadow.time = time;
-  return occluded(scene, traversal, shadow, 0.0f, distance);
+  // occluders closer than the epsilon are ignored as well: a point on a
+  // concave edge (two walls meeting) may round to just outside the other wall
+  return occluded(scene, traversal, shadow, scene.globals.params.x, distance);
 }
 
 } // namespace vkray::cpu

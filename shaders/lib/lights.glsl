@@ -91,7 +91,9 @@ bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time) {
   float distance = length(to_light);
   shadow.direction = to_light / distance;
   shadow.time = time;
-  return occluded(shadow, 0.0, distance);
+  // occluders closer than the epsilon are ignored as well: a point on a
+  // concave edge (two walls meeting) may round to just outside the other wall
+  return occluded(shadow, globals.params.x, distance);
 }
 
 #endif
