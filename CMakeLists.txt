@@ -40,7 +40,7 @@ target_compile_definitions(vkray_lib PUBLIC VKRAY_VERSION="${PROJECT_VERSION}"
                                             GLM_FORCE_XYZW_ONLY)
 target_link_libraries(vkray_lib PUBLIC
   vkray_shaders Vulkan::Vulkan glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-  CLI11::CLI11 spdlog::spdlog Threads::Threads assimp::assimp)
+  CLI11::CLI11 spdlog::spdlog Threads::Threads assimp::assimp pugixml::pugixml)
 vkray_warnings(vkray_lib)
 
 add_executable(vkray host/app/main.cpp)

@@ -9,6 +9,7 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(assimp REQUIRED)
+find_package(pugixml REQUIRED)
 
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories, which exists only with libopencv-dev; drop directories that do

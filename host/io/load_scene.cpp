@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/json_scene.h"
+#include "io/xml_scene.h"
 
 namespace vkray {
 
@@ -15,7 +16,8 @@ Scene load_scene(const std::filesystem::path& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".json") return load_json_scene(path);
-  const std::string supported = "supported: .json";
+  if (extension == ".xml") return load_xml_scene(path);
+  const std::string supported = "supported: .json, .xml (CENG795)";
   if (extension.empty())
     throw InputError(path.string() +
                      ": unsupported scene format: the file name has no extension (" + supported +

@@ -8,8 +8,9 @@
 namespace vkray {
 
 /// Loads the scene at `path`, choosing the importer by the file's extension
-/// (case-insensitive): .json → load_json_scene(). Any other extension throws
-/// InputError "FILE: unsupported scene format '.xyz' (supported: .json)".
+/// (case-insensitive): .json → load_json_scene(), .xml → load_xml_scene()
+/// (CENG795). Any other extension throws InputError "FILE: unsupported scene
+/// format '.xyz' (supported: .json, .xml (CENG795))".
 Scene load_scene(const std::filesystem::path& path);
 
 } // namespace vkray

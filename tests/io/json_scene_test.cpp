@@ -422,7 +422,7 @@ TEST(JsonSceneErrors, LoadSceneDispatchesOnExtension) {
     load_scene("scene.xyz");
     FAIL() << "no error";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "scene.xyz: unsupported scene format '.xyz' (supported: .json)");
+    EXPECT_STREQ(error.what(), "scene.xyz: unsupported scene format '.xyz' (supported: .json, .xml (CENG795))");
   }
   EXPECT_THROW(load_scene("scene"), InputError);
 
