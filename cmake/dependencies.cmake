@@ -14,6 +14,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 # tinygltf: its header only (host/io/gltf_model.h says why)
 find_package(TinyGLTF REQUIRED)
+find_package(pugixml REQUIRED)
 
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include
 # directories, which exists only with libopencv-dev; drop directories that do

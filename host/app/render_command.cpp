@@ -90,6 +90,9 @@ int run_render(const RenderCommandOptions& o) {
   if (o.accel != "bvh" && o.accel != "none")
     throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
   kernel.use_bvh = o.accel == "bvh";
+  kernel.nee = settings.nee;
+  kernel.mis = settings.mis;
+  kernel.rr = settings.rr;
   apply_path_switches(o.path, kernel);
   kernel.aovs = !settings.aovs.empty();
   if (buffers.globals.camera.lens.x > 0) {

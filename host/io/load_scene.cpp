@@ -9,6 +9,7 @@
 #include "io/gltf_scene.h"
 #include "io/json_scene.h"
 #include "io/lua_scene.h"
+#include "io/xml_scene.h"
 
 namespace vkray {
 
@@ -19,7 +20,8 @@ Scene load_scene(const std::filesystem::path& path) {
   if (extension == ".json") return load_json_scene(path);
   if (extension == ".lua") return load_lua_scene(path);
   if (extension == ".gltf" || extension == ".glb") return load_gltf_scene(path);
-  const std::string supported = "supported: .json, .gltf, .glb, .lua";
+  if (extension == ".xml") return load_xml_scene(path);
+  const std::string supported = "supported: .json, .gltf, .glb, .lua (CS488), .xml (CENG795)";
   if (extension.empty())
     throw InputError(path.string() +
                      ": unsupported scene format: the file name has no extension (" + supported +

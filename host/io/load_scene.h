@@ -9,9 +9,9 @@ namespace vkray {
 
 /// Loads the scene at `path`, choosing the importer by the file's extension
 /// (case-insensitive): .json → load_json_scene(), .gltf and .glb →
-/// load_gltf_scene(), .lua → load_lua_scene() (CS488 scripts). Any other
-/// extension throws InputError "FILE: unsupported scene format '.xyz'
-/// (supported: .json, .gltf, .glb, .lua)".
+/// load_gltf_scene(), .lua → load_lua_scene() (CS488 scripts), .xml →
+/// load_xml_scene() (CENG795). Any other extension throws InputError
+/// "FILE: unsupported scene format '.xyz' (supported: .json, .gltf, .glb, .lua (CS488), .xml (CENG795))".
 Scene load_scene(const std::filesystem::path& path);
 
 } // namespace vkray

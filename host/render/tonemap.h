@@ -76,7 +76,8 @@ float display_encode(float linear, const ToneMapSettings& settings);
 // The whole image
 // ---------------------------------------------------------------------------
 
-/// Exposure, operator and encoding applied to every pixel: RGB in [0, 1],
+/// Exposure, operator and encoding applied to every pixel (with `truncate`,
+/// each channel then rounded down to a multiple of 1/255): RGB in [0, 1],
 /// display-encoded; alpha copied. NaN and negative channels count as 0 and
 /// +inf as white. Reinhard scales each pixel's colour by L_d / L, so hues are
 /// kept (saturated colours may then clip). Throws InputError for settings

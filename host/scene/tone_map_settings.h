@@ -19,6 +19,9 @@ struct ToneMapSettings {
   float burn_percent = 0;     ///< Reinhard: this percentage of pixels reaches white, [0, 100]
   DisplayEncoding encoding = DisplayEncoding::srgb;
   float gamma = 2.2f;         ///< DisplayEncoding::gamma: values are raised to 1/gamma (> 0)
+  /// 8-bit codes are rounded down rather than to nearest, as the CENG795
+  /// homeworks write `(unsigned char) value` (tone_map returns code / 255).
+  bool truncate = false;
 };
 
 } // namespace vkray
