@@ -190,24 +190,25 @@ Material read_material(const std::string& name, const JsonReader& reader,
   material.ambient = reader.optional_color("ambient", material.ambient);
   material.diffuse = reader.optional_color("diffuse", material.diffuse);
   material.specular = reader.optional_color("specular", material.specular);
-  if (auto shininess = reader.optional("shininess"))
-    material.shininess = positive_float(*shininess);
-  auto glossiness = reader.optional("glossiness");
-  auto roughness = reader.optional("roughness");
-  if (glossiness && roughness) reader.fail("give either glossiness or roughness, not both");
-  if (glossiness) {
+  if (auto shininess = reader.optional("shininess")) {
+    // 0 is allowed (CS488 scripts use it): a flat highlight, (n·h)^0 = 1 where n·h > 0
+    material.shininess = shininess->as_float();
+    if (!(material.shininess >= 0)) shininess->fail("must be >= 0, got " + format_number(material.shininess));
+  }
+  // "roughness" r is the path tracer's microfacet roughness and, unless
+  // "glossiness" is given too, the Whitted lobe's Phong exponent 2 / r^2 - 2
+  // (Walter et al. 2007's Beckmann correspondence), r = 0 a mirror
+  if (auto roughness = reader.optional("roughness")) {
+    float r = roughness->as_float();
+    if (!(r >= 0 && r <= 1)) roughness->fail("must be in [0, 1], got " + format_number(r));
+    material.glossiness = glossiness_of_roughness(r);
+    material.roughness = r;
+  }
+  if (auto glossiness = reader.optional("glossiness")) {
     material.glossiness = glossiness->as_float();
     if (!(material.glossiness >= 0) || !std::isfinite(material.glossiness))
       glossiness->fail("must be a Phong exponent >= 0 (0 is a mirror), got " +
                        format_number(material.glossiness));
-  }
-  if (roughness) {
-    // a roughness r as a Phong exponent, 2 / r^2 - 2 (Walter et al. 2007's
-    // Beckmann correspondence), r = 0 a mirror
-    float r = roughness->as_float();
-    if (!(r >= 0 && r <= 1)) roughness->fail("must be in [0, 1], got " + format_number(r));
-    material.glossiness = r > 0 ? std::max(2 / (r * r) - 2, 1e-3f) : 0;
-    material.roughness = r;
   }
   if (auto bsdf = reader.optional("bsdf")) {
     std::string name = bsdf->as_enum({"lambert", "glossy", "phong", "blinn_phong", "conductor",
@@ -380,7 +381,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
                       "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
                       "soft_shadows", "glossy_samples", "shutter", "motion_blur", "rr_depth",
-                      "clamp", "aovs", "tonemap"});
+                      "clamp", "aovs", "tonemap", "nee", "mis", "rr"});
   if (auto tone = reader.optional("tonemap")) {
     tone->expect_object();
     read_tone_map(*tone, settings.tone_map);
@@ -425,6 +426,10 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
                     ", " + format_number(settings.shutter_close) + "]");
   }
   if (auto motion = reader.optional("motion_blur")) settings.motion_blur = motion->as_bool();
+  // the path tracer's estimators; vkray render --nee/--no-nee, --mis/--no-mis, --rr/--no-rr override
+  if (auto nee = reader.optional("nee")) settings.nee = nee->as_bool();
+  if (auto mis = reader.optional("mis")) settings.mis = mis->as_bool();
+  if (auto rr = reader.optional("rr")) settings.rr = rr->as_bool();
   if (auto aovs = reader.optional("aovs")) {
     aovs->expect_array();
     settings.aovs.clear();

@@ -100,6 +100,12 @@ std::string located(std::string message, const std::string& filename, int fallba
   return filename + ": " + message;
 }
 
+/// The count hook of a step budget: a Lua error, located at the line the
+/// script had reached, once the budget is spent.
+void budget_hook(lua_State* L, lua_Debug*) {
+  luaL_error(L, "the script ran past its step budget (an endless loop?)");
+}
+
 } // namespace
 
 Background cs488_background() {
@@ -110,7 +116,7 @@ Background cs488_background() {
   return background;
 }
 
-Scene parse_lua_scene(std::string_view text, const std::string& filename) {
+Scene parse_lua_scene(std::string_view text, const std::string& filename, int max_steps) {
   LuaSceneBuilder builder;
   builder.filename = filename;
   builder.base_dir = std::filesystem::path(filename).parent_path();
@@ -122,6 +128,7 @@ Scene parse_lua_scene(std::string_view text, const std::string& filename) {
   lua_State* L = state.get();
   open_safe_libraries(L);
   open_gr(L, builder);
+  if (max_steps > 0) lua_sethook(L, budget_hook, LUA_MASKCOUNT, max_steps);
 
   // the script, as text only (binary chunks are refused)
   if (luaL_loadbufferx(L, text.data(), text.size(), chunk_name, "t") != LUA_OK)

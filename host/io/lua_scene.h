@@ -30,7 +30,9 @@ Background cs488_background();
 Scene load_lua_scene(const std::filesystem::path& path);
 
 /// Runs the script `text`; `filename` names it in messages and its folder
-/// is where mesh paths start.
-Scene parse_lua_scene(std::string_view text, const std::string& filename);
+/// is where mesh paths start. With `max_steps` > 0 a script that runs more
+/// than that many Lua VM instructions stops with an InputError at its line
+/// (the fuzzer's bound on endless loops); 0: no limit.
+Scene parse_lua_scene(std::string_view text, const std::string& filename, int max_steps = 0);
 
 } // namespace vkray

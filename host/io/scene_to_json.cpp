@@ -71,9 +71,21 @@ constexpr const char* pixel_filters[] = {"box", "tent", "gaussian"};
 
 // ---- Sections ---------------------------------------------------------------------
 
-Json camera_json(const Camera& c) {
+Json camera_json(const Camera& c, const RenderSettings& r, std::vector<std::string>& warnings) {
+  if (c.model == CameraModel::window) {
+    const glm::vec4 w = c.window;
+    if (w.x + w.y != 0 || w.z + w.w != 0)
+      warnings.push_back("camera: an off-centre image window (CENG795 NearPlane) is written as the centred one");
+    if (std::abs((w.y - w.x) / (w.w - w.z) * float(r.height) / float(r.width) - 1) > 1e-4f)
+      warnings.push_back("camera: the image window's aspect differs from the image's; the field of view "
+                         "written is the vertical one");
+  }
   Json j = {{"position", vec3(c.position)}, {"direction", vec3(c.forward)}, {"up", vec3(c.up)}};
-  if (c.model == CameraModel::fov) {
+  if (c.model == CameraModel::window) {
+    // a centred window is a vertical field of view; the pixels' aspect then
+    // follows the image, which matches when the window has the image's aspect
+    j["fov"] = number(glm::degrees(2.0f * std::atan(0.5f * (c.window.w - c.window.z))));
+  } else if (c.model == CameraModel::fov) {
     j["fov"] = number(c.fov_y_degrees);
   } else {
     j["focal_length_mm"] = number(c.focal_length_mm);
@@ -124,7 +136,6 @@ Json texture_json(const Texture& t, const std::string& file) {
 }
 
 /// The Phong exponent that the reader derives from a "roughness" r.
-float glossiness_of_roughness(float r) { return r > 0 ? std::max(2 / (r * r) - 2, 1e-3f) : 0; }
 
 Json material_json(const Material& m, const std::string& name,
                    const std::vector<std::string>& texture_names, std::vector<std::string>& warnings) {
@@ -140,17 +151,10 @@ Json material_json(const Material& m, const std::string& name,
             {"fresnel", name_of(m.fresnel, fresnel_modes)},
             {"eta", vec3(m.eta)},
             {"k", vec3(m.k)}};
-  // "roughness" sets both roughness and glossiness; "glossiness" only the latter
-  if (m.roughness > 0) {
-    j["roughness"] = number(m.roughness);
-    if (glossiness_of_roughness(m.roughness) != m.glossiness)
-      warnings.push_back("material \"" + name + "\": glossiness " + format_number(m.glossiness) +
-                         " is written as the roughness " + format_number(m.roughness) +
-                         " (the format derives glossiness " +
-                         format_number(glossiness_of_roughness(m.roughness)) + " from it)");
-  } else {
+  // "roughness" sets both roughness and glossiness; "glossiness" after it only the latter
+  if (m.roughness > 0) j["roughness"] = number(m.roughness);
+  if (m.roughness == 0 || glossiness_of_roughness(m.roughness) != m.glossiness)
     j["glossiness"] = number(m.glossiness);
-  }
   const std::pair<const char*, int32_t> slots[] = {{"diffuse_texture", m.diffuse_texture},
                                                    {"specular_texture", m.specular_texture},
                                                    {"emission_texture", m.emission_texture},
@@ -259,6 +263,26 @@ Json render_json(const RenderSettings& r, std::vector<std::string>& warnings) {
   j["motion_blur"] = r.motion_blur;
   j["rr_depth"] = r.rr_depth;
   if (r.clamp > 0) j["clamp"] = number(r.clamp);
+  if (!r.aovs.empty()) {
+    Json aovs = Json::array();
+    for (Aov aov : r.aovs) aovs.push_back(aov_name(aov));
+    j["aovs"] = aovs;
+  }
+  const ToneMapSettings& t = r.tone_map;
+  const char* operators[] = {"clamp", "reinhard", "aces"};
+  Json tone = {{"operator", operators[int(t.op)]}, {"exposure", number(t.exposure_stops)}};
+  if (t.op == ToneMapOperator::reinhard) {
+    tone["key"] = number(t.key);
+    tone["burn"] = number(t.burn_percent);
+  }
+  if (t.encoding == DisplayEncoding::gamma) tone["gamma"] = number(t.gamma);
+  j["tonemap"] = tone;
+  if (t.truncate)
+    warnings.push_back("render.tonemap: 8-bit codes rounded down (CENG795's convention) are written "
+                       "as rounded to nearest");
+  j["nee"] = r.nee;
+  j["mis"] = r.mis;
+  j["rr"] = r.rr;
   // command-line switches only (--no-dof, --no-textures): no key in the format
   if (!r.depth_of_field) warnings.push_back("render: depth of field off is not written (use --no-dof)");
   if (!r.textures) warnings.push_back("render: textures off is not written (use --no-textures)");
@@ -292,7 +316,7 @@ Json scene_to_json(const Scene& scene, const JsonFileNames& files, std::vector<s
   texture_names = unique_names(texture_names, "texture");
   material_names = unique_names(material_names, "material");
 
-  Json j = {{"format", "vkray-scene"}, {"version", 1}, {"camera", camera_json(scene.camera)}};
+  Json j = {{"format", "vkray-scene"}, {"version", 1}, {"camera", camera_json(scene.camera, scene.settings, warnings)}};
   j["background"] = background_json(scene.background, texture_names);
   j["ambient_light"] = vec3(scene.ambient_light);
   Json textures = Json::object();

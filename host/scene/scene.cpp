@@ -2,6 +2,8 @@
 // command line spell them.
 #include "scene/scene.h"
 
+#include <algorithm>
+
 #include <utility>
 
 namespace vkray {
@@ -61,5 +63,7 @@ std::optional<Integrator> integrator_from_name(std::string_view name) {
     if (name == entry.name) return entry.integrator;
   return std::nullopt;
 }
+
+float glossiness_of_roughness(float r) { return r > 0 ? std::max(2 / (r * r) - 2, 1e-3f) : 0; }
 
 } // namespace vkray

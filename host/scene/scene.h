@@ -275,6 +275,11 @@ struct Scene {
 /// are when none matches or the match is unusable.
 void select_camera(Scene& scene, const std::string& choice);
 
+/// The Whitted glossy lobe's Phong exponent for a microfacet roughness r:
+/// 2 / r^2 - 2 (Walter et al. 2007's Beckmann correspondence), at least 1e-3;
+/// r = 0 is a mirror (0).
+float glossiness_of_roughness(float r);
+
 /// Names used in files and on the command line.
 const char* integrator_name(Integrator integrator);
 /// The integrator called `name` ("whitted", "normals"), or nullopt if none is.

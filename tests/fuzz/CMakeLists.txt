@@ -89,3 +89,7 @@ vkray_add_fuzzer(json_scene SOURCE fuzz_json_scene.cpp
                        ${scenes}/primitives.json ${scenes}/spheres.json ${scenes}/schema.json)
 vkray_add_fuzzer(ply SOURCE fuzz_ply.cpp SEEDS ${corpus}/ply ${scenes}/meshes/blob.ply)
 vkray_add_fuzzer(obj SOURCE fuzz_obj.cpp SEEDS ${corpus}/obj)
+vkray_add_fuzzer(gltf SOURCE fuzz_gltf.cpp SEEDS ${corpus}/gltf ${scenes}/gltf/materials.gltf)
+vkray_add_fuzzer(lua SOURCE fuzz_lua.cpp SEEDS ${CMAKE_SOURCE_DIR}/tests/io/lua ${scenes}/lua)
+vkray_add_fuzzer(xml SOURCE fuzz_xml.cpp SEEDS ${CMAKE_SOURCE_DIR}/tests/io/ceng795/features-2019.xml
+                 ${CMAKE_SOURCE_DIR}/tests/io/ceng795/features-2021.xml)

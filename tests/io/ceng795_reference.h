@@ -53,7 +53,7 @@ inline Bytes read_png8(const std::filesystem::path& path) {
 /// A film as `vkray render -o x.png` writes it: the scene's tone mapping,
 /// then clamped and rounded to 8 bits.
 inline Bytes display_bytes(const Image& film, const Scene& scene) {
-  Image display = tone_map(film, scene.settings.tone_map.value_or(ToneMapSettings{}));
+  Image display = tone_map(film, scene.settings.tone_map);
   Bytes b{display.width, display.height, {}};
   for (const glm::vec4& p : display.pixels)
     for (int c = 0; c < 3; ++c)

@@ -410,8 +410,8 @@ TEST(JsonSceneErrors, Inline) {
        R"(x.json: background: expected an array of 3 numbers or an object, got string "white")"},
       {scene_text(R"(, "background": {"type": "gradient", "top": [1, 1, 1], "color": [0, 0, 0]})"),
        "x.json: background.color: unknown key (expected one of: type, top, bottom)"},
-      {scene_text(R"(, "materials": {"a b": {"shininess": 0}})"),
-       R"(x.json: materials["a b"].shininess: must be > 0, got 0)"},
+      {scene_text(R"(, "materials": {"a b": {"shininess": -1}})"),
+       R"(x.json: materials["a b"].shininess: must be >= 0, got -1)"},
       {scene_text(R"(, "materials": [])"),
        "x.json: materials: expected an object, got an empty array"},
       {scene_text(R"(, "lights": [{"type": "laser"}])"),
@@ -465,7 +465,7 @@ TEST(JsonSceneErrors, Inline) {
       {scene_text(R"(, "render": {"aov": ["albedo"]})"),
        "x.json: render.aov: unknown key (expected one of: width, height, spp, max_depth, integrator, "
        "seed, shadow_epsilon, aa, filter, filter_radius, gaussian_sigma, soft_shadows, glossy_samples, "
-       "shutter, motion_blur, rr_depth, clamp, aovs, tonemap)"},
+       "shutter, motion_blur, rr_depth, clamp, aovs, tonemap, nee, mis, rr)"},
       {scene_text(R"(, "render": {"tonemap": "reinhard"})"),
        R"(x.json: render.tonemap: expected an object, got string "reinhard")"},
       {scene_text(R"(, "render": {"tonemap": {"operator": "filmic"}})"),
@@ -474,6 +474,7 @@ TEST(JsonSceneErrors, Inline) {
        "x.json: render.tonemap.white: unknown key (expected one of: operator, exposure, key, burn, gamma)"},
       {scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "key": 0}})"),
        "x.json: render.tonemap.key: must be > 0, got 0"},
+      {scene_text(R"(, "render": {"nee": 0})"), "x.json: render.nee: expected true or false, got number 0"},
       {scene_text(R"(, "render": {"tonemap": {"operator": "reinhard", "burn": 150}})"),
        "x.json: render.tonemap.burn: must be in [0, 100], got 150"},
       {scene_text(R"(, "render": {"tonemap": {"gamma": -2.2}})"),

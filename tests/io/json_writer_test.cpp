@@ -212,14 +212,12 @@ TEST(JsonWriter, WarnsWhatTheFormatCannotSay) {
   std::vector<std::string> warnings;
   const Json j = to_json(scene, warnings);
   EXPECT_EQ(j["materials"]["red"]["roughness"], 0.5);
-  EXPECT_FALSE(j["materials"]["red"].contains("glossiness"));
+  EXPECT_EQ(j["materials"]["red"]["glossiness"], 100) << "not 2 / r^2 - 2 = 6: written after the roughness";
   EXPECT_FALSE(j["shapes"][1].contains("material"));
-  ASSERT_EQ(warnings.size(), 3u);
-  EXPECT_EQ(warnings[0], "material \"red\": glossiness 100 is written as the roughness 0.5 (the "
-                         "format derives glossiness 6 from it)");
-  EXPECT_EQ(warnings[1], "shapes without a material are written without one: they read back "
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0], "shapes without a material are written without one: they read back "
                          "with the material \"default\"");
-  EXPECT_EQ(warnings[2], "render: textures off is not written (use --no-textures)");
+  EXPECT_EQ(warnings[1], "render: textures off is not written (use --no-textures)");
 }
 
 TEST(JsonWriter, AMeshUsedTwiceIsWrittenOnce) {

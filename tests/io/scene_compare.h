@@ -274,6 +274,18 @@ private:
     exact(p + ".textures", a.textures, b.textures);
     exact(p + ".rr_depth", a.rr_depth, b.rr_depth);
     exact(p + ".clamp", a.clamp, b.clamp);
+    exact(p + ".nee", a.nee, b.nee);
+    exact(p + ".mis", a.mis, b.mis);
+    exact(p + ".rr", a.rr, b.rr);
+    exact(p + ".aovs.size()", a.aovs.size(), b.aovs.size());
+    for (std::size_t i = 0; i < std::min(a.aovs.size(), b.aovs.size()); ++i)
+      exact(p + ".aovs[" + std::to_string(i) + "]", a.aovs[i], b.aovs[i]);
+    exact(p + ".tone_map.op", a.tone_map.op, b.tone_map.op);
+    exact(p + ".tone_map.exposure_stops", a.tone_map.exposure_stops, b.tone_map.exposure_stops);
+    exact(p + ".tone_map.key", a.tone_map.key, b.tone_map.key);
+    exact(p + ".tone_map.burn_percent", a.tone_map.burn_percent, b.tone_map.burn_percent);
+    exact(p + ".tone_map.encoding", a.tone_map.encoding, b.tone_map.encoding);
+    exact(p + ".tone_map.gamma", a.tone_map.gamma, b.tone_map.gamma);
   }
 };
 
