@@ -14,11 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "app/run_vkray.h"
 #include "core/image_io.h"
-
-#ifndef VKRAY_EXECUTABLE
-#error "VKRAY_EXECUTABLE must name the vkray binary"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -26,27 +23,10 @@ namespace {
 
 const std::string lua_dir = VKRAY_SOURCE_DIR "/tests/io/lua/";
 
-struct LuaRun {
-  int status = -1;
-  std::string err;
-};
+using LuaRun = vkray::test::VkrayRun;
 
-/// Runs `vkray render ARGS` in the folder `cwd`, capturing stderr.
-LuaRun run_vkray(const fs::path& cwd, const std::string& args) {
-  fs::path err_file = cwd / "stderr.txt";
-  std::string command = "cd '" + cwd.string() + "' && " + VKRAY_EXECUTABLE + " render " + args +
-                        " >/dev/null 2>'" + err_file.string() + "'";
-  int raw = std::system(command.c_str());
-  LuaRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  if (FILE* f = std::fopen(err_file.c_str(), "r")) {
-    std::array<char, 4096> buffer;
-    for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;) run.err.append(buffer.data(), n);
-    std::fclose(f);
-  }
-  fs::remove(err_file);
-  return run;
-}
+/// Runs `vkray render ARGS` in the folder `cwd`.
+LuaRun run_vkray(const fs::path& cwd, const std::string& args) { return vkray::test::run_vkray("render " + args, cwd); }
 
 class CliLua : public ::testing::Test {
 protected:

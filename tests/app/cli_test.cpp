@@ -14,39 +14,15 @@
 #include <nlohmann/json.hpp>
 #include <OpenImageIO/imageio.h>
 
+#include "app/run_vkray.h"
 #include "core/image_io.h"
-
-#ifndef VKRAY_EXECUTABLE
-#error "VKRAY_EXECUTABLE must name the vkray binary"
-#endif
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out; ///< stdout
-  std::string err; ///< stderr
-};
-
-/// Runs vkray with `args` (shell words), capturing stdout and stderr.
-CliRun run_vkray(const std::string& args) {
-  fs::path err_file = fs::temp_directory_path() / ("vkray-cli-test-" + std::to_string(::getpid()) + ".err");
-  std::string command = std::string(VKRAY_EXECUTABLE) + " " + args + " 2>" + err_file.string();
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.out.append(buffer.data(), n);
-  int raw = ::pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  if (FILE* f = std::fopen(err_file.c_str(), "r")) {
-    for (size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;) run.err.append(buffer.data(), n);
-    std::fclose(f);
-  }
-  fs::remove(err_file);
-  return run;
-}
+using CliRun = vkray::test::VkrayRun;
+using vkray::test::run_vkray;
 
 class Cli : public ::testing::Test {
 protected:

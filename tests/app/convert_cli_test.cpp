@@ -12,28 +12,16 @@
 
 #include <gtest/gtest.h>
 
+#include "app/run_vkray.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct VkrayRun {
-  int status = -1;
-  std::string err; ///< stderr
-};
+using vkray::test::VkrayRun;
 
-/// Runs vkray with `args` (shell words); stdout is dropped, stderr kept.
-VkrayRun vkray(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string command =
-      std::string(VKRAY_EXECUTABLE) + " " + args + " >/dev/null 2>" + err.string();
-  VkrayRun run;
-  const int raw = std::system(command.c_str());
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(err);
-  run.err.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(err);
-  return run;
-}
+/// Runs vkray with `args` (shell words).
+VkrayRun run_vkray_in(const std::string& args, const fs::path&) { return vkray::test::run_vkray(args); }
 
 std::string bytes_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -62,7 +50,7 @@ const std::string scenes = VKRAY_SOURCE_DIR "/scenes/";
 
 TEST_F(Convert, WritesJsonAndPlyThatRenderTheSameImage) {
   const fs::path out = dir_ / "sub" / "meshes.json"; // the folder is created
-  VkrayRun run = vkray("convert " + scenes + "meshes.json -o " + out.string(), dir_);
+  VkrayRun run = run_vkray_in("convert " + scenes + "meshes.json -o " + out.string(), dir_);
   ASSERT_EQ(run.status, 0) << run.err;
   for (const char* name : {"meshes-mesh0.ply", "meshes-mesh1.ply", "meshes-mesh2.ply", "meshes.json"}) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / "sub" / name)) << name;
@@ -71,11 +59,11 @@ TEST_F(Convert, WritesJsonAndPlyThatRenderTheSameImage) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "sub"), fs::directory_iterator()), 4);
   EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
   const std::string render = " --device cpu --width 48 --height 36 --spp 2 -o ";
-  ASSERT_EQ(vkray("render " + scenes + "meshes.json" + render + (dir_ / "a.ppm").string(), dir_).status, 0);
-  ASSERT_EQ(vkray("render " + out.string() + render + (dir_ / "b.ppm").string(), dir_).status, 0);
+  ASSERT_EQ(run_vkray_in("render " + scenes + "meshes.json" + render + (dir_ / "a.ppm").string(), dir_).status, 0);
+  ASSERT_EQ(run_vkray_in("render " + out.string() + render + (dir_ / "b.ppm").string(), dir_).status, 0);
   EXPECT_EQ(bytes_of(dir_ / "a.ppm"), bytes_of(dir_ / "b.ppm"));
   // and converting the converted scene gives the same JSON (but for the file names)
-  ASSERT_EQ(vkray("convert " + out.string() + " -o " + (dir_ / "sub" / "again.json").string(), dir_).status, 0);
+  ASSERT_EQ(run_vkray_in("convert " + out.string() + " -o " + (dir_ / "sub" / "again.json").string(), dir_).status, 0);
   std::string first = bytes_of(out), second = bytes_of(dir_ / "sub" / "again.json");
   for (std::string* text : {&first, &second})
     for (std::size_t at; (at = text->find("again-mesh")) != std::string::npos;) text->replace(at, 10, "meshes-mesh");
@@ -84,19 +72,19 @@ TEST_F(Convert, WritesJsonAndPlyThatRenderTheSameImage) {
 
 TEST_F(Convert, BadInputExitsTwoAndWritesNothing) {
   const fs::path out = dir_ / "out.json";
-  VkrayRun bad = vkray("convert " + scenes + "bad/negative-radius.json -o " + out.string(), dir_);
+  VkrayRun bad = run_vkray_in("convert " + scenes + "bad/negative-radius.json -o " + out.string(), dir_);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("vkray: error: " + scenes + "bad/negative-radius.json: shapes[2].radius: must be > 0, got -1"),
             std::string::npos)
       << bad.err;
-  VkrayRun missing = vkray("convert " + (dir_ / "nothing.json").string() + " -o " + out.string(), dir_);
+  VkrayRun missing = run_vkray_in("convert " + (dir_ / "nothing.json").string() + " -o " + out.string(), dir_);
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("nothing.json: cannot open file"), std::string::npos) << missing.err;
-  VkrayRun not_json = vkray("convert " + scenes + "spheres.json -o " + (dir_ / "out.obj").string(), dir_);
+  VkrayRun not_json = run_vkray_in("convert " + scenes + "spheres.json -o " + (dir_ / "out.obj").string(), dir_);
   EXPECT_EQ(not_json.status, 2);
   EXPECT_NE(not_json.err.find("out.obj: the output of convert is a .json scene (got '.obj')"),
             std::string::npos)
       << not_json.err;
-  EXPECT_EQ(vkray("convert " + scenes + "spheres.json", dir_).status, 2); // -o is required
+  EXPECT_EQ(run_vkray_in("convert " + scenes + "spheres.json", dir_).status, 2); // -o is required
   EXPECT_EQ(entries(), 0u) << "nothing is written for bad input";
 }
