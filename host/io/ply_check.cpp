@@ -150,6 +150,14 @@ Header parse_header(std::string_view data, const std::string& filename) {
     const std::vector<std::string_view> words = split_words(*text);
     if (words.empty()) fail(filename, line, "blank line in the header");
     const std::string_view keyword = words[0];
+    // assimp splits header words on spaces and tabs only: another control
+    // character (a vertical tab, say) would make it read another header than
+    // this check does, and trip its asserts
+    if (keyword == "format" || keyword == "element" || keyword == "property")
+      for (char c : *text)
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+          fail(filename, line, "a control character (code " + std::to_string(int(static_cast<unsigned char>(c))) +
+                                   ") in the header");
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "end_header") {
       if (words.size() != 1) fail(filename, line, "unexpected words after end_header");

@@ -70,6 +70,9 @@ TEST(PlyCheck, HeaderErrors) {
       {"ply\nformat ascii 1.0\n\n", "m.ply:3: blank line in the header"},
       {"ply\nformat ascii 1.0\nbogus\n", "m.ply:3: unknown header keyword 'bogus'"},
       {"ply\nformat ascii 1.0\n\x01\xff\n", "m.ply:3: unknown header keyword '\\x01\\xff'"},
+      // the fuzzer's find: assimp reads "\v\vuchar" as another header, and asserts
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty \v\vuchar red\n",
+       "m.ply:4: a control character (code 11) in the header"},
       {"ply\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n",
        "m.ply: the header has no format line"},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n",
