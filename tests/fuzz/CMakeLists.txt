@@ -11,6 +11,9 @@
 #   vkray_add_fuzzer(NAME SOURCE FILE.cpp SEEDS DIR_OR_FILE...)
 option(VKRAY_FUZZ "Build the importers' libFuzzer targets (clang: -fsanitize=fuzzer,address,undefined)" OFF)
 set(VKRAY_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in ctest (-max_total_time)")
+# A fixed seed makes `make test` explore the same inputs on every run (a CI
+# failure can be reproduced); 0 lets libFuzzer pick one for wider searches.
+set(VKRAY_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed (0: random)")
 
 if(VKRAY_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -60,7 +63,7 @@ function(vkray_add_fuzzer name)
              COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
                      LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
                      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-                     $<TARGET_FILE:fuzz_${name}> -max_total_time=${VKRAY_FUZZ_SECONDS} -timeout=10
+                     $<TARGET_FILE:fuzz_${name}> -max_total_time=${VKRAY_FUZZ_SECONDS} -timeout=10 -seed=${VKRAY_FUZZ_SEED}
                      -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1
                      -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz-artifacts/${name}-
                      ${seed_option} ${corpus} ${seed_dirs})
