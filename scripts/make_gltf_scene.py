@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Writes scenes/gltf/materials.gltf and materials.bin: a small glTF 2.0 scene
-of the importer's features (docs/gltf.md) for the parity tests and the README.
+of the importer's features (docs/gltf.md) for the parity tests and the README;
+and scenes/gltf/alpha_mask.gltf and alpha_mask.bin: a lattice with leaves,
+alphaMode MASK over scenes/textures/lattice_alpha.png, in front of a wall and
+lit by a sun, so that the holes show the wall and cast light on the floor.
 
 A floor with a base colour texture times a factor, a back wall with a
 metallic-roughness texture and a normal map, a box drawn by two nodes (one
@@ -69,7 +72,70 @@ def box_mesh(buf):
             "NORMAL": buf.add("f", normals, 24, "VEC3", 5126)}, buf.add("H", indices, 36, "SCALAR", 5123)
 
 
-def main():
+def write(name, model, buf):
+    model["buffers"] = [{"uri": name + ".bin", "byteLength": len(buf.data)}]
+    model["bufferViews"] = buf.views
+    model["accessors"] = buf.accessors
+    os.makedirs(OUT, exist_ok=True)
+    with open(os.path.join(OUT, name + ".bin"), "wb") as f:
+        f.write(buf.data)
+    with open(os.path.join(OUT, name + ".gltf"), "w") as f:
+        f.write(json.dumps(model, indent=2, ensure_ascii=False) + "\n")
+
+
+def alpha_mask_scene():
+    buf = Buffer()
+    floor = quad_mesh(buf, [(-3, 0, 3), (3, 0, 3), (3, 0, -3), (-3, 0, -3)], (0, 1, 0), 1)
+    wall = quad_mesh(buf, [(-3, 0, -1.5), (3, 0, -1.5), (3, 4.5, -1.5), (-3, 4.5, -1.5)], (0, 0, 1), 1)
+    lattice = quad_mesh(buf, [(-1, 0, 0), (1, 0, 0), (1, 2, 0), (-1, 2, 0)], (0, 0, 1), 2)
+    meshes = []
+    for name, (attributes, indices), material in (("floor", floor, 0), ("wall", wall, 1),
+                                                  ("lattice", lattice, 2)):
+        meshes.append({"name": name, "primitives": [
+            {"attributes": attributes, "indices": indices, "material": material}]})
+    # the sun shines down and towards the wall, from the camera's left
+    sun = [math.radians(-40), math.radians(-25)]  # pitch, yaw of the light's -z
+    qx = [math.sin(sun[0] / 2), 0, 0, math.cos(sun[0] / 2)]
+    qy = [0, math.sin(sun[1] / 2), 0, math.cos(sun[1] / 2)]
+    # q = qy * qx (yaw after pitch)
+    sun_rotation = [qy[3] * qx[0], qy[1] * qx[3], -qy[1] * qx[0], qy[3] * qx[3]]
+    model = {
+        "asset": {"version": "2.0", "generator": "vkray scripts/make_gltf_scene.py"},
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [
+            {"name": "sun", "type": "directional", "color": [1, 0.95, 0.9], "intensity": 3}]}},
+        "scene": 0,
+        "scenes": [{"nodes": [0, 1, 2, 3, 4]}],
+        "nodes": [
+            {"name": "floor", "mesh": 0},
+            {"name": "wall", "mesh": 1},
+            {"name": "lattice", "mesh": 2, "translation": [0, 0.2, 0]},
+            {"name": "sun", "rotation": sun_rotation,
+             "extensions": {"KHR_lights_punctual": {"light": 0}}},
+            {"name": "camera", "camera": 0, "translation": [0, 1.4, 4.2],
+             "rotation": [-math.sin(math.radians(6) / 2), 0, 0, math.cos(math.radians(6) / 2)]},
+        ],
+        "cameras": [{"name": "front", "type": "perspective",
+                     "perspective": {"yfov": math.radians(45), "znear": 0.1}}],
+        "meshes": meshes,
+        "materials": [
+            {"name": "floor", "pbrMetallicRoughness": {
+                "baseColorFactor": [0.7, 0.7, 0.7, 1], "metallicFactor": 0, "roughnessFactor": 1}},
+            {"name": "wall", "pbrMetallicRoughness": {
+                "baseColorFactor": [0.7, 0.2, 0.15, 1], "metallicFactor": 0, "roughnessFactor": 1}},
+            {"name": "lattice", "alphaMode": "MASK", "alphaCutoff": 0.5, "doubleSided": True,
+             "pbrMetallicRoughness": {
+                 "baseColorFactor": [1, 1, 1, 1], "baseColorTexture": {"index": 0},
+                 "metallicFactor": 0, "roughnessFactor": 0.8}},
+        ],
+        "samplers": [{"magFilter": 9729, "wrapS": 10497, "wrapT": 10497}],
+        "images": [{"uri": "../textures/lattice_alpha.png"}],
+        "textures": [{"source": 0, "sampler": 0}],
+    }
+    write("alpha_mask", model, buf)
+
+
+def materials_scene():
     buf = Buffer()
     floor = quad_mesh(buf, [(-2, 0, 2), (2, 0, 2), (2, 0, -2), (-2, 0, -2)], (0, 1, 0), 2)
     wall = quad_mesh(buf, [(-2, 0, -2), (2, 0, -2), (2, 3, -2), (-2, 3, -2)], (0, 0, 1), 1)
@@ -124,15 +190,13 @@ def main():
                    {"uri": "../textures/dimples_normal.png"}],
         "textures": [{"source": 0, "sampler": 0}, {"source": 1, "sampler": 1},
                      {"source": 2, "sampler": 0}],
-        "buffers": [{"uri": "materials.bin", "byteLength": len(buf.data)}],
-        "bufferViews": buf.views,
-        "accessors": buf.accessors,
     }
-    os.makedirs(OUT, exist_ok=True)
-    with open(os.path.join(OUT, "materials.bin"), "wb") as f:
-        f.write(buf.data)
-    with open(os.path.join(OUT, "materials.gltf"), "w") as f:
-        f.write(json.dumps(model, indent=2, ensure_ascii=False) + "\n")
+    write("materials", model, buf)
+
+
+def main():
+    materials_scene()
+    alpha_mask_scene()
 
 
 if __name__ == "__main__":

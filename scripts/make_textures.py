@@ -11,6 +11,8 @@ The output is deterministic; the generated files are committed.
   dimples_normal.png 64 x 64  tangent-space normal map of 4 x 4 hemispherical dimples (linear)
   bricks_height.png  64 x 64  height map of bricks and mortar grooves (linear)
   sky_latlong.png   256 x 128 lat-long sky: gradient, a sun, hills on the horizon (sRGB)
+  lattice_alpha.png  64 x 64  RGBA: a wooden lattice with a leaf in each cell, alpha 0 in the gaps
+                              (straight alpha; scenes/gltf/alpha_mask.gltf, alpha masks)
   sun_sky.hdr        64 x 32  lat-long HDR sky (Radiance RGBE, linear): a blue gradient, a dark
                               ground and a sun of radiance 6 (10 x the sky), 5 degrees wide, fading out by 25 (scenes/parity/path-env-latlong.json)
 """
@@ -23,7 +25,9 @@ OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes", "
 
 
 def write_png(path, width, height, pixel):
-    """pixel(x, y) -> (r, g, b) floats in [0, 1], y = 0 the TOP row."""
+    """pixel(x, y) -> (r, g, b) or (r, g, b, a) floats in [0, 1], y = 0 the TOP row
+    (every pixel the same length: 8-bit RGB or, with alpha, 8-bit RGBA)."""
+    channels = len(pixel(0, 0))
     rows = bytearray()
     for y in range(height):
         rows.append(0)  # filter: none
@@ -35,7 +39,8 @@ def write_png(path, width, height, pixel):
         body = kind + data
         return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
 
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8-bit RGB
+    colour_type = 6 if channels == 4 else 2  # 8-bit RGBA or RGB
+    header = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
     png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
     png += chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b"")
     with open(path, "wb") as f:
@@ -221,6 +226,18 @@ def sun_sky(x, y):
     return tuple(0.5 * c for c in lerp(sky, (12.0, 11.0, 8.5), sun_weight))
 
 
+def lattice_alpha(x, y):
+    """Bars 4 texels wide every 16 (alpha 1), a round leaf of radius 5 in each
+    cell (alpha 1), nothing between (alpha 0, colour black)."""
+    cx, cy = x % 16, y % 16
+    if cx < 4 or cy < 4:
+        return (0.55, 0.35, 0.18, 1.0)  # wood (sRGB-encoded values)
+    dx, dy = cx - 9.5, cy - 9.5
+    if dx * dx + dy * dy <= 25.0:
+        return (0.25, 0.6, 0.2, 1.0)  # leaf
+    return (0.0, 0.0, 0.0, 0.0)
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     for name, w, h, f in [
@@ -229,6 +246,7 @@ def main():
         ("dimples_normal.png", 64, 64, dimples_normal),
         ("bricks_height.png", 64, 64, bricks_height),
         ("sky_latlong.png", 256, 128, sky_latlong),
+        ("lattice_alpha.png", 64, 64, lattice_alpha),
     ]:
         path = os.path.join(OUT, name)
         write_png(path, w, h, f)

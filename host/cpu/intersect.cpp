@@ -59,8 +59,9 @@ bool intersect_quad(const Ray& ray, glm::vec3 corner, glm::vec3 edge_u, glm::vec
 }
 
 bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, float t_min,
-                        float t_max, float& t) {
+                        float t_max, float& t, glm::vec2& barycentrics) {
   t = 0;
+  barycentrics = glm::vec2(0);
   glm::vec3 e1 = v1 - v0;
   glm::vec3 e2 = v2 - v0;
   glm::vec3 p = glm::cross(ray.direction, e2);
@@ -76,7 +77,14 @@ bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2
   float t_hit = glm::dot(e2, q) * inv_det;
   if (!(t_hit > t_min && t_hit < t_max)) return false;
   t = t_hit;
+  barycentrics = glm::vec2(u, v);
   return true;
+}
+
+bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, float t_min,
+                        float t_max, float& t) {
+  glm::vec2 barycentrics;
+  return intersect_triangle(ray, v0, v1, v2, t_min, t_max, t, barycentrics);
 }
 
 glm::vec3 box_normal(glm::vec3 box_min, glm::vec3 box_max, glm::vec3 p) {

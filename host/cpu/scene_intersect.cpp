@@ -4,6 +4,7 @@
 
 #include <bit>
 
+#include "cpu/alpha_mask.h"
 #include "cpu/bvh.h"
 #include "cpu/intersect.h"
 #include "cpu/intersect_quadrics.h"
@@ -52,11 +53,15 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
                          uint32_t instance, const Ray& local, float scale, float t_min,
                          bool any_hit, Hit& hit) {
   bool found = false;
+  uint32_t material = scene.instances[instance].info.z;
+  float cutoff = material_alpha_cutoff(scene, material);
   for (uint32_t k = first; k < first + count; ++k) {
     const TriangleData& tri = scene.triangles[k];
     float t;
+    glm::vec2 b;
     if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale,
-                           hit_limit(instance, hit) * scale, t)) {
+                           hit_limit(instance, hit) * scale, t, b)) {
+      if (cutoff > 0 && alpha_masked(scene, material, cutoff, k, b)) continue;
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

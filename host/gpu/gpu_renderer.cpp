@@ -40,7 +40,8 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_NEE, options.nee ? 1u : 0u},
                          {SPEC_MIS, options.mis ? 1u : 0u},
                          {SPEC_RR, options.rr ? 1u : 0u},
-                         {SPEC_AOVS, options.aovs ? 1u : 0u}};
+                         {SPEC_AOVS, options.aovs ? 1u : 0u},
+                         {SPEC_ALPHA_MASK, uses_alpha_mask(scene) ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;

@@ -128,8 +128,19 @@ Material MaterialImporter::convert(int index) {
       notes_.push_back(path + ".normalTexture.scale is " + std::to_string(g.normalTexture.scale) +
                        "; vkray applies normal maps at scale 1");
   }
-  if (g.alphaMode != "OPAQUE")
-    notes_.push_back(path + ".alphaMode " + g.alphaMode + " is rendered as OPAQUE");
+  // coverage (section 3.9.4): MASK cuts holes where alpha < alphaCutoff
+  out.alpha = pbr.baseColorFactor.size() == 4 ? float(pbr.baseColorFactor[3]) : 1.0f;
+  if (g.alphaMode == "MASK") {
+    out.alpha_mode = AlphaMode::mask;
+    out.alpha_cutoff = float(g.alphaCutoff);
+    if (!(out.alpha_cutoff >= 0))
+      file_.fail(path + ".alphaCutoff", "must be a number >= 0");
+  } else if (g.alphaMode == "BLEND") {
+    notes_.push_back(path + ".alphaMode BLEND is rendered as OPAQUE (vkray blends nothing; "
+                     "MASK is honoured)");
+  } else if (g.alphaMode != "OPAQUE") {
+    file_.fail(path + ".alphaMode", "is '" + g.alphaMode + "'; expected OPAQUE, MASK or BLEND");
+  }
   return out;
 }
 

@@ -169,7 +169,7 @@ Material read_material(const std::string& name, const JsonReader& reader,
                       "transparency", "ior", "absorption", "fresnel", "eta", "k", "glossiness",
                       "roughness", "diffuse_texture", "specular_texture", "emission_texture",
                       "normal_map", "bump_map", "bump_scale", "emission", "bsdf", "metallic",
-                      "sigma"});
+                      "sigma", "alpha_mode", "alpha", "alpha_cutoff"});
   Material material;
   material.name = name;
   if (auto type = reader.optional("type")) {
@@ -223,6 +223,16 @@ Material read_material(const std::string& name, const JsonReader& reader,
       if (name == n) material.bsdf = model;
   }
   for (auto [key, field] : {std::pair{"metallic", &material.metallic}, std::pair{"sigma", &material.sigma}})
+    if (auto value = reader.optional(key)) {
+      *field = value->as_float();
+      if (!(*field >= 0 && *field <= 1)) value->fail("must be in [0, 1], got " + format_number(*field));
+    }
+  // coverage, as glTF's alphaMode: "mask" cuts holes where alpha < alpha_cutoff
+  if (auto mode = reader.optional("alpha_mode"))
+    material.alpha_mode =
+        mode->as_enum({"opaque", "mask"}) == "mask" ? AlphaMode::mask : AlphaMode::opaque;
+  for (auto [key, field] : {std::pair{"alpha", &material.alpha},
+                            std::pair{"alpha_cutoff", &material.alpha_cutoff}})
     if (auto value = reader.optional(key)) {
       *field = value->as_float();
       if (!(*field >= 0 && *field <= 1)) value->fail("must be in [0, 1], got " + format_number(*field));

@@ -167,6 +167,9 @@ Json material_json(const Material& m, const std::string& name,
   if (m.bsdf != PathBsdf::automatic) j["bsdf"] = name_of(m.bsdf, path_bsdfs);
   j["metallic"] = number(m.metallic);
   j["sigma"] = number(m.sigma);
+  if (m.alpha_mode == AlphaMode::mask) j["alpha_mode"] = "mask";
+  j["alpha"] = number(m.alpha);
+  j["alpha_cutoff"] = number(m.alpha_cutoff);
   return j;
 }
 

@@ -21,7 +21,7 @@ namespace vkray {
 
 // The layouts are std430 in GLSL; these sizes are what the shaders see.
 static_assert(sizeof(CameraData) == 80 && alignof(CameraData) == 4);
-static_assert(sizeof(MaterialData) == 176);
+static_assert(sizeof(MaterialData) == 192);
 static_assert(sizeof(LightData) == 80);
 static_assert(sizeof(MotionData) == 160);
 static_assert(sizeof(ShapeData) == 64);
@@ -116,6 +116,7 @@ MaterialData compile_material(const Material& m) {
   d.textures = uvec4(texture_slot(m.diffuse_texture), texture_slot(m.specular_texture),
                      texture_slot(m.emission_texture), texture_slot(m.normal_texture));
   d.bump = uvec4(texture_slot(m.bump_texture), std::bit_cast<uint32_t>(m.bump_scale), 0, 0);
+  d.alpha = vec4(m.alpha_mode == AlphaMode::mask ? m.alpha_cutoff : 0.0f, m.alpha, 0, 0);
   return d;
 }
 
@@ -225,6 +226,12 @@ void check_focus_resolved(const SceneBuffers& scene) {
   if (lens.x > 0 && !(lens.y > 0))
     throw RuntimeError("the thin lens has no focus distance: autofocus it first "
                        "(cpu::resolve_autofocus, which app::make_renderer calls)");
+}
+
+bool uses_alpha_mask(const SceneBuffers& scene) {
+  for (const MaterialData& m : scene.materials)
+    if (m.alpha.x > 0) return true;
+  return false;
 }
 
 float pixel_filter_radius(const RenderSettings& settings) {

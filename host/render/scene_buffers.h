@@ -60,6 +60,10 @@ struct SceneBuffers {
 /// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it).
 void check_focus_resolved(const SceneBuffers& scene);
 
+/// Whether some material has an alpha mask (MaterialData.alpha.x > 0):
+/// SPEC_ALPHA_MASK.
+bool uses_alpha_mask(const SceneBuffers& scene);
+
 /// The reconstruction filter's radius in pixels: the settings' or the
 /// filter's default (box 0.5, tent 1, gaussian 1.5).
 float pixel_filter_radius(const RenderSettings& settings);

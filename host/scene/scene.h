@@ -59,6 +59,9 @@ struct NamedCamera {
 /// Blinn–Phong material (Whitted integrator).
 enum class MaterialType { phong, dielectric, conductor };
 enum class FresnelMode { exact, schlick };
+/// Coverage, as glTF 2.0's alphaMode (section 3.9.4): opaque ignores alpha;
+/// mask makes a surface where alpha >= alpha_cutoff and a hole elsewhere.
+enum class AlphaMode { opaque, mask };
 
 /// The path tracer's BSDF models (shaders/shared/bsdf_layout.h BSDF_*);
 /// automatic: Lambert for phong, the (rough) dielectric, the GGX conductor.
@@ -96,6 +99,10 @@ struct Material {
   int32_t normal_texture = invalid_id;   ///< tangent-space normal map
   int32_t bump_texture = invalid_id;     ///< height map (its red channel)
   float bump_scale = 1;                  ///< height of the bump map's 1
+  // coverage: alpha = `alpha` x the diffuse texture's alpha at the hit (triangle meshes)
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha = 1;           ///< coverage factor (glTF: baseColorFactor's alpha)
+  float alpha_cutoff = 0.5f; ///< mask: the least alpha that is surface (glTF's default 0.5)
   // path tracer
   PathBsdf bsdf = PathBsdf::automatic; ///< the BSDF model; automatic follows `type`
   float roughness = 0;                 ///< microfacet roughness r (GGX alpha = r^2)

@@ -68,9 +68,11 @@ bool intersect_quad(Ray ray, vec3 corner, vec3 edge_u, vec3 edge_v, float t_min,
 
 /// Triangle, Möller and Trumbore, "Fast, Minimum Storage Ray/Triangle
 /// Intersection", JGT 2(1), 1997. A hit at t <= t_min (behind) is no hit.
+/// `barycentrics` are the hit's (u, v): its weights of v1 and v2.
 bool intersect_triangle(Ray ray, vec3 v0, vec3 v1, vec3 v2, float t_min, float t_max,
-                        out float t) {
+                        out float t, out vec2 barycentrics) {
   t = 0.0;
+  barycentrics = vec2(0.0);
   vec3 e1 = v1 - v0;
   vec3 e2 = v2 - v0;
   vec3 p = cross(ray.direction, e2);
@@ -86,7 +88,14 @@ bool intersect_triangle(Ray ray, vec3 v0, vec3 v1, vec3 v2, float t_min, float t
   float t_hit = dot(e2, q) * inv_det;
   if (!(t_hit > t_min && t_hit < t_max)) return false;
   t = t_hit;
+  barycentrics = vec2(u, v);
   return true;
+}
+
+bool intersect_triangle(Ray ray, vec3 v0, vec3 v1, vec3 v2, float t_min, float t_max,
+                        out float t) {
+  vec2 barycentrics;
+  return intersect_triangle(ray, v0, v1, v2, t_min, t_max, t, barycentrics);
 }
 
 /// Outward normal of an axis-aligned box at a point on its surface: the axis

@@ -1,10 +1,12 @@
 // scene_intersect.glsl — nearest-hit and shadow queries over the scene's
 // two-level BVH: a TLAS over instances, a BLAS per mesh; rays are moved into
 // object space at each instance (a moving one at the ray's time). With SPEC_USE_BVH = 0 (--accel none) every
-// primitive is tested instead. C++ twin: host/cpu/scene_intersect.cpp.
+// primitive is tested instead. Triangles of alpha-masked materials are
+// skipped where their alpha is below the cutoff (lib/alpha_mask.glsl). C++ twin: host/cpu/scene_intersect.cpp.
 #ifndef VKRAY_LIB_SCENE_INTERSECT_GLSL
 #define VKRAY_LIB_SCENE_INTERSECT_GLSL
 
+#include "lib/alpha_mask.glsl"
 #include "lib/bvh.glsl"
 #include "lib/intersect.glsl"
 #include "lib/intersect_quadrics.glsl"
@@ -88,15 +90,20 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   return true;
 }
 
-/// Triangles [first, first + count) of a mesh instance, against its local ray.
+/// Triangles [first, first + count) of a mesh instance, against its local
+/// ray; where its material has an alpha mask, holes are no hit.
 bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
                          float t_min, bool any_hit, inout Hit hit) {
   bool found = false;
+  uint material = instances[instance].info.z;
+  float cutoff = material_alpha_cutoff(material);
   for (uint k = first; k < first + count; ++k) {
     TriangleData tri = load_triangle(k);
     float t;
+    vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
-                           hit_limit(instance, hit) * scale, t)) {
+                           hit_limit(instance, hit) * scale, t, b)) {
+      if (cutoff > 0.0 && alpha_masked(material, cutoff, k, b)) continue;
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

@@ -91,6 +91,10 @@ VKRAY_CONST uint SPEC_RR = 9u;  ///< 1: Russian roulette (--rr / --no-rr)
 /// 1: the integrators also write each sample's albedo, normal and depth
 /// (lib/aov.glsl) onto the AOV film (--aov); 0 compiles that code out.
 VKRAY_CONST uint SPEC_AOVS = 10u;
+/// 1 when some material has an alpha mask (MaterialData.alpha.x > 0): the
+/// traversal then tests each triangle hit's alpha (lib/alpha_mask.glsl);
+/// 0 compiles that out. Like SPEC_MOTION it changes no result.
+VKRAY_CONST uint SPEC_ALPHA_MASK = 11u;
 
 /// The AOV film (BINDING_AOV_FILM): AOV_FILM_STRIDE vec4 sums per pixel,
 /// row-major, over the same samples as the radiance film's (its alpha).
@@ -203,6 +207,8 @@ struct MaterialData {
   vec4 emission;     ///< rgb emitted radiance, w = glossy exponent of the reflection lobe (0: mirror)
   uvec4 textures;    ///< textures of diffuse, specular, emission, normal map (TEXTURE_NONE: none)
   uvec4 bump;        ///< x = bump map texture, y = floatBitsToUint(bump height scale)
+  vec4 alpha;        ///< x = alpha cutoff (0: opaque, nothing is cut), y = alpha factor
+                     ///< (times the diffuse texture's alpha; lib/alpha_mask.glsl)
 };
 
 /// A light of both integrators (the path tracer samples it as EMITTER_LIGHT).

@@ -111,7 +111,9 @@ TEST_F(GltfModel, Materials) {
   EXPECT_EQ(mr.filter, TextureFilter::bilinear);
   EXPECT_EQ(normal.wrap, TextureWrap::repeat) << "no sampler: repeat";
   EXPECT_TRUE(has_note(imported, "samplers[1]: wrapT differs from wrapS"));
-  EXPECT_TRUE(has_note(imported, "materials[0].alphaMode MASK is rendered as OPAQUE"));
+  EXPECT_EQ(lamp.alpha_mode, AlphaMode::mask) << "MASK, glTF's default alphaCutoff";
+  EXPECT_EQ(lamp.alpha_cutoff, 0.5f);
+  EXPECT_FALSE(has_note(imported, "alphaMode"));
 }
 
 TEST_F(GltfModel, VertexColoursAndInstancing) {

@@ -144,6 +144,9 @@ private:
     exact(p + ".roughness", a.roughness, b.roughness);
     exact(p + ".metallic", a.metallic, b.metallic);
     exact(p + ".sigma", a.sigma, b.sigma);
+    exact(p + ".alpha_mode", a.alpha_mode, b.alpha_mode);
+    exact(p + ".alpha", a.alpha, b.alpha);
+    exact(p + ".alpha_cutoff", a.alpha_cutoff, b.alpha_cutoff);
   }
 
   void light(const std::string& p, const Light& a, const Light& b) {
