@@ -7,6 +7,8 @@ namespace vkray::cpu {
 
 /// pi, as the float the GLSL constant PI rounds to.
 inline constexpr float pi = 3.14159265358979f;
+/// pi / 2: a quarter turn (GLSL HALF_PI).
+inline constexpr float half_pi = 1.57079632679490f;
 /// 2 pi: a full turn (GLSL TWO_PI).
 inline constexpr float two_pi = 6.28318530717959f;
 /// The largest finite float (GLSL FLOAT_MAX): "no value yet" in a running minimum.

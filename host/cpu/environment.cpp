@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cpu/constants.h"
+#include "cpu/fast_math.h"
 #include "cpu/sampling.h"
 
 namespace vkray::cpu {
@@ -13,47 +14,8 @@ float environment_cdf(std::span<const float> cdf, uint32_t i) {
   return i < cdf.size() ? cdf[i] : 0.0f;
 }
 
-float environment_atan(float x) {
-  float x2 = x * x;
-  float p = -0.0040540580f;
-  p = p * x2 + 0.0218612288f;
-  p = p * x2 - 0.0559098861f;
-  p = p * x2 + 0.0964200441f;
-  p = p * x2 - 0.1390853351f;
-  p = p * x2 + 0.1994653599f;
-  p = p * x2 - 0.3332985605f;
-  p = p * x2 + 0.9999993329f;
-  p = p * x;
-  return p;
-}
-
-float environment_atan2(float y, float x) {
-  float ax = std::abs(x);
-  float ay = std::abs(y);
-  float hi = std::max(ax, ay);
-  if (hi == 0) return 0;
-  float r = environment_atan(std::min(ax, ay) / hi);
-  if (ay > ax) r = environment_half_pi - r;
-  if (x < 0) r = pi - r;
-  return y < 0 ? -r : r;
-}
-
-float environment_asin(float x) {
-  float a = std::min(std::abs(x), 1.0f);
-  float p = -0.0012624911f;
-  p = p * a + 0.0066700901f;
-  p = p * a - 0.0170881256f;
-  p = p * a + 0.0308918810f;
-  p = p * a - 0.0501743046f;
-  p = p * a + 0.0889789874f;
-  p = p * a - 0.2145988016f;
-  p = p * a + 1.5707963050f;
-  float r = environment_half_pi - std::sqrt(1.0f - a) * p;
-  return x < 0 ? -r : r;
-}
-
 float environment_u(glm::vec3 d) {
-  float u = 0.5f + environment_atan2(d.x, -d.z) / two_pi;
+  float u = 0.5f + fast_atan2(d.x, -d.z) / two_pi;
   return std::clamp(u, 0.0f, 1.0f);
 }
 
@@ -103,7 +65,7 @@ EnvironmentSample sample_environment(const EnvironmentData& env, std::span<const
   float z = z0 + fy * (z1 - z0);
   z = std::clamp(z, z0, z1);
   float uu = (float(i) + fx) / float(w);
-  float v = 0.5f + environment_asin(z) / pi;
+  float v = 0.5f + fast_asin(z) / pi;
   EnvironmentSample es;
   es.direction = environment_direction(uu, z);
   es.pdf = environment_cdf(cdf, env.offsets.w + j * w + i);

@@ -6,7 +6,8 @@
 // conventions are documented in the GLSL file and in
 // shaders/shared/environment_layout.h; in short: directions follow
 // BACKGROUND_LATLONG (u = 0.5 + atan(d.x, -d.z) / 2 pi, v = 0.5 + asin(d.y) /
-// pi), a cell is a texel read NEAREST, pdfs are per steradian.
+// pi, by the polynomials of fast_math.h), a cell is a texel read NEAREST,
+// pdfs are per steradian.
 //
 // Where GLSL reads the header `environment` and the array env_cdf[] of the
 // distribution buffer, these functions take the EnvironmentData and the float
@@ -21,9 +22,6 @@
 #include "shared/environment_layout.h"
 
 namespace vkray::cpu {
-
-/// pi / 2, as the float the GLSL constant ENVIRONMENT_HALF_PI rounds to.
-inline constexpr float environment_half_pi = 1.57079632679490f;
 
 /// A direction drawn from the environment's distribution.
 struct EnvironmentSample {
@@ -40,13 +38,8 @@ float environment_cdf(std::span<const float> cdf, uint32_t i);
 
 // ---- Angles --------------------------------------------------------------------
 
-/// atan(x) for x in [0, 1] (Abramowitz and Stegun 4.4.49, |error| <= 2e-8).
-float environment_atan(float x);
-/// atan(y, x) in [-pi, pi] from environment_atan; 0 for (0, 0).
-float environment_atan2(float y, float x);
-/// asin(x) for x in [-1, 1] (Abramowitz and Stegun 4.4.46, |error| <= 2e-8).
-float environment_asin(float x);
-/// The lat-long u of unit direction d, in [0, 1]; 0.5 straight up and down.
+/// The lat-long u of unit direction d, in [0, 1]; 0.5 straight up and down
+/// (by fast_atan2, host/cpu/fast_math.h).
 float environment_u(glm::vec3 d);
 /// The unit direction at lat-long u and height z = d.y: (r sin phi, z, -r cos phi),
 /// phi = 2 pi (u - 0.5), r = sqrt((1 - z)(1 + z)).

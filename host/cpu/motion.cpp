@@ -4,28 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
-namespace vkray::cpu {
+#include "cpu/fast_math.h"
 
-float motion_atan(float x) {
-  bool inverted = x > 1.0f;
-  float y = inverted ? 1.0f / x : x;
-  float y2 = y * y;
-  float p = -0.0040540580f;
-  p = p * y2 + 0.0218612288f;
-  p = p * y2 - 0.0559098861f;
-  p = p * y2 + 0.0964200441f;
-  p = p * y2 - 0.1390853351f;
-  p = p * y2 + 0.1994653599f;
-  p = p * y2 - 0.3332985605f;
-  p = p * y2 + 0.9999993329f;
-  p = p * y;
-  return inverted ? 1.5707963267948966f - p : p;
-}
+namespace vkray::cpu {
 
 glm::vec4 motion_slerp(glm::vec4 q0, glm::vec4 q1, float t) {
   float cos_theta = glm::dot(q0, q1);
   if (cos_theta > motion_nlerp_cos) return glm::normalize((1.0f - t) * q0 + t * q1);
-  float theta = 2.0f * motion_atan(glm::length(q1 - q0) / glm::length(q1 + q0));
+  float theta = 2.0f * fast_atan(glm::length(q1 - q0) / glm::length(q1 + q0));
   float theta_t = theta * t;
   glm::vec4 q_perp = glm::normalize(q1 - q0 * cos_theta);
   return q0 * std::cos(theta_t) + q_perp * std::sin(theta_t);

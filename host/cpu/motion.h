@@ -15,12 +15,10 @@ namespace vkray::cpu {
 /// normalised lerp.
 inline constexpr float motion_nlerp_cos = 0.9995f;
 
-/// atan(x) for x >= 0 by the polynomial of Abramowitz and Stegun 4.4.49
-/// (|error| <= 2e-8 on [0, 1]); lavapipe's own is good to about 1e-4.
-float motion_atan(float x);
 /// Spherical linear interpolation of unit quaternions (x, y, z, w)
 /// (Shoemake, "Animating Rotation with Quaternion Curves", SIGGRAPH 1985;
-/// pbrt-v3's Slerp): q0 turned towards q1 by t of the angle between them.
+/// pbrt-v3's Slerp): q0 turned towards q1 by t of the angle between them,
+/// 2 fast_atan(|q1 - q0| / |q1 + q0|) (host/cpu/fast_math.h).
 glm::vec4 motion_slerp(glm::vec4 q0, glm::vec4 q1, float t);
 /// The rotation matrix of unit quaternion q = (x, y, z, w).
 glm::mat3 motion_rotation_matrix(glm::vec4 q);

@@ -5,6 +5,8 @@
 
 /// pi, rounded to float on use.
 const float PI = 3.14159265358979;
+/// pi / 2: a quarter turn.
+const float HALF_PI = 1.57079632679490;
 /// 2 pi: a full turn.
 const float TWO_PI = 6.28318530717959;
 /// The largest finite float (FLT_MAX): "no value yet" in a running minimum.

@@ -21,18 +21,16 @@
 // NEAREST filtering: the radiance of a sample is texel_fetch(texture, cell),
 // which is sample_image(texture, uv) with FILTER_NEAREST (uv lies in the cell
 // up to rounding at its edges; the cell is authoritative). atan and asin are
-// polynomials here (lavapipe's are good to about 1e-4), written identically
-// in the C++ twin.
+// the polynomials of lib/fast_math.glsl (lavapipe's are good to about 1e-4),
+// which the C++ twin shares (host/cpu/fast_math.h).
 #ifndef VKRAY_LIB_ENVIRONMENT_GLSL
 #define VKRAY_LIB_ENVIRONMENT_GLSL
 
 #include "lib/constants.glsl"
 #include "lib/environment_bindings.glsl"
+#include "lib/fast_math.glsl"
 #include "lib/sampling.glsl"
 #include "shared/environment_layout.h"
-
-/// pi / 2.
-const float ENVIRONMENT_HALF_PI = 1.57079632679490;
 
 /// A direction drawn from the environment's distribution.
 struct EnvironmentSample {
@@ -49,54 +47,9 @@ float environment_cdf(uint i) { return env_cdf[i]; }
 
 // ---- Angles --------------------------------------------------------------------
 
-/// atan(x) for x in [0, 1]: the odd polynomial of Abramowitz and Stegun,
-/// "Handbook of Mathematical Functions" (1964), 4.4.49, |error| <= 2e-8.
-float environment_atan(float x) {
-  precise float x2 = x * x;
-  precise float p = -0.0040540580;
-  p = p * x2 + 0.0218612288;
-  p = p * x2 - 0.0559098861;
-  p = p * x2 + 0.0964200441;
-  p = p * x2 - 0.1390853351;
-  p = p * x2 + 0.1994653599;
-  p = p * x2 - 0.3332985605;
-  p = p * x2 + 0.9999993329;
-  p = p * x;
-  return p;
-}
-
-/// atan(y, x) in [-pi, pi] from environment_atan of the smaller over the
-/// larger magnitude; 0 for (0, 0).
-float environment_atan2(float y, float x) {
-  float ax = abs(x);
-  float ay = abs(y);
-  float hi = max(ax, ay);
-  if (hi == 0.0) return 0.0;
-  float r = environment_atan(min(ax, ay) / hi);
-  if (ay > ax) r = ENVIRONMENT_HALF_PI - r;
-  if (x < 0.0) r = PI - r;
-  return y < 0.0 ? -r : r;
-}
-
-/// asin(x) for x in [-1, 1]: pi / 2 - sqrt(1 - |x|) (a0 + a1 |x| + ... +
-/// a7 |x|^7), Abramowitz and Stegun 4.4.46, |error| <= 2e-8, odd in x.
-float environment_asin(float x) {
-  float a = min(abs(x), 1.0);
-  precise float p = -0.0012624911;
-  p = p * a + 0.0066700901;
-  p = p * a - 0.0170881256;
-  p = p * a + 0.0308918810;
-  p = p * a - 0.0501743046;
-  p = p * a + 0.0889789874;
-  p = p * a - 0.2145988016;
-  p = p * a + 1.5707963050;
-  precise float r = ENVIRONMENT_HALF_PI - sqrt(1.0 - a) * p;
-  return x < 0.0 ? -r : r;
-}
-
 /// The lat-long u of unit direction d, in [0, 1]; 0.5 straight up and down.
 float environment_u(vec3 d) {
-  precise float u = 0.5 + environment_atan2(d.x, -d.z) / TWO_PI;
+  precise float u = 0.5 + fast_atan2(d.x, -d.z) / TWO_PI;
   return clamp(u, 0.0, 1.0);
 }
 
@@ -158,7 +111,7 @@ EnvironmentSample sample_environment(vec2 u) {
   precise float z = z0 + fy * (z1 - z0);
   z = clamp(z, z0, z1);
   precise float uu = (float(i) + fx) / float(w);
-  precise float v = 0.5 + environment_asin(z) / PI;
+  precise float v = 0.5 + fast_asin(z) / PI;
   EnvironmentSample es;
   es.direction = environment_direction(uu, z);
   es.pdf = environment_cdf(environment.offsets.w + j * w + i);

@@ -5,40 +5,23 @@
 #ifndef VKRAY_LIB_MOTION_GLSL
 #define VKRAY_LIB_MOTION_GLSL
 
+#include "lib/fast_math.glsl"
 #include "shared/scene_layout.h"
 
 /// Above this cosine between the two quaternions slerp divides by almost
 /// zero; the normalised lerp is as exact there.
 const float MOTION_NLERP_COS = 0.9995;
 
-/// atan(x) for x >= 0: the odd polynomial of Abramowitz and Stegun 4.4.49
-/// (|error| <= 2e-8 on [0, 1]), and pi / 2 - atan(1 / x) above 1. Written
-/// out because lavapipe's acos and atan are good to only about 1e-4.
-float motion_atan(float x) {
-  bool inverted = x > 1.0;
-  float y = inverted ? 1.0 / x : x;
-  float y2 = y * y;
-  float p = -0.0040540580;
-  p = p * y2 + 0.0218612288;
-  p = p * y2 - 0.0559098861;
-  p = p * y2 + 0.0964200441;
-  p = p * y2 - 0.1390853351;
-  p = p * y2 + 0.1994653599;
-  p = p * y2 - 0.3332985605;
-  p = p * y2 + 0.9999993329;
-  p = p * y;
-  return inverted ? 1.5707963267948966 - p : p;
-}
-
 /// Spherical linear interpolation of unit quaternions (Shoemake, "Animating
 /// Rotation with Quaternion Curves", SIGGRAPH 1985; in the form of pbrt-v3's
 /// Slerp): q0 turned towards q1 by t of the angle between them. The host
 /// makes dot(q0, q1) >= 0, so this is the shorter arc. The angle is
-/// 2 atan(|q1 - q0| / |q1 + q0|), exact where acos(dot) loses digits.
+/// 2 atan(|q1 - q0| / |q1 + q0|), exact where acos(dot) loses digits, by the
+/// polynomial fast_atan (lavapipe's atan is good to only about 1e-4).
 vec4 motion_slerp(vec4 q0, vec4 q1, float t) {
   float cos_theta = dot(q0, q1);
   if (cos_theta > MOTION_NLERP_COS) return normalize((1.0 - t) * q0 + t * q1);
-  float theta = 2.0 * motion_atan(length(q1 - q0) / length(q1 + q0));
+  float theta = 2.0 * fast_atan(length(q1 - q0) / length(q1 + q0));
   float theta_t = theta * t;
   vec4 q_perp = normalize(q1 - q0 * cos_theta);
   return q0 * cos(theta_t) + q_perp * sin(theta_t);

@@ -19,6 +19,7 @@
 #include "gpu/query_kernel.h"
 
 #include "cpu/environment.h"
+#include "cpu/fast_math.h"
 #include "cpu/sampling.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
@@ -38,7 +39,7 @@ struct Query {
 };
 struct Answer {
   vec4 sample_direction; // xyz = direction, w = pdf
-  vec4 sample_uv;        // xy = uv, zw = environment_u and environment_asin of the direction
+  vec4 sample_uv;        // xy = uv, zw = environment_u and fast_asin of the direction
   uvec4 cells;           // xy = the sample's cell, zw = environment_cell of the query direction
   vec4 pdf;              // x = environment_pdf of the query direction
 };
@@ -50,7 +51,7 @@ Answer cpu_answer(const EnvironmentDistribution& env, const Query& q) {
   vec3 d(q.direction);
   glm::uvec2 c = cpu::environment_cell(env.data, env.cdf, d);
   return {vec4(s.direction, s.pdf),
-          vec4(s.uv, cpu::environment_u(d), cpu::environment_asin(d.y)),
+          vec4(s.uv, cpu::environment_u(d), cpu::fast_asin(d.y)),
           uvec4(s.cell, c), vec4(cpu::environment_pdf(env.data, env.cdf, d), 0, 0, 0)};
 }
 

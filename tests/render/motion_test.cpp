@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cpu/cpu_renderer.h"
+#include "cpu/fast_math.h"
 #include "cpu/motion.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/surface.h"
@@ -116,7 +117,7 @@ TEST(MotionSlerp, EndpointsAndMidpointOfAQuarterTurn) {
   // the polynomial arctangent the angle is taken from
   for (int i = 0; i <= 1000; ++i) {
     float x = 0.01f * float(i);
-    EXPECT_NEAR(cpu::motion_atan(x), std::atan(x), 2e-7f) << x;
+    EXPECT_NEAR(cpu::fast_atan(x), std::atan(x), 2e-7f) << x;
   }
   // nearly parallel quaternions take the nlerp branch and stay unit
   glm::vec4 near = glm::normalize(glm::vec4(0, 1e-3f, 0, 1));

@@ -17,7 +17,7 @@ struct Query {
 };
 struct Answer {
   vec4 sample_direction; // xyz = direction, w = pdf
-  vec4 sample_uv;        // xy = uv, zw = environment_u and environment_asin of the direction
+  vec4 sample_uv;        // xy = uv, zw = environment_u and fast_asin of the direction
   uvec4 cells;           // xy = the sample's cell, zw = environment_cell of the query direction
   vec4 pdf;              // x = environment_pdf of the query direction
 };
@@ -34,7 +34,7 @@ void main() {
   vec3 d = q.direction.xyz;
   Answer a;
   a.sample_direction = vec4(s.direction, s.pdf);
-  a.sample_uv = vec4(s.uv, environment_u(d), environment_asin(d.y));
+  a.sample_uv = vec4(s.uv, environment_u(d), fast_asin(d.y));
   a.cells = uvec4(s.cell, environment_cell(d));
   a.pdf = vec4(environment_pdf(d), 0.0, 0.0, 0.0);
   answers[i] = a;
