@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/lua_args.h"
+#include "io/lua_modules.h"
 #include "io/mesh_file.h"
 
 namespace vkray {
@@ -61,7 +62,8 @@ int gr_material(LuaSceneBuilder& b, lua_State* L) {
   double shininess = args.number(3, "shininess");
   if (shininess < 0) args.fail(3, "shininess", "must be >= 0, got " + format_lua_number(shininess));
   m.shininess = float(shininess);
-  m.name = b.filename + ":" + std::to_string(lua_current_line(L)) + " gr.material";
+  LuaLocation at = lua_location(L, b);
+  m.name = at.file + ":" + std::to_string(at.line) + " gr.material";
   b.scene.materials.push_back(m);
   return push_handle(L, int32_t(b.scene.materials.size() - 1), lua_material_type);
 }
@@ -268,9 +270,9 @@ int gr_render(LuaSceneBuilder& b, lua_State* L) {
     lights.push_back(b.lights[size_t(h->index)]);
   }
 
-  int line = lua_current_line(L);
-  if (b.render_line) { // checked like the first, rendered by nobody (docs/cs488-lua.md)
-    b.ignored_render_lines.push_back(line);
+  LuaLocation at = lua_location(L, b);
+  if (b.render_at.line) { // checked like the first, rendered by nobody (docs/cs488-lua.md)
+    b.ignored_renders.push_back(at);
     return 0;
   }
   Scene& scene = b.scene;
@@ -300,7 +302,7 @@ int gr_render(LuaSceneBuilder& b, lua_State* L) {
     m.specular = glm::vec3(0);
     scene.materials.push_back(m);
   }
-  b.render_line = line;
+  b.render_at = at;
   return 0;
 }
 

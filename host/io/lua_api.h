@@ -20,6 +20,12 @@
 
 namespace vkray {
 
+/// A line of the script or of a module it requires (io/lua_modules.h).
+struct LuaLocation {
+  std::string file; ///< as the user spelled it
+  int line = 0;     ///< 0: none
+};
+
 struct LuaSceneBuilder {
   std::string filename;          ///< the script, as the user spelled it
   std::filesystem::path base_dir; ///< mesh paths are relative to it
@@ -28,8 +34,11 @@ struct LuaSceneBuilder {
   std::vector<Light> lights;     ///< every gr.light, by handle index
   /// gr.mesh files by canonical path: their meshes in scene.meshes
   std::unordered_map<std::string, std::vector<int32_t>> mesh_files;
-  int render_line = 0;           ///< the line of the gr.render call rendered; 0: none yet
-  std::vector<int> ignored_render_lines; ///< later gr.render calls
+  LuaLocation render_at;         ///< the gr.render call rendered; line 0: none yet
+  std::vector<LuaLocation> ignored_renders; ///< later gr.render calls
+  /// the names of the modules require has loaded (or tried to), by chunk
+  /// number K of "=vkray-cs488-module-K" (io/lua_modules.h)
+  std::vector<std::string> modules;
 };
 
 /// Registers the global `gr` and the metatables of nodes, materials and

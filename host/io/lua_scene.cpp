@@ -1,5 +1,6 @@
 // lua_scene.cpp — see lua_scene.h: runs a CS488 script in a sandboxed Lua
-// 5.4 state and reports its errors at the script's lines.
+// 5.4 state and reports its errors at the lines of the script and of the
+// modules it requires (io/lua_modules.h).
 #include "io/lua_scene.h"
 
 #include <cstdio>
@@ -12,16 +13,11 @@
 #include "core/error.h"
 #include "core/file.h"
 #include "io/lua_api.h"
+#include "io/lua_modules.h"
 
 namespace vkray {
 
 namespace {
-
-/// The chunk name the script runs under. Lua prefixes its messages with
-/// "NAME:LINE:", and shortens long names; a fixed short one is recognised
-/// and replaced by the file name as the user spelled it, however long.
-constexpr const char* chunk_name = "=vkray-cs488-script";
-constexpr const char* chunk_prefix = "vkray-cs488-script:";
 
 struct StateCloser {
   void operator()(lua_State* L) const { lua_close(L); }
@@ -42,7 +38,8 @@ int print_to_stderr(lua_State* L) {
 }
 
 /// The safe standard libraries: no io, os, package or debug, and no way to
-/// read files or load bytecode from the base library.
+/// read files or load bytecode from the base library (require, which reads
+/// only NAME.lua beside the script, is io/lua_modules.h's).
 void open_safe_libraries(lua_State* L) {
   const luaL_Reg libraries[] = {{LUA_GNAME, luaopen_base},        {LUA_TABLIBNAME, luaopen_table},
                                 {LUA_STRLIBNAME, luaopen_string}, {LUA_MATHLIBNAME, luaopen_math},
@@ -59,10 +56,10 @@ void open_safe_libraries(lua_State* L) {
   lua_setglobal(L, "print");
 }
 
-/// The message handler of lua_pcall: prepends "LINE\n" to the message,
-/// LINE being the innermost script line on the stack (0 if none), for
-/// errors whose message carries no position (error(x, 0), error objects).
-/// Uses no C++ objects: anything here may raise a Lua error.
+/// The message handler of lua_pcall: prepends "CHUNK:LINE\n" to the
+/// message, for the innermost line of the script or of a module on the stack
+/// ("\n" if none), for errors whose message carries no position (error(x, 0),
+/// error objects). Uses no C++ objects: anything here may raise a Lua error.
 int message_handler(lua_State* L) {
   const char* message = nullptr;
   if (lua_type(L, 1) == LUA_TSTRING) {
@@ -72,32 +69,16 @@ int message_handler(lua_State* L) {
   } else {
     message = lua_pushfstring(L, "error object is a %s value", luaL_typename(L, 1));
   }
-  int line = 0;
   lua_Debug ar;
   for (int level = 1; lua_getstack(L, level, &ar); ++level) {
-    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0 && std::strcmp(ar.source, chunk_name) == 0) {
-      line = ar.currentline;
-      break;
+    if (lua_getinfo(L, "Sl", &ar) && ar.currentline > 0 &&
+        std::strncmp(ar.source, lua_chunk_prefix, std::strlen(lua_chunk_prefix)) == 0) {
+      lua_pushfstring(L, "%s:%d\n%s", ar.source + 1, ar.currentline, message);
+      return 1;
     }
   }
-  lua_pushfstring(L, "%d\n%s", line, message);
+  lua_pushfstring(L, "\n%s", message);
   return 1;
-}
-
-/// "FILE:LINE: problem" from a Lua message that starts "chunk:LINE: "
-/// (or, without that, at `fallback_line`).
-std::string located(std::string message, const std::string& filename, int fallback_line) {
-  const size_t prefix = std::strlen(chunk_prefix);
-  if (message.compare(0, prefix, chunk_prefix) == 0) {
-    size_t colon = message.find(':', prefix);
-    if (colon != std::string::npos && colon > prefix) {
-      std::string rest = message.substr(colon + 1);
-      if (rest.compare(0, 1, " ") == 0) rest.erase(0, 1);
-      return filename + ":" + message.substr(prefix, colon - prefix) + ": " + rest;
-    }
-  }
-  if (fallback_line > 0) return filename + ":" + std::to_string(fallback_line) + ": " + message;
-  return filename + ": " + message;
 }
 
 /// The count hook of a step budget: a Lua error, located at the line the
@@ -128,27 +109,31 @@ Scene parse_lua_scene(std::string_view text, const std::string& filename, int ma
   lua_State* L = state.get();
   open_safe_libraries(L);
   open_gr(L, builder);
+  open_require(L, builder);
   if (max_steps > 0) lua_sethook(L, budget_hook, LUA_MASKCOUNT, max_steps);
 
   // the script, as text only (binary chunks are refused)
-  if (luaL_loadbufferx(L, text.data(), text.size(), chunk_name, "t") != LUA_OK)
-    throw InputError(located(lua_tostring(L, -1), filename, 0));
+  if (luaL_loadbufferx(L, text.data(), text.size(), lua_script_chunk, "t") != LUA_OK)
+    throw InputError(lua_located(builder, lua_tostring(L, -1), ""));
   lua_pushcfunction(L, message_handler);
   lua_insert(L, -2);
   if (lua_pcall(L, 0, 0, -2) != LUA_OK) {
     std::string raw = lua_tostring(L, -1);
     size_t newline = raw.find('\n');
-    int line = std::atoi(raw.substr(0, newline).c_str());
-    throw InputError(located(raw.substr(newline + 1), filename, line));
+    throw InputError(lua_located(builder, raw.substr(newline + 1), raw.substr(0, newline)));
   }
 
-  if (builder.render_line == 0)
+  if (builder.render_at.line == 0)
     throw InputError(filename +
                      ": the script never calls gr.render (it hands over the root node, the "
                      "camera, the ambient light and the lights)");
-  for (int line : builder.ignored_render_lines)
-    std::fprintf(stderr, "vkray: %s:%d: note: another gr.render call; vkray renders the first (line %d)\n",
-                 filename.c_str(), line, builder.render_line);
+  const LuaLocation& first = builder.render_at;
+  for (const LuaLocation& at : builder.ignored_renders) {
+    std::string rendered = at.file == first.file ? "line " + std::to_string(first.line)
+                                                 : first.file + ":" + std::to_string(first.line);
+    std::fprintf(stderr, "vkray: %s:%d: note: another gr.render call; vkray renders the first (%s)\n",
+                 at.file.c_str(), at.line, rendered.c_str());
+  }
   return std::move(builder.scene);
 }
 

@@ -2,15 +2,17 @@
 //
 // The script runs in an embedded Lua 5.4 with only the safe standard
 // libraries (base without dofile, loadfile and load; string, table, math,
-// utf8, coroutine; print writes to stderr) and the `gr` table of
-// io/lua_api.h. What the first gr.render call hands over becomes the Scene:
+// utf8, coroutine; print writes to stderr), a sandboxed require that loads
+// NAME.lua from the script's folder only (io/lua_modules.h), and the `gr`
+// table of io/lua_api.h. What the first gr.render call hands over becomes the Scene:
 // camera, image size, output name (Scene::output), ambient light, point
 // lights and the node tree flattened into shapes. Misses see a vertical
 // gradient background; the integrator is Whitted.
 //
 // Every error throws InputError "FILE:LINE: problem", LINE being the
 // script's line (of the call that failed, of a Lua runtime error, or where a
-// syntax error was found), or "FILE: problem" where no line applies.
+// syntax error was found), or "FILE: problem" where no line applies; FILE is
+// the module's file (DIR/NAME.lua) for an error inside a required module.
 #pragma once
 
 #include <filesystem>
@@ -32,7 +34,8 @@ Scene load_lua_scene(const std::filesystem::path& path);
 /// Runs the script `text`; `filename` names it in messages and its folder
 /// is where mesh paths start. With `max_steps` > 0 a script that runs more
 /// than that many Lua VM instructions stops with an InputError at its line
-/// (the fuzzer's bound on endless loops); 0: no limit.
+/// (the fuzzer's bound on endless loops), the modules it requires counted
+/// in; 0: no limit.
 Scene parse_lua_scene(std::string_view text, const std::string& filename, int max_steps = 0);
 
 } // namespace vkray

@@ -129,3 +129,13 @@ TEST_F(CliLua, BadScriptsExitTwoWithTheLine) {
     EXPECT_EQ(files(), 0u) << file << ": nothing written";
   }
 }
+
+TEST_F(CliLua, ModuleErrorExitsTwoAtTheModulesLine) {
+  // require_error.lua requires error_module.lua, which fails at its line 4
+  const std::string bad = lua_dir + "bad/";
+  LuaRun run = run_vkray(dir_, bad + "require_error.lua --device cpu");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "vkray: error: " + bad +
+                         "error_module.lua:4: attempt to index a nil value (global 'undefined_table')\n");
+  EXPECT_EQ(files(), 0u) << "nothing written";
+}

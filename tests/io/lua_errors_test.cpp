@@ -2,35 +2,17 @@
 // exact message it gets: the script, the line, the call and the argument.
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "core/error.h"
-#include "io/load_scene.h"
-#include "io/lua_scene.h"
-
-#ifndef VKRAY_SOURCE_DIR
-#error "VKRAY_SOURCE_DIR must name the source tree"
-#endif
+#include "io/lua_test_util.h"
 
 using namespace vkray;
+using namespace vkray::test_lua;
 
 namespace {
-
-const std::string bad_dir = VKRAY_SOURCE_DIR "/tests/io/lua/bad/";
 
 struct BadScript {
   const char* file;
   const char* message; ///< after "DIR/FILE"; "{DIR}" stands for the folder
 };
-
-std::string load_error(const std::string& path) {
-  try {
-    load_scene(path);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
 
 std::string expand(std::string text) {
   for (size_t at; (at = text.find("{DIR}")) != std::string::npos;) text.replace(at, 5, bad_dir);

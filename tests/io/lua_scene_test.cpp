@@ -171,7 +171,8 @@ TEST(LuaScene, FirstRenderCallIsTheScene) {
 TEST(LuaScene, SandboxAndPrint) {
   // the safe libraries are there, the unsafe ones are not
   Scene s = run("assert(math.sqrt(4) == 2 and string.format('%d', 3) == '3' and table.concat({1, 2}) == '12')\n"
-                "assert(io == nil and os == nil and package == nil and debug == nil and require == nil)\n"
+                "assert(io == nil and os == nil and package == nil and debug == nil)\n"
+                "assert(type(require) == 'function') -- the sandboxed one (io/lua_modules.h)\n"
                 "assert(dofile == nil and loadfile == nil and load == nil)\n"
                 "print('printed to stderr')\n"
                 "root = gr.node('root')\n" +

@@ -1,0 +1,2 @@
+-- require_forbidden.lua: a module name that is a path out of the folder
+local m = require('../every_call')

@@ -1,0 +1,3 @@
+-- syntax_module.lua: a module that does not parse
+local M = {
+return M
