@@ -78,7 +78,7 @@ const std::map<std::string, std::string> bad_scenes = {
      ": materials.red.kd: unknown key (expected one of: type, ambient, diffuse, specular, shininess, "
      "reflectivity, transparency, ior, absorption, fresnel, eta, k, glossiness, roughness, "
      "diffuse_texture, specular_texture, emission_texture, normal_map, bump_map, bump_scale, "
-     "emission, bsdf, metallic, sigma)"},
+     "emission, bsdf, metallic, sigma, alpha_mode, alpha, alpha_cutoff)"},
     {"unknown-material.json",
      R"(: shapes[1].material: unknown material "bleu" (defined: red, blue))"},
     {"unknown-named-mesh.json",
