@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "cpu/alpha_mask.h"
 #include "cpu/constants.h"
 #include "cpu/lights.h"
 #include "cpu/sampling.h"
@@ -59,6 +60,9 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   if (e.info.x == EMITTER_TRIANGLE) {
     const TriangleData& tri = scene.triangles[e.info.z];
     glm::vec2 b = sample_uniform_triangle(u);
+    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
+    float cutoff = material_alpha_cutoff(scene, inst.info.z);
+    if (cutoff > 0 && alpha_masked(scene, inst.info.z, cutoff, e.info.z, b)) return s;
     glm::vec3 v0 = tri.v0, v1 = tri.v1, v2 = tri.v2;
     local_p = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
     local_n = glm::cross(v1 - v0, v2 - v0);

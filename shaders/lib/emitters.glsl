@@ -11,6 +11,7 @@
 #ifndef VKRAY_LIB_EMITTERS_GLSL
 #define VKRAY_LIB_EMITTERS_GLSL
 
+#include "lib/alpha_mask.glsl"
 #include "lib/lights.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
@@ -89,6 +90,9 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   if (e.info.x == EMITTER_TRIANGLE) {
     TriangleData tri = load_triangle(e.info.z);
     vec2 b = sample_uniform_triangle(u);
+    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
+    float cutoff = material_alpha_cutoff(inst.info.z);
+    if (cutoff > 0.0 && alpha_masked(inst.info.z, cutoff, e.info.z, b)) return s;
     local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {

@@ -16,7 +16,8 @@
 // Pixels whose point falls within 1e-3 texel of a texel edge are left out
 // (float rounding may put them either side). The factor alone (alpha 0.4
 // without a texture) cuts the whole quad; opaque ignores the texture; so
-// does a render without textures.
+// does a render without textures. And next-event estimation finds no light
+// in the holes of an emissive masked mesh.
 #include <cmath>
 #include <optional>
 #include <string>
@@ -284,6 +285,44 @@ TEST_P(AlphaMask, FactorOpaqueAndNoTextures) {
   EXPECT_EQ(centre(untextured), wall) << "factor 0.4 < cutoff 0.5";
   untextured.materials[0].alpha_cutoff = 0.4f;
   EXPECT_EQ(centre(untextured), quad) << "alpha == cutoff is surface";
+}
+
+/// The path tracer's next-event estimation samples an emissive masked
+/// triangle's holes as emitting nothing: a floor under an emissive quad mesh
+/// whose alpha (the factor 0.25) is below the cutoff receives no light at all,
+/// with or without MIS; at alpha 1 it is lit.
+TEST(AlphaMaskEmitter, HolesEmitNothing) {
+  for (const char* device : {"cpu", "lavapipe"}) {
+    for (bool mis : {true, false}) {
+      Scene s = shadow_scene(Integrator::path);
+      s.lights.clear();
+      s.textures.clear();
+      s.materials[0].diffuse_texture = invalid_id;
+      s.materials[0].emission = glm::vec3(3);
+      s.materials[0].alpha = 0.25f;
+      s.settings.width = s.settings.height = 8;
+      s.settings.spp = 4;
+      s.settings.aa = AaMode::jitter;
+      s.settings.mis = mis;
+      SceneBuffers b = compile_scene(s, s.settings);
+      ASSERT_EQ(b.emitters.size(), 2u) << "the quad mesh's two triangles";
+      KernelOptions options;
+      options.mis = mis;
+      for (float alpha : {0.25f, 1.0f}) {
+        b.materials[0].alpha.y = alpha;
+        auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
+        renderer->render_samples(4);
+        EXPECT_EQ(renderer->stats().validation_messages, 0u);
+        Image image = renderer->film().resolve();
+        double sum = 0;
+        for (const glm::vec4& p : image.pixels) sum += double(p.x + p.y + p.z);
+        if (alpha < 0.5f)
+          EXPECT_EQ(sum, 0.0) << device << (mis ? " MIS" : " no MIS") << ": light from holes";
+        else
+          EXPECT_GT(sum / double(image.pixels.size()), 0.1) << device << ": the solid quad lights the floor";
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Devices, AlphaMask,
