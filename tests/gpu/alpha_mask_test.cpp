@@ -300,6 +300,9 @@ TEST(AlphaMaskEmitter, HolesEmitNothing) {
       s.materials[0].diffuse_texture = invalid_id;
       s.materials[0].emission = glm::vec3(3);
       s.materials[0].alpha = 0.25f;
+      // emission is one-sided: turn the quad's front (+z) down to the floor
+      s.shapes[0].transform = glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, 1, 0),
+                                        glm::vec4(0, -1, 0, 0), glm::vec4(0, 1, 0, 1));
       s.settings.width = s.settings.height = 8;
       s.settings.spp = 4;
       s.settings.aa = AaMode::jitter;
