@@ -103,7 +103,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
       beta *= exp(-m.absorption.rgb * distance(s.position, previous_point));
 
     // emission reached by this ray, weighted against having sampled it by NEE
-    vec3 le = emitted(m.emission.rgb, s.normal, -ray.direction);
+    vec3 le = emitted(m.emission.rgb * surface_emission_texture(m, s), s.normal, -ray.direction);
     if (positive(le)) {
       float w = 1.0;
       uint e = hit_emitter(hit);

@@ -7,6 +7,8 @@
 #include "cpu/constants.h"
 #include "cpu/lights.h"
 #include "cpu/sampling.h"
+#include "cpu/shape_surface.h"
+#include "cpu/textures.h"
 #include "cpu/transform.h"
 
 namespace vkray::cpu {
@@ -43,6 +45,20 @@ float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq
   return cos_q > 0 ? pdf_area * d2 / cos_q : 0.0f;
 }
 
+glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
+                          const MaterialData& m, glm::vec3 q, glm::vec2 b) {
+  if (scene.globals.sampling.z == 0 || m.textures.z == TEXTURE_NONE) return glm::vec3(1);
+  glm::vec2 uv;
+  if (e.info.x == EMITTER_TRIANGLE) {
+    uv = triangle_uv(scene.attributes[e.info.z], b);
+  } else {
+    const ShapeData& shape = scene.shapes[inst.info.y];
+    glm::vec3 n;
+    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, q, n, uv);
+  }
+  return glm::vec3(evaluate_texture(m.textures.z, uv, q, scene.textures, scene.texels));
+}
+
 EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
   const EmitterData& e = scene.emitters[index];
   EmitterSample s;
@@ -57,9 +73,10 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   const InstanceData& inst = scene.instances[e.info.y];
   const MaterialData& m = scene.materials[inst.info.z];
   glm::vec3 local_p, local_n;
+  glm::vec2 b(0);
   if (e.info.x == EMITTER_TRIANGLE) {
     const TriangleData& tri = scene.triangles[e.info.z];
-    glm::vec2 b = sample_uniform_triangle(u);
+    b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
     float cutoff = material_alpha_cutoff(scene, inst.info.z);
     if (cutoff > 0 && alpha_masked(scene, inst.info.z, cutoff, e.info.z, b)) return s;
@@ -82,6 +99,8 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       s.position = p + t * dir;
       s.normal = glm::normalize(s.position - glm::vec3(sphere));
       s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);
+      s.radiance *= emitter_texture(scene, e, inst, m, transform_point(inst.world_to_object, s.position),
+                                    glm::vec2(0));
       s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
       return s;
     }
@@ -98,7 +117,8 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   }
   s.position = transform_point(inst.object_to_world, local_p);
   s.normal = glm::normalize(transform_normal(inst.world_to_object, local_n));
-  s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position));
+  s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
+               emitter_texture(scene, e, inst, m, local_p, b);
   s.pdf = e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, s.position, s.normal);
   return s;
 }

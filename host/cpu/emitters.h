@@ -19,6 +19,11 @@ struct EmitterSample {
   bool delta = false;    ///< a light of `lights` (no MIS)
 };
 
+/// The emission texture's value where emitter e (of instance inst, material
+/// m) was sampled, at object-space point q (a triangle: barycentrics b); 1
+/// without one.
+glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
+                          const MaterialData& m, glm::vec3 q, glm::vec2 b);
 /// The emitter whose CDF interval holds u.
 uint32_t pick_emitter(const SceneBuffers& scene, float u);
 /// One-sided emission: `emission` when w leaves on n's side, else 0.

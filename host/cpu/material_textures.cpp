@@ -63,6 +63,12 @@ glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float sc
   return glm::normalize(bent);
 }
 
+glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData& m,
+                                   const SurfaceHit& s) {
+  if (scene.globals.sampling.z == 0 || m.textures.z == TEXTURE_NONE) return glm::vec3(1);
+  return glm::vec3(surface_texture(scene, m.textures.z, s, glm::vec2(0)));
+}
+
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
   if (scene.globals.sampling.z == 0) return;
   uint32_t bump = m.bump.x;

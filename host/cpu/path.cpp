@@ -88,7 +88,8 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, previous_point));
 
     // emission reached by this ray, weighted against having sampled it by NEE
-    glm::vec3 le = emitted(glm::vec3(m.emission), s.normal, -ray.direction);
+    glm::vec3 le = emitted(glm::vec3(m.emission) * surface_emission_texture(scene, m, s), s.normal,
+                           -ray.direction);
     if (positive(le)) {
       float w = 1;
       uint32_t e = hit_emitter(scene, hit);

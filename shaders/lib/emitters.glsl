@@ -15,6 +15,8 @@
 #include "lib/lights.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
+#include "lib/shape_surface.glsl"
+#include "lib/textures.glsl"
 #include "lib/transform.glsl"
 
 layout(std430, set = 0, binding = BINDING_EMITTERS) readonly buffer EmitterBuffer {
@@ -67,6 +69,23 @@ vec4 emitter_sphere(InstanceData inst, ShapeData s) {
   return vec4(centre, s.p0.w * scale);
 }
 
+/// The emission texture's value where emitter e (of instance inst, material
+/// m) was sampled, at object-space point q (a triangle: barycentrics b): what
+/// apply_textures multiplies the emission of a ray's hit there by; 1 without one.
+vec3 emitter_texture(EmitterData e, InstanceData inst, MaterialData m, vec3 q, vec2 b) {
+  if (textures_enabled == 0u || globals.sampling.z == 0u || m.textures.z == TEXTURE_NONE)
+    return vec3(1.0);
+  vec2 uv;
+  if (e.info.x == EMITTER_TRIANGLE) {
+    uv = triangle_uv(load_attributes(e.info.z), b);
+  } else {
+    ShapeData shape = shapes[inst.info.y];
+    vec3 n;
+    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, q, n, uv);
+  }
+  return evaluate_texture(m.textures.z, uv, q).rgb;
+}
+
 /// Samples emitter `index` from p with u in [0, 1)^2.
 EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   EmitterData e = emitters[index];
@@ -87,9 +106,10 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   InstanceData inst = instances[e.info.y];
   MaterialData m = materials[inst.info.z];
   vec3 local_p, local_n;
+  vec2 b = vec2(0.0);
   if (e.info.x == EMITTER_TRIANGLE) {
     TriangleData tri = load_triangle(e.info.z);
-    vec2 b = sample_uniform_triangle(u);
+    b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
     float cutoff = material_alpha_cutoff(inst.info.z);
     if (cutoff > 0.0 && alpha_masked(inst.info.z, cutoff, e.info.z, b)) return s;
@@ -111,6 +131,9 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
       s.position = p + t * dir;
       s.normal = normalize(s.position - sphere.xyz);
       s.radiance = emitted(m.emission.rgb, s.normal, -dir);
+      vec3 q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
+                               inst.world_to_object[2], s.position);
+      s.radiance *= emitter_texture(e, inst, m, q, vec2(0.0));
       s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
       return s;
     }
@@ -129,7 +152,8 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
                                inst.object_to_world[2], local_p);
   s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
                                         inst.world_to_object[2], local_n));
-  s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position));
+  s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position)) *
+               emitter_texture(e, inst, m, local_p, b);
   s.pdf = e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, s.position, s.normal);
   return s;
 }

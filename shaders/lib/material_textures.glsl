@@ -108,6 +108,15 @@ vec3 apply_bump_map(float h, float h_u, float h_v, vec2 step, float scale, Surfa
 /// normal map, then the bump map at s, one step along u, one along v.
 const uint TEXTURE_READS = 7u;
 
+/// The emission texture's value at s, 1 without one or with textures off:
+/// what apply_textures multiplies m's emission by, for the path tracer, which
+/// reads the emission before the textures that need the faced normal.
+vec3 surface_emission_texture(MaterialData m, SurfaceHit s) {
+  if (textures_enabled == 0u || globals.sampling.z == 0u || m.textures.z == TEXTURE_NONE)
+    return vec3(1.0);
+  return surface_texture(m.textures.z, s, vec2(0.0)).rgb;
+}
+
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
 /// empty or textures are off (globals.sampling.z == 0, --no-textures).
