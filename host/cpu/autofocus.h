@@ -1,7 +1,8 @@
 // autofocus.h — the thin lens's focus distance when the scene gives none:
-// how far along the view the surface under the image centre lies. Done
-// once on the host, with the CPU reference's traversal, so the kernels read
-// a plain distance (CameraData.lens.y) and carry no extra traversal.
+// how far along the view the surface under the image centre lies (from the
+// eye point, or from the orthographic film's centre). Done once on the host,
+// with the CPU reference's traversal, so the kernels read a plain distance
+// (CameraData.lens.y) and carry no extra traversal.
 #pragma once
 
 #include "render/scene_buffers.h"
@@ -9,7 +10,8 @@
 namespace vkray::cpu {
 
 /// The distance along the view direction to the surface under the image
-/// centre at shutter open; 1000 when the centre sees nothing.
+/// centre at shutter open, from the eye point (perspective) or the film
+/// centre (orthographic); 1000 when the centre sees nothing.
 float autofocus_distance(const SceneBuffers& scene);
 
 /// True when the camera has a lens but no focus distance yet.

@@ -3,17 +3,31 @@
 
 namespace vkray::cpu {
 
+bool camera_orthographic(const CameraData& camera) {
+  return camera.lens.z == float(CAMERA_ORTHOGRAPHIC);
+}
+
+glm::vec2 camera_film_offset(const CameraData& camera, glm::vec2 film) {
+  return {2.0f * film.x - 1.0f + camera.right.w, 1.0f - 2.0f * film.y + camera.up.w};
+}
+
+glm::vec3 camera_origin(const CameraData& camera, glm::vec2 film) {
+  if (!camera_orthographic(camera)) return glm::vec3(camera.origin);
+  glm::vec2 s = camera_film_offset(camera, film);
+  return glm::vec3(camera.origin) + s.x * glm::vec3(camera.right) + s.y * glm::vec3(camera.up);
+}
+
 glm::vec3 camera_direction(const CameraData& camera, glm::vec2 film) {
-  float sx = 2.0f * film.x - 1.0f + camera.right.w; // window shift (asymmetric frustum)
-  float sy = 1.0f - 2.0f * film.y + camera.up.w;
-  return glm::normalize(glm::vec3(camera.forward) + sx * glm::vec3(camera.right) +
-                        sy * glm::vec3(camera.up));
+  if (camera_orthographic(camera)) return glm::vec3(camera.forward);
+  glm::vec2 s = camera_film_offset(camera, film);
+  return glm::normalize(glm::vec3(camera.forward) + s.x * glm::vec3(camera.right) +
+                        s.y * glm::vec3(camera.up));
 }
 
 Ray camera_ray(const CameraData& camera, glm::vec2 film, glm::vec2 lens_point,
                float focus_distance, float time) {
   Ray ray;
-  ray.origin = camera.origin;
+  ray.origin = camera_origin(camera, film);
   ray.direction = camera_direction(camera, film);
   ray.time = time;
   if (camera.lens.x > 0) {

@@ -239,14 +239,17 @@ float pixel_filter_radius(const RenderSettings& settings) {
 
 CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height) {
   float aspect = float(width) / float(height);
-  glm::vec2 tan_half = tan_half_fov(camera, aspect);
-  // a window (CENG795 NearPlane): its half-size, and its centre's shift off
-  // the view axis in half-sizes (right.w, up.w)
-  glm::vec2 shift(0);
-  if (camera.model == CameraModel::window) {
+  bool orthographic = camera.model == CameraModel::orthographic;
+  // a window (CENG795 NearPlane, or an orthographic film in world units):
+  // its half-size, and its centre's shift off the view axis in half-sizes
+  // (right.w, up.w)
+  glm::vec2 half_size(0), shift(0);
+  if (camera.model == CameraModel::window || orthographic) {
     const glm::vec4& w = camera.window; // left, right, bottom, top
-    tan_half = glm::vec2(w.y - w.x, w.w - w.z) * 0.5f;
+    half_size = glm::vec2(w.y - w.x, w.w - w.z) * 0.5f;
     shift = glm::vec2((w.y + w.x) / (w.y - w.x), (w.w + w.z) / (w.w - w.z));
+  } else {
+    half_size = tan_half_fov(camera, aspect);
   }
   glm::vec3 forward = glm::normalize(camera.forward);
   glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
@@ -254,9 +257,10 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
   CameraData data{};
   data.origin = v4(camera.position, 1);
   data.forward = v4(forward);
-  data.right = v4(right * tan_half.x, shift.x);
-  data.up = v4(up * tan_half.y, shift.y);
-  data.lens = vec4(camera.aperture_radius, camera.focus_distance.value_or(0.0f), 0, 0);
+  data.right = v4(right * half_size.x, shift.x);
+  data.up = v4(up * half_size.y, shift.y);
+  data.lens = vec4(camera.aperture_radius, camera.focus_distance.value_or(0.0f),
+                   float(orthographic ? CAMERA_ORTHOGRAPHIC : CAMERA_PERSPECTIVE), 0);
   return data;
 }
 
@@ -338,7 +342,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
 
   SceneGlobals& g = out.globals;
   g.camera = compile_camera(scene.camera, settings.width, settings.height);
-  if (!settings.depth_of_field) g.camera.lens = vec4(0);
+  if (!settings.depth_of_field) g.camera.lens.x = g.camera.lens.y = 0; // a pinhole, same projection
   const Background& bg = scene.background;
   bool gradient = bg.type == BackgroundType::gradient;
   g.background_a = v4(gradient ? bg.top : bg.color);

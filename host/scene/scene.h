@@ -20,11 +20,14 @@ inline constexpr int32_t invalid_id = -1;
 
 // ---- Camera ----------------------------------------------------------------
 
-enum class CameraModel { fov, focal_length, window };
+/// How the film is sized, and the projection: `fov`, `focal_length` and
+/// `window` are perspective (a pinhole or a thin lens), `orthographic` is not.
+enum class CameraModel { fov, focal_length, window, orthographic };
 /// Which film axis sensor_width_mm spans, as Blender's "sensor fit".
 enum class SensorFit { automatic, horizontal, vertical };
 
-/// A pinhole camera looking along `forward`.
+/// A camera looking along `forward`: a pinhole (perspective), or parallel
+/// rays from a film rectangle (orthographic).
 struct Camera {
   glm::vec3 position{0, 0, 0};
   glm::vec3 forward{0, 0, -1}; ///< unit
@@ -34,16 +37,24 @@ struct Camera {
   float focal_length_mm = 50; ///< CameraModel::focal_length
   float sensor_width_mm = 36; ///< CameraModel::focal_length
   SensorFit sensor_fit = SensorFit::automatic;
-  /// CameraModel::window: the image's left, right, bottom and top edges on
-  /// the plane at distance 1 along `forward` (glFrustum's parameters over the
-  /// near distance; CENG795's NearPlane / NearDistance). An off-centre window
-  /// is an asymmetric frustum; left > right mirrors the image (left-handed).
-  /// The pixels take the window's aspect whatever the image's.
+  /// The image's left, right, bottom and top edges, in the camera's right
+  /// and up directions (right = forward x up):
+  ///  - CameraModel::window: on the plane at distance 1 along `forward`
+  ///    (glFrustum's parameters over the near distance; CENG795's NearPlane /
+  ///    NearDistance). An off-centre window is an asymmetric frustum.
+  ///  - CameraModel::orthographic: in world units on the plane through
+  ///    `position` perpendicular to `forward`, the film the parallel rays
+  ///    leave along `forward` (glTF: -xmag, xmag, -ymag, ymag). What lies
+  ///    behind the plane is not seen; nothing in front of it is clipped.
+  /// left > right (or bottom > top) mirrors the image. The pixels take the
+  /// window's aspect whatever the image's.
   glm::vec4 window{-1, 1, -1, 1};
   /// Thin lens: 0 is a pinhole; else depth of field, sharp at focus_distance.
+  /// Orthographic: a telecentric lens, the disk around each film point.
   float aperture_radius = 0;
-  /// Distance along `forward` of the plane in focus; nullopt focuses on the
-  /// surface under the image centre (autofocus).
+  /// Distance along `forward` of the plane in focus (orthographic: from the
+  /// film plane); nullopt focuses on the surface under the image centre
+  /// (autofocus).
   std::optional<float> focus_distance;
 };
 
@@ -51,7 +62,7 @@ struct Camera {
 struct NamedCamera {
   std::string name;     ///< the file's name for it; may be empty
   Camera camera;
-  std::string unusable; ///< why it cannot be rendered ("orthographic ..."); empty: it can
+  std::string unusable; ///< why it cannot be rendered ("is placed by no node ..."); empty: it can
 };
 
 // ---- Appearance --------------------------------------------------------------

@@ -174,18 +174,34 @@ VKRAY_CONST uint DIM_RAY_BLOCK = 4u;
 
 // ---- Structs ----------------------------------------------------------------
 
-/// Pinhole camera, resolved on the host: ray direction for film point
-/// (sx, sy) in [-1, 1]^2 is normalize(forward + sx * right + sy * up), where
-/// right and up are already scaled by tan(fov / 2) of their axis.
+/// Camera projections (CameraData.lens.z, as a float).
+VKRAY_CONST uint CAMERA_PERSPECTIVE = 0u;  ///< rays from one eye point through the film
+VKRAY_CONST uint CAMERA_ORTHOGRAPHIC = 1u; ///< parallel rays along forward from the film
+
+/// The camera, resolved on the host. The film point (sx, sy) in [-1, 1]^2
+/// (x right, y up), shifted by the window's (right.w, up.w), gives the ray:
+///  - CAMERA_PERSPECTIVE: a pinhole; the ray leaves `origin` in direction
+///    normalize(forward + sx * right + sy * up), where right and up are
+///    scaled by tan(fov / 2) of their axis;
+///  - CAMERA_ORTHOGRAPHIC: the ray leaves origin + sx * right + sy * up, on
+///    the plane through `origin` perpendicular to forward, in direction
+///    forward; right and up are the film's half-width and half-height in
+///    world units.
 /// A thin lens (Potmesil and Chakravarty 1981; Cook et al. 1984) when
 /// lens.x > 0: rays leave a disk of that radius in the (right, up) plane
-/// through the pinhole and meet again on the plane at lens.y along forward.
+/// around that ray's origin and meet again where the ray crosses the plane
+/// at lens.y along forward (orthographic: a telecentric lens, whose chief
+/// rays are parallel).
 struct CameraData {
   vec4 origin;  ///< xyz
   vec4 forward; ///< xyz, unit
-  vec4 right;   ///< xyz, length tan(horizontal fov / 2); w = the window centre's shift right, in half-widths
-  vec4 up;      ///< xyz, length tan(vertical fov / 2); w = its shift up, in half-heights
-  vec4 lens;    ///< x = aperture radius (0: pinhole), y = focus distance (0: autofocus)
+  /// xyz: length tan(horizontal fov / 2), or the half-width (orthographic);
+  /// w = the window centre's shift right, in half-widths
+  vec4 right;
+  vec4 up; ///< xyz: tan(vertical fov / 2), or the half-height; w = its shift up, in half-heights
+  /// x = aperture radius (0: pinhole), y = focus distance (0: autofocus),
+  /// z = the projection (CAMERA_*)
+  vec4 lens;
 };
 
 /// A material: Blinn–Phong and the reflection and refraction weights of the
