@@ -2,6 +2,8 @@
 #include "io/gltf_lights.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace vkray::gltf {
 
@@ -20,6 +22,7 @@ glm::vec3 transform_direction(const glm::dmat4& m, glm::dvec3 d) {
 
 NamedCamera convert_camera(const GltfFile& file, int index, const glm::dmat4& world) {
   const tinygltf::Camera& c = file.model.cameras[size_t(index)];
+  const std::string where = "cameras[" + std::to_string(index) + "]";
   NamedCamera out;
   out.name = c.name;
   out.camera.position = transform_point(world, {0, 0, 0});
@@ -29,11 +32,22 @@ NamedCamera convert_camera(const GltfFile& file, int index, const glm::dmat4& wo
   if (c.type == "perspective") {
     const double yfov = c.perspective.yfov;
     if (!(yfov > 0 && yfov < 3.14159265358979))
-      file.fail("cameras[" + std::to_string(index) + "].perspective.yfov",
+      file.fail(where + ".perspective.yfov",
                 "must be in (0, pi) radians, got " + std::to_string(yfov));
     out.camera.fov_y_degrees = float(yfov * 180.0 / 3.14159265358979323846);
+  } else if (c.type == "orthographic") {
+    // the view volume's half-extents in camera space, times the node's scale
+    // along its x and y: the film in world units
+    const double xmag = c.orthographic.xmag, ymag = c.orthographic.ymag;
+    for (auto [name, value] : {std::pair{"xmag", xmag}, std::pair{"ymag", ymag}})
+      if (!(value != 0 && std::isfinite(value)))
+        file.fail(where + ".orthographic." + name, "must be nonzero, got " + std::to_string(value));
+    const float half_width = float(xmag * glm::length(glm::dvec3(world[0])));
+    const float half_height = float(ymag * glm::length(glm::dvec3(world[1])));
+    out.camera.model = CameraModel::orthographic;
+    out.camera.window = {-half_width, half_width, -half_height, half_height};
   } else {
-    out.unusable = "is " + c.type + ": vkray renders perspective cameras only";
+    out.unusable = "is " + c.type + ": vkray renders perspective and orthographic cameras";
   }
   return out;
 }

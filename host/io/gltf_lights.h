@@ -4,8 +4,11 @@
 // Conventions (glTF 2.0 sections 3.10 and 5, KHR_lights_punctual):
 //  - a camera looks down its node's -Z with +Y up; yfov is in radians;
 //    aspectRatio, znear and zfar are not used (--width and --height set the
-//    image's shape, and nothing is clipped). Orthographic cameras are listed
-//    but cannot be rendered (vkray's cameras are perspective).
+//    image's shape, and nothing is clipped). An orthographic camera's film is
+//    xmag by ymag (half-extents, scaled by the node's scale along its X and
+//    Y) on the plane through the node's origin; its rays start there, and
+//    the film fills the image whatever its shape, as glTF's projection
+//    matrix does.
 //  - lights shine down their node's -Z from its origin. intensity is taken
 //    1:1 into vkray's units: candela (point, spot) as vkray intensity (what
 //    reaches distance d is colour × intensity / d²), lux (directional) as
@@ -24,8 +27,8 @@
 
 namespace vkray::gltf {
 
-/// glTF camera `index` seen from a node with world transform `world`; sets
-/// `unusable` for an orthographic camera.
+/// glTF camera `index` seen from a node with world transform `world`
+/// (perspective or orthographic; another type is `unusable`).
 NamedCamera convert_camera(const GltfFile& file, int index, const glm::dmat4& world);
 
 /// The KHR_lights_punctual light `index` placed by a node with world transform `world`.

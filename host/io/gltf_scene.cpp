@@ -170,7 +170,7 @@ GltfImport import_gltf(const std::filesystem::path& path, const std::string& nam
     const glm::vec3 p = out.scene.camera.position;
     char text[160];
     std::snprintf(text, sizeof text,
-                  "no perspective camera: a camera at (%g, %g, %g) looking down -Z frames the "
+                  "no camera: a camera at (%g, %g, %g) looking down -Z frames the "
                   "scene's bounds",
                   p.x, p.y, p.z);
     out.notes.push_back(text);

@@ -376,11 +376,15 @@ TEST_F(Cli, GltfCameraSwitch) {
       << first.err;
   fs::remove(out);
   CliRun ortho = run_vkray("render " + scene + args + " --camera 1");
-  EXPECT_EQ(ortho.status, 2);
-  EXPECT_NE(ortho.err.find("vkray: error: --camera 1: camera 1 is orthographic: vkray renders "
-                           "perspective cameras only\n"),
+  EXPECT_EQ(ortho.status, 0) << ortho.err;
+  EXPECT_TRUE(fs::exists(out)) << "the orthographic camera renders";
+  fs::remove(out);
+  CliRun missing = run_vkray("render " + scene + args + " --camera 2");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("vkray: error: --camera 2: no camera has that index or name "
+                             "(cameras: 0, 1)\n"),
             std::string::npos)
-      << ortho.err;
+      << missing.err;
   EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
   CliRun json_scene = run_vkray("render " + scenes + "spheres.json" + args + " --camera 1");
   EXPECT_EQ(json_scene.status, 2);

@@ -61,7 +61,7 @@ void expect_box(const GltfImport& box) {
   expect_near3(scene.camera.position, {0, 0, distance});
   expect_near3(scene.camera.forward, {0, 0, -1});
   EXPECT_EQ(scene.camera.fov_y_degrees, 45.0f);
-  EXPECT_TRUE(has_note(box, "no perspective camera: a camera at (0, 0, 2.263"));
+  EXPECT_TRUE(has_note(box, "no camera: a camera at (0, 0, 2.263"));
   // no light: the sky
   EXPECT_TRUE(scene.lights.empty());
   EXPECT_EQ(scene.background.type, BackgroundType::gradient);
@@ -138,11 +138,11 @@ TEST(GltfScene, Duck) {
         scene.camera.forward,
         -glm::normalize(glm::vec3(0.5364750623703003f, 0.6211478114128113f, -0.571287989616394f)));
     EXPECT_NEAR(scene.camera.fov_y_degrees, 0.6605925559997559f * 180 / 3.14159265f, 1e-4f);
-    EXPECT_FALSE(has_note(duck, "no perspective camera"));
+    EXPECT_FALSE(has_note(duck, "no camera"));
   }
 }
 
-TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOne) {
+TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOneFirst) {
   VKRAY_REQUIRE_GLTF_SAMPLES();
   for (const char* variant : {"glTF/Cameras.gltf", "glTF-Embedded/Cameras.gltf"}) {
     SCOPED_TRACE(variant);
@@ -150,7 +150,8 @@ TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOne) {
     Scene& scene = cameras.scene;
     ASSERT_EQ(scene.cameras.size(), 2u);
     EXPECT_TRUE(scene.cameras[0].unusable.empty());
-    EXPECT_EQ(scene.cameras[1].unusable, "is orthographic: vkray renders perspective cameras only");
+    EXPECT_TRUE(scene.cameras[1].unusable.empty());
+    EXPECT_EQ(scene.camera.model, CameraModel::fov) << "the first camera placed is the default";
     expect_near3(scene.camera.position, {0.5f, 0.5f, 3.0f});
     expect_near3(scene.camera.forward, {0, 0, -1});
     expect_near3(scene.camera.up, {0, 1, 0});
@@ -168,7 +169,16 @@ TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOne) {
     EXPECT_EQ(m.metallic, 1.0f);
     EXPECT_EQ(m.roughness, 1.0f);
 
+    // the orthographic camera: xmag = ymag = 1 as half-extents, the node's
+    // translation, looking down -Z with +Y up
+    select_camera(scene, "1");
+    EXPECT_EQ(scene.camera.model, CameraModel::orthographic);
+    EXPECT_EQ(scene.camera.window, glm::vec4(-1, 1, -1, 1));
+    expect_near3(scene.camera.position, {0.5f, 0.5f, 3.0f});
+    expect_near3(scene.camera.forward, {0, 0, -1});
+    expect_near3(scene.camera.up, {0, 1, 0});
     select_camera(scene, "0");
+    EXPECT_EQ(scene.camera.model, CameraModel::fov);
     expect_near3(scene.camera.position, {0.5f, 0.5f, 3.0f});
     auto error = [&](const std::string& choice) {
       try {
@@ -178,12 +188,9 @@ TEST(GltfScene, CamerasListsBothAndRendersThePerspectiveOne) {
       }
       return std::string();
     };
-    EXPECT_EQ(error("1"),
-              "--camera 1: camera 1 is orthographic: vkray renders perspective cameras only");
-    EXPECT_EQ(error("2"),
-              "--camera 2: no camera has that index or name (cameras: 0, 1 (unusable))");
-    EXPECT_EQ(error("front"),
-              "--camera front: no camera has that index or name (cameras: 0, 1 (unusable))");
+    EXPECT_EQ(error("1"), "");
+    EXPECT_EQ(error("2"), "--camera 2: no camera has that index or name (cameras: 0, 1)");
+    EXPECT_EQ(error("front"), "--camera front: no camera has that index or name (cameras: 0, 1)");
   }
 }
 
