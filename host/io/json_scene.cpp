@@ -64,10 +64,28 @@ void read_header(const JsonReader& root) {
 
 // ---- Camera -------------------------------------------------------------------
 
+/// An orthographic film [left, right, bottom, top]: finite, with left !=
+/// right and bottom != top (left > right or bottom > top mirrors the image).
+glm::vec4 read_window(const JsonReader& reader) {
+  reader.expect_array_of(4, "numbers (left, right, bottom, top)");
+  glm::vec4 w;
+  for (int i = 0; i < 4; ++i) w[i] = reader.element(size_t(i)).as_float();
+  auto text = [&] {
+    std::string t = "[";
+    for (int i = 0; i < 4; ++i) t.append(i ? ", " : "").append(format_number(w[i]));
+    return t.append("]");
+  };
+  if (w.x == w.y || w.z == w.w)
+    reader.fail("expected left != right and bottom != top, got " + text());
+  if (!std::isfinite(w.y - w.x) || !std::isfinite(w.w - w.z))
+    reader.fail("is too large to represent in single precision, got " + text());
+  return w;
+}
+
 Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
-  reader.expect_keys({"position", "look_at", "direction", "up", "fov", "focal_length_mm",
-                      "sensor_width_mm", "sensor_fit", "resolution", "aperture_radius",
-                      "focus_distance"});
+  reader.expect_keys({"position", "look_at", "direction", "up", "projection", "fov",
+                      "focal_length_mm", "sensor_width_mm", "sensor_fit", "window", "resolution",
+                      "aperture_radius", "focus_distance"});
   Camera camera;
   camera.position = reader.required("position").as_vec3();
 
@@ -94,6 +112,25 @@ Camera read_camera(const JsonReader& reader, RenderSettings& settings) {
                       std::string(up ? "must not be" : "the default [0, 1, 0] is") +
                           " parallel to the view direction " + format_vec3(camera.forward) +
                           (up ? "" : "; give an up vector"));
+
+  bool orthographic = false;
+  if (auto projection = reader.optional("projection"))
+    orthographic = projection->as_enum({"perspective", "orthographic"}) == "orthographic";
+  if (orthographic) {
+    for (std::string_view key : {"fov", "focal_length_mm", "sensor_width_mm", "sensor_fit"})
+      if (reader.has(key))
+        throw_input_error(reader.filename(), reader.member_path(key),
+                          "not allowed with an orthographic projection (its film is the window)");
+    if (!reader.has("window"))
+      throw_input_error(reader.filename(), reader.member_path("window"),
+                        "missing required field (an orthographic camera's film, [left, right, "
+                        "bottom, top] in world units)");
+    camera.model = CameraModel::orthographic;
+    camera.window = read_window(reader.required("window"));
+  } else if (reader.has("window")) {
+    throw_input_error(reader.filename(), reader.member_path("window"),
+                      "only allowed together with \"projection\": \"orthographic\"");
+  }
 
   auto fov = reader.optional("fov");
   auto focal_length = reader.optional("focal_length_mm");

@@ -81,7 +81,11 @@ Json camera_json(const Camera& c, const RenderSettings& r, std::vector<std::stri
                          "written is the vertical one");
   }
   Json j = {{"position", vec3(c.position)}, {"direction", vec3(c.forward)}, {"up", vec3(c.up)}};
-  if (c.model == CameraModel::window) {
+  if (c.model == CameraModel::orthographic) {
+    j["projection"] = "orthographic";
+    j["window"] = Json::array({number(c.window.x), number(c.window.y), number(c.window.z),
+                               number(c.window.w)});
+  } else if (c.model == CameraModel::window) {
     // a centred window is a vertical field of view; the pixels' aspect then
     // follows the image, which matches when the window has the image's aspect
     j["fov"] = number(glm::degrees(2.0f * std::atan(0.5f * (c.window.w - c.window.z))));

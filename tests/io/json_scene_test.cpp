@@ -158,6 +158,27 @@ TEST(JsonSceneDefaults, FocalLength) {
   }
 }
 
+TEST(JsonSceneDefaults, OrthographicCamera) {
+  const std::string camera = R"({"position": [1, 2, 3], "look_at": [1, 2, 0], )"
+                             R"("projection": "orthographic", "window": [-2, 2.5, -1, 0.75],)"
+                             R"( "aperture_radius": 0.1, "focus_distance": 4})";
+  Scene scene = parse_json_scene(scene_text("", camera), "x.json");
+  EXPECT_EQ(scene.camera.model, CameraModel::orthographic);
+  EXPECT_EQ(scene.camera.window, glm::vec4(-2, 2.5f, -1, 0.75f));
+  expect_vec3(scene.camera.forward, {0, 0, -1});
+  EXPECT_FLOAT_EQ(scene.camera.aperture_radius, 0.1f);
+  EXPECT_FLOAT_EQ(scene.camera.focus_distance.value(), 4);
+  // a mirrored window is allowed; "perspective" is the default, spelled out
+  scene = parse_json_scene(scene_text("", R"({"position": [0, 0, 0], "look_at": [0, 0, -1], )"
+                                          R"("projection": "orthographic", "window": [1, -1, -1, 1]})"),
+                           "x.json");
+  EXPECT_EQ(scene.camera.window, glm::vec4(1, -1, -1, 1));
+  scene = parse_json_scene(scene_text("", R"({"position": [0, 0, 0], "look_at": [0, 0, -1], )"
+                                          R"("projection": "perspective", "fov": 30})"),
+                           "x.json");
+  EXPECT_EQ(scene.camera.model, CameraModel::fov);
+}
+
 TEST(JsonSceneDefaults, ResolutionThenRenderOverrides) {
   std::string camera =
       R"({"position": [0, 0, 0], "look_at": [0, 0, -1], "resolution": [640, 480]})";
@@ -403,6 +424,34 @@ TEST(JsonSceneErrors, Inline) {
            "",
            R"({"position": [0, 0, 0], "direction": [0, 0, 1], "focal_length_mm": 50, "sensor_fit": "fill"})"),
        R"(x.json: camera.sensor_fit: unknown value "fill" (expected one of: auto, horizontal, vertical))"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "parallel"})"),
+       R"(x.json: camera.projection: unknown value "parallel" (expected one of: perspective, orthographic))"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic"})"),
+       "x.json: camera.window: missing required field (an orthographic camera's film, [left, right, "
+       "bottom, top] in world units)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, -1, 1], "fov": 30})"),
+       "x.json: camera.fov: not allowed with an orthographic projection (its film is the window)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, -1, 1], "focal_length_mm": 50})"),
+       "x.json: camera.focal_length_mm: not allowed with an orthographic projection (its film is the "
+       "window)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "window": [-1, 1, -1, 1]})"),
+       R"(x.json: camera.window: only allowed together with "projection": "orthographic")"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, 2]})"),
+       "x.json: camera.window: expected an array of 4 numbers (left, right, bottom, top), got an "
+       "array of 3 elements"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, 2, 2]})"),
+       "x.json: camera.window: expected left != right and bottom != top, got [-1, 1, 2, 2]"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-3e38, 3e38, -1, 1]})"),
+       "x.json: camera.window: is too large to represent in single precision, got [-3e+38, 3e+38, -1, "
+       "1]"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, "1", -1, 1]})"),
+       R"(x.json: camera.window[1]: expected a number, got string "1")"},
       {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "resolution": [640]})"),
        "x.json: camera.resolution: expected an array of 2 integers (width, height), got an array "
        "of 1 element"},
@@ -577,6 +626,8 @@ const std::map<std::string, std::string> bad_scenes = {
     {"fov-and-focal-length.json", ": camera: give either fov or focal_length_mm, not both"},
     {"fov-out-of-range.json", ": camera.fov: must be in (0, 180) degrees, got 180"},
     {"fractional-spp.json", ": render.spp: must be an integer, got 1.5"},
+    {"orthographic-empty-window.json",
+     ": camera.window: expected left != right and bottom != top, got [1.5, 1.5, -1, 1]"},
     {"look-at-and-direction.json", ": camera: give either look_at or direction, not both"},
     {"look-at-equals-position.json", ": camera.look_at: must differ from camera.position"},
     {"malformed-json.json", ":4:10: malformed JSON: syntax error while parsing object"},

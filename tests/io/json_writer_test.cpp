@@ -269,3 +269,39 @@ TEST(JsonWriter, AFailedWriteLeavesNothing) {
   EXPECT_FALSE(fs::exists(dir.path / "taken-mesh0.ply"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
+
+TEST(JsonWriter, OrthographicCameraRoundTrips) {
+  Scene scene = one_sphere();
+  scene.camera.model = CameraModel::orthographic;
+  scene.camera.position = {0.1f, 2, 7};
+  scene.camera.forward = glm::normalize(glm::vec3(0.1f, -0.3f, -1));
+  scene.camera.window = {1.3f, -0.7f, -0.4f, 1.1f}; // off-centre and mirrored
+  scene.camera.aperture_radius = 0.05f;
+  scene.camera.focus_distance = 6.5f;
+  std::vector<std::string> warnings;
+  const Json j = to_json(scene, warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_EQ(j["camera"]["projection"], "orthographic");
+  EXPECT_FALSE(j["camera"].contains("fov"));
+  const Scene back = parse_json_scene(j.dump(), "t.json");
+  test::SceneComparer comparer;
+  comparer.compare(scene, back);
+  for (const std::string& d : comparer.differences) ADD_FAILURE() << d;
+}
+
+TEST(JsonWriter, TheGltfOrthographicCameraRoundTrips) {
+  const fs::path gltf = fs::path(VKRAY_SHARED_DIR) / "scenes/external/gltf/Cameras/glTF/Cameras.gltf";
+  if (!fs::exists(gltf)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf;
+  Scene original = load_scene(gltf);
+  select_camera(original, "1");
+  TempDir dir("gltf-ortho");
+  JsonWriteResult result = write_json_scene(original, dir.path / "cameras.json");
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+  Scene converted = load_json_scene(dir.path / "cameras.json");
+  EXPECT_EQ(converted.camera.model, CameraModel::orthographic);
+  test::SceneComparer comparer;
+  comparer.compare(original, converted);
+  for (const std::string& d : comparer.differences) ADD_FAILURE() << d;
+  const Film a = render_small(original), b = render_small(converted);
+  EXPECT_EQ(a.sums, b.sums);
+}

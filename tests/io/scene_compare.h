@@ -63,6 +63,8 @@ private:
     out.precision(9);
     if constexpr (std::is_same_v<T, glm::vec3>) out << "[" << v.x << ", " << v.y << ", " << v.z << "]";
     else if constexpr (std::is_same_v<T, glm::vec2>) out << "[" << v.x << ", " << v.y << "]";
+    else if constexpr (std::is_same_v<T, glm::vec4>)
+      out << "[" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << "]";
     else if constexpr (std::is_enum_v<T>) out << int(v);
     else out << v;
     return out.str();
@@ -93,6 +95,8 @@ private:
     exact("camera.model", a.model, b.model);
     if (a.model == CameraModel::fov) {
       exact("camera.fov_y_degrees", a.fov_y_degrees, b.fov_y_degrees);
+    } else if (a.model == CameraModel::orthographic) {
+      exact("camera.window", a.window, b.window);
     } else {
       exact("camera.focal_length_mm", a.focal_length_mm, b.focal_length_mm);
       exact("camera.sensor_width_mm", a.sensor_width_mm, b.sensor_width_mm);
