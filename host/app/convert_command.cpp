@@ -10,12 +10,13 @@
 
 namespace vkray::app {
 
-int run_convert(const std::string& input, const std::string& output) {
+int run_convert(const std::string& input, const std::string& output, const std::string& camera) {
   const std::filesystem::path out(output);
   if (out.extension() != ".json")
     throw InputError(output + ": the output of convert is a .json scene (got '" +
                      out.extension().string() + "')");
-  const Scene scene = load_scene(input);
+  Scene scene = load_scene(input);
+  if (!camera.empty()) select_camera(scene, camera);
   JsonWriteResult result;
   try {
     result = write_json_scene(scene, out);

@@ -82,13 +82,16 @@ int main(int argc, char** argv) {
   info->add_flag("--json", info_json, "Print the figures as JSON on stdout");
 
   // vkray convert
-  std::string convert_input, convert_output;
+  std::string convert_input, convert_output, convert_camera;
   CLI::App* convert = app.add_subcommand(
       "convert", "Write a scene in vkray's JSON format, its meshes as PLY files beside it");
   convert->add_option("scene", convert_input, "Scene file to read")->required();
   convert->add_option("-o,--output", convert_output,
                       "The JSON scene to write (OUT.json); its meshes go beside it as OUT-meshN.ply")
       ->required();
+  convert->add_option("--camera", convert_camera,
+                      "The scene file's camera to write, by index or name (glTF); default: the\n"
+                      "first camera a node places");
 
   try {
     app.parse(argc, argv);
@@ -106,7 +109,7 @@ int main(int argc, char** argv) {
     if (*render) return app::run_render(r);
     if (*devices) return app::run_devices(devices_json);
     if (*info) return app::run_info(info_scene, info_leaf_size, info_json);
-    if (*convert) return app::run_convert(convert_input, convert_output);
+    if (*convert) return app::run_convert(convert_input, convert_output, convert_camera);
   } catch (const InputError& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_bad_input;

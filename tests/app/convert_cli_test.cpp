@@ -88,3 +88,28 @@ TEST_F(Convert, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(run_vkray_in("convert " + scenes + "spheres.json", dir_).status, 2); // -o is required
   EXPECT_EQ(entries(), 0u) << "nothing is written for bad input";
 }
+
+TEST_F(Convert, OrthographicGltfCameraRendersTheSameImage) {
+  const std::string gltf = VKRAY_SHARED_DIR "/scenes/external/gltf/Cameras/glTF/Cameras.gltf";
+  if (!fs::exists(gltf)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf;
+  const fs::path out = dir_ / "cameras.json";
+  VkrayRun run = run_vkray_in("convert " + gltf + " --camera 1 -o " + out.string(), dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;
+  const std::string json = bytes_of(out);
+  EXPECT_NE(json.find(R"("projection": "orthographic")"), std::string::npos) << json;
+  EXPECT_NE(json.find(R"("window": [)"), std::string::npos) << json;
+  const std::string render = " --device cpu --width 24 --height 24 --spp 2 -o ";
+  VkrayRun a = run_vkray_in("render " + gltf + " --camera 1" + render + (dir_ / "a.ppm").string(), dir_);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(run_vkray_in("render " + out.string() + render + (dir_ / "b.ppm").string(), dir_).status, 0);
+  EXPECT_EQ(bytes_of(dir_ / "a.ppm"), bytes_of(dir_ / "b.ppm"));
+  // a camera that is not there: exit 2, nothing written
+  const fs::path none = dir_ / "none.json";
+  VkrayRun bad = run_vkray_in("convert " + gltf + " --camera 5 -o " + none.string(), dir_);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("vkray: error: --camera 5: no camera has that index or name (cameras: 0, 1)"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(none));
+}
