@@ -10,6 +10,7 @@ Three ways to run it:
 
 What it writes (docs/blender.md has the whole mapping):
   * the scene camera: position, view and up vectors, focal length, sensor width and fit, resolution;
+    an orthographic camera as its window (ortho_scale across the sensor fit's axis);
   * lights: point and spot (intensity = power / 4π), sun (irradiance = strength), area lights as
     emissive quads or disks (radiance = power / (π · area)), which the path tracer samples;
   * meshes, with modifiers applied, in object space with the object's matrix as their transform:
@@ -84,9 +85,9 @@ class Exporter:
         if cam_obj is None:
             raise RuntimeError("the scene has no active camera")
         cam = cam_obj.data
-        if cam.type != 'PERSP':
-            self.warnings.append(f"camera {cam_obj.name}: only perspective cameras are exported; "
-                                 f"{cam.type} is written as perspective")
+        if cam.type not in ('PERSP', 'ORTHO'):
+            self.warnings.append(f"camera {cam_obj.name}: only perspective and orthographic cameras "
+                                 f"are exported; {cam.type} is written as perspective")
         if cam.shift_x != 0 or cam.shift_y != 0:
             self.warnings.append(f"camera {cam_obj.name}: lens shift is not supported and is ignored")
         m = Z_UP_TO_Y_UP @ cam_obj.matrix_world
@@ -103,15 +104,31 @@ class Exporter:
             "position": rounded(position),
             "direction": rounded(direction),
             "up": rounded(up),
-            "focal_length_mm": round(cam.lens, 6),
-            "sensor_width_mm": round(sensor, 6),
-            "sensor_fit": fit,
-            "resolution": [width, height],
         }
+        if cam.type == 'ORTHO':
+            # ortho_scale spans the axis the sensor fit picks (auto: the larger one), the
+            # other follows the image's aspect: a centred window in scene units
+            horizontal = fit == 'horizontal' or (fit == 'auto' and width > height)
+            half_w = half_h = cam.ortho_scale / 2
+            if horizontal:
+                half_h = half_w * height / width
+            else:
+                half_w = half_h * width / height
+            out["projection"] = "orthographic"
+            out["window"] = rounded((-half_w, half_w, -half_h, half_h))
+        else:
+            out["focal_length_mm"] = round(cam.lens, 6)
+            out["sensor_width_mm"] = round(sensor, 6)
+            out["sensor_fit"] = fit
+        out["resolution"] = [width, height]
         if cam.dof.use_dof and cam.dof.aperture_fstop > 0:
-            # aperture radius = focal length / (2 N), in scene units (mm → m)
-            out["aperture_radius"] = round(cam.lens / (2 * cam.dof.aperture_fstop) / 1000, 6)
-            out["focus_distance"] = round(max(cam.dof.focus_distance, 1e-3), 6)
+            if cam.type == 'ORTHO':
+                self.warnings.append(f"camera {cam_obj.name}: depth of field of an orthographic "
+                                     f"camera is not exported (a pinhole is written)")
+            else:
+                # aperture radius = focal length / (2 N), in scene units (mm → m)
+                out["aperture_radius"] = round(cam.lens / (2 * cam.dof.aperture_fstop) / 1000, 6)
+                out["focus_distance"] = round(max(cam.dof.focus_distance, 1e-3), 6)
         return out
 
     def render(self):
