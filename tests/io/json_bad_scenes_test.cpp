@@ -37,6 +37,8 @@ const std::map<std::string, std::string> bad_scenes = {
     {"fov-and-focal-length.json", ": camera: give either fov or focal_length_mm, not both"},
     {"fov-out-of-range.json", ": camera.fov: must be in (0, 180) degrees, got 180"},
     {"fractional-spp.json", ": render.spp: must be an integer, got 1.5"},
+    {"orthographic-empty-window.json",
+     ": camera.window: expected left != right and bottom != top, got [1.5, 1.5, -1, 1]"},
     {"look-at-and-direction.json", ": camera: give either look_at or direction, not both"},
     {"look-at-equals-position.json", ": camera.look_at: must differ from camera.position"},
     {"malformed-json.json", ":4:10: malformed JSON: syntax error while parsing object"},

@@ -31,6 +31,34 @@ TEST(JsonSceneErrors, Inline) {
            "",
            R"({"position": [0, 0, 0], "direction": [0, 0, 1], "focal_length_mm": 50, "sensor_fit": "fill"})"),
        R"(x.json: camera.sensor_fit: unknown value "fill" (expected one of: auto, horizontal, vertical))"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "parallel"})"),
+       R"(x.json: camera.projection: unknown value "parallel" (expected one of: perspective, orthographic))"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic"})"),
+       "x.json: camera.window: missing required field (an orthographic camera's film, [left, right, "
+       "bottom, top] in world units)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, -1, 1], "fov": 30})"),
+       "x.json: camera.fov: not allowed with an orthographic projection (its film is the window)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, -1, 1], "focal_length_mm": 50})"),
+       "x.json: camera.focal_length_mm: not allowed with an orthographic projection (its film is the "
+       "window)"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "window": [-1, 1, -1, 1]})"),
+       R"(x.json: camera.window: only allowed together with "projection": "orthographic")"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, 2]})"),
+       "x.json: camera.window: expected an array of 4 numbers (left, right, bottom, top), got an "
+       "array of 3 elements"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, 1, 2, 2]})"),
+       "x.json: camera.window: expected left != right and bottom != top, got [-1, 1, 2, 2]"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-3e38, 3e38, -1, 1]})"),
+       "x.json: camera.window: is too large to represent in single precision, got [-3e+38, 3e+38, -1, "
+       "1]"},
+      {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "projection": "orthographic", )"
+                      R"("window": [-1, "1", -1, 1]})"),
+       R"(x.json: camera.window[1]: expected a number, got string "1")"},
       {scene_text("", R"({"position": [0, 0, 0], "direction": [0, 0, 1], "resolution": [640]})"),
        "x.json: camera.resolution: expected an array of 2 integers (width, height), got an array "
        "of 1 element"},

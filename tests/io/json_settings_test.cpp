@@ -65,6 +65,27 @@ TEST(JsonSceneDefaults, FocalLength) {
   }
 }
 
+TEST(JsonSceneDefaults, OrthographicCamera) {
+  const std::string camera = R"({"position": [1, 2, 3], "look_at": [1, 2, 0], )"
+                             R"("projection": "orthographic", "window": [-2, 2.5, -1, 0.75],)"
+                             R"( "aperture_radius": 0.1, "focus_distance": 4})";
+  Scene scene = parse_json_scene(scene_text("", camera), "x.json");
+  EXPECT_EQ(scene.camera.model, CameraModel::orthographic);
+  EXPECT_EQ(scene.camera.window, glm::vec4(-2, 2.5f, -1, 0.75f));
+  expect_vec3(scene.camera.forward, {0, 0, -1});
+  EXPECT_FLOAT_EQ(scene.camera.aperture_radius, 0.1f);
+  EXPECT_FLOAT_EQ(scene.camera.focus_distance.value(), 4);
+  // a mirrored window is allowed; "perspective" is the default, spelled out
+  scene = parse_json_scene(scene_text("", R"({"position": [0, 0, 0], "look_at": [0, 0, -1], )"
+                                          R"("projection": "orthographic", "window": [1, -1, -1, 1]})"),
+                           "x.json");
+  EXPECT_EQ(scene.camera.window, glm::vec4(1, -1, -1, 1));
+  scene = parse_json_scene(scene_text("", R"({"position": [0, 0, 0], "look_at": [0, 0, -1], )"
+                                          R"("projection": "perspective", "fov": 30})"),
+                           "x.json");
+  EXPECT_EQ(scene.camera.model, CameraModel::fov);
+}
+
 TEST(JsonSceneDefaults, ResolutionThenRenderOverrides) {
   std::string camera =
       R"({"position": [0, 0, 0], "look_at": [0, 0, -1], "resolution": [640, 480]})";
