@@ -121,6 +121,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     // outward frame (wo.z < 0: inside), so only they keep it
     if (!dielectric) face_forward(s, ray.direction);
     apply_textures(m, s);
+    apply_vertex_color(m, s);
     Bsdf bsdf = make_bsdf(m);
     vec3 n = s.shading_normal;
     vec3 t, b;

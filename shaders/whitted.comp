@@ -110,6 +110,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     face_forward(surface, d);
     MaterialData m = materials[surface.material];
     apply_textures(m, surface);
+    apply_vertex_color(m, surface);
     uint type = uint(m.reflectivity.w);
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency.rgb);
 

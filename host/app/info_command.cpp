@@ -41,7 +41,7 @@ int run_info(const std::string& scene_path, uint32_t leaf_size, bool json) {
       {"instances", megabytes(b.instances)}, {"shapes", megabytes(b.shapes)},
       {"meshes", megabytes(b.meshes)},       {"tlas", megabytes(b.tlas)},
       {"blas", megabytes(b.blas)},           {"triangles", megabytes(b.triangles)},
-      {"triangle_attributes", megabytes(b.attributes)}};
+      {"triangle_attributes", megabytes(b.attributes)}, {"vertex_colors", megabytes(b.colors)}};
   double total_mb = 0;
   for (const auto& [name, mb] : memory.items()) total_mb += mb.get<double>();
 

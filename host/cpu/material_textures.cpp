@@ -95,4 +95,8 @@ void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
                                       std::bit_cast<float>(m.bump.y), s);
 }
 
+void apply_vertex_color(MaterialData& m, const SurfaceHit& s) {
+  m.diffuse = vec4(glm::vec3(m.diffuse) * glm::vec3(s.color), m.diffuse.w);
+}
+
 } // namespace vkray::cpu

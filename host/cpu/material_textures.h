@@ -46,4 +46,9 @@ glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float sc
 /// empty or textures are off (globals.sampling.z == 0, --no-textures).
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s);
 
+/// Multiplies m's diffuse (base) colour by the hit's interpolated vertex
+/// colour (rgb), as glTF multiplies the base colour by COLOR_0; called after
+/// apply_textures, and kept under --no-textures.
+void apply_vertex_color(MaterialData& m, const SurfaceHit& s);
+
 } // namespace vkray::cpu

@@ -105,6 +105,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     // reflection models are two-sided; dielectrics keep the outward frame
     if (!dielectric) face_forward(s, ray.direction);
     apply_textures(scene, m, s);
+    apply_vertex_color(m, s);
     Bsdf bsdf = make_bsdf(m);
     glm::vec3 n = s.shading_normal;
     glm::vec3 t, b;

@@ -18,6 +18,15 @@ glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::ve
   return glm::vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
 }
 
+glm::vec4 triangle_color(const TriangleColors& c, glm::vec2 b) {
+  return (1.0f - b.x - b.y) * c.c0 + b.x * c.c1 + b.y * c.c2;
+}
+
+glm::vec4 mesh_color(const SceneBuffers& scene, const MeshData& mesh, uint32_t primitive, glm::vec2 b) {
+  if (mesh.colors.x == VERTEX_COLORS_NONE) return glm::vec4(1);
+  return triangle_color(scene.colors[mesh.colors.x + (primitive - mesh.info.y)], b);
+}
+
 void triangle_derivatives(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 uv0, glm::vec2 uv1,
                           glm::vec2 uv2, glm::vec3& dpdu, glm::vec3& dpdv) {
   glm::vec2 duv02 = uv0 - uv2, duv12 = uv1 - uv2;
@@ -61,7 +70,8 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     glm::vec2 b = triangle_barycentrics(p, tri.v0, tri.v1, tri.v2);
     float b0 = 1.0f - b.x - b.y;
     shading = n;
-    if (scene.meshes[inst.info.y].info.w != 0) {
+    const MeshData& mesh = scene.meshes[inst.info.y];
+    if (mesh.info.w != 0) {
       glm::vec3 interpolated = b0 * glm::vec3(a.n0) + b.x * glm::vec3(a.n1) + b.y * glm::vec3(a.n2);
       if (glm::dot(interpolated, interpolated) > 0) shading = glm::normalize(interpolated);
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
@@ -70,6 +80,7 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     glm::vec2 uv0(a.n0.w, a.n1.w), uv1(a.n2.w, a.uv.x), uv2(a.uv.y, a.uv.z);
     s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
     triangle_derivatives(tri.v0, tri.v1, tri.v2, uv0, uv1, uv2, dpdu, dpdv);
+    s.color = mesh_color(scene, mesh, hit.primitive, b);
   }
   vec4 to_world[3];
   instance_object_to_world(scene, hit.instance, ray.time, to_world);

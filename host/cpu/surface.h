@@ -18,17 +18,24 @@ struct SurfaceHit {
   glm::vec3 dpdv{0};           ///< degenerate uvs, a sphere's poles)
   glm::vec3 object_dpdu{0};    ///< the same in object space
   glm::vec3 object_dpdv{0};
+  glm::vec4 color{1};          ///< linear RGBA vertex colour, interpolated; 1 without one
 };
 
 /// Barycentric coordinates (of v1, v2) of point p in triangle (v0, v1, v2).
 glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2);
+/// The vertex colour at barycentrics b (of c1, c2) of a triangle whose
+/// vertices have colours c (linear interpolation, as glTF interpolates COLOR_0).
+glm::vec4 triangle_color(const TriangleColors& c, glm::vec2 b);
+/// The vertex colour of `mesh` at triangle `primitive` (a global index in
+/// leaf order), barycentrics b; 1 when the mesh has none.
+glm::vec4 mesh_color(const SceneBuffers& scene, const MeshData& mesh, uint32_t primitive, glm::vec2 b);
 /// dp/du and dp/dv of triangle (p0, p1, p2) with uvs (uv0, uv1, uv2), as
 /// pbrt-v4's Triangle::InteractionFromIntersection solves them; zero when the
 /// uvs are degenerate (|determinant| < 1e-9).
 void triangle_derivatives(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 uv0, glm::vec2 uv1,
                           glm::vec2 uv2, glm::vec3& dpdu, glm::vec3& dpdv);
-/// The surface at a hit: position, normals, uv, material, object-space point
-/// and the derivatives dp/du, dp/dv (object and world space).
+/// The surface at a hit: position, normals, uv, material, object-space point,
+/// the derivatives dp/du, dp/dv (object and world space) and the vertex colour.
 SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ray, const Hit& hit);
 /// Turns both normals to the side the ray came from.
 void face_forward(SurfaceHit& s, glm::vec3 direction);

@@ -99,6 +99,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     face_forward(surface, d);
     MaterialData m = scene.materials[surface.material];
     apply_textures(scene, m, surface);
+    apply_vertex_color(m, surface);
     auto type = uint32_t(m.reflectivity.w);
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency);
 

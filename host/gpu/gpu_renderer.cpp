@@ -37,6 +37,7 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_DEBUG_MODE, spec.debug_mode},
                          {SPEC_MOTION, scene.motions.empty() ? 0u : 1u},
                          {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u},
+                         {SPEC_VERTEX_COLORS, scene.colors.empty() ? 0u : 1u},
                          {SPEC_NEE, options.nee ? 1u : 0u},
                          {SPEC_MIS, options.mis ? 1u : 0u},
                          {SPEC_RR, options.rr ? 1u : 0u},

@@ -12,10 +12,11 @@ glm::uvec2 split_address(VkDeviceAddress a) { return {uint32_t(a), uint32_t(a >>
 
 /// The globals with the device addresses of the large arrays.
 SceneGlobals with_addresses(SceneGlobals globals, const Buffer& blas, const Buffer& triangles,
-                            const Buffer& attributes) {
+                            const Buffer& attributes, const Buffer& colors) {
   globals.blas_triangles_addresses =
       uvec4(split_address(blas.device_address()), split_address(triangles.device_address()));
-  globals.attributes_address = uvec4(split_address(attributes.device_address()), 0, 0);
+  globals.attributes_address =
+      uvec4(split_address(attributes.device_address()), split_address(colors.device_address()));
   return globals;
 }
 
@@ -44,9 +45,11 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       triangles_(Buffer::from_vector_with_device_address(context, "triangles", scene.triangles)),
       attributes_(Buffer::from_vector_with_device_address(context, "triangle attributes",
                                                           scene.attributes)),
+      colors_(Buffer::from_vector_with_device_address(context, "vertex colours", scene.colors)),
       globals_(Buffer::from_vector(
           context, "globals",
-          std::vector<SceneGlobals>{with_addresses(scene.globals, blas_, triangles_, attributes_)})) {
+          std::vector<SceneGlobals>{
+              with_addresses(scene.globals, blas_, triangles_, attributes_, colors_)})) {
   film_.fill_zero();
   counters_.fill_zero();
   aov_film_.fill_zero();

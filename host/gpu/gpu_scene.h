@@ -30,7 +30,7 @@ private:
   Buffer motions_, textures_, texels_, env_distribution_, emitters_, instance_emitters_, counters_;
   Buffer aov_film_;
   // by device address (their addresses go into the globals)
-  Buffer blas_, triangles_, attributes_;
+  Buffer blas_, triangles_, attributes_, colors_;
   Buffer globals_;
 };
 

@@ -79,24 +79,25 @@ PrimitiveMesh MeshImporter::primitive(int index, size_t p) {
       mesh.uvs.emplace_back(v.x, 1.0f - v.y);
     check_count(mesh.uvs.size(), "TEXCOORD_0");
   }
-  glm::vec3 colour_factor(1);
   if (int colour = attribute("COLOR_0"); colour >= 0) {
-    check_index(file_, path + ".attributes.COLOR_0", colour, file_.model.accessors.size(),
-                "accessor");
-    const int components = file_.model.accessors[size_t(colour)].type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
-    std::vector<glm::vec4> colours =
-        read_floats(file_, colour, components, path + ".attributes.COLOR_0");
-    check_count(colours.size(), "COLOR_0");
-    glm::dvec3 sum(0);
-    bool varies = false;
-    for (const glm::vec4& c : colours) {
-      sum += glm::dvec3(c);
-      varies = varies || glm::vec3(c) != glm::vec3(colours[0]);
-    }
-    if (!colours.empty()) colour_factor = glm::vec3(sum / double(colours.size()));
-    if (varies)
-      notes_.push_back(path + ".attributes.COLOR_0 varies over the primitive; vkray multiplies "
-                              "the base colour by its mean");
+    // section 3.7.2.1: VEC3 or VEC4 of float, normalized unsigned byte or
+    // normalized unsigned short; linear, interpolated across each triangle
+    const std::string where = path + ".attributes.COLOR_0";
+    check_index(file_, where, colour, file_.model.accessors.size(), "accessor");
+    const tinygltf::Accessor& a = file_.model.accessors[size_t(colour)];
+    const int type = a.componentType;
+    if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+      file_.fail(where + " (accessor " + std::to_string(colour) + ")",
+                 "expected float, unsigned byte or unsigned short components, got componentType " +
+                     std::to_string(type));
+    const int components = a.type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
+    mesh.colors = read_floats(file_, colour, components, where);
+    check_count(mesh.colors.size(), "COLOR_0");
+    for (size_t i = 0; i < mesh.colors.size(); ++i)
+      if (glm::any(glm::lessThan(mesh.colors[i], glm::vec4(0))))
+        file_.fail(where + " (accessor " + std::to_string(colour) + ")",
+                   "element " + std::to_string(i) + " has a negative component");
   }
 
   std::vector<uint32_t> indices;
@@ -117,7 +118,8 @@ PrimitiveMesh MeshImporter::primitive(int index, size_t p) {
     return {};
   }
   PrimitiveMesh out;
-  out.material = materials_.material(prim.material, colour_factor, path);
+  // COLOR_0 is the mesh's (interpolated at each hit), not a factor of the material
+  out.material = materials_.material(prim.material, glm::vec3(1), path);
   scene_.meshes.push_back(std::move(mesh));
   out.mesh = int32_t(scene_.meshes.size() - 1);
   return out;

@@ -5,10 +5,10 @@
 // v flipped (glTF's uv origin is the image's top-left corner, vkray's the
 // bottom-left: uv = (u, 1 - v)) and the indices (none: 0, 1, 2 ...).
 // Triangles, strips and fans are read (section 3.7.2.1); points and lines are
-// dropped with a note. COLOR_0 (vertex colours) is not interpolated: its mean
-// over the primitive's vertices multiplies the base colour (a per-primitive
-// factor), with a note when the colours vary. Morph targets and skins are
-// not read. A mesh drawn by several nodes is converted once.
+// dropped with a note. COLOR_0 (vertex colours: VEC3 or VEC4, float or
+// normalized unsigned byte or short, alpha 1 for VEC3) becomes Mesh::colors,
+// interpolated at each hit to multiply the base colour. Morph targets and
+// skins are not read. A mesh drawn by several nodes is converted once.
 #pragma once
 
 #include <map>

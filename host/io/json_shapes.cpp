@@ -94,7 +94,7 @@ public:
         mesh.expect_keys({"file"});
         named_[name] = load_file(mesh.required("file"));
       } else {
-        mesh.expect_keys({"vertices", "indices", "normals", "uvs"});
+        mesh.expect_keys({"vertices", "indices", "normals", "uvs", "colors"});
         named_[name] = add_mesh(read_inline_mesh(mesh, name));
       }
     }
@@ -182,6 +182,11 @@ private:
         mesh.uvs.emplace_back(uv.element(0).as_float(), uv.element(1).as_float());
       }
     }
+    if (auto colors = reader.optional("colors")) {
+      per_vertex(*colors, mesh.positions.size());
+      for (std::size_t i = 0; i < colors->size(); ++i)
+        mesh.colors.push_back(read_vertex_color(colors->element(i)));
+    }
     JsonReader indices = reader.required("indices");
     indices.expect_array();
     if (indices.size() == 0) indices.fail("must contain at least one triangle");
@@ -199,6 +204,21 @@ private:
       mesh.triangles.push_back(t);
     }
     return mesh;
+  }
+
+  /// [r, g, b] or [r, g, b, a], linear, none negative, alpha at most 1 (default 1).
+  static glm::vec4 read_vertex_color(const JsonReader& color) {
+    const Json& j = color.json();
+    if (!j.is_array() || (j.size() != 3 && j.size() != 4))
+      color.fail("expected an array of 3 or 4 numbers [r, g, b] or [r, g, b, a], got " +
+                 describe_json(j));
+    glm::vec4 c(1);
+    for (int k = 0; k < int(j.size()); ++k) {
+      c[k] = color.element(std::size_t(k)).as_float();
+      if (c[k] < 0) color.element(std::size_t(k)).fail("must be >= 0, got " + format_number(c[k]));
+    }
+    if (c.w > 1) color.element(3).fail("alpha must be <= 1, got " + format_number(c.w));
+    return c;
   }
 
   static void per_vertex(const JsonReader& list, std::size_t vertices) {
@@ -310,7 +330,7 @@ private:
       ref = load_file(*file);
     } else {
       reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "vertices",
-                          "indices", "normals", "uvs"});
+                          "indices", "normals", "uvs", "colors"});
       ref = add_mesh(read_inline_mesh(reader, reader.path()));
     }
     auto material = reader.optional("material");

@@ -152,8 +152,8 @@ void collect_parts(const aiScene& scene, const aiNode& node, const aiMatrix4x4& 
     collect_parts(scene, *node.mChildren[i], transform, parts);
 }
 
-/// A vertex's position, normal and uv, bit for bit.
-using VertexKey = std::array<uint32_t, 8>;
+/// A vertex's position, normal, uv and colour, bit for bit.
+using VertexKey = std::array<uint32_t, 12>;
 struct VertexKeyHash {
   std::size_t operator()(const VertexKey& key) const {
     uint64_t hash = 1469598103934665603ull;
@@ -166,8 +166,8 @@ struct VertexKeyHash {
 /// Builds one Mesh from the parts of one material group, sharing bitwise-equal vertices.
 class MeshBuilder {
 public:
-  MeshBuilder(std::string name, const std::string& filename, bool normals, bool uvs)
-      : filename_(filename), normals_(normals), uvs_(uvs) {
+  MeshBuilder(std::string name, const std::string& filename, bool normals, bool uvs, bool colors)
+      : filename_(filename), normals_(normals), uvs_(uvs), colors_(colors) {
     mesh_.name = std::move(name);
   }
 
@@ -178,6 +178,7 @@ public:
     const aiMatrix3x3 normal_matrix = aiMatrix3x3(part.transform).Inverse().Transpose();
     std::vector<glm::vec3> positions(n), normals(n, glm::vec3(0));
     std::vector<glm::vec2> uvs(n, glm::vec2(0));
+    std::vector<glm::vec4> colors(n, glm::vec4(1)); // a part without colours is white
     for (std::size_t v = 0; v < n; ++v) {
       aiVector3D p = identity ? source.mVertices[v] : part.transform * source.mVertices[v];
       positions[v] = check_finite(glm::vec3(p.x, p.y, p.z), "position");
@@ -189,6 +190,13 @@ public:
       if (source.HasTextureCoords(0)) {
         const aiVector3D& t = source.mTextureCoords[0][v];
         uvs[v] = check_finite(glm::vec2(t.x, t.y), "uv");
+      }
+      if (source.HasVertexColors(0)) {
+        // PLY red, green, blue, alpha: integers scaled to [0, 1] by assimp, floats as they are
+        const aiColor4D& c = source.mColors[0][v];
+        colors[v] = check_finite(glm::vec4(c.r, c.g, c.b, c.a), "colour");
+        if (glm::any(glm::lessThan(colors[v], glm::vec4(0))))
+          throw InputError(filename_ + ": a vertex has a negative colour component");
       }
     }
     // Keep the file's vertex order where nothing needs splitting; corners
@@ -206,7 +214,8 @@ public:
     }
     std::vector<uint32_t> remap(n, 0);
     for (unsigned v = 0; v < n; ++v)
-      if (used[v] && !needs_face_normal(v)) remap[v] = intern(positions[v], normals[v], uvs[v]);
+      if (used[v] && !needs_face_normal(v))
+        remap[v] = intern(positions[v], normals[v], uvs[v], colors[v]);
     for (unsigned f = 0; f < source.mNumFaces; ++f) {
       const aiFace& face = source.mFaces[f];
       if (face.mNumIndices != 3) continue;
@@ -218,7 +227,8 @@ public:
       glm::uvec3 triangle;
       for (int k = 0; k < 3; ++k)
         triangle[k] =
-            needs_face_normal(i[k]) ? intern(positions[i[k]], face_normal, uvs[i[k]]) : remap[i[k]];
+            needs_face_normal(i[k]) ? intern(positions[i[k]], face_normal, uvs[i[k]], colors[i[k]])
+                                    : remap[i[k]];
       mesh_.triangles.push_back(triangle);
     }
   }
@@ -233,22 +243,25 @@ private:
     return value;
   }
 
-  uint32_t intern(glm::vec3 position, glm::vec3 normal, glm::vec2 uv) {
+  uint32_t intern(glm::vec3 position, glm::vec3 normal, glm::vec2 uv, glm::vec4 color) {
     const VertexKey key = {std::bit_cast<uint32_t>(position.x), std::bit_cast<uint32_t>(position.y),
                            std::bit_cast<uint32_t>(position.z), std::bit_cast<uint32_t>(normal.x),
                            std::bit_cast<uint32_t>(normal.y),   std::bit_cast<uint32_t>(normal.z),
-                           std::bit_cast<uint32_t>(uv.x),       std::bit_cast<uint32_t>(uv.y)};
+                           std::bit_cast<uint32_t>(uv.x),       std::bit_cast<uint32_t>(uv.y),
+                           std::bit_cast<uint32_t>(color.x),    std::bit_cast<uint32_t>(color.y),
+                           std::bit_cast<uint32_t>(color.z),    std::bit_cast<uint32_t>(color.w)};
     auto [it, inserted] = ids_.try_emplace(key, static_cast<uint32_t>(mesh_.positions.size()));
     if (inserted) {
       mesh_.positions.push_back(position);
       if (normals_) mesh_.normals.push_back(normal);
       if (uvs_) mesh_.uvs.push_back(uv);
+      if (colors_) mesh_.colors.push_back(color);
     }
     return it->second;
   }
 
   const std::string& filename_;
-  bool normals_, uvs_;
+  bool normals_, uvs_, colors_;
   Mesh mesh_;
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> ids_;
 };
@@ -322,7 +335,9 @@ MeshFile load_mesh_file(const std::filesystem::path& path) {
                                      [](const Part& p) { return p.mesh->HasNormals(); });
     const bool uvs = std::any_of(group_parts.begin(), group_parts.end(),
                                  [](const Part& p) { return p.mesh->HasTextureCoords(0); });
-    MeshBuilder builder(std::move(name), filename, normals, uvs);
+    const bool colors = std::any_of(group_parts.begin(), group_parts.end(),
+                                    [](const Part& p) { return p.mesh->HasVertexColors(0); });
+    MeshBuilder builder(std::move(name), filename, normals, uvs, colors);
     for (const Part& part : group_parts)
       builder.add(part);
     file.meshes.push_back(builder.take());

@@ -2,17 +2,20 @@
 //
 // Read through assimp (aiProcess_Triangulate | aiProcess_ValidateDataStructure;
 // PLY files are first checked by check_ply(), io/ply_check.h). What a file
-// holds comes out as in the file: positions, normals and uvs (channel 0, u and
-// v, not flipped) unscaled and unnormalised, polygons fanned into triangles
-// with their winding kept, nothing generated. Vertices are shared only where
-// position, normal and uv are all bitwise equal.
+// holds comes out as in the file: positions, normals, uvs (channel 0, u and
+// v, not flipped) and vertex colours (channel 0: PLY red, green, blue and
+// alpha, integer types scaled to [0, 1] by their maximum, floats as they are,
+// alpha 1 when absent; taken as linear) unscaled and unnormalised, polygons
+// fanned into triangles with their winding kept, nothing generated. Vertices
+// are shared only where position, normal, uv and colour are all bitwise equal.
 //
 // Conventions:
 //  - a file without normals gives meshes with empty Mesh::normals (the
 //    renderer uses face normals). Where some faces have normals and others do
 //    not (OBJ `f 1//1 ...` and `f 1 ...`, or a zero normal), the corners
 //    without one get their face's unit normal, so the mesh keeps normals;
-//  - where some faces have uvs and others do not, the others get uv (0, 0);
+//  - where some faces have uvs and others do not, the others get uv (0, 0),
+//    and likewise colour (1, 1, 1, 1);
 //  - one Mesh per material group: the OBJ faces that share a `usemtl`, from
 //    every `o` and `g` group. A file with one group gives one Mesh named as
 //    the caller spelled the path; with several, each is "FILE:MATERIAL" (or

@@ -26,10 +26,11 @@ static_assert(sizeof(LightData) == 80);
 static_assert(sizeof(MotionData) == 160);
 static_assert(sizeof(ShapeData) == 64);
 static_assert(sizeof(InstanceData) == 112);
-static_assert(sizeof(MeshData) == 48);
+static_assert(sizeof(MeshData) == 64);
 static_assert(sizeof(BvhNode) == 64);
 static_assert(sizeof(TriangleData) == 48);
 static_assert(sizeof(TriangleAttributes) == 64);
+static_assert(sizeof(TriangleColors) == 48);
 static_assert(sizeof(SceneGlobals) == 80 + 12 * 16 + 16);
 static_assert(sizeof(EmitterData) == 32);
 static_assert(sizeof(PushConstants) == 32);
@@ -173,7 +174,8 @@ void add_stats(AccelStats& into, const bvh::Bvh& tree, size_t gpu_nodes) {
   for (size_t i = 0; i < h.size(); ++i) into.leaf_sizes[i] += h[i];
 }
 
-/// Appends mesh m's BLAS and its triangles in leaf order.
+/// Appends mesh m's BLAS, its triangles in leaf order and, if it has them,
+/// their vertex colours in the same order.
 MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers& out) {
   std::vector<bvh::Bounds3> bounds(mesh.triangles.size());
   bvh::Bounds3 all;
@@ -187,6 +189,11 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
   auto first_triangle = uint32_t(out.triangles.size());
   bool has_normals = !mesh.normals.empty();
   bool has_uvs = !mesh.uvs.empty();
+  bool has_colors = !mesh.colors.empty();
+  if (has_colors && mesh.colors.size() != mesh.positions.size())
+    throw InputError("mesh '" + mesh.name + "' has " + std::to_string(mesh.colors.size()) +
+                     " vertex colours for " + std::to_string(mesh.positions.size()) + " vertices");
+  auto first_color = uint32_t(out.colors.size());
   for (uint32_t t : tree.order) {
     glm::uvec3 tri = mesh.triangles[t];
     out.triangles.push_back({v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
@@ -199,6 +206,8 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
     }
     out.attributes.push_back({v4(n[0], uv[0].x), v4(n[1], uv[0].y), v4(n[2], uv[1].x),
                               vec4(uv[1].y, uv[2].x, uv[2].y, 0)});
+    if (has_colors)
+      out.colors.push_back({mesh.colors[tri.x], mesh.colors[tri.y], mesh.colors[tri.z]});
   }
   std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
   add_stats(out.blas_stats, tree, nodes.size());
@@ -215,6 +224,7 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
   data.info = uvec4(first_node, first_triangle, uint32_t(mesh.triangles.size()), has_normals ? 1 : 0);
   data.bounds_min = v4(all.min);
   data.bounds_max = v4(all.max);
+  data.colors = uvec4(has_colors ? first_color : VERTEX_COLORS_NONE, 0, 0, 0);
   return data;
 }
 

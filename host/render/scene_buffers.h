@@ -42,6 +42,7 @@ struct SceneBuffers {
   std::vector<BvhNode> blas;             ///< every mesh's tree; indices are global
   std::vector<TriangleData> triangles;   ///< every mesh's triangles in BLAS leaf order
   std::vector<TriangleAttributes> attributes;
+  std::vector<TriangleColors> colors;    ///< vertex colours of the meshes with them (MeshData.colors)
   std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
   std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
   std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)

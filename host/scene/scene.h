@@ -207,6 +207,10 @@ struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;    ///< per vertex, or empty (face normals are used)
   std::vector<glm::vec2> uvs;        ///< per vertex, or empty
+  /// Per vertex linear RGBA, or empty. The colour interpolated at a hit
+  /// multiplies the material's diffuse (base) colour, after its texture (glTF
+  /// COLOR_0 semantics); alpha is kept for alpha masks and not used yet.
+  std::vector<glm::vec4> colors;
   std::vector<glm::uvec3> triangles; ///< indices into positions, checked on load
 };
 

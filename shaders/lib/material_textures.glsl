@@ -28,6 +28,12 @@
 // |dp/du| = L a slope h_u tilts the normal by atan(h_u / L) away from uphill.
 // The normal map applies first, the bump map on top of it.
 //
+// Vertex colours (apply_vertex_color, after apply_textures) multiply the
+// diffuse colour as glTF 2.0 multiplies the base colour by COLOR_0 (section
+// 3.9.2: baseColorFactor x texture x COLOR_0): the textured kd, or the
+// factor times the texture of a BSDF_METALLIC_ROUGHNESS material. They are
+// not textures: --no-textures keeps them.
+//
 // lavapipe compiles a kernel with LLVM, which inlines evaluate_texture (with
 // its noise and turbulence) at every call: the seven reads a hit may need
 // are therefore one loop over a single call, kept rolled ([[dont_unroll]]).
@@ -139,6 +145,12 @@ void apply_textures(inout MaterialData m, inout SurfaceHit s) {
   if (bump != TEXTURE_NONE)
     s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, step,
                                       uintBitsToFloat(m.bump.y), s);
+}
+
+/// Multiplies m's diffuse (base) colour by the hit's interpolated vertex
+/// colour (rgb; the alpha is not used here).
+void apply_vertex_color(inout MaterialData m, SurfaceHit s) {
+  m.diffuse.rgb *= s.color.rgb;
 }
 
 #endif

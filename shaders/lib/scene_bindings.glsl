@@ -37,12 +37,16 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Tr
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Attributes {
   TriangleAttributes attributes[];
 };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Colors {
+  TriangleColors colors[];
+};
 layout(std430, set = 0, binding = BINDING_FILM) buffer FilmBuffer {
   vec4 film[];  // rgb = sum of radiance, a = number of samples
 };
 
 layout(constant_id = SPEC_MOTION) const uint motion_enabled = 1u;
 layout(constant_id = SPEC_TEXTURES) const uint textures_enabled = 1u;
+layout(constant_id = SPEC_VERTEX_COLORS) const uint vertex_colors_enabled = 1u;
 
 layout(std430, set = 0, binding = BINDING_MOTIONS) readonly buffer MotionBuffer {
   MotionData motions[];
@@ -62,5 +66,6 @@ TriangleData load_triangle(uint i) {
 TriangleAttributes load_attributes(uint i) {
   return Attributes(globals.attributes_address.xy).attributes[i];
 }
+TriangleColors load_colors(uint i) { return Colors(globals.attributes_address.zw).colors[i]; }
 
 #endif

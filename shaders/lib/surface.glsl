@@ -1,8 +1,9 @@
 // surface.glsl — what a hit point looks like: position, normals, uv,
-// material. C++ twin: host/cpu/surface.cpp.
+// material, vertex colour. C++ twin: host/cpu/surface.cpp.
 #ifndef VKRAY_LIB_SURFACE_GLSL
 #define VKRAY_LIB_SURFACE_GLSL
 
+#include "lib/scene_bindings.glsl"
 #include "lib/scene_intersect.glsl"
 #include "lib/shape_surface.glsl"
 
@@ -18,6 +19,7 @@ struct SurfaceHit {
   vec3 dpdv;            ///< degenerate uvs, a sphere's poles)
   vec3 object_dpdu;     ///< the same in object space
   vec3 object_dpdv;
+  vec4 color;           ///< linear RGBA vertex colour, interpolated; 1 without one
 };
 
 /// Barycentric coordinates (of v1, v2) of point p in triangle (v0, v1, v2).
@@ -27,6 +29,20 @@ vec2 triangle_barycentrics(vec3 p, vec3 v0, vec3 v1, vec3 v2) {
   float d20 = dot(d, e1), d21 = dot(d, e2);
   float denom = d00 * d11 - d01 * d01;
   return vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
+}
+
+/// The vertex colour at barycentrics b (of c1, c2) of a triangle whose
+/// vertices have colours c (Gouraud's linear interpolation, as glTF 2.0
+/// section 3.7.2.1 interpolates COLOR_0).
+vec4 triangle_color(TriangleColors c, vec2 b) {
+  return (1.0 - b.x - b.y) * c.c0 + b.x * c.c1 + b.y * c.c2;
+}
+
+/// The vertex colour of mesh `mesh` at triangle `primitive` (a global index
+/// in leaf order), barycentrics b; 1 when the mesh has none.
+vec4 mesh_color(MeshData mesh, uint primitive, vec2 b) {
+  if (vertex_colors_enabled == 0u || mesh.colors.x == VERTEX_COLORS_NONE) return vec4(1.0);
+  return triangle_color(load_colors(mesh.colors.x + (primitive - mesh.info.y)), b);
 }
 
 /// dp/du and dp/dv of triangle (p0, p1, p2) with uvs (uv0, uv1, uv2), as
@@ -54,6 +70,7 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.info.z;
+  s.color = vec4(1.0);
   vec4 r0, r1, r2;
   instance_world_to_object(hit.instance, ray.time, r0, r1, r2);
   vec3 p = transform_point(r0, r1, r2, s.position);
@@ -77,7 +94,8 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     vec2 b = triangle_barycentrics(p, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
     float b0 = 1.0 - b.x - b.y;
     shading = n;
-    if (meshes[inst.info.y].info.w != 0u) {
+    MeshData mesh = meshes[inst.info.y];
+    if (mesh.info.w != 0u) {
       vec3 interpolated = b0 * a.n0.xyz + b.x * a.n1.xyz + b.y * a.n2.xyz;
       if (dot(interpolated, interpolated) > 0.0) shading = normalize(interpolated);
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
@@ -86,6 +104,7 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
     s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
     triangle_derivatives(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, uv0, uv1, uv2, dpdu, dpdv);
+    s.color = mesh_color(mesh, hit.primitive, b);
   }
   vec4 w0, w1, w2;
   instance_object_to_world(hit.instance, ray.time, w0, w1, w2);

@@ -43,6 +43,8 @@ VKRAY_CONST uint BINDING_COUNT = 16u;
 //   BvhNode[] blas            every mesh's tree, each from MeshData.info.x
 //   TriangleData[] triangles  every mesh's triangles, in BLAS leaf order
 //   TriangleAttributes[]      parallel to triangles
+//   TriangleColors[]          the vertex colours of the meshes that have them, each
+//                             mesh's run in its BLAS leaf order from MeshData.colors.x
 
 // ---- Type tags -------------------------------------------------------------
 
@@ -147,6 +149,10 @@ VKRAY_CONST uint SPEC_MESH_BOUNDS = 4u; ///< 1 draws each mesh as its bounding b
 VKRAY_CONST uint SPEC_MOTION = 5u;
 /// 0 when the scene reads no texture (none, or --no-textures), else 1; as SPEC_MOTION.
 VKRAY_CONST uint SPEC_TEXTURES = 6u;
+/// 0 when no mesh has vertex colours, else 1; as SPEC_MOTION.
+VKRAY_CONST uint SPEC_VERTEX_COLORS = 11u;
+/// A mesh without vertex colours (MeshData.colors.x).
+VKRAY_CONST uint VERTEX_COLORS_NONE = 0xffffffffu;
 
 /// Largest traversal stack; the host rejects trees that would need more.
 VKRAY_CONST uint MAX_STACK_SIZE = 128u;
@@ -253,11 +259,13 @@ struct MotionData {
   vec4 stretch1[3];    ///< S at time 1, rows
 };
 
-/// A mesh's place in the BLAS, triangle and attribute arrays.
+/// A mesh's place in the BLAS, triangle, attribute and colour arrays.
 struct MeshData {
   uvec4 info;      ///< x = first BLAS node, y = first triangle, z = triangle count, w = 1 when it has vertex normals
   vec4 bounds_min; ///< object-space bounds (the `bounds` view draws these)
   vec4 bounds_max;
+  uvec4 colors;    ///< x = its first triangle's TriangleColors entry (triangle i of the
+                   ///< mesh, in leaf order, at x + i - info.y), or VERTEX_COLORS_NONE; yzw unused
 };
 
 /// A BVH node holding both children's bounds (Aila and Laine, "Understanding
@@ -289,6 +297,14 @@ struct TriangleAttributes {
   vec4 uv;
 };
 
+/// A triangle's vertex colours, linear RGBA (alpha kept for alpha masks),
+/// in the order of its TriangleData vertices.
+struct TriangleColors {
+  vec4 c0;
+  vec4 c1;
+  vec4 c2;
+};
+
 /// One thing next-event estimation may pick, with probability in proportion
 /// to its power (an emissive triangle or shape: pi x emission x area; a
 /// light of `lights`: its power, see host/render/scene_emitters.h).
@@ -316,7 +332,8 @@ struct SceneGlobals {
   uvec4 path;         ///< x = emitters, y = Russian roulette from this depth, z = 1 when an image environment is sampled
   vec4 path_params;   ///< x = radiance clamp (0: none)
   uvec4 blas_triangles_addresses; ///< device addresses (lo, hi) of the BLAS nodes and triangles
-  uvec4 attributes_address;       ///< xy = device address of the triangle attributes
+  uvec4 attributes_address;       ///< xy = device address of the triangle attributes,
+                                  ///< zw = of the TriangleColors
 };
 
 /// Per dispatch: one tile and a range of samples.

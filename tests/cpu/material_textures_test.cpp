@@ -154,6 +154,37 @@ TEST(ApplyTextures, TexturesOffLeaveMaterialAndNormalUnchanged) {
   EXPECT_EQ(s.shading_normal, glm::vec3(0, 1, 0));
 }
 
+// ---- Vertex colours -----------------------------------------------------------------
+
+TEST(ApplyVertexColor, MultipliesTheTexturedBaseColourAndKeepsTheRest) {
+  // glTF: baseColorFactor x texture x COLOR_0
+  TextureTable table;
+  table.add_checker({.scale = 1, .color_a = glm::vec4(0.5f, 0.25f, 0.75f, 1), .color_b = glm::vec4(0)});
+  SceneBuffers b = with_textures(table);
+  MaterialData m = plain_material();
+  m.ambient.w = float(BSDF_METALLIC_ROUGHNESS);
+  m.diffuse = vec4(0.5f, 1, 0.25f, 0.64f);
+  m.textures.x = 0;
+  cpu::SurfaceHit s = plane_point({0.5f, 0.5f});
+  s.color = glm::vec4(0.5f, 2, 0.25f, 0.125f);
+  cpu::apply_textures(b, m, s);
+  cpu::apply_vertex_color(m, s);
+  EXPECT_EQ(m.diffuse, vec4(0.125f, 0.5f, 0.25f * 0.75f * 0.25f, 0.64f)) << "w (GGX alpha) kept";
+  EXPECT_EQ(m.specular, plain_material().specular);
+  EXPECT_EQ(m.emission, plain_material().emission) << "emission is not the base colour";
+  // a Phong material's diffuse texture replaces kd; the colour multiplies that
+  MaterialData phong = plain_material();
+  phong.textures.x = 0;
+  cpu::apply_textures(b, phong, s);
+  cpu::apply_vertex_color(phong, s);
+  EXPECT_EQ(phong.diffuse, vec4(0.25f, 0.5f, 0.1875f, 0));
+  // white leaves the material as it is
+  MaterialData plain = plain_material(), before = plain;
+  s.color = glm::vec4(1);
+  cpu::apply_vertex_color(plain, s);
+  EXPECT_EQ(std::memcmp(&plain, &before, sizeof plain), 0);
+}
+
 // ---- Normal maps --------------------------------------------------------------------
 
 TEST(ApplyTextures, FlatNormalMapLeavesTheNormalUnchanged) {

@@ -62,6 +62,8 @@ private:
     std::ostringstream out;
     out.precision(9);
     if constexpr (std::is_same_v<T, glm::vec3>) out << "[" << v.x << ", " << v.y << ", " << v.z << "]";
+    else if constexpr (std::is_same_v<T, glm::vec4>)
+      out << "[" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << "]";
     else if constexpr (std::is_same_v<T, glm::vec2>) out << "[" << v.x << ", " << v.y << "]";
     else if constexpr (std::is_enum_v<T>) out << int(v);
     else out << v;
@@ -243,6 +245,7 @@ private:
     each("positions", a.positions, b.positions);
     each("normals", a.normals, b.normals);
     each("uvs", a.uvs, b.uvs);
+    each("colors", a.colors, b.colors);
     if (count(p + ".triangles", a.triangles.size(), b.triangles.size()))
       for (std::size_t i = 0; i < a.triangles.size(); ++i)
         if (a.triangles[i] != b.triangles[i]) {
