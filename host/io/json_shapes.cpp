@@ -3,6 +3,7 @@
 #include "io/json_shapes.h"
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -170,8 +171,12 @@ private:
       per_vertex(*normals, mesh.positions.size());
       for (std::size_t i = 0; i < normals->size(); ++i) {
         glm::vec3 n = normals->element(i).as_vec3();
-        if (!(glm::length(n) > 0)) normals->element(i).fail("a normal must be nonzero");
-        mesh.normals.push_back(glm::normalize(n));
+        float length = glm::length(n);
+        if (!(length > 0)) normals->element(i).fail("a normal must be nonzero");
+        // a unit normal within float rounding is kept as written (a mesh that
+        // `vkray convert` wrote inline reads back bit for bit)
+        bool unit = std::abs(length - 1) <= 2 * std::numeric_limits<float>::epsilon();
+        mesh.normals.push_back(unit ? n : glm::normalize(n));
       }
     }
     if (auto uvs = reader.optional("uvs")) {

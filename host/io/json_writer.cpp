@@ -42,8 +42,11 @@ JsonWriteResult write_json_scene(const Scene& scene, const fs::path& json_path) 
   std::error_code ec;
   const fs::path folder = fs::absolute(json_path, ec).parent_path();
   JsonFileNames names;
+  // meshes with vertex colours go inline: assimp's PLY exporter writes colours
+  // as 8 bits (5.2 writes floats under a uchar header), which would not read back
   for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-    names.mesh_files.push_back(mesh_file_path(json_path, i).filename().string());
+    names.mesh_files.push_back(
+        scene.meshes[i].colors.empty() ? mesh_file_path(json_path, i).filename().string() : "");
   for (const Texture& t : scene.textures)
     names.texture_files.push_back(t.type == TextureType::image ? path_from(t.file, folder) : "");
 
@@ -52,6 +55,7 @@ JsonWriteResult write_json_scene(const Scene& scene, const fs::path& json_path) 
 
   StagedFiles staged;
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    if (names.mesh_files[i].empty()) continue;
     const fs::path target = mesh_file_path(json_path, i);
     write_ply_mesh(scene.meshes[i], staged.stage(target));
   }

@@ -4,7 +4,10 @@
 // Whatever importer filled the Scene, the file says the same thing in JSON:
 //  - every mesh is a binary PLY file beside the JSON (io/ply_writer.h), named
 //    "STEM-meshN.ply" after the JSON's stem and the mesh's index, and listed
-//    once under "meshes" as "meshN"; shapes that share a mesh name it;
+//    once under "meshes" as "meshN"; shapes that share a mesh name it. A
+//    mesh with vertex colours is written inline under "meshes" instead
+//    (vertices, indices, normals, uvs, colors), since assimp's PLY exporter
+//    keeps only 8 bits of a colour;
 //  - shapes are written flat under "shapes", each with its composed
 //    object-to-world "transform" (and "transform_end") as one "matrix";
 //  - image textures keep their files where they are: "file" is the path from
@@ -30,7 +33,8 @@ namespace vkray {
 
 /// Where scene_to_json() says the external files are.
 struct JsonFileNames {
-  std::vector<std::string> mesh_files;    ///< per Scene::meshes: "file" of its entry under "meshes"
+  std::vector<std::string> mesh_files;    ///< per Scene::meshes: "file" of its entry under "meshes",
+                                          ///< or "" to write the mesh inline
   std::vector<std::string> texture_files; ///< per Scene::textures: "file" (image textures)
 };
 

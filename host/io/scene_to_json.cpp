@@ -205,6 +205,30 @@ Json light_json(const Light& l) {
   return j;
 }
 
+/// A mesh as inline "vertices", "indices" and, where it has them, "normals",
+/// "uvs" and "colors" (RGBA).
+Json inline_mesh_json(const Mesh& mesh) {
+  Json vertices = Json::array(), indices = Json::array();
+  for (glm::vec3 p : mesh.positions) vertices.push_back(vec3(p));
+  for (glm::uvec3 t : mesh.triangles) indices.push_back(Json::array({t.x, t.y, t.z}));
+  Json j = {{"vertices", vertices}, {"indices", indices}};
+  if (!mesh.normals.empty()) {
+    Json normals = Json::array();
+    for (glm::vec3 n : mesh.normals) normals.push_back(vec3(n));
+    j["normals"] = normals;
+  }
+  if (!mesh.uvs.empty()) {
+    Json uvs = Json::array();
+    for (glm::vec2 uv : mesh.uvs) uvs.push_back(Json::array({number(uv.x), number(uv.y)}));
+    j["uvs"] = uvs;
+  }
+  Json colors = Json::array();
+  for (glm::vec4 c : mesh.colors)
+    colors.push_back(Json::array({number(c.x), number(c.y), number(c.z), number(c.w)}));
+  j["colors"] = colors;
+  return j;
+}
+
 Json shape_json(const Shape& s, const std::vector<std::string>& material_names) {
   Json j = {{"type", name_of(s.type, shape_types)}};
   if (s.material != invalid_id) j["material"] = material_names.at(std::size_t(s.material));
@@ -334,7 +358,9 @@ Json scene_to_json(const Scene& scene, const JsonFileNames& files, std::vector<s
   j["lights"] = lights;
   Json meshes = Json::object();
   for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-    meshes["mesh" + std::to_string(i)] = {{"file", files.mesh_files.at(i)}};
+    meshes["mesh" + std::to_string(i)] = files.mesh_files.at(i).empty()
+                                             ? inline_mesh_json(scene.meshes[i])
+                                             : Json{{"file", files.mesh_files.at(i)}};
   j["meshes"] = meshes;
   Json shapes = Json::array();
   bool unassigned = false;

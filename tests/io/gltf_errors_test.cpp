@@ -41,6 +41,41 @@ TEST_F(GltfErrors, WrongAccessorType) {
             "VEC3, got VEC2");
 }
 
+TEST_F(GltfErrors, VertexColours) {
+  // tri.bin holds three float4 colours at byte 44
+  auto with_colours = [](json& m) {
+    m["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 44}, {"byteLength", 48}});
+    m["accessors"].push_back(
+        {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}});
+    m["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = 2;
+  };
+  EXPECT_EQ(error_of([&](json& m) {
+              with_colours(m);
+              m["accessors"][2]["count"] = 2;
+            }),
+            "bad.gltf: meshes[0].primitives[0].attributes.COLOR_0: 2 elements for 3 positions");
+  EXPECT_EQ(error_of([&](json& m) {
+              with_colours(m);
+              m["accessors"][2]["type"] = "SCALAR";
+            }),
+            "bad.gltf: meshes[0].primitives[0].attributes.COLOR_0 (accessor 2): expected type "
+            "VEC3, got SCALAR");
+  EXPECT_EQ(error_of([&](json& m) {
+              with_colours(m);
+              m["accessors"][2]["componentType"] = 5120; // signed bytes
+              m["accessors"][2]["normalized"] = true;
+            }),
+            "bad.gltf: meshes[0].primitives[0].attributes.COLOR_0 (accessor 2): expected float, "
+            "unsigned byte or unsigned short components, got componentType 5120");
+  EXPECT_EQ(error_of([&](json& m) {
+              with_colours(m);
+              m["accessors"][2]["componentType"] = 5121; // unsigned bytes, not normalized
+              m["accessors"][2]["count"] = 3;
+            }),
+            "bad.gltf: meshes[0].primitives[0].attributes.COLOR_0 (accessor 2): expected float "
+            "or normalized integer components, got componentType 5121");
+}
+
 TEST_F(GltfErrors, VertexIndexOutOfRange) {
   EXPECT_EQ(error_of([](json& m) {
               m["bufferViews"][1]["byteOffset"] = 38; // indices 1, 2, 0 over two positions

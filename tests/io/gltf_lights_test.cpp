@@ -132,10 +132,12 @@ TEST_F(GltfModel, VertexColoursAndInstancing) {
   ASSERT_EQ(s.shapes.size(), 2u);
   EXPECT_EQ(s.shapes[0].mesh, s.shapes[1].mesh);
   EXPECT_EQ(glm::vec3(s.shapes[1].transform * glm::vec4(1, 0, 0, 1)), glm::vec3(2, 0, 0));
-  // the colours' mean (0.8, 0.5, 0) multiplies the base colour factor
+  // the colours are the mesh's, interpolated at each hit; the factor stays the material's
+  EXPECT_EQ(s.meshes[0].colors, (std::vector<glm::vec4>{
+                                    {1, 0.5f, 0, 1}, {1, 0.5f, 0, 1}, {0.4f, 0.5f, 0, 1}}));
   ASSERT_EQ(s.materials.size(), 1u);
-  expect_near3(s.materials[0].diffuse, {0.4f, 0.5f, 0});
-  EXPECT_TRUE(has_note(imported, "meshes[0].primitives[0].attributes.COLOR_0 varies"));
+  EXPECT_EQ(s.materials[0].diffuse, glm::vec3(0.5f, 1, 1));
+  EXPECT_FALSE(has_note(imported, "COLOR_0"));
 }
 
 TEST_F(GltfModel, StripsAndFans) {

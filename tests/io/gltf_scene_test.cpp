@@ -239,6 +239,32 @@ TEST(GltfScene, TextureCoordinateTest) {
   }
 }
 
+TEST(GltfScene, VertexColoursInEveryComponentType) {
+  // scenes/gltf/vertex-colors.gltf (scripts/make_gltf_vertex_colors.py):
+  // COLOR_0 as VEC4 normalized bytes, VEC3 floats, VEC4 normalized shorts
+  const GltfImport imported =
+      import_gltf(VKRAY_SOURCE_DIR "/scenes/gltf/vertex-colors.gltf", "vertex-colors.gltf");
+  const Scene& s = imported.scene;
+  for (const std::string& note : imported.notes)
+    EXPECT_EQ(note.find("COLOR_0"), std::string::npos) << note;
+  ASSERT_EQ(s.meshes.size(), 3u);
+  EXPECT_EQ(s.meshes[0].colors, (std::vector<glm::vec4>{{1, 128 / 255.0f, 0, 1},
+                                                         {0, 1, 128 / 255.0f, 1},
+                                                         {0, 0, 1, 1},
+                                                         {1, 1, 1, 64 / 255.0f}}));
+  EXPECT_EQ(s.meshes[1].colors,
+            (std::vector<glm::vec4>{{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}}))
+      << "VEC3: alpha 1";
+  EXPECT_EQ(s.meshes[2].colors, (std::vector<glm::vec4>{{1, 0, 0, 1},
+                                                         {0, 1, 0, 32768 / 65535.0f},
+                                                         {0, 0, 1, 1}}));
+  // the base colour factor stays the material's, not averaged with COLOR_0
+  ASSERT_EQ(s.materials.size(), 2u);
+  EXPECT_EQ(s.materials[0].diffuse, glm::vec3(1));
+  EXPECT_EQ(s.materials[1].diffuse, glm::vec3(0.5f, 1, 1));
+  EXPECT_EQ(s.shapes[2].material, 1);
+}
+
 } // namespace
 } // namespace vkray
 

@@ -85,10 +85,14 @@ TEST_P(RoundTrip, SameSceneAndSameImage) {
   const fs::path out = dir.path / "converted.json";
   JsonWriteResult result = write_json_scene(original, out);
   EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
-  ASSERT_EQ(result.files.size(), original.meshes.size() + 1);
-  EXPECT_EQ(result.files.back(), out);
+  // a PLY file per mesh, but meshes with vertex colours go inline
+  std::vector<fs::path> mesh_files;
   for (std::size_t i = 0; i < original.meshes.size(); ++i)
-    EXPECT_EQ(result.files[i], dir.path / ("converted-mesh" + std::to_string(i) + ".ply"));
+    if (original.meshes[i].colors.empty())
+      mesh_files.push_back(dir.path / ("converted-mesh" + std::to_string(i) + ".ply"));
+  ASSERT_EQ(result.files.size(), mesh_files.size() + 1);
+  EXPECT_EQ(result.files.back(), out);
+  for (std::size_t i = 0; i < mesh_files.size(); ++i) EXPECT_EQ(result.files[i], mesh_files[i]);
 
   const Scene converted = load_json_scene(out);
   test::SceneComparer comparer;

@@ -1,6 +1,6 @@
 // mesh_file_test.cpp — OBJ (with MTL) and PLY (ascii, binary both byte
 // orders) files through load_mesh_file(): exact positions, normals, uvs,
-// triangles and materials; MeshCache; the course meshes in
+// vertex colours, triangles and materials; MeshCache; the course meshes in
 // shared/scenes/external/cs488-meshes (read in place). The errors are in
 // mesh_file_errors_test.cpp.
 #include <algorithm>
@@ -230,6 +230,61 @@ TEST_F(MeshFileTest, PlyVariantsThatPassTheCheckLoad) {
   EXPECT_EQ(crlf_binary.meshes[0].positions,
             (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
   expect_triangles(crlf_binary.meshes[0].triangles, {{0, 1, 2}});
+}
+
+TEST_F(MeshFileTest, PlyVertexColoursUcharAndFloat) {
+  // uchar red, green, blue, alpha scaled by 1/255; a repeated position with
+  // another colour stays a vertex of its own
+  const MeshFile bytes = load_mesh_file(write("uchar.ply", R"(ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+property uchar red
+property uchar green
+property uchar blue
+property uchar alpha
+element face 2
+property list uchar int vertex_indices
+end_header
+0 0 0 255 0 0 255
+1 0 0 0 255 0 128
+0 1 0 0 0 255 0
+0 0 0 51 102 204 255
+3 0 1 2
+3 3 2 1
+)"));
+  ASSERT_EQ(bytes.meshes.size(), 1u);
+  const Mesh& mesh = bytes.meshes[0];
+  ASSERT_EQ(mesh.positions.size(), 4u);
+  EXPECT_EQ(mesh.colors, (std::vector<glm::vec4>{{1, 0, 0, 1},
+                                                  {0, 1, 0, 128 / 255.0f},
+                                                  {0, 0, 1, 0},
+                                                  {51 / 255.0f, 102 / 255.0f, 204 / 255.0f, 1}}));
+  // float red, green, blue as they are, no alpha: 1
+  const MeshFile floats = load_mesh_file(write("float.ply", R"(ply
+format ascii 1.0
+element vertex 3
+property float x
+property float y
+property float z
+property float red
+property float green
+property float blue
+element face 1
+property list uchar int vertex_indices
+end_header
+0 0 0 0.25 0.5 2
+1 0 0 0 0 0
+0 1 0 1 1 1
+3 0 1 2
+)"));
+  ASSERT_EQ(floats.meshes.size(), 1u);
+  EXPECT_EQ(floats.meshes[0].colors,
+            (std::vector<glm::vec4>{{0.25f, 0.5f, 2, 1}, {0, 0, 0, 1}, {1, 1, 1, 1}}));
+  // no colour properties: no colours
+  EXPECT_TRUE(load_mesh_file(write("bin.ply", binary_ply(false))).meshes[0].colors.empty());
 }
 
 // ---- MeshCache ---------------------------------------------------------------------------
