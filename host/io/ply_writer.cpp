@@ -39,12 +39,6 @@ void write_ply_mesh(const Mesh& mesh, const std::filesystem::path& path) {
     for (unsigned v = 0; v < n; ++v)
       out.mTextureCoords[0][v] = aiVector3D(mesh.uvs[v].x, mesh.uvs[v].y, 0);
   }
-  if (!mesh.colors.empty()) { // float r, g, b, a properties, read back bit for bit
-    out.mColors[0] = new aiColor4D[n];
-    for (unsigned v = 0; v < n; ++v)
-      out.mColors[0][v] = aiColor4D(mesh.colors[v].x, mesh.colors[v].y, mesh.colors[v].z,
-                                    mesh.colors[v].w);
-  }
   out.mNumFaces = unsigned(mesh.triangles.size());
   out.mFaces = new aiFace[out.mNumFaces];
   for (unsigned f = 0; f < out.mNumFaces; ++f) {
