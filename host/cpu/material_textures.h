@@ -50,4 +50,9 @@ glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData
 /// empty or textures are off (globals.sampling.z == 0, --no-textures).
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s);
 
+/// Multiplies m's diffuse (base) colour by the hit's interpolated vertex
+/// colour (rgb), as glTF multiplies the base colour by COLOR_0; called after
+/// apply_textures, and kept under --no-textures.
+void apply_vertex_color(MaterialData& m, const SurfaceHit& s);
+
 } // namespace vkray::cpu
