@@ -9,6 +9,7 @@
 #include "cpu/sampling.h"
 #include "cpu/shape_surface.h"
 #include "cpu/textures.h"
+#include "cpu/triangle_attributes.h"
 #include "cpu/transform.h"
 
 namespace vkray::cpu {
@@ -79,7 +80,7 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
     b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
     float cutoff = material_alpha_cutoff(scene, inst.info.z);
-    if (cutoff > 0 && alpha_masked(scene, inst.info.z, cutoff, e.info.z, b)) return s;
+    if (cutoff > 0 && alpha_masked(scene, inst.info.z, cutoff, inst.info.y, e.info.z, b)) return s;
     glm::vec3 v0 = tri.v0, v1 = tri.v1, v2 = tri.v2;
     local_p = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
     local_n = glm::cross(v1 - v0, v2 - v0);

@@ -61,7 +61,8 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
     glm::vec2 b;
     if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff > 0 && alpha_masked(scene, material, cutoff, k, b)) continue;
+      if (cutoff > 0 && alpha_masked(scene, material, cutoff, scene.instances[instance].info.y, k, b))
+        continue;
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

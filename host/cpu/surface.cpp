@@ -7,6 +7,7 @@
 #include "cpu/scene_intersect.h"
 #include "cpu/shape_surface.h"
 #include "cpu/transform.h"
+#include "cpu/triangle_attributes.h"
 
 namespace vkray::cpu {
 
@@ -16,15 +17,6 @@ glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::ve
   float d20 = glm::dot(d, e1), d21 = glm::dot(d, e2);
   float denom = d00 * d11 - d01 * d01;
   return glm::vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
-}
-
-glm::vec4 triangle_color(const TriangleColors& c, glm::vec2 b) {
-  return (1.0f - b.x - b.y) * c.c0 + b.x * c.c1 + b.y * c.c2;
-}
-
-glm::vec4 mesh_color(const SceneBuffers& scene, const MeshData& mesh, uint32_t primitive, glm::vec2 b) {
-  if (mesh.colors.x == VERTEX_COLORS_NONE) return glm::vec4(1);
-  return triangle_color(scene.colors[mesh.colors.x + (primitive - mesh.info.y)], b);
 }
 
 void triangle_derivatives(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 uv0, glm::vec2 uv1,
@@ -78,7 +70,7 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
       if (glm::dot(n, shading) < 0) n = -n;
     }
     glm::vec2 uv0(a.n0.w, a.n1.w), uv1(a.n2.w, a.uv.x), uv2(a.uv.y, a.uv.z);
-    s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
+    s.uv = triangle_uv(a, b);
     triangle_derivatives(tri.v0, tri.v1, tri.v2, uv0, uv1, uv2, dpdu, dpdv);
     s.color = mesh_color(scene, mesh, hit.primitive, b);
   }

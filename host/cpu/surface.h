@@ -23,12 +23,6 @@ struct SurfaceHit {
 
 /// Barycentric coordinates (of v1, v2) of point p in triangle (v0, v1, v2).
 glm::vec2 triangle_barycentrics(glm::vec3 p, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2);
-/// The vertex colour at barycentrics b (of c1, c2) of a triangle whose
-/// vertices have colours c (linear interpolation, as glTF interpolates COLOR_0).
-glm::vec4 triangle_color(const TriangleColors& c, glm::vec2 b);
-/// The vertex colour of `mesh` at triangle `primitive` (a global index in
-/// leaf order), barycentrics b; 1 when the mesh has none.
-glm::vec4 mesh_color(const SceneBuffers& scene, const MeshData& mesh, uint32_t primitive, glm::vec2 b);
 /// dp/du and dp/dv of triangle (p0, p1, p2) with uvs (uv0, uv1, uv2), as
 /// pbrt-v4's Triangle::InteractionFromIntersection solves them; zero when the
 /// uvs are degenerate (|determinant| < 1e-9).

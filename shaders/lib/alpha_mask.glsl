@@ -2,7 +2,7 @@
 // 3.9.4): a triangle hit is a hole when its alpha is below the material's
 // cutoff, alpha = MaterialData.alpha.y (the coverage factor) times the alpha
 // of the diffuse texture at the hit's uv when that is an image texture and
-// textures are on. The traversal (lib/scene_intersect.glsl) skips holes for
+// textures are on, times the mesh's interpolated vertex colour alpha. The traversal (lib/scene_intersect.glsl) skips holes for
 // camera, secondary and shadow rays alike, so a leaf's shadow has its holes.
 // Analytic shapes are always opaque. C++ twin: host/cpu/alpha_mask.cpp.
 //
@@ -13,26 +13,19 @@
 
 #include "lib/scene_bindings.glsl"
 #include "lib/textures.glsl"
+#include "lib/triangle_attributes.glsl"
 
 layout(constant_id = SPEC_ALPHA_MASK) const uint alpha_mask_enabled = 0u;
-
-/// The uv of a triangle at barycentrics b (the weights of vertices 1 and 2),
-/// interpolated from its attributes (scene_layout.h TriangleAttributes).
-vec2 triangle_uv(TriangleAttributes a, vec2 b) {
-  vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
-  precise vec2 uv = (1.0 - b.x - b.y) * uv0 + b.x * uv1 + b.y * uv2;
-  return uv;
-}
 
 /// The alpha cutoff of a material: 0 when it is opaque (nothing is cut).
 float material_alpha_cutoff(uint material) {
   return alpha_mask_enabled != 0u ? materials[material].alpha.x : 0.0;
 }
 
-/// Whether triangle `triangle`, of a mesh with `material` whose cutoff is
-/// `cutoff` (> 0), is a hole at barycentrics b.
-bool alpha_masked(uint material, float cutoff, uint triangle, vec2 b) {
-  float alpha = materials[material].alpha.y;
+/// Whether triangle `triangle` of mesh `mesh`, drawn with `material` whose
+/// cutoff is `cutoff` (> 0), is a hole at barycentrics b.
+bool alpha_masked(uint material, float cutoff, uint mesh, uint triangle, vec2 b) {
+  float alpha = materials[material].alpha.y * mesh_color(meshes[mesh], triangle, b).w;
   uint index = materials[material].textures.x;
   if (textures_enabled != 0u && globals.sampling.z != 0u && index != TEXTURE_NONE) {
     TextureData t = textures[index];

@@ -112,7 +112,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
     b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
     float cutoff = material_alpha_cutoff(inst.info.z);
-    if (cutoff > 0.0 && alpha_masked(inst.info.z, cutoff, e.info.z, b)) return s;
+    if (cutoff > 0.0 && alpha_masked(inst.info.z, cutoff, inst.info.y, e.info.z, b)) return s;
     local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {

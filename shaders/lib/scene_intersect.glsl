@@ -103,7 +103,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff > 0.0 && alpha_masked(material, cutoff, k, b)) continue;
+      if (cutoff > 0.0 && alpha_masked(material, cutoff, instances[instance].info.y, k, b)) continue;
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;

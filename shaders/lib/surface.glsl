@@ -6,6 +6,7 @@
 #include "lib/scene_bindings.glsl"
 #include "lib/scene_intersect.glsl"
 #include "lib/shape_surface.glsl"
+#include "lib/triangle_attributes.glsl"
 
 /// The surface at a hit, in world space unless named object_.
 struct SurfaceHit {
@@ -29,20 +30,6 @@ vec2 triangle_barycentrics(vec3 p, vec3 v0, vec3 v1, vec3 v2) {
   float d20 = dot(d, e1), d21 = dot(d, e2);
   float denom = d00 * d11 - d01 * d01;
   return vec2(d11 * d20 - d01 * d21, d00 * d21 - d01 * d20) / denom;
-}
-
-/// The vertex colour at barycentrics b (of c1, c2) of a triangle whose
-/// vertices have colours c (Gouraud's linear interpolation, as glTF 2.0
-/// section 3.7.2.1 interpolates COLOR_0).
-vec4 triangle_color(TriangleColors c, vec2 b) {
-  return (1.0 - b.x - b.y) * c.c0 + b.x * c.c1 + b.y * c.c2;
-}
-
-/// The vertex colour of mesh `mesh` at triangle `primitive` (a global index
-/// in leaf order), barycentrics b; 1 when the mesh has none.
-vec4 mesh_color(MeshData mesh, uint primitive, vec2 b) {
-  if (vertex_colors_enabled == 0u || mesh.colors.x == VERTEX_COLORS_NONE) return vec4(1.0);
-  return triangle_color(load_colors(mesh.colors.x + (primitive - mesh.info.y)), b);
 }
 
 /// dp/du and dp/dv of triangle (p0, p1, p2) with uvs (uv0, uv1, uv2), as
@@ -102,7 +89,7 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
       if (dot(n, shading) < 0.0) n = -n;
     }
     vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
-    s.uv = b0 * uv0 + b.x * uv1 + b.y * uv2;
+    s.uv = triangle_uv(a, b);
     triangle_derivatives(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, uv0, uv1, uv2, dpdu, dpdv);
     s.color = mesh_color(mesh, hit.primitive, b);
   }

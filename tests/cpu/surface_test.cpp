@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/surface.h"
+#include "cpu/triangle_attributes.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;

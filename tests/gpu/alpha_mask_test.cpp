@@ -15,8 +15,8 @@
 //    the texel above it is a hole and black where it is not.
 // Pixels whose point falls within 1e-3 texel of a texel edge are left out
 // (float rounding may put them either side). The factor alone (alpha 0.4
-// without a texture) cuts the whole quad; opaque ignores the texture; so
-// does a render without textures. And next-event estimation finds no light
+// without a texture) cuts the whole quad, as does the vertex colours' alpha;
+// opaque ignores the texture; so does a render without textures. And next-event estimation finds no light
 // in the holes of an emissive masked mesh.
 #include <cmath>
 #include <optional>
@@ -285,6 +285,12 @@ TEST_P(AlphaMask, FactorOpaqueAndNoTextures) {
   EXPECT_EQ(centre(untextured), wall) << "factor 0.4 < cutoff 0.5";
   untextured.materials[0].alpha_cutoff = 0.4f;
   EXPECT_EQ(centre(untextured), quad) << "alpha == cutoff is surface";
+
+  // the vertex colours' alpha multiplies too (glTF's COLOR_0): 0.4 x 0.75 < 0.4
+  untextured.meshes[0].colors.assign(4, glm::vec4(1, 1, 1, 0.75f));
+  EXPECT_EQ(centre(untextured), wall) << "factor 0.4 x vertex alpha 0.75 < cutoff 0.4";
+  untextured.meshes[0].colors.assign(4, glm::vec4(1, 1, 1, 1));
+  EXPECT_EQ(centre(untextured), quad) << "vertex alpha 1";
 }
 
 /// The path tracer's next-event estimation samples an emissive masked
