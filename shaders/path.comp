@@ -81,7 +81,8 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
   bool aov_albedo_pending = aovs_enabled != 0u; // only delta bounces so far
   for (uint depth = 0u; depth < max_depth; ++depth) {
     Hit hit;
-    if (!intersect_scene(ray, 0.0, 1e30, hit)) {
+    uint alpha_key = rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
+    if (!intersect_scene(ray, 0.0, 1e30, alpha_key, hit)) {
       float w = 1.0;
       if (!specular && nee_enabled != 0u && p_env > 0.0)
         w = mis_enabled != 0u ? power_heuristic(previous_pdf, p_env * environment_pdf(ray.direction))
@@ -174,7 +175,9 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
           vec3 to_point = es.position - origin;
           float length_to_point = length(to_point);
           Ray shadow = Ray(origin, to_point / length_to_point, ray.time);
-          if (!occluded(shadow, 0.0, length_to_point * (1.0 - 1e-4))) {
+          uint shadow_key = rng_bits(pixel_index, sample_index,
+                                     path_dimension(depth, DIM_PATH_ALPHA), sub_seed(seed, 1u));
+          if (!occluded(shadow, 0.0, length_to_point * (1.0 - 1e-4), shadow_key)) {
             float w = es.delta || mis_enabled == 0u ? 1.0
                                                     : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
             radiance += beta * f * es.radiance * (w / es.pdf);

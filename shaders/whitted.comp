@@ -73,7 +73,10 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, ui
       vec3 to_light = ls.position - p;
       vec3 l = to_light / length(to_light);
       if (dot(n, l) <= 0.0) continue;
-      if (shadows_enabled != 0u && light_occluded(p, surface.normal, ls.position, time)) continue;
+      if (shadows_enabled != 0u &&
+          light_occluded(p, surface.normal, ls.position, time,
+                         rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))
+        continue;
       sum += ls.radiance * blinn_phong(m, n, l, view);
     }
     radiance += sum / float(count);
@@ -99,7 +102,12 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
 
     // intersect next point
     Hit hit;
-    if (!intersect_scene(task.ray, 0.0, 1e30, hit)) {
+    // the ray's coverage key: its glossy dimension under sub-seed 1 (glossy
+    // samples use sub-seed 0; its shadow rays take DIM_GLOSSY_V under theirs)
+    uint alpha_key = rng_bits(pixel_index, sample_index,
+                              ray_dimension(ray_key(task.heap, task.branch), DIM_GLOSSY_U),
+                              sub_seed(seed, 1u));
+    if (!intersect_scene(task.ray, 0.0, 1e30, alpha_key, hit)) {
       vec3 le = background(d, film_point);
       radiance += task.throughput * le;
       if (aovs_enabled != 0u && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);

@@ -36,10 +36,10 @@ void main() {
 
   uvec4 result = uvec4(0u);
   if (any_hit != 0u) {
-    if (occluded(ray, t_min, t_max)) result.w = 1u;
+    if (occluded(ray, t_min, t_max, 0u)) result.w = 1u;
   } else {
     Hit hit;
-    if (intersect_scene(ray, t_min, t_max, hit))
+    if (intersect_scene(ray, t_min, t_max, 0u, hit))
       result = uvec4(floatBitsToUint(hit.t), hit.instance, hit.primitive, 1u);
   }
   bench_results[index].hit = result;

@@ -75,12 +75,18 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   const MaterialData& m = scene.materials[inst.info.z];
   glm::vec3 local_p, local_n;
   glm::vec2 b(0);
+  float coverage = 1;
   if (e.info.x == EMITTER_TRIANGLE) {
     const TriangleData& tri = scene.triangles[e.info.z];
     b = sample_uniform_triangle(u);
-    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
+    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it
+    // too); a blended surface emits alpha of the time (BSDF rays see it as often)
     float cutoff = material_alpha_cutoff(scene, inst.info.z);
-    if (cutoff > 0 && alpha_masked(scene, inst.info.z, cutoff, inst.info.y, e.info.z, b)) return s;
+    if (cutoff != 0) {
+      float alpha = surface_alpha(scene, inst.info.z, inst.info.y, e.info.z, b);
+      if (cutoff > 0 && alpha < cutoff) return s;
+      if (cutoff < 0) coverage = alpha;
+    }
     glm::vec3 v0 = tri.v0, v1 = tri.v1, v2 = tri.v2;
     local_p = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
     local_n = glm::cross(v1 - v0, v2 - v0);
@@ -119,7 +125,7 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   s.position = transform_point(inst.object_to_world, local_p);
   s.normal = glm::normalize(transform_normal(inst.world_to_object, local_n));
   s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
-               emitter_texture(scene, e, inst, m, local_p, b);
+               emitter_texture(scene, e, inst, m, local_p, b) * coverage;
   s.pdf = e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, s.position, s.normal);
   return s;
 }

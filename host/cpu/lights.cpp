@@ -80,7 +80,7 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
 }
 
 bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
-                    glm::vec3 n, glm::vec3 light_position, float time) {
+                    glm::vec3 n, glm::vec3 light_position, float time, uint32_t alpha_key) {
   Ray shadow;
   shadow.origin = p + scene.globals.params.x * n;
   glm::vec3 to_light = light_position - shadow.origin;
@@ -89,7 +89,7 @@ bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(scene, traversal, shadow, scene.globals.params.x, distance);
+  return occluded(scene, traversal, shadow, scene.globals.params.x, distance, alpha_key);
 }
 
 } // namespace vkray::cpu

@@ -64,7 +64,9 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   bool aov_albedo_pending = o.aovs; // only delta bounces so far
   for (uint32_t depth = 0; depth < max_depth; ++depth) {
     Hit hit;
-    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit)) {
+    uint32_t alpha_key =
+        rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
+    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit, alpha_key)) {
       float w = 1;
       if (!specular && o.nee && p_env > 0)
         w = o.mis ? power_heuristic(previous_pdf,
@@ -155,7 +157,10 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
           glm::vec3 to_point = es.position - origin;
           float length_to_point = glm::length(to_point);
           Ray shadow{origin, to_point / length_to_point, ray.time};
-          if (!occluded(scene, traversal, shadow, 0.0f, length_to_point * (1.0f - 1e-4f))) {
+          uint32_t shadow_key = rng_bits(pixel_index, sample_index,
+                                         path_dimension(depth, DIM_PATH_ALPHA), sub_seed(seed, 1));
+          if (!occluded(scene, traversal, shadow, 0.0f, length_to_point * (1.0f - 1e-4f),
+                        shadow_key)) {
             float w = es.delta || !o.mis ? 1.0f : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
             radiance += beta * f * es.radiance * (w / es.pdf);
           }

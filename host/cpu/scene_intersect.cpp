@@ -51,7 +51,7 @@ bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& 
 
 bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t count,
                          uint32_t instance, const Ray& local, float scale, float t_min,
-                         bool any_hit, Hit& hit) {
+                         bool any_hit, uint32_t alpha_key, Hit& hit) {
   bool found = false;
   uint32_t material = scene.instances[instance].info.z;
   float cutoff = material_alpha_cutoff(scene, material);
@@ -61,7 +61,8 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
     glm::vec2 b;
     if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff > 0 && alpha_masked(scene, material, cutoff, scene.instances[instance].info.y, k, b))
+      if (cutoff != 0 &&
+          alpha_masked(scene, material, cutoff, scene.instances[instance].info.y, k, b, alpha_key))
         continue;
       hit.t = t / scale;
       hit.instance = instance;
@@ -74,7 +75,7 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
 }
 
 bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, const Ray& world,
-                  float t_min, bool any_hit, Hit& hit, uint32_t& visited) {
+                  float t_min, bool any_hit, uint32_t alpha_key, Hit& hit, uint32_t& visited) {
   if (scene.globals.counts.x == 0) return false;
   uint32_t stack[MAX_STACK_SIZE];
   uint32_t sp = 0;
@@ -103,7 +104,8 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
       if (!hit_child || count == 0) continue;
       uint32_t first = side == 0 ? left : right;
       if (in_blas) {
-        if (intersect_triangles(scene, first, count, instance, ray, scale, t_min, any_hit, hit)) {
+        if (intersect_triangles(scene, first, count, instance, ray, scale, t_min, any_hit, alpha_key,
+                                hit)) {
           found = true;
           if (any_hit) return true;
         }
@@ -156,7 +158,8 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
 }
 
 bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& options,
-                          const Ray& world, float t_min, bool any_hit, Hit& hit) {
+                          const Ray& world, float t_min, bool any_hit, uint32_t alpha_key,
+                          Hit& hit) {
   bool found = false;
   uint32_t count = scene.globals.counts.x;
   for (uint32_t i = 0; i < count; ++i) {
@@ -170,7 +173,8 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
       float scale;
       Ray local = transform_ray(rows, world, scale);
       const MeshData& m = scene.meshes[inst.info.y];
-      hit_now = intersect_triangles(scene, m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
+      hit_now = intersect_triangles(scene, m.info.y, m.info.z, i, local, scale, t_min, any_hit,
+                                    alpha_key, hit);
     }
     if (hit_now) {
       found = true;
@@ -218,25 +222,25 @@ bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, 
 
 bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
                              const Ray& ray, float t_min, float t_max, Hit& hit,
-                             uint32_t& visited) {
+                             uint32_t& visited, uint32_t alpha_key) {
   hit = Hit{t_max, 0, 0};
   visited = 0;
-  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, false, hit, visited);
-  return traverse_brute_force(scene, options, ray, t_min, false, hit);
+  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, false, alpha_key, hit, visited);
+  return traverse_brute_force(scene, options, ray, t_min, false, alpha_key, hit);
 }
 
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-                     float t_min, float t_max, Hit& hit) {
+                     float t_min, float t_max, Hit& hit, uint32_t alpha_key) {
   uint32_t visited;
-  return intersect_scene_counted(scene, options, ray, t_min, t_max, hit, visited);
+  return intersect_scene_counted(scene, options, ray, t_min, t_max, hit, visited, alpha_key);
 }
 
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-              float t_min, float t_max) {
+              float t_min, float t_max, uint32_t alpha_key) {
   Hit hit{t_max, 0, 0};
   uint32_t visited = 0;
-  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, true, hit, visited);
-  return traverse_brute_force(scene, options, ray, t_min, true, hit);
+  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, true, alpha_key, hit, visited);
+  return traverse_brute_force(scene, options, ray, t_min, true, alpha_key, hit);
 }
 
 } // namespace vkray::cpu

@@ -21,15 +21,16 @@ void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time,
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
                      float t_max, float& t);
-/// The nearest hit with t_min < t < t_max, counting BVH nodes visited.
+/// The nearest hit with t_min < t < t_max, counting BVH nodes visited;
+/// `alpha_key` is the ray's coverage key (cpu/alpha_mask.h, blend).
 bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
                              const Ray& ray, float t_min, float t_max, Hit& hit,
-                             uint32_t& visited);
+                             uint32_t& visited, uint32_t alpha_key = 0);
 /// The nearest hit with t_min < t < t_max.
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-                     float t_min, float t_max, Hit& hit);
+                     float t_min, float t_max, Hit& hit, uint32_t alpha_key = 0);
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-              float t_min, float t_max);
+              float t_min, float t_max, uint32_t alpha_key = 0);
 
 } // namespace vkray::cpu

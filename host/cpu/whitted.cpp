@@ -56,7 +56,8 @@ glm::vec3 local_shading(const Kernel& kernel, const TraversalOptions& traversal,
       glm::vec3 l = to_light / glm::length(to_light);
       if (glm::dot(n, l) <= 0) continue;
       if (kernel.options.shadows &&
-          light_occluded(scene, traversal, p, surface.normal, ls.position, time))
+          light_occluded(scene, traversal, p, surface.normal, ls.position, time,
+                         rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))
         continue;
       sum += ls.radiance * blinn_phong(m, n, l, view);
     }
@@ -88,7 +89,12 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
 
     // intersect next point
     Hit hit;
-    if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, hit)) {
+    // the ray's coverage key: its glossy dimension under sub-seed 1 (glossy
+    // samples use sub-seed 0; its shadow rays take DIM_GLOSSY_V under theirs)
+    uint32_t alpha_key = rng_bits(pixel_index, sample_index,
+                                  ray_dimension(ray_key(task.heap, task.branch), DIM_GLOSSY_U),
+                                  sub_seed(seed, 1));
+    if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, hit, alpha_key)) {
       glm::vec3 le = background(scene, d, film_point);
       radiance += task.throughput * le;
       if (aovs && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);

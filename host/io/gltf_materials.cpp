@@ -136,8 +136,7 @@ Material MaterialImporter::convert(int index) {
     if (!(out.alpha_cutoff >= 0))
       file_.fail(path + ".alphaCutoff", "must be a number >= 0");
   } else if (g.alphaMode == "BLEND") {
-    notes_.push_back(path + ".alphaMode BLEND is rendered as OPAQUE (vkray blends nothing; "
-                     "MASK is honoured)");
+    out.alpha_mode = AlphaMode::blend; // stochastic transparency: see alpha_mask.glsl
   } else if (g.alphaMode != "OPAQUE") {
     file_.fail(path + ".alphaMode", "is '" + g.alphaMode + "'; expected OPAQUE, MASK or BLEND");
   }

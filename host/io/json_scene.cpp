@@ -265,9 +265,12 @@ Material read_material(const std::string& name, const JsonReader& reader,
       if (!(*field >= 0 && *field <= 1)) value->fail("must be in [0, 1], got " + format_number(*field));
     }
   // coverage, as glTF's alphaMode: "mask" cuts holes where alpha < alpha_cutoff
-  if (auto mode = reader.optional("alpha_mode"))
-    material.alpha_mode =
-        mode->as_enum({"opaque", "mask"}) == "mask" ? AlphaMode::mask : AlphaMode::opaque;
+  if (auto mode = reader.optional("alpha_mode")) {
+    std::string m = mode->as_enum({"opaque", "mask", "blend"});
+    material.alpha_mode = m == "mask"    ? AlphaMode::mask
+                          : m == "blend" ? AlphaMode::blend
+                                         : AlphaMode::opaque;
+  }
   for (auto [key, field] : {std::pair{"alpha", &material.alpha},
                             std::pair{"alpha_cutoff", &material.alpha_cutoff}})
     if (auto value = reader.optional(key)) {

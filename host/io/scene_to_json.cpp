@@ -171,7 +171,8 @@ Json material_json(const Material& m, const std::string& name,
   if (m.bsdf != PathBsdf::automatic) j["bsdf"] = name_of(m.bsdf, path_bsdfs);
   j["metallic"] = number(m.metallic);
   j["sigma"] = number(m.sigma);
-  if (m.alpha_mode == AlphaMode::mask) j["alpha_mode"] = "mask";
+  if (m.alpha_mode != AlphaMode::opaque)
+    j["alpha_mode"] = m.alpha_mode == AlphaMode::mask ? "mask" : "blend";
   j["alpha"] = number(m.alpha);
   j["alpha_cutoff"] = number(m.alpha_cutoff);
   return j;

@@ -117,7 +117,10 @@ MaterialData compile_material(const Material& m) {
   d.textures = uvec4(texture_slot(m.diffuse_texture), texture_slot(m.specular_texture),
                      texture_slot(m.emission_texture), texture_slot(m.normal_texture));
   d.bump = uvec4(texture_slot(m.bump_texture), std::bit_cast<uint32_t>(m.bump_scale), 0, 0);
-  d.alpha = vec4(m.alpha_mode == AlphaMode::mask ? m.alpha_cutoff : 0.0f, m.alpha, 0, 0);
+  d.alpha = vec4(m.alpha_mode == AlphaMode::mask    ? m.alpha_cutoff
+                 : m.alpha_mode == AlphaMode::blend ? ALPHA_BLEND
+                                                    : 0.0f,
+                 m.alpha, 0, 0);
   return d;
 }
 
@@ -240,7 +243,7 @@ void check_focus_resolved(const SceneBuffers& scene) {
 
 bool uses_alpha_mask(const SceneBuffers& scene) {
   for (const MaterialData& m : scene.materials)
-    if (m.alpha.x > 0) return true;
+    if (m.alpha.x != 0) return true;
   return false;
 }
 

@@ -61,7 +61,7 @@ struct SceneBuffers {
 /// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it).
 void check_focus_resolved(const SceneBuffers& scene);
 
-/// Whether some material has an alpha mask (MaterialData.alpha.x > 0):
+/// Whether some material has an alpha mask or blends (MaterialData.alpha.x != 0):
 /// SPEC_ALPHA_MASK.
 bool uses_alpha_mask(const SceneBuffers& scene);
 

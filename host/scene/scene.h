@@ -71,8 +71,10 @@ struct NamedCamera {
 enum class MaterialType { phong, dielectric, conductor };
 enum class FresnelMode { exact, schlick };
 /// Coverage, as glTF 2.0's alphaMode (section 3.9.4): opaque ignores alpha;
-/// mask makes a surface where alpha >= alpha_cutoff and a hole elsewhere.
-enum class AlphaMode { opaque, mask };
+/// mask makes a surface where alpha >= alpha_cutoff and a hole elsewhere;
+/// blend keeps the surface for a ray with probability alpha (stochastic
+/// transparency), so that on average it covers alpha of what lies behind.
+enum class AlphaMode { opaque, mask, blend };
 
 /// The path tracer's BSDF models (shaders/shared/bsdf_layout.h BSDF_*);
 /// automatic: Lambert for phong, the (rough) dielectric, the GGX conductor.

@@ -107,12 +107,18 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   MaterialData m = materials[inst.info.z];
   vec3 local_p, local_n;
   vec2 b = vec2(0.0);
+  float coverage = 1.0;
   if (e.info.x == EMITTER_TRIANGLE) {
     TriangleData tri = load_triangle(e.info.z);
     b = sample_uniform_triangle(u);
-    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it too)
+    // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it
+    // too); a blended surface emits alpha of the time (BSDF rays see it as often)
     float cutoff = material_alpha_cutoff(inst.info.z);
-    if (cutoff > 0.0 && alpha_masked(inst.info.z, cutoff, inst.info.y, e.info.z, b)) return s;
+    if (cutoff != 0.0) {
+      float alpha = surface_alpha(inst.info.z, inst.info.y, e.info.z, b);
+      if (cutoff > 0.0 && alpha < cutoff) return s;
+      if (cutoff < 0.0) coverage = alpha;
+    }
     local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {
@@ -153,7 +159,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
                                         inst.world_to_object[2], local_n));
   s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position)) *
-               emitter_texture(e, inst, m, local_p, b);
+               emitter_texture(e, inst, m, local_p, b) * coverage;
   s.pdf = e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, s.position, s.normal);
   return s;
 }

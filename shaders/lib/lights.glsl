@@ -110,8 +110,9 @@ LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
   return s;
 }
 
-/// Is the segment from p (offset along n by the shadow epsilon) to the light blocked at `time`?
-bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time) {
+/// Is the segment from p (offset along n by the shadow epsilon) to the light
+/// blocked at `time`? `alpha_key` is the shadow ray's coverage key.
+bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time, uint alpha_key) {
   Ray shadow;
   shadow.origin = p + globals.params.x * n;
   vec3 to_light = light_position - shadow.origin;
@@ -120,7 +121,7 @@ bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time) {
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(shadow, globals.params.x, distance);
+  return occluded(shadow, globals.params.x, distance, alpha_key);
 }
 
 #endif

@@ -93,7 +93,7 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
 /// Triangles [first, first + count) of a mesh instance, against its local
 /// ray; where its material has an alpha mask, holes are no hit.
 bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
-                         float t_min, bool any_hit, inout Hit hit) {
+                         float t_min, bool any_hit, uint alpha_key, inout Hit hit) {
   bool found = false;
   uint material = instances[instance].info.z;
   float cutoff = material_alpha_cutoff(material);
@@ -103,7 +103,8 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff > 0.0 && alpha_masked(material, cutoff, instances[instance].info.y, k, b)) continue;
+      if (cutoff != 0.0 && alpha_masked(material, cutoff, instances[instance].info.y, k, b, alpha_key))
+        continue;
       hit.t = t / scale;
       hit.instance = instance;
       hit.primitive = k;
@@ -118,7 +119,8 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
 /// a shape instance is tested at once, a mesh instance is pushed and later
 /// entered, its BLAS entries stacked above `blas_base`. Children are visited
 /// nearer first. `visited` counts nodes (the heatmap view).
-bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uint visited) {
+bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hit hit,
+                  inout uint visited) {
   if (globals.counts.x == 0u) return false;
   uint stack[stack_size];
   uint sp = 0u;
@@ -150,7 +152,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uin
       if (!hit_child || count == 0u) continue;
       uint first = side == 0 ? left : right;
       if (in_blas) {
-        if (intersect_triangles(first, count, instance, ray, scale, t_min, any_hit, hit)) {
+        if (intersect_triangles(first, count, instance, ray, scale, t_min, any_hit, alpha_key, hit)) {
           found = true;
           if (any_hit) return true;
         }
@@ -204,7 +206,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, inout Hit hit, inout uin
 }
 
 /// Every primitive of every instance (--accel none).
-bool traverse_brute_force(Ray world, float t_min, bool any_hit, inout Hit hit) {
+bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hit hit) {
   bool found = false;
   uint count = globals.counts.x;
   for (uint i = 0u; i < count; ++i) {
@@ -218,7 +220,8 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, inout Hit hit) {
       float scale;
       Ray local = transform_ray(r0, r1, r2, world, scale);
       MeshData m = meshes[inst.info.y];
-      hit_now = intersect_triangles(m.info.y, m.info.z, i, local, scale, t_min, any_hit, hit);
+      hit_now = intersect_triangles(m.info.y, m.info.z, i, local, scale, t_min, any_hit, alpha_key,
+                                    hit);
     }
     if (hit_now) {
       found = true;
@@ -228,31 +231,33 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, inout Hit hit) {
   return found;
 }
 
-/// The nearest hit with t_min < t < t_max, counting BVH nodes visited.
-bool intersect_scene_counted(Ray ray, float t_min, float t_max, out Hit hit, out uint visited) {
+/// The nearest hit with t_min < t < t_max, counting BVH nodes visited;
+/// `alpha_key` is the ray's coverage key (lib/alpha_mask.glsl, blend).
+bool intersect_scene_counted(Ray ray, float t_min, float t_max, uint alpha_key, out Hit hit,
+                             out uint visited) {
   hit.t = t_max;
   hit.instance = 0u;
   hit.primitive = 0u;
   visited = 0u;
-  if (use_bvh != 0u) return traverse_bvh(ray, t_min, false, hit, visited);
-  return traverse_brute_force(ray, t_min, false, hit);
+  if (use_bvh != 0u) return traverse_bvh(ray, t_min, false, alpha_key, hit, visited);
+  return traverse_brute_force(ray, t_min, false, alpha_key, hit);
 }
 
 /// The nearest hit with t_min < t < t_max.
-bool intersect_scene(Ray ray, float t_min, float t_max, out Hit hit) {
+bool intersect_scene(Ray ray, float t_min, float t_max, uint alpha_key, out Hit hit) {
   uint visited;
-  return intersect_scene_counted(ray, t_min, t_max, hit, visited);
+  return intersect_scene_counted(ray, t_min, t_max, alpha_key, hit, visited);
 }
 
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
-bool occluded(Ray ray, float t_min, float t_max) {
+bool occluded(Ray ray, float t_min, float t_max, uint alpha_key) {
   Hit hit;
   hit.t = t_max;
   hit.instance = 0u;
   hit.primitive = 0u;
   uint visited = 0u;
-  if (use_bvh != 0u) return traverse_bvh(ray, t_min, true, hit, visited);
-  return traverse_brute_force(ray, t_min, true, hit);
+  if (use_bvh != 0u) return traverse_bvh(ray, t_min, true, alpha_key, hit, visited);
+  return traverse_brute_force(ray, t_min, true, alpha_key, hit);
 }
 
 #endif

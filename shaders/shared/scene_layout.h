@@ -85,6 +85,9 @@ VKRAY_CONST uint DIM_PATH_LIGHT_U = 1u; ///< where on it (2)
 VKRAY_CONST uint DIM_PATH_LOBE = 3u;    ///< BSDF lobe
 VKRAY_CONST uint DIM_PATH_BSDF_U = 4u;  ///< BSDF direction (2)
 VKRAY_CONST uint DIM_PATH_ROULETTE = 6u;
+/// The coverage key (blended alpha, lib/alpha_mask.glsl) of the ray traced at
+/// vertex k; its NEE shadow ray's is the same dimension with sub-seed 1.
+VKRAY_CONST uint DIM_PATH_ALPHA = 7u;
 VKRAY_CONST uint DIM_PATH_BLOCK = 8u;
 /// Specialization constants of path.comp.
 VKRAY_CONST uint SPEC_NEE = 7u; ///< 1: next-event estimation (--nee / --no-nee)
@@ -97,6 +100,9 @@ VKRAY_CONST uint SPEC_AOVS = 10u;
 /// traversal then tests each triangle hit's alpha (lib/alpha_mask.glsl);
 /// 0 compiles that out. Like SPEC_MOTION it changes no result.
 VKRAY_CONST uint SPEC_ALPHA_MASK = 11u;
+/// MaterialData.alpha.x of a blended material (glTF BLEND): coverage is
+/// stochastic, each ray keeping the surface with probability alpha.
+VKRAY_CONST float ALPHA_BLEND = -1.0f;
 
 /// The AOV film (BINDING_AOV_FILM): AOV_FILM_STRIDE vec4 sums per pixel,
 /// row-major, over the same samples as the radiance film's (its alpha).

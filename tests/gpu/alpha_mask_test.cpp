@@ -14,7 +14,8 @@
 //    light straight down; a floor point is lit (kd E, or rho/pi E) where
 //    the texel above it is a hole and black where it is not.
 // Pixels whose point falls within 1e-3 texel of a texel edge are left out
-// (float rounding may put them either side). The factor alone (alpha 0.4
+// (float rounding may put them either side). Blended coverage is stochastic:
+// its pixels are mixes of whole samples, alpha of them on average. The factor alone (alpha 0.4
 // without a texture) cuts the whole quad, as does the vertex colours' alpha;
 // opaque ignores the texture; so does a render without textures. And next-event estimation finds no light
 // in the holes of an emissive masked mesh.
@@ -291,6 +292,68 @@ TEST_P(AlphaMask, FactorOpaqueAndNoTextures) {
   EXPECT_EQ(centre(untextured), wall) << "factor 0.4 x vertex alpha 0.75 < cutoff 0.4";
   untextured.meshes[0].colors.assign(4, glm::vec4(1, 1, 1, 1));
   EXPECT_EQ(centre(untextured), quad) << "vertex alpha 1";
+}
+
+/// Blended coverage (glTF BLEND), stochastic per ray: the quad of alpha 0.3
+/// (no texture) keeps each sample with probability 0.3, so each pixel is
+/// exactly k/64 quad + (1 - k/64) wall for its 64 samples, and over the
+/// image k/64 averages 0.3; under the sun the floor below it is lit 0.7 of
+/// the time.
+TEST_P(AlphaMask, BlendCoversAlphaOnAverage) {
+  const uint32_t spp = 64;
+  auto blended = [](Scene s) {
+    s.materials[0].alpha_mode = AlphaMode::blend;
+    s.materials[0].diffuse_texture = invalid_id;
+    s.materials[0].alpha = 0.3f;
+    s.textures.clear();
+    s.settings.spp = spp;
+    return s;
+  };
+  auto render_spp = [&](const Scene& scene) {
+    SceneBuffers b = compile_scene(scene, scene.settings);
+    auto renderer =
+        app::make_renderer(b, scene.settings.integrator, {}, {GetParam().device, true, false});
+    renderer->render_samples(spp);
+    EXPECT_EQ(renderer->stats().validation_messages, 0u);
+    return Render{renderer->film().resolve(), b.globals.camera};
+  };
+  {
+    Render r = render_spp(blended(camera_scene(GetParam().integrator)));
+    double kept = 0;
+    int pixels = 0, inexact = 0;
+    for (uint32_t y = 0; y < size; ++y)
+      for (uint32_t x = 0; x < size; ++x) {
+        glm::dvec2 p = camera_scene_point(r.camera, x, y);
+        if (std::abs(p.x) > 0.999 || std::abs(p.y) > 0.999) continue;
+        glm::vec4 c = r.image.at(x, y);
+        double f = c.x / 0.5; // the quad's share: red is 0.5 on the quad, 0 on the wall
+        inexact += std::abs(f * 64 - std::round(f * 64)) > 1e-3 ||
+                   std::abs(c.z - (0.5 * f + 0.75 * (1 - f))) > 1e-5;
+        kept += f;
+        ++pixels;
+      }
+    ASSERT_GT(pixels, 1000);
+    EXPECT_EQ(inexact, 0) << "pixels that are not k/64 quad + (1 - k/64) wall";
+    EXPECT_NEAR(kept / pixels, 0.3, 0.01) << "mean coverage over " << pixels << " pixels";
+  }
+  {
+    Render r = render_spp(blended(shadow_scene(GetParam().integrator)));
+    const double lit = GetParam().integrator == Integrator::path ? 0.5 / M_PI * 2 : 0.5 * 2;
+    const glm::dvec3 eye(0, 0.6f, 2.2f);
+    double sum = 0;
+    int pixels = 0;
+    for (uint32_t y = 0; y < size; ++y)
+      for (uint32_t x = 0; x < size; ++x) {
+        glm::dvec3 d = pixel_direction(r.camera, x, y);
+        if (d.y >= 0) continue;
+        glm::dvec3 p = eye + d * (-eye.y / d.y);
+        if (std::abs(p.x) > 0.999 || std::abs(p.z) > 0.999) continue;
+        sum += r.image.at(x, y).x / lit;
+        ++pixels;
+      }
+    ASSERT_GT(pixels, 300);
+    EXPECT_NEAR(sum / pixels, 0.7, 0.015) << "the floor under the blend, lit fraction";
+  }
 }
 
 /// The path tracer's next-event estimation samples an emissive masked

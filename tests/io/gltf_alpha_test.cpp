@@ -1,7 +1,7 @@
 // gltf_alpha_test.cpp — glTF alphaMode (section 3.9.4): MASK becomes an
 // alpha-masked material (cutoff, the base colour factor's alpha, the base
-// colour texture whose alpha channel is read straight), BLEND renders opaque
-// with a note, anything else is an error naming its JSON path. The JSON
+// colour texture whose alpha channel is read straight), BLEND a blended one
+// (stochastic coverage), anything else is an error naming its JSON path. The JSON
 // format's alpha keys read the same fields.
 #include <gtest/gtest.h>
 
@@ -74,9 +74,11 @@ TEST_F(GltfAlphaErrors, FactorCutoffBlendAndUnknownModes) {
   EXPECT_EQ(mask.scene.materials.at(0).alpha_cutoff, 0.25f);
   EXPECT_EQ(mask.scene.materials.at(0).alpha, 0.2f);
 
-  GltfImport blend = import_with(R"({"alphaMode": "BLEND"})");
-  EXPECT_EQ(blend.scene.materials.at(0).alpha_mode, AlphaMode::opaque);
-  EXPECT_TRUE(has_note(blend, "materials[0].alphaMode BLEND is rendered as OPAQUE"));
+  GltfImport blend = import_with(R"({"alphaMode": "BLEND", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 0.4]}})");
+  EXPECT_EQ(blend.scene.materials.at(0).alpha_mode, AlphaMode::blend);
+  EXPECT_EQ(blend.scene.materials.at(0).alpha, 0.4f);
+  EXPECT_FALSE(has_note(blend, "alphaMode"));
+  EXPECT_EQ(compile_scene(blend.scene, blend.scene.settings).materials.at(0).alpha.x, ALPHA_BLEND);
 
   EXPECT_EQ(error_of([](json& m) {
               m["materials"] = json::parse(R"([{"alphaMode": "CUTOUT"}])");
@@ -109,8 +111,12 @@ TEST(JsonAlpha, KeysAndErrors) {
       EXPECT_EQ(m.alpha_cutoff, 0.5f);
     }
   }
-  EXPECT_EQ(parse_error(scene_text(R"(, "materials": {"m": {"alpha_mode": "blend"}})")),
-            R"(x.json: materials.m.alpha_mode: unknown value "blend" (expected one of: opaque, mask))");
+  EXPECT_EQ(parse_json_scene(scene_text(R"(, "materials": {"m": {"alpha_mode": "blend"}})"), "x.json")
+                .materials.at(0)
+                .alpha_mode,
+            AlphaMode::blend);
+  EXPECT_EQ(parse_error(scene_text(R"(, "materials": {"m": {"alpha_mode": "cutout"}})")),
+            R"(x.json: materials.m.alpha_mode: unknown value "cutout" (expected one of: opaque, mask, blend))");
   EXPECT_EQ(parse_error(scene_text(R"(, "materials": {"m": {"alpha_cutoff": 1.5}})")),
             "x.json: materials.m.alpha_cutoff: must be in [0, 1], got 1.5");
   EXPECT_EQ(parse_error(scene_text(R"(, "materials": {"m": {"alpha": "half"}})")),
