@@ -31,7 +31,22 @@ namespace vkray {
 namespace {
 
 /// Polygons become triangles; nothing is generated, joined, scaled or flipped.
-constexpr unsigned import_flags = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
+/// Read and checked first; triangulated after vkray's own check of the faces
+/// (check_faces), because assimp 5.2.5 asserts (aborts) when it triangulates
+/// a face of no vertices, which its ValidateDataStructure does not catch in
+/// files whose loader leaves the primitive types unset (PLY; found by fuzzing).
+constexpr unsigned import_flags = aiProcess_ValidateDataStructure;
+constexpr unsigned triangulate_flags = aiProcess_Triangulate;
+
+/// Throws when a face of some mesh of `scene` has no vertices.
+void check_faces(const aiScene& scene, const std::string& filename) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f)
+      if (scene.mMeshes[m]->mFaces[f].mNumIndices == 0)
+        throw InputError(filename + ": face " + std::to_string(f) +
+                         (scene.mNumMeshes > 1 ? " of mesh " + std::to_string(m) : "") +
+                         " has no vertices");
+}
 
 /// Assimp's file access for an OBJ file: records the other files that the
 /// reader opens (its MTL files) and fails to open.
@@ -299,6 +314,10 @@ MeshFile load_mesh_file(const std::filesystem::path& path) {
     check_ply(data, filename);
     scene = importer.ReadFileFromMemory(data.data(), data.size(), import_flags, "ply");
   }
+  if (scene == nullptr)
+    throw InputError(filename + ": " + assimp_problem(importer.GetErrorString()));
+  check_faces(*scene, filename);
+  scene = importer.ApplyPostProcessing(triangulate_flags);
   if (scene == nullptr)
     throw InputError(filename + ": " + assimp_problem(importer.GetErrorString()));
 

@@ -72,6 +72,19 @@ TEST_F(MeshFileTest, NoTriangles) {
   }
 }
 
+TEST_F(MeshFileTest, FaceWithoutVertices) {
+  // assimp 5.2.5 aborts triangulating a face of no vertices: vkray checks
+  // first (the binary file is what the PLY fuzzer found in CI)
+  const fs::path ascii = write("empty-face.ply",
+                               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 2\n"
+                               "property list uchar int vertex_indices\nend_header\n"
+                               "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_EQ(load_error(ascii), ascii.string() + ": face 1 has no vertices");
+  const fs::path fuzzed = fs::path(VKRAY_SOURCE_DIR) / "tests/fuzz/corpus/ply/empty-face.ply";
+  EXPECT_NE(load_error(fuzzed), "") << "an error, not an abort";
+}
+
 TEST_F(MeshFileTest, IndexOutOfRangeAndNonFinite) {
   const fs::path obj = write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
   EXPECT_EQ(load_error(obj), obj.string() + ": a face's vertex index is out of range");
