@@ -74,15 +74,16 @@ TEST_F(MeshFileTest, NoTriangles) {
 
 TEST_F(MeshFileTest, FaceWithoutVertices) {
   // assimp 5.2.5 aborts triangulating a face of no vertices: vkray checks
-  // first (the binary file is what the PLY fuzzer found in CI)
+  // first; ASCII faces in ply_check, binary ones (the file the PLY fuzzer
+  // found in CI) after assimp has read them
   const fs::path ascii = write("empty-face.ply",
                                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                "property float y\nproperty float z\nelement face 2\n"
                                "property list uchar int vertex_indices\nend_header\n"
                                "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
-  EXPECT_EQ(load_error(ascii), ascii.string() + ": face 1 has no vertices");
+  EXPECT_EQ(load_error(ascii), ascii.string() + ":14: a face with 0 vertices (fewer than 3)");
   const fs::path fuzzed = fs::path(VKRAY_SOURCE_DIR) / "tests/fuzz/corpus/ply/empty-face.ply";
-  EXPECT_NE(load_error(fuzzed), "") << "an error, not an abort";
+  EXPECT_EQ(load_error(fuzzed), fuzzed.string() + ": face 0 has no vertices") << "an error, not an abort";
 }
 
 TEST_F(MeshFileTest, IndexOutOfRangeAndNonFinite) {
