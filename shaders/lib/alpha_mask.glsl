@@ -1,16 +1,19 @@
 // alpha_mask.glsl — alpha-masked and blended triangles (glTF 2.0 alphaMode
-// MASK and BLEND, section 3.9.4). MASK: a triangle hit is a hole when its
-// alpha is below the material's cutoff. BLEND: it is a hole with probability
-// 1 - alpha, decided by the ray's coverage key (stochastic transparency), so
-// that averaged over samples a surface of alpha a covers a of what is behind
-// it and a shadow ray passes it 1 - a of the time. The alpha is alpha = MaterialData.alpha.y (the coverage factor) times the alpha
-// of the diffuse texture at the hit's uv when that is an image texture and
-// textures are on, times the mesh's interpolated vertex colour alpha. The traversal (lib/scene_intersect.glsl) skips holes for
-// camera, secondary and shadow rays alike, so a leaf's shadow has its holes.
-// Analytic shapes are always opaque. C++ twin: host/cpu/alpha_mask.cpp.
+// MASK and BLEND, section 3.9.4). A triangle's alpha is MaterialData.alpha.y
+// (the coverage factor) times the alpha of the diffuse texture at the hit's
+// uv (when that is an image texture and textures are on) times the mesh's
+// interpolated vertex colour alpha.
+//  - MASK: a hit is a hole where alpha is below the material's cutoff.
+//  - BLEND: a hit is a hole with probability 1 - alpha, decided by the ray's
+//    coverage key (stochastic transparency), so that averaged over samples a
+//    surface of alpha a covers a of what is behind it, and a shadow ray
+//    passes it 1 - a of the time.
+// The traversal (lib/scene_intersect.glsl) skips holes for camera, secondary
+// and shadow rays alike, so a leaf's shadow has its holes. Analytic shapes
+// are always opaque. C++ twin: host/cpu/alpha_mask.cpp.
 //
-// SPEC_ALPHA_MASK is 1 only for scenes with a masked material; with 0 the
-// tests compile out and the traversal is as before.
+// SPEC_ALPHA_MASK is 1 only for scenes with a masked or blended material;
+// with 0 the tests compile out and the traversal is as before.
 #ifndef VKRAY_LIB_ALPHA_MASK_GLSL
 #define VKRAY_LIB_ALPHA_MASK_GLSL
 
