@@ -1,83 +1,145 @@
 // build.cpp — see build.h.
+//
+// How the time is kept down (Wald 2007, section 4; Embree's binned builder
+// works alike): the primitives are copied once into PrimRefs (prim_ref.h),
+// which the builder partitions in place, so that every pass reads memory in
+// order and no pass looks up a primitive through an index. Each node makes two
+// passes over its primitives: one bins the centroids on all three axes at
+// once, one partitions them while it gathers the children's centroid bounds;
+// the children's boxes are unions of the bins. Large nodes bin in parallel
+// over the threads that are idle, large subtrees are built on their own
+// threads, and every node is written straight into its place in the flattened
+// tree (depth first, the two children of a node side by side).
+//
+// The tree is the one a plain scalar binned builder gives: the bin of a
+// centroid is computed with the same arithmetic, the partition swaps the
+// primitives as std::partition does, and the boxes are exact unions, so that
+// thread count and vector width never change the tree or the leaf order.
 #include "bvh/build.h"
 
 #include <algorithm>
 #include <atomic>
 #include <future>
-#include <memory>
 #include <thread>
+
+#include "bvh/prim_ref.h"
 
 namespace vkray::bvh {
 
 namespace {
 
-/// A subtree while it is built; flattened into Bvh::nodes at the end.
-struct TempNode {
-  Bounds3 bounds;
-  uint32_t first = 0, count = 0; // leaf range in `order` when count > 0
-  std::unique_ptr<TempNode> child[2];
+/// A run of PrimRefs with their box and the box of their centroids.
+struct Range {
+  uint32_t begin = 0, end = 0;
+  Box4 bounds, centroids;
+  uint32_t count() const { return end - begin; }
 };
 
-struct Bin {
-  Bounds3 bounds;
-  uint32_t count = 0;
+/// The SAH bins of the three axes (axis * n + bin) and the sweep's scratch.
+/// Between nodes every bin is empty again (clear() empties only those in use).
+struct Bins {
+  uint32_t n = 0;
+  std::vector<Box4> boxes;
+  std::vector<uint32_t> counts;
+  std::vector<uint32_t> occupied;
+  std::vector<float> right_area, right_count;
+
+  void reset(uint32_t bins) {
+    n = bins;
+    boxes.assign(3 * size_t(n), Box4{});
+    counts.assign(3 * size_t(n), 0);
+    occupied.resize(n);
+    right_area.resize(n);
+    right_count.resize(n);
+  }
+  void clear() {
+    for (size_t k = 0; k < counts.size(); ++k) {
+      if (counts[k] == 0) continue;
+      counts[k] = 0;
+      boxes[k] = Box4{};
+    }
+  }
+  void add(const PrimRef* refs, uint32_t begin, uint32_t end, const BinMapper& map) {
+    for (uint32_t i = begin; i < end; ++i) {
+      const PrimRef& p = refs[i];
+      Float4 lo = p.box_lo();
+      Int4 b = map.bins_of(p.centroid());
+      for (uint32_t axis = 0; axis < 3; ++axis) {
+        uint32_t k = axis * n + uint32_t(b[axis]);
+        boxes[k].grow(lo, p.hi);
+        ++counts[k];
+      }
+    }
+  }
+  void merge(const Bins& other) {
+    for (size_t k = 0; k < boxes.size(); ++k) {
+      boxes[k].grow(other.boxes[k]);
+      counts[k] += other.counts[k];
+    }
+  }
+  /// The union of bins [first, last) of an axis.
+  Box4 span(uint32_t axis, uint32_t first, uint32_t last) const {
+    Box4 out;
+    for (uint32_t i = first; i < last; ++i) out.grow(boxes[axis * n + i]);
+    return out;
+  }
 };
+
+/// Scratch bins per thread, so that no node allocates.
+Bins& thread_bins(uint32_t n) {
+  thread_local Bins bins;
+  if (bins.n != n) bins.reset(n);
+  return bins;
+}
+
+/// A subtree in flattened order: nodes[0] is its root.
+struct Subtree {
+  std::vector<BuildNode> nodes;
+  uint32_t depth = 0;
+};
+
+/// Runs f(0) .. f(chunks - 1), f(0) on the calling thread.
+template <class F> void run_chunks(uint32_t chunks, const F& f) {
+  std::vector<std::future<void>> others;
+  for (uint32_t c = 1; c < chunks; ++c) others.push_back(std::async(std::launch::async, f, c));
+  f(0);
+  for (std::future<void>& o : others) o.get();
+}
+
+/// [begin, end) cut into `chunks` near-equal pieces: the c-th piece's start.
+uint32_t chunk_start(uint32_t begin, uint32_t end, uint32_t chunks, uint32_t c) {
+  return begin + uint32_t(uint64_t(end - begin) * c / chunks);
+}
 
 class Builder {
 public:
   Builder(const std::vector<Bounds3>& bounds, const BuildOptions& options)
-      : bounds_(bounds), options_(options), order_(bounds.size()), centroids_(bounds.size()) {
-    for (uint32_t i = 0; i < bounds.size(); ++i) {
-      order_[i] = i;
-      centroids_[i] = bounds[i].centroid();
-    }
-    uint32_t threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-    spare_threads_ = int(std::max(1u, threads)) - 1;
+      : options_(options), refs_(bounds.size()) {
+    threads_ = options.threads ? options.threads : std::thread::hardware_concurrency();
+    threads_ = std::max(1u, threads_);
+    spare_threads_ = int(threads_) - 1;
+    root_ = make_refs(bounds);
   }
 
-  std::unique_ptr<TempNode> build(uint32_t begin, uint32_t end) {
-    auto node = std::make_unique<TempNode>();
-    Bounds3 centroid_bounds;
-    for (uint32_t i = begin; i < end; ++i) {
-      node->bounds.grow(bounds_[order_[i]]);
-      centroid_bounds.grow(centroids_[order_[i]]);
-    }
-    uint32_t count = end - begin;
-    node->first = begin;
-    node->count = count;
-    if (count == 1) return node;
-
-    // find the cheapest binned split
-    float leaf_cost = float(count);
-    Split split = find_split(begin, end, centroid_bounds, node->bounds.area());
-    uint32_t mid;
-    if (split.axis >= 0 && (split.cost < leaf_cost || count > options_.max_leaf_size)) {
-      mid = partition(begin, end, split, centroid_bounds);
-    } else if (count > options_.max_leaf_size) {
-      // every centroid the same (or no useful bin): split by index
-      mid = begin + count / 2;
-    } else {
-      return node; // a leaf is cheapest
-    }
-    if (mid == begin || mid == end) mid = begin + count / 2;
-
-    // children; a large subtree on its own thread while threads remain
-    node->count = 0;
-    constexpr uint32_t parallel_threshold = 1u << 14;
-    if (count > parallel_threshold && spare_threads_.fetch_sub(1) > 0) {
-      auto left = std::async(std::launch::async, [&, begin, mid] { return build(begin, mid); });
-      node->child[1] = build(mid, end);
-      node->child[0] = left.get();
-      spare_threads_.fetch_add(1);
-    } else {
-      if (count > parallel_threshold) spare_threads_.fetch_add(1);
-      node->child[0] = build(begin, mid);
-      node->child[1] = build(mid, end);
-    }
-    return node;
+  Subtree build() {
+    Subtree tree;
+    tree.nodes.reserve(2 * size_t(root_.count()));
+    tree.nodes.resize(1);
+    build(tree, 0, root_, 1);
+    return tree;
   }
 
-  std::vector<uint32_t>& order() { return order_; }
+  /// Primitive indices in leaf order.
+  std::vector<uint32_t> order() const {
+    std::vector<uint32_t> out(refs_.size());
+    auto n = uint32_t(refs_.size());
+    uint32_t chunks = n > (1u << 16) ? threads_ : 1;
+    run_chunks(chunks, [&](uint32_t c) {
+      for (uint32_t i = chunk_start(0, n, chunks, c); i < chunk_start(0, n, chunks, c + 1); ++i)
+        out[i] = refs_[i].id();
+    });
+    return out;
+  }
 
 private:
   struct Split {
@@ -86,80 +148,242 @@ private:
     float cost = 0;
   };
 
-  uint32_t bin_of(glm::vec3 c, int axis, const Bounds3& cb) const {
-    float extent = cb.max[axis] - cb.min[axis];
-    auto b = uint32_t(float(options_.bins) * (c[axis] - cb.min[axis]) / extent);
-    return std::min(b, options_.bins - 1);
+  static constexpr uint32_t parallel_subtree = 1u << 14; ///< a subtree this large may get a thread
+  static constexpr uint32_t parallel_binning = 1u << 16; ///< a node this large bins in parallel
+
+  /// Takes up to `wanted` idle threads; returns how many it got.
+  int take_threads(int wanted) {
+    int spare = spare_threads_.load();
+    while (spare > 0) {
+      int got = std::min(spare, wanted);
+      if (spare_threads_.compare_exchange_weak(spare, spare - got)) return got;
+    }
+    return 0;
+  }
+  void give_threads(int count) { spare_threads_.fetch_add(count); }
+
+  Range make_refs(const std::vector<Bounds3>& bounds) {
+    auto n = uint32_t(bounds.size());
+    uint32_t chunks = n > parallel_binning ? threads_ : 1;
+    std::vector<Range> parts(chunks);
+    run_chunks(chunks, [&](uint32_t c) {
+      Range& part = parts[c];
+      for (uint32_t i = chunk_start(0, n, chunks, c); i < chunk_start(0, n, chunks, c + 1); ++i) {
+        refs_[i] = PrimRef::make(bounds[i], i);
+        part.bounds.grow(refs_[i].box_lo(), refs_[i].hi);
+        Float4 c4 = refs_[i].centroid();
+        part.centroids.grow(c4, c4);
+      }
+    });
+    Range all;
+    all.end = n;
+    for (const Range& part : parts) {
+      all.bounds.grow(part.bounds);
+      all.centroids.grow(part.centroids);
+    }
+    return all;
   }
 
-  Split find_split(uint32_t begin, uint32_t end, const Bounds3& cb, float node_area) const {
+  /// The box and centroid box of [begin, end), by a pass over it.
+  Range measure(uint32_t begin, uint32_t end) const {
+    Range r;
+    r.begin = begin;
+    r.end = end;
+    for (uint32_t i = begin; i < end; ++i) {
+      r.bounds.grow(refs_[i].box_lo(), refs_[i].hi);
+      Float4 c = refs_[i].centroid();
+      r.centroids.grow(c, c);
+    }
+    return r;
+  }
+
+  /// Bins the range's centroids, in parallel over idle threads if it is large.
+  void bin(const Range& r, const BinMapper& map, Bins& bins) {
+    int extra = r.count() >= parallel_binning ? take_threads(int(threads_) - 1) : 0;
+    if (extra == 0) {
+      bins.add(refs_.data(), r.begin, r.end, map);
+      return;
+    }
+    auto chunks = uint32_t(extra + 1);
+    std::vector<Bins> parts(chunks - 1);
+    run_chunks(chunks, [&](uint32_t c) {
+      Bins& into = c == 0 ? bins : parts[c - 1];
+      if (c > 0) into.reset(bins.n);
+      into.add(refs_.data(), chunk_start(r.begin, r.end, chunks, c),
+               chunk_start(r.begin, r.end, chunks, c + 1), map);
+    });
+    give_threads(extra);
+    for (const Bins& part : parts) bins.merge(part);
+  }
+
+  /// The split of least SAH cost over the bins (Wald 2007): a sweep from the
+  /// right, then from the left. Only occupied bins are visited: a split after
+  /// an empty bin costs exactly what the split after the occupied bin before
+  /// it costs, and the first of equal costs wins, so the choice is the one a
+  /// sweep over every bin makes.
+  Split find_split(Bins& bins, const Box4& centroids, float node_area) const {
     Split best;
     best.cost = std::numeric_limits<float>::max();
-    const uint32_t n = options_.bins;
-    std::vector<Bin> bins(n);
-    std::vector<float> right_area(n), right_count(n);
+    const uint32_t n = bins.n;
+    uint32_t* occupied = bins.occupied.data();
+    float* right_area = bins.right_area.data();
+    float* right_count = bins.right_count.data();
     for (int axis = 0; axis < 3; ++axis) {
-      if (!(cb.max[axis] > cb.min[axis])) continue;
-      std::fill(bins.begin(), bins.end(), Bin{});
-      for (uint32_t i = begin; i < end; ++i) {
-        Bin& b = bins[bin_of(centroids_[order_[i]], axis, cb)];
-        b.bounds.grow(bounds_[order_[i]]);
-        ++b.count;
-      }
-      // sweep from the right, then from the left
-      Bounds3 acc;
+      if (!(centroids.hi[axis] > centroids.lo[axis])) continue;
+      const Box4* boxes = &bins.boxes[size_t(axis) * n];
+      const uint32_t* counts = &bins.counts[size_t(axis) * n];
+      uint32_t m = 0;
+      for (uint32_t i = 0; i < n; ++i)
+        if (counts[i]) occupied[m++] = i;
+      if (m < 2) continue;
+      Box4 acc;
       uint32_t acc_count = 0;
-      for (uint32_t i = n - 1; i > 0; --i) {
-        acc.grow(bins[i].bounds);
-        acc_count += bins[i].count;
-        right_area[i] = acc.area();
-        right_count[i] = float(acc_count);
+      for (uint32_t t = m - 1; t > 0; --t) {
+        acc.grow(boxes[occupied[t]]);
+        acc_count += counts[occupied[t]];
+        right_area[t] = acc.area();
+        right_count[t] = float(acc_count);
       }
       acc = {};
       acc_count = 0;
-      for (uint32_t i = 0; i + 1 < n; ++i) {
-        acc.grow(bins[i].bounds);
-        acc_count += bins[i].count;
-        if (acc_count == 0 || right_count[i + 1] == 0) continue;
+      for (uint32_t t = 0; t + 1 < m; ++t) {
+        acc.grow(boxes[occupied[t]]);
+        acc_count += counts[occupied[t]];
         float cost = options_.traversal_cost +
-                     (acc.area() * float(acc_count) + right_area[i + 1] * right_count[i + 1]) /
+                     (acc.area() * float(acc_count) + right_area[t + 1] * right_count[t + 1]) /
                          node_area;
-        if (cost < best.cost) best = {axis, i, cost};
+        if (cost < best.cost) best = {axis, occupied[t], cost};
       }
     }
     return best;
   }
 
-  uint32_t partition(uint32_t begin, uint32_t end, const Split& split, const Bounds3& cb) {
-    auto it = std::partition(order_.begin() + begin, order_.begin() + end, [&](uint32_t p) {
-      return bin_of(centroids_[p], split.axis, cb) <= split.bin;
-    });
-    return uint32_t(it - order_.begin());
+  /// Moves the primitives of bins [0, split.bin] to the front, swapping them
+  /// as std::partition does (libstdc++'s bidirectional version), and gathers
+  /// each side's centroid box on the way: every primitive is tested once.
+  uint32_t partition(const Range& r, const Split& split, const BinMapper& map, Box4& left,
+                     Box4& right) {
+    PrimRef* first = refs_.data() + r.begin;
+    PrimRef* last = refs_.data() + r.end;
+    const int axis = split.axis;
+    const auto bin = int32_t(split.bin);
+    auto goes_left = [&](const PrimRef& p) {
+      Float4 c = p.centroid();
+      bool l = map.bins_of(c)[axis] <= bin;
+      (l ? left : right).grow(c, c);
+      return l;
+    };
+    for (;;) {
+      for (;;) {
+        if (first == last) return uint32_t(first - refs_.data());
+        if (!goes_left(*first)) break;
+        ++first;
+      }
+      --last;
+      for (;;) {
+        if (first == last) return uint32_t(first - refs_.data());
+        if (goes_left(*last)) break;
+        --last;
+      }
+      std::swap(*first, *last);
+      ++first;
+    }
   }
 
-  const std::vector<Bounds3>& bounds_;
+  /// Builds the subtree of `r` into tree.nodes[index] and what follows it.
+  void build(Subtree& tree, uint32_t index, const Range& r, uint32_t level) {
+    const uint32_t count = r.count();
+    const Bounds3 bounds = r.bounds.bounds();
+    tree.depth = std::max(tree.depth, level);
+    tree.nodes[index] = {bounds, r.begin, count};
+    if (count == 1) return;
+
+    // find the cheapest binned split
+    Bins& bins = thread_bins(options_.bins);
+    BinMapper map(r.centroids, options_.bins);
+    bin(r, map, bins);
+    float leaf_cost = float(count);
+    Split split = find_split(bins, r.centroids, bounds.area());
+    Range left, right;
+    uint32_t mid;
+    if (split.axis >= 0 && (split.cost < leaf_cost || count > options_.max_leaf_size)) {
+      left.bounds = bins.span(uint32_t(split.axis), 0, split.bin + 1);
+      right.bounds = bins.span(uint32_t(split.axis), split.bin + 1, bins.n);
+      bins.clear();
+      mid = partition(r, split, map, left.centroids, right.centroids);
+    } else if (count > options_.max_leaf_size) {
+      // every centroid the same (or no useful bin): split by index
+      bins.clear();
+      mid = r.begin;
+    } else {
+      bins.clear();
+      return; // a leaf is cheapest
+    }
+    if (mid == r.begin || mid == r.end) {
+      mid = r.begin + count / 2;
+      left = measure(r.begin, mid);
+      right = measure(mid, r.end);
+    }
+    left.begin = r.begin;
+    left.end = right.begin = mid;
+    right.end = r.end;
+
+    // children side by side; a large subtree on its own thread while threads remain
+    auto first = uint32_t(tree.nodes.size());
+    tree.nodes[index].first = first;
+    tree.nodes[index].count = 0;
+    tree.nodes.resize(first + 2);
+    if (count > parallel_subtree && take_threads(1) > 0) {
+      auto build_apart = [this, level](const Range& child) {
+        Subtree s;
+        s.nodes.reserve(2 * size_t(child.count()));
+        s.nodes.resize(1);
+        build(s, 0, child, level + 1);
+        return s;
+      };
+      // a thread that is done or waits counts as idle at once, so that the
+      // threads still building can hand work to it
+      auto left_tree = std::async(std::launch::async, [&] {
+        Subtree s = build_apart(left);
+        give_threads(1);
+        return s;
+      });
+      Subtree right_tree = build_apart(right);
+      give_threads(1);
+      Subtree left_done = left_tree.get();
+      spare_threads_.fetch_sub(1);
+      splice(tree, first, left_done, right_tree);
+    } else {
+      build(tree, first, left, level + 1);
+      build(tree, first + 1, right, level + 1);
+    }
+  }
+
+  /// Places two subtrees built apart as the children at `first` (the last
+  /// two nodes of `tree`), their descendants after them, left before right.
+  static void splice(Subtree& tree, uint32_t first, const Subtree& left, const Subtree& right) {
+    // a subtree's node k > 0 goes to base + k - 1; its links shift alike
+    uint32_t left_base = first + 2;
+    auto right_base = uint32_t(left_base + left.nodes.size() - 1);
+    auto moved = [](BuildNode node, uint32_t base) {
+      if (!node.leaf()) node.first += base - 1;
+      return node;
+    };
+    tree.nodes[first] = moved(left.nodes[0], left_base);
+    tree.nodes[first + 1] = moved(right.nodes[0], right_base);
+    tree.nodes.reserve(tree.nodes.size() + left.nodes.size() + right.nodes.size() - 2);
+    for (size_t k = 1; k < left.nodes.size(); ++k) tree.nodes.push_back(moved(left.nodes[k], left_base));
+    for (size_t k = 1; k < right.nodes.size(); ++k)
+      tree.nodes.push_back(moved(right.nodes[k], right_base));
+    tree.depth = std::max({tree.depth, left.depth, right.depth});
+  }
+
   BuildOptions options_;
-  std::vector<uint32_t> order_;
-  std::vector<glm::vec3> centroids_;
+  uint32_t threads_ = 1;
+  std::vector<PrimRef> refs_;
+  Range root_;
   std::atomic<int> spare_threads_{0};
 };
-
-/// Depth-first flattening: children of a node are stored next to each other.
-void flatten(const TempNode& node, uint32_t index, uint32_t level, Bvh& out) {
-  out.depth = std::max(out.depth, level);
-  out.nodes[index].bounds = node.bounds;
-  if (!node.child[0]) {
-    out.nodes[index].first = node.first;
-    out.nodes[index].count = node.count;
-    return;
-  }
-  auto first = uint32_t(out.nodes.size());
-  out.nodes.resize(out.nodes.size() + 2);
-  out.nodes[index].first = first;
-  out.nodes[index].count = 0;
-  flatten(*node.child[0], first, level + 1, out);
-  flatten(*node.child[1], first + 1, level + 1, out);
-}
 
 } // namespace
 
@@ -170,10 +394,10 @@ Bvh build_bvh(const std::vector<Bounds3>& primitive_bounds, const BuildOptions& 
   o.max_leaf_size = std::max(1u, o.max_leaf_size);
   o.bins = std::max(2u, o.bins);
   Builder builder(primitive_bounds, o);
-  std::unique_ptr<TempNode> root = builder.build(0, uint32_t(primitive_bounds.size()));
-  bvh.nodes.resize(1);
-  flatten(*root, 0, 1, bvh);
-  bvh.order = std::move(builder.order());
+  Subtree tree = builder.build();
+  bvh.nodes = std::move(tree.nodes);
+  bvh.depth = tree.depth;
+  bvh.order = builder.order();
   return bvh;
 }
 
