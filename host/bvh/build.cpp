@@ -36,28 +36,22 @@ struct Range {
 };
 
 /// The SAH bins of the three axes (axis * n + bin) and the sweep's scratch.
-/// Between nodes every bin is empty again (clear() empties only those in use).
+/// Between nodes every bin is empty again (find_split empties those in use).
 struct Bins {
   uint32_t n = 0;
   std::vector<Box4> boxes;
   std::vector<uint32_t> counts;
   std::vector<uint32_t> occupied;
-  std::vector<float> right_area, right_count;
+  std::vector<Box4> right_box;
+  std::vector<float> right_count;
 
   void reset(uint32_t bins) {
     n = bins;
     boxes.assign(3 * size_t(n), Box4{});
     counts.assign(3 * size_t(n), 0);
     occupied.resize(n);
-    right_area.resize(n);
+    right_box.resize(n);
     right_count.resize(n);
-  }
-  void clear() {
-    for (size_t k = 0; k < counts.size(); ++k) {
-      if (counts[k] == 0) continue;
-      counts[k] = 0;
-      boxes[k] = Box4{};
-    }
   }
   void add(const PrimRef* refs, uint32_t begin, uint32_t end, const BinMapper& map) {
     for (uint32_t i = begin; i < end; ++i) {
@@ -76,12 +70,6 @@ struct Bins {
       boxes[k].grow(other.boxes[k]);
       counts[k] += other.counts[k];
     }
-  }
-  /// The union of bins [first, last) of an axis.
-  Box4 span(uint32_t axis, uint32_t first, uint32_t last) const {
-    Box4 out;
-    for (uint32_t i = first; i < last; ++i) out.grow(boxes[axis * n + i]);
-    return out;
   }
 };
 
@@ -146,6 +134,7 @@ private:
     int axis = -1;
     uint32_t bin = 0; // primitives in bins [0, bin] go left
     float cost = 0;
+    Box4 left, right; // their boxes
   };
 
   static constexpr uint32_t parallel_subtree = 1u << 14; ///< a subtree this large may get a thread
@@ -220,28 +209,35 @@ private:
   /// right, then from the left. Only occupied bins are visited: a split after
   /// an empty bin costs exactly what the split after the occupied bin before
   /// it costs, and the first of equal costs wins, so the choice is the one a
-  /// sweep over every bin makes.
+  /// sweep over every bin makes. The split's two boxes come with it, and the
+  /// bins are left empty for the next node.
   Split find_split(Bins& bins, const Box4& centroids, float node_area) const {
     Split best;
     best.cost = std::numeric_limits<float>::max();
     const uint32_t n = bins.n;
     uint32_t* occupied = bins.occupied.data();
-    float* right_area = bins.right_area.data();
+    Box4* right_box = bins.right_box.data();
     float* right_count = bins.right_count.data();
     for (int axis = 0; axis < 3; ++axis) {
-      if (!(centroids.hi[axis] > centroids.lo[axis])) continue;
-      const Box4* boxes = &bins.boxes[size_t(axis) * n];
-      const uint32_t* counts = &bins.counts[size_t(axis) * n];
+      Box4* boxes = &bins.boxes[size_t(axis) * n];
+      uint32_t* counts = &bins.counts[size_t(axis) * n];
+      if (!(centroids.hi[axis] > centroids.lo[axis])) {
+        // one centroid coordinate: every primitive is in bin 0
+        boxes[0] = Box4{};
+        counts[0] = 0;
+        continue;
+      }
       uint32_t m = 0;
-      for (uint32_t i = 0; i < n; ++i)
-        if (counts[i]) occupied[m++] = i;
-      if (m < 2) continue;
+      for (uint32_t i = 0; i < n; ++i) {
+        occupied[m] = i;
+        m += counts[i] != 0;
+      }
       Box4 acc;
       uint32_t acc_count = 0;
-      for (uint32_t t = m - 1; t > 0; --t) {
+      for (uint32_t t = m - 1; t > 0 && t < m; --t) {
         acc.grow(boxes[occupied[t]]);
         acc_count += counts[occupied[t]];
-        right_area[t] = acc.area();
+        right_box[t] = acc;
         right_count[t] = float(acc_count);
       }
       acc = {};
@@ -250,9 +246,13 @@ private:
         acc.grow(boxes[occupied[t]]);
         acc_count += counts[occupied[t]];
         float cost = options_.traversal_cost +
-                     (acc.area() * float(acc_count) + right_area[t + 1] * right_count[t + 1]) /
+                     (acc.area() * float(acc_count) + right_box[t + 1].area() * right_count[t + 1]) /
                          node_area;
-        if (cost < best.cost) best = {axis, occupied[t], cost};
+        if (cost < best.cost) best = {axis, occupied[t], cost, acc, right_box[t + 1]};
+      }
+      for (uint32_t t = 0; t < m; ++t) {
+        boxes[occupied[t]] = Box4{};
+        counts[occupied[t]] = 0;
       }
     }
     return best;
@@ -307,16 +307,13 @@ private:
     Range left, right;
     uint32_t mid;
     if (split.axis >= 0 && (split.cost < leaf_cost || count > options_.max_leaf_size)) {
-      left.bounds = bins.span(uint32_t(split.axis), 0, split.bin + 1);
-      right.bounds = bins.span(uint32_t(split.axis), split.bin + 1, bins.n);
-      bins.clear();
+      left.bounds = split.left;
+      right.bounds = split.right;
       mid = partition(r, split, map, left.centroids, right.centroids);
     } else if (count > options_.max_leaf_size) {
       // every centroid the same (or no useful bin): split by index
-      bins.clear();
       mid = r.begin;
     } else {
-      bins.clear();
       return; // a leaf is cheapest
     }
     if (mid == r.begin || mid == r.end) {
