@@ -6,10 +6,11 @@
 // order and no pass looks up a primitive through an index. Each node makes two
 // passes over its primitives: one bins the centroids on all three axes at
 // once, one partitions them while it gathers the children's centroid bounds;
-// the children's boxes are unions of the bins. Large nodes bin in parallel
-// over the threads that are idle, large subtrees are built on their own
-// threads, and every node is written straight into its place in the flattened
-// tree (depth first, the two children of a node side by side).
+// the children's boxes come from the bins. Large nodes bin in parallel over
+// the threads that are idle, and every node is written straight into its
+// place in the flattened tree (depth first, the two children of a node side by
+// side), except that a large right subtree may be built on a thread of its own
+// and copied in after its left sibling's.
 //
 // The tree is the one a plain scalar binned builder gives: the bin of a
 // centroid is computed with the same arithmetic, the partition swaps the
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <future>
 #include <thread>
 
@@ -41,6 +43,7 @@ struct Bins {
   uint32_t n = 0;
   std::vector<Box4> boxes;
   std::vector<uint32_t> counts;
+  uint64_t occupied_mask[3] = {0, 0, 0}; ///< bit b: bin b is occupied (n <= 64)
   std::vector<uint32_t> occupied;
   std::vector<Box4> right_box;
   std::vector<float> right_count;
@@ -62,6 +65,7 @@ struct Bins {
         uint32_t k = axis * n + uint32_t(b[axis]);
         boxes[k].grow(lo, p.hi);
         ++counts[k];
+        occupied_mask[axis] |= uint64_t(1) << (uint32_t(b[axis]) & 63);
       }
     }
   }
@@ -70,6 +74,7 @@ struct Bins {
       boxes[k].grow(other.boxes[k]);
       counts[k] += other.counts[k];
     }
+    for (int axis = 0; axis < 3; ++axis) occupied_mask[axis] |= other.occupied_mask[axis];
   }
 };
 
@@ -225,12 +230,19 @@ private:
         // one centroid coordinate: every primitive is in bin 0
         boxes[0] = Box4{};
         counts[0] = 0;
+        bins.occupied_mask[axis] = 0;
         continue;
       }
       uint32_t m = 0;
-      for (uint32_t i = 0; i < n; ++i) {
-        occupied[m] = i;
-        m += counts[i] != 0;
+      if (n <= 64) {
+        for (uint64_t bits = bins.occupied_mask[axis]; bits; bits &= bits - 1)
+          occupied[m++] = uint32_t(std::countr_zero(bits));
+        bins.occupied_mask[axis] = 0;
+      } else {
+        for (uint32_t i = 0; i < n; ++i) {
+          occupied[m] = i;
+          m += counts[i] != 0;
+        }
       }
       Box4 acc;
       uint32_t acc_count = 0;
@@ -331,48 +343,41 @@ private:
     tree.nodes[index].count = 0;
     tree.nodes.resize(first + 2);
     if (count > parallel_subtree && take_threads(1) > 0) {
-      auto build_apart = [this, level](const Range& child) {
-        Subtree s;
-        s.nodes.reserve(2 * size_t(child.count()));
-        s.nodes.resize(1);
-        build(s, 0, child, level + 1);
-        return s;
-      };
-      // a thread that is done or waits counts as idle at once, so that the
+      // the right subtree on a thread of its own, into a tree of its own; a
+      // thread that is done or waits counts as idle at once, so that the
       // threads still building can hand work to it
-      auto left_tree = std::async(std::launch::async, [&] {
-        Subtree s = build_apart(left);
+      auto right_tree = std::async(std::launch::async, [&] {
+        Subtree s;
+        s.nodes.reserve(2 * size_t(right.count()));
+        s.nodes.resize(1);
+        build(s, 0, right, level + 1);
         give_threads(1);
         return s;
       });
-      Subtree right_tree = build_apart(right);
+      build(tree, first, left, level + 1);
       give_threads(1);
-      Subtree left_done = left_tree.get();
+      Subtree right_done = right_tree.get();
       spare_threads_.fetch_sub(1);
-      splice(tree, first, left_done, right_tree);
+      append(tree, first + 1, right_done);
     } else {
       build(tree, first, left, level + 1);
       build(tree, first + 1, right, level + 1);
     }
   }
 
-  /// Places two subtrees built apart as the children at `first` (the last
-  /// two nodes of `tree`), their descendants after them, left before right.
-  static void splice(Subtree& tree, uint32_t first, const Subtree& left, const Subtree& right) {
-    // a subtree's node k > 0 goes to base + k - 1; its links shift alike
-    uint32_t left_base = first + 2;
-    auto right_base = uint32_t(left_base + left.nodes.size() - 1);
-    auto moved = [](BuildNode node, uint32_t base) {
+  /// Places a subtree built apart at tree.nodes[index], its descendants
+  /// after the last node of `tree`.
+  static void append(Subtree& tree, uint32_t index, const Subtree& sub) {
+    // the subtree's node k > 0 goes to base + k - 1; its links shift alike
+    auto base = uint32_t(tree.nodes.size());
+    auto moved = [base](BuildNode node) {
       if (!node.leaf()) node.first += base - 1;
       return node;
     };
-    tree.nodes[first] = moved(left.nodes[0], left_base);
-    tree.nodes[first + 1] = moved(right.nodes[0], right_base);
-    tree.nodes.reserve(tree.nodes.size() + left.nodes.size() + right.nodes.size() - 2);
-    for (size_t k = 1; k < left.nodes.size(); ++k) tree.nodes.push_back(moved(left.nodes[k], left_base));
-    for (size_t k = 1; k < right.nodes.size(); ++k)
-      tree.nodes.push_back(moved(right.nodes[k], right_base));
-    tree.depth = std::max({tree.depth, left.depth, right.depth});
+    tree.nodes[index] = moved(sub.nodes[0]);
+    tree.nodes.reserve(tree.nodes.size() + sub.nodes.size() - 1);
+    for (size_t k = 1; k < sub.nodes.size(); ++k) tree.nodes.push_back(moved(sub.nodes[k]));
+    tree.depth = std::max(tree.depth, sub.depth);
   }
 
   BuildOptions options_;
