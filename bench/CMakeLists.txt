@@ -13,6 +13,7 @@ endif()
 
 add_executable(vkray_bench
   main.cpp
+  build_bench.cpp
   cornell_bench.cpp
   cpu_raycast.cpp
   embree_raycast.cpp

@@ -11,6 +11,7 @@
 //                   to Embree
 //   brute_force_vs_bvh  Whitted renders of 10 and 1000 shapes, both back ends
 //   blas_leaf_size  lavapipe primary rays with BLAS leaves of 2, 4 and 8
+//   blas_build      the terrain's BLAS build against Embree's, round by round
 //   cornell_box     the path-traced Cornell box, 256², 256 spp, on lavapipe and
 //                   the CPU reference, beside Mitsuba 3 llvm_ad_rgb rendering
 //                   mi.cornell_box() alike (bench/mitsuba_cornell.py)
@@ -29,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_common.h"
+#include "build_bench.h"
 #include "cornell_bench.h"
 #include "core/error.h"
 #include "embree_raycast.h"
@@ -93,7 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--json-out", json_out, "Also write the JSON document to this file");
   app.add_option("--only", only,
                  "Run only these parts: cow, duck, terrain (ray casting and leaf sizes), "
-                 "renders (brute force vs BVH), cornell (the path-traced Cornell box and Mitsuba 3)");
+                 "renders (brute force vs BVH), build (the terrain's BLAS build against Embree's), "
+                 "cornell (the path-traced Cornell box and Mitsuba 3)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -175,12 +178,16 @@ int main(int argc, char** argv) {
     add_file_scene("cow", external / "cs488-meshes" / "cow.obj", false, cow_view);
     add_file_scene("duck", external / "gltf" / "Duck" / "glTF-Binary" / "Duck.glb", true,
                    duck_view);
-    if (wanted("terrain")) {
+    auto terrain_scene = [&] {
       Mesh terrain = generated_terrain(sizes.terrain_n);
       std::string source = "generated: " + terrain.name + " height field";
-      scenes.push_back(mesh_scene("terrain", source, std::move(terrain), terrain_view,
-                                  sizes.mesh_width, sizes.mesh_height));
-    }
+      return mesh_scene("terrain", source, std::move(terrain), terrain_view, sizes.mesh_width,
+                        sizes.mesh_height);
+    };
+    if (wanted("build"))
+      doc["blas_build"] =
+          bench_build(terrain_scene(), {.threads = threads, .repetitions = sizes.repetitions});
+    if (wanted("terrain")) scenes.push_back(terrain_scene());
 
     const RaycastOptions raycast{.threads = threads, .repetitions = sizes.repetitions};
     json ray_casting = json::array();
