@@ -52,6 +52,7 @@ struct Bins {
     n = bins;
     boxes.assign(3 * size_t(n), Box4{});
     counts.assign(3 * size_t(n), 0);
+    std::fill(std::begin(occupied_mask), std::end(occupied_mask), 0);
     occupied.resize(n);
     right_box.resize(n);
     right_count.resize(n);
@@ -243,6 +244,7 @@ private:
           occupied[m] = i;
           m += counts[i] != 0;
         }
+        bins.occupied_mask[axis] = 0; // meaningless past 64 bins
       }
       Box4 acc;
       uint32_t acc_count = 0;

@@ -183,6 +183,8 @@ TEST(BvhBuildReference, SameTreeAsTheScalarBuilder) {
       {random_boxes(3, 1), {}},
       {random_boxes(100, 2), {.max_leaf_size = 1}},
       {random_boxes(5000, 3), {.max_leaf_size = 8, .bins = 7}},
+      {random_boxes(3000, 6), {.bins = 100}}, // more bins than the occupancy mask holds
+      {random_boxes(3000, 6), {.bins = 16}},  // then fewer, on the same thread
       {random_boxes(90000, 4), {.threads = 1}},
       {random_boxes(90000, 4), {.threads = 3}},
       {random_boxes(20000, 5), {.max_leaf_size = 2, .bins = 40, .traversal_cost = 0.3f}},
