@@ -8,20 +8,21 @@
 #include "core/image_io.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include <unistd.h>
-
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/file.h"
+#include "core/limits.h"
 
 namespace vkray {
 namespace {
@@ -79,17 +80,6 @@ std::vector<uint8_t> rgb8(const Image& image, bool encoded) {
   return bytes;
 }
 
-/// A fresh temporary name beside `path`: ".NAME.tmp-PID-N.EXT". The counter
-/// keeps concurrent writes from one process apart.
-fs::path temporary_path_for(const fs::path& path) {
-  static std::atomic<unsigned> counter{0};
-  std::string name = ".";
-  name += path.stem().string();
-  name += ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
-  name += path.extension().string();
-  return path.parent_path() / name;
-}
-
 // Appends rather than `"'" + s + "'"`, on which GCC 12 at -O2 gives a false
 // -Wrestrict warning.
 std::string quoted(const fs::path& path) {
@@ -106,12 +96,14 @@ std::string or_unknown(std::string message) {
   return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
-/// Writes `image` to `tmp` in `format`. Returns "" on success, else the
-/// error. `channels` names the EXR channels to write, the first
+/// Encodes `image` in `format` into `bytes` (OpenImageIO writing to memory,
+/// so that every write to the file is ours to check). Returns "" on success,
+/// else the error. `channels` names the EXR channels to write, the first
 /// channels.size() of RGBA (empty: all four, R, G, B, A).
-std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat format,
+std::string write_with_oiio(std::vector<unsigned char>& bytes, const Image& image, ImageFormat format,
                             bool encoded, const std::vector<std::string>& channels) {
-  auto out = OIIO::ImageOutput::create(oiio_format_name(format));
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create(oiio_format_name(format), &memory);
   if (!out)
     return "no OpenImageIO writer for " + std::string(oiio_format_name(format)) + ": " +
            or_unknown(OIIO::geterror());
@@ -136,7 +128,9 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
   if (!is_exr)
     spec.attribute("oiio:ColorSpace", "sRGB");
 
-  if (!out->open(tmp.string(), spec))
+  void* proxy = &memory; // OpenImageIO 2.4 reads the pointer from this address
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  if (!out->open(std::string("memory.") + oiio_format_name(format), spec))
     return or_unknown(out->geterror());
   bool ok = false;
   if (is_exr && exr_channels == 4) {
@@ -148,8 +142,8 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
         packed[i * size_t(exr_channels) + size_t(c)] = image.pixels[i][c];
     ok = out->write_image(OIIO::TypeDesc::FLOAT, packed.data());
   } else {
-    const std::vector<uint8_t> bytes = rgb8(image, encoded);
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    const std::vector<uint8_t> codes = rgb8(image, encoded);
+    ok = out->write_image(OIIO::TypeDesc::UINT8, codes.data());
   }
   if (!ok) {
     std::string message = or_unknown(out->geterror());
@@ -162,7 +156,25 @@ std::string write_with_oiio(const fs::path& tmp, const Image& image, ImageFormat
   return "";
 }
 
+/// The first line of OpenImageIO's message (libpng gives several for one
+/// truncated file), cut to a sensible length.
+std::string first_line(const std::string& message) {
+  std::string line = or_unknown(message);
+  line = line.substr(0, line.find('\n'));
+  if (line.size() > 200) line = line.substr(0, 200) + "...";
+  return line;
+}
+
 } // namespace
+
+void check_image_size(uint64_t width, uint64_t height, uint64_t channels, const std::string& name) {
+  const uint64_t texels = width * height; // both below 2^31: no overflow
+  if (texels > max_texels() || channels > 64)
+    throw InputError(name + ": the image is " + std::to_string(width) + " x " +
+                     std::to_string(height) + " pixels, more than the " +
+                     std::to_string(max_texels()) +
+                     " pixels an image may have " + raise_memory_hint());
+}
 
 ImageFormat image_format_for(const fs::path& path, bool ppm_ascii) {
   const std::string ext = lowercase(path.extension().string());
@@ -206,23 +218,11 @@ void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, b
       throw RuntimeError(what + "cannot create directory " + quoted(parent) + ": " + ec.message());
   }
 
-  const fs::path tmp = temporary_path_for(path);
-  std::string error;
-  try {
-    error = write_with_oiio(tmp, image, format, encoded, channels);
-    if (error.empty()) {
-      fs::rename(tmp, path, ec);
-      if (ec)
-        error = "cannot rename " + quoted(tmp) + " onto it: " + ec.message();
-    }
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
-  if (!error.empty()) {
-    fs::remove(tmp, ec);
+  std::vector<unsigned char> bytes;
+  const std::string error = write_with_oiio(bytes, image, format, encoded, channels);
+  if (!error.empty())
     throw RuntimeError(what + error);
-  }
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 } // namespace
@@ -259,22 +259,23 @@ bool can_write_exr() {
 Image read_image(const fs::path& path) {
   const std::string what = "cannot read image " + quoted(path) + ": ";
   std::error_code ec;
-  if (!fs::exists(path, ec))
+  if (!fs::exists(path, ec) && ec.value() != ELOOP)
     throw InputError(what + "no such file");
   if (fs::is_directory(path, ec))
     throw InputError(what + "it is a directory");
-
+  check_input_file(path, what.substr(0, what.size() - 2)); // a regular file: a FIFO or /dev/zero must not block
   auto in = OIIO::ImageInput::open(path.string());
   if (!in)
-    throw InputError(what + or_unknown(OIIO::geterror()));
+    throw InputError(what + first_line(OIIO::geterror()));
 
   const OIIO::ImageSpec& spec = in->spec();
   const int channels = spec.nchannels;
   if (spec.width <= 0 || spec.height <= 0 || channels <= 0 || spec.depth > 1)
     throw InputError(what + "not a 2D image with pixels");
+  check_image_size(uint64_t(spec.width), uint64_t(spec.height), uint64_t(channels), path.string());
   std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(channels));
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw InputError(what + or_unknown(in->geterror()));
+    throw InputError(what + first_line(in->geterror()));
 
   // Integer files hold display-referred (sRGB) values unless they say otherwise.
   const std::string colorspace = lowercase(spec.get_string_attribute("oiio:ColorSpace"));

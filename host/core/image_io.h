@@ -7,6 +7,7 @@
 // a half-written image.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -33,8 +34,10 @@ ImageFormat image_format_for(const std::filesystem::path& path, bool ppm_ascii =
 /// Writes `image` to `path` in the format of its extension (image_format_for).
 /// PNG, JPEG and PPM get RGB clamped to [0, 1] (NaN to 0), sRGB-encoded and
 /// rounded to 8 bits; alpha is dropped. EXR gets linear float RGBA as is.
-/// Creates missing parent directories, writes a temporary file beside the
-/// target and renames it onto `path`, replacing any existing file.
+/// Creates missing parent directories, encodes the file in memory, writes it
+/// under a temporary name beside the target, checking every write, the fsync
+/// and the close (core/file.h write_file_atomically), and renames it onto
+/// `path`, replacing any existing file; a failed write keeps the old file.
 /// Throws InputError for an unsupported extension, RuntimeError (naming the
 /// file and OpenImageIO's or the file system's message) for a failed write,
 /// after removing the temporary file.
@@ -56,6 +59,12 @@ void write_display_image(const std::filesystem::path& path, const Image& display
 /// a bad channel count or a failed write.
 void write_exr_channels(const std::filesystem::path& path, const Image& image,
                         const std::vector<std::string>& channel_names);
+
+/// Throws InputError "NAME: the image is W x H pixels, more than the N pixels
+/// an image may have (...)" when an image of that size (read, or to render)
+/// passes max_texels() (core/limits.h); checked before
+/// its pixels are allocated.
+void check_image_size(uint64_t width, uint64_t height, uint64_t channels, const std::string& name);
 
 /// Whether this build of OpenImageIO can write OpenEXR files.
 bool can_write_exr();

@@ -1,13 +1,11 @@
 // staged_files.cpp — see staged_files.h.
 #include "core/staged_files.h"
 
-#include <atomic>
 #include <string>
 #include <system_error>
 
-#include <unistd.h>
-
 #include "core/error.h"
+#include "core/file.h"
 
 namespace vkray {
 
@@ -20,20 +18,19 @@ StagedFiles::~StagedFiles() {
 }
 
 fs::path StagedFiles::stage(const fs::path& target) {
-  static std::atomic<unsigned> counter{0};
   std::error_code ec;
   if (const fs::path parent = target.parent_path(); !parent.empty()) {
     fs::create_directories(parent, ec);
     if (ec)
       throw RuntimeError("cannot create directory '" + parent.string() + "': " + ec.message());
   }
-  std::string name = ".";
-  name += target.stem().string();
-  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  name += target.extension().string();
-  fs::path temporary = target.parent_path() / name;
+  fs::path temporary = temporary_path_for(target);
   files_.emplace_back(temporary, target);
   return temporary;
+}
+
+void StagedFiles::write(const fs::path& target, std::string_view bytes) {
+  write_new_file(stage(target), bytes, target);
 }
 
 void StagedFiles::commit() {

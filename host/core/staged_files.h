@@ -9,6 +9,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,11 @@ public:
   /// written by the caller; creates `target`'s folder if it is missing.
   /// Throws RuntimeError when the folder cannot be created.
   std::filesystem::path stage(const std::filesystem::path& target);
+
+  /// Stages `target` and writes `bytes` to its temporary, checking every
+  /// write, the fsync and the close (core/file.h write_new_file); throws
+  /// RuntimeError "cannot write 'TARGET': the OS's reason" after removing it.
+  void write(const std::filesystem::path& target, std::string_view bytes);
 
   /// Renames every staged file onto its target. When a rename fails, the
   /// targets already renamed are removed again (and the temporaries by the

@@ -2,7 +2,6 @@
 // of a Scene, staged and renamed together (see json_writer.h).
 #include "io/json_writer.h"
 
-#include <fstream>
 #include <system_error>
 
 #include "core/error.h"
@@ -22,13 +21,6 @@ std::string path_from(const fs::path& file, const fs::path& from) {
   const fs::path target = fs::weakly_canonical(fs::absolute(file, ec), ec);
   const fs::path relative = fs::relative(target, fs::weakly_canonical(from, ec), ec);
   return (ec || relative.empty() ? target : relative).generic_string();
-}
-
-void write_text(const std::string& text, const fs::path& path, const fs::path& target) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw RuntimeError("cannot write '" + target.string() + "'");
 }
 
 } // namespace
@@ -57,10 +49,10 @@ JsonWriteResult write_json_scene(const Scene& scene, const fs::path& json_path) 
   for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
     if (names.mesh_files[i].empty()) continue;
     const fs::path target = mesh_file_path(json_path, i);
-    write_ply_mesh(scene.meshes[i], staged.stage(target));
+    staged.write(target, ply_mesh_bytes(scene.meshes[i], target));
   }
   // as scripts/ write scenes: two-space indents, UTF-8 kept, a final newline
-  write_text(document.dump(2, ' ', false) + "\n", staged.stage(json_path), json_path);
+  staged.write(json_path, document.dump(2, ' ', false) + "\n");
   staged.commit();
   result.files = staged.targets();
   return result;

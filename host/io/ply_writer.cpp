@@ -9,7 +9,7 @@
 
 namespace vkray {
 
-void write_ply_mesh(const Mesh& mesh, const std::filesystem::path& path) {
+std::string ply_mesh_bytes(const Mesh& mesh, const std::filesystem::path& path) {
   // a one-mesh aiScene; its destructor frees what is allocated here
   aiScene scene;
   scene.mRootNode = new aiNode();
@@ -48,9 +48,14 @@ void write_ply_mesh(const Mesh& mesh, const std::filesystem::path& path) {
   }
 
   Assimp::Exporter exporter;
-  if (exporter.Export(&scene, "plyb", path.string()) != AI_SUCCESS)
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, "plyb");
+  if (blob == nullptr)
     throw RuntimeError("cannot write mesh file '" + path.string() + "': " +
                        exporter.GetErrorString());
+  if (blob->next != nullptr)
+    throw RuntimeError("cannot write mesh file '" + path.string() +
+                       "': assimp's PLY exporter made more than one file");
+  return std::string(static_cast<const char*>(blob->data), blob->size);
 }
 
 } // namespace vkray

@@ -12,13 +12,16 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "scene/scene.h"
 
 namespace vkray {
 
-/// Writes `mesh` to `path` (the caller picks a temporary name: core/staged_files.h).
-/// Throws RuntimeError with assimp's reason when the file cannot be written.
-void write_ply_mesh(const Mesh& mesh, const std::filesystem::path& path);
+/// The bytes of `mesh` as a PLY file, exported to memory (assimp's
+/// ExportToBlob) so that the caller checks every write of the file
+/// (core/staged_files.h StagedFiles::write). Throws RuntimeError with
+/// assimp's reason, naming `path`, the file the bytes are meant for.
+std::string ply_mesh_bytes(const Mesh& mesh, const std::filesystem::path& path);
 
 } // namespace vkray

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <system_error>
 
@@ -18,6 +19,7 @@
 
 #include "core/color.h"
 #include "core/error.h"
+#include "core/file.h"
 #include "core/image_io.h"
 
 namespace vkray {
@@ -42,10 +44,13 @@ std::string lowercase(std::string s) {
   return s;
 }
 
-/// OpenImageIO's message, or a fallback when it left none.
+/// OpenImageIO's message, or a fallback when it left none: its first line
+/// only (libpng gives four for one truncated file), cut to 200 characters.
 std::string or_unknown(std::string message) {
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+  message = message.substr(0, message.find('\n'));
+  while (!message.empty() && message.back() == ' ')
     message.pop_back();
+  if (message.size() > 200) message = message.substr(0, 200) + "...";
   return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
@@ -128,6 +133,9 @@ Image read_opened_texture(OIIO::ImageInput* in, const std::string& what, bool sr
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
     throw InputError(what + "not a 2D image with pixels");
+  // before the pixels are allocated: a small file may declare 100000 x 100000
+  check_image_size(uint64_t(spec.width), uint64_t(spec.height), uint64_t(spec.nchannels),
+                   what.substr(0, what.size() - 2));
   if (spec.format.is_floating_point()) {
     in->close();
     return float_file(); // linear as it is
@@ -152,8 +160,9 @@ OIIO::ImageSpec straight_alpha_config() {
 Image read_texture_image(const fs::path& path, bool srgb) {
   const std::string what = "cannot read texture " + quoted(path.string()) + ": ";
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(what + "no such file");
+  if (!fs::exists(path, ec) && ec.value() != ELOOP) throw InputError(what + "no such file");
   if (fs::is_directory(path, ec)) throw InputError(what + "it is a directory");
+  check_input_file(path, what.substr(0, what.size() - 2)); // regular: a FIFO must not block
   const OIIO::ImageSpec config = straight_alpha_config();
   auto in = OIIO::ImageInput::open(path.string(), &config);
   return read_opened_texture(in.get(), what, srgb, [&] { return read_image(path); });
