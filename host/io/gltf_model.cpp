@@ -6,10 +6,13 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <system_error>
+#include <vector>
 
 #include "core/error.h"
 #include "core/file.h"
 #include "io/gltf_json_types.h"
+#include "io/json_reader.h"
 
 namespace vkray::gltf {
 
@@ -28,12 +31,44 @@ bool keep_image_bytes(tinygltf::Image* image, const int, std::string*, std::stri
   return true;
 }
 
-/// tinygltf's message, one line, without its trailing newline.
+/// tinygltf's message, one line, without its trailing newline, cut to 300
+/// characters (a bad data: URI is echoed whole, megabytes of it).
 std::string one_line(std::string message) {
   std::replace(message.begin(), message.end(), '\n', ' ');
   while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
     message.pop_back();
+  if (message.size() > 300) message = message.substr(0, 300) + "...";
   return message;
+}
+
+// tinygltf's file access, replaced. Its own ExpandFilePath runs wordexp(3)
+// on each URI without WRDE_NOCMD, so a buffer URI "$(cmd)" would run a
+// command; and its ReadWholeFile opens anything, a FIFO included, and reads
+// it whole. Here a URI is a path as it stands, and only regular files within
+// the input size limit are read (core/file.h).
+bool gltf_file_exists(const std::string& path, void*) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+std::string gltf_expand_file_path(const std::string& path, void*) { return path; }
+
+bool gltf_read_whole_file(std::vector<unsigned char>* out, std::string* err,
+                          const std::string& path, void*) {
+  try {
+    const std::string bytes = read_input_file(path, path);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    if (err != nullptr) *err += std::string(e.what()) + "\n";
+    return false;
+  }
+}
+
+bool gltf_write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                           void*) {
+  if (err != nullptr) *err += "vkray writes no files while reading glTF\n";
+  return false;
 }
 
 const char* type_name(int type) {
@@ -78,6 +113,10 @@ AccessorView view_accessor(const GltfFile& file, int index, int components,
   check_index(file, where + ".bufferView.buffer", bv.buffer, m.buffers.size(), "buffer");
   const tinygltf::Buffer& buffer = m.buffers[size_t(bv.buffer)];
   if (bv.byteStride != 0) v.stride = bv.byteStride;
+  // each element takes a byte at least: a count of 2^62 must not wrap the sum below
+  if (a.count > bv.byteLength || a.byteOffset > bv.byteLength)
+    file.fail(where, "its " + std::to_string(a.count) + " elements reach past its bufferView (" +
+                         std::to_string(bv.byteLength) + " bytes)");
   const size_t bytes = a.byteOffset + v.stride * (a.count - 1) + size_t(size) * size_t(components);
   if (a.byteOffset % size_t(size) != 0 || v.stride % size_t(size) != 0)
     file.fail(where, "its elements are not aligned to their component size");
@@ -111,13 +150,17 @@ GltfFile read_gltf_file(const fs::path& path, const std::string& name) {
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
     const std::string bytes = read_input_file(path, name);
-    check_json_types(extension == ".glb" ? glb_json_chunk(bytes) : bytes, name);
+    const std::string json = extension == ".glb" ? glb_json_chunk(bytes) : bytes;
+    check_json_nesting(json, name); // tinygltf reads extras recursively
+    check_json_types(json, name);
   }
   GltfFile file;
   file.name = name;
   file.base_dir = path.parent_path();
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&keep_image_bytes, nullptr);
+  loader.SetFsCallbacks({&gltf_file_exists, &gltf_expand_file_path, &gltf_read_whole_file,
+                         &gltf_write_whole_file, nullptr});
   std::string error, warning;
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),

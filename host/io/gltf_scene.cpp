@@ -3,10 +3,13 @@
 #include "io/gltf_scene.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
 #include <glm/gtc/quaternion.hpp>
+
+#include "core/limits.h"
 
 #include "io/gltf_lights.h"
 #include "io/gltf_materials.h"
@@ -72,23 +75,40 @@ public:
       c.unusable = "is placed by no node of the scene";
     for (size_t i = 0; i < file.model.cameras.size(); ++i)
       out.scene.cameras[i].name = file.model.cameras[i].name;
+    check_single_parents();
   }
 
-  void walk(int index, const glm::dmat4& parent, const std::string& path) {
+  /// Recursive, but the depth is bounded (max_hierarchy_depth) and so are
+  /// the nodes visited (a node listed as a child twice at each level would
+  /// make 2^n paths; glTF forbids it, tinygltf does not check).
+  void walk(int index, const glm::dmat4& parent, const std::string& path, int depth = 1) {
     const tinygltf::Model& m = file_.model;
     check_index(file_, path, index, m.nodes.size(), "node");
     const std::string where = "nodes[" + std::to_string(index) + "]";
     if (on_path_[size_t(index)]) file_.fail(where, "the node is its own ancestor (a cycle)");
+    if (depth > max_hierarchy_depth)
+      file_.fail(where, "the node hierarchy is more than " + std::to_string(max_hierarchy_depth) +
+                            " nodes deep (vkray's limit)");
+    if (++visits_ > 4 * max_instances())
+      file_.fail(where, "the scene's nodes expand to more than " +
+                            std::to_string(4 * max_instances()) +
+                            " node instances (a node is the child of several nodes) " +
+                            raise_memory_hint());
     on_path_[size_t(index)] = true;
     const tinygltf::Node& node = m.nodes[size_t(index)];
     const glm::dmat4 world = parent * local_transform(file_, node, where);
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r)
+        if (!(std::abs(world[c][r]) <= double(std::numeric_limits<float>::max())))
+          file_.fail(where, "the node's transform (composed with its ancestors') is not finite "
+                            "in single precision");
     if (node.mesh >= 0) add_mesh(node.mesh, world, where + ".mesh");
     if (node.camera >= 0) add_camera(node.camera, world, where + ".camera");
     if (int light = node_light(file_, node, where); light >= 0)
       out_.scene.lights.push_back(convert_light(file_, light, world, where));
     if (node.skin >= 0) out_.notes.push_back(where + " is skinned; vkray draws its mesh unskinned");
     for (size_t c = 0; c < node.children.size(); ++c)
-      walk(node.children[c], world, where + ".children[" + std::to_string(c) + "]");
+      walk(node.children[c], world, where + ".children[" + std::to_string(c) + "]", depth + 1);
     on_path_[size_t(index)] = false;
   }
 
@@ -96,6 +116,24 @@ public:
   int first_camera = -1; ///< the first usable camera a node places
 
 private:
+  /// glTF 2.0 section 3.5.3: the nodes form disjoint strict trees, each node
+  /// the child of one node at most. A node shared by two parents at each of
+  /// 60 levels would make 2^60 paths to walk; refused here, in linear time.
+  void check_single_parents() const {
+    const auto& nodes = file_.model.nodes;
+    std::vector<int> parent(nodes.size(), -1);
+    for (size_t n = 0; n < nodes.size(); ++n)
+      for (int child : nodes[n].children) {
+        if (child < 0 || size_t(child) >= nodes.size()) continue; // walk() says so
+        if (parent[size_t(child)] >= 0)
+          file_.fail("nodes[" + std::to_string(child) + "]",
+                     "the node is a child of nodes[" + std::to_string(parent[size_t(child)]) +
+                         "] and of nodes[" + std::to_string(n) +
+                         "] (glTF 2.0 section 3.5.3: a node has at most one parent)");
+        parent[size_t(child)] = int(n);
+      }
+  }
+
   void add_mesh(int index, const glm::dmat4& world, const std::string& path) {
     for (const PrimitiveMesh& p : meshes_.mesh(index, path)) {
       Shape shape;
@@ -103,6 +141,9 @@ private:
       shape.mesh = p.mesh;
       shape.material = p.material;
       shape.transform = glm::mat4(world);
+      if (out_.scene.shapes.size() >= max_instances())
+        file_.fail(path, "the scene holds more than " + std::to_string(max_instances()) +
+                             " mesh instances " + raise_memory_hint());
       out_.scene.shapes.push_back(shape);
       for (const glm::vec3& v : out_.scene.meshes[size_t(p.mesh)].positions)
         bounds.grow(glm::vec3(world * glm::dvec4(v, 1.0)));
@@ -122,6 +163,7 @@ private:
   MaterialImporter materials_;
   MeshImporter meshes_;
   std::vector<bool> on_path_; ///< nodes on the walk's current path, to find cycles
+  uint64_t visits_ = 0;       ///< nodes visited, each path counted
 };
 
 /// A camera on the +Z side of `b` looking down -Z, seeing its bounding sphere.

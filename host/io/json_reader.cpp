@@ -157,7 +157,31 @@ private:
 
 } // namespace
 
+void check_json_nesting(std::string_view text, const std::string& filename) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i; // the escaped character cannot end the string
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_json_nesting) {
+        auto [line, column] = line_column(text, i + 1);
+        throw InputError(filename + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": the JSON nests arrays and objects more than " +
+                         std::to_string(max_json_nesting) + " deep");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 Json parse_json_document(std::string_view text, const std::string& filename) {
+  check_json_nesting(text, filename);
   StrictBuilder builder(filename);
   bool ok =
       Json::sax_parse(text.begin(), text.end(), &builder, nlohmann::json::input_format_t::json,

@@ -30,6 +30,16 @@ using Json = nlohmann::ordered_json;
 /// JSON: reason", or "FILE: PATH: duplicate key".
 Json parse_json_document(std::string_view text, const std::string& filename);
 
+/// The deepest nesting of arrays and objects a JSON text may have (a scene's
+/// node hierarchy takes two levels per node: core/limits.h max_hierarchy_depth).
+inline constexpr std::size_t max_json_nesting = 2 * 1000 + 64;
+
+/// Throws InputError "FILENAME:LINE:COLUMN: the JSON nests arrays and objects
+/// more than N deep" where `text` first passes max_json_nesting. A linear
+/// scan before any parser builds a tree: nlohmann parses iteratively, but the
+/// readers that walk the tree (tinygltf's extras, vkray's nodes) recurse.
+void check_json_nesting(std::string_view text, const std::string& filename);
+
 /// Throws InputError "FILE: PATH: problem" ("FILE: problem" if PATH is empty).
 [[noreturn]] void throw_input_error(const std::string& filename, const std::string& path,
                                     std::string_view problem);

@@ -7,8 +7,10 @@
 #include <cctype>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "io/lua_args.h"
 #include "io/lua_modules.h"
 #include "io/mesh_file.h"
@@ -239,6 +241,15 @@ int gr_render(LuaSceneBuilder& b, lua_State* L) {
   int32_t root = args.handle(1, "root", lua_node_type);
   std::string file = args.string(2, "filename");
   if (file.empty()) args.fail(2, "filename", "must not be empty");
+  // output goes only where the user asked: beside the working directory, not
+  // wherever a script names (vkray -o overrides it)
+  if (std::filesystem::path(file).is_absolute())
+    args.fail(2, "filename", "must be a file name relative to the working directory, not the "
+                             "absolute path '" + file.substr(0, 200) + "'");
+  for (const auto& part : std::filesystem::path(file))
+    if (part == "..")
+      args.fail(2, "filename", "must not leave the working directory ('..' in '" +
+                                   file.substr(0, 200) + "')");
   uint32_t width = args.positive_integer(3, "width");
   uint32_t height = args.positive_integer(4, "height");
   glm::dvec3 eye = args.vec3(5, "eye");
@@ -290,7 +301,7 @@ int gr_render(LuaSceneBuilder& b, lua_State* L) {
   // geometry without a material gets a default, added only when used
   auto default_material = int32_t(scene.materials.size());
   try {
-    flatten_nodes(b.graph, root, default_material, scene);
+    flatten_nodes(b.graph, root, default_material, scene, std::size_t(max_instances()));
   } catch (const InputError& e) {
     args.fail(1, "root", e.what());
   }
@@ -322,12 +333,15 @@ int node_add_child(LuaSceneBuilder& b, lua_State* L) {
   int32_t parent_index = int32_t(&parent - b.graph.nodes.data());
   LuaArgs args(L, "node:add_child", 2);
   int32_t child = args.handle(1, "child", lua_node_type);
-  if (b.graph.reaches(child, parent_index))
+  // a node never added under another cannot be below `child`: no walk, so a
+  // chain built bottom-up takes linear time, not quadratic
+  if ((parent.has_parent || child == parent_index) && b.graph.reaches(child, parent_index))
     args.fail(1, "child",
               "adding " + in_quotes(b.graph.nodes[size_t(child)].name) + " under " +
                   in_quotes(parent.name) + " would make a cycle (" + in_quotes(parent.name) + " is " +
                   (child == parent_index ? "that node itself" : "below it") + ")");
   parent.children.push_back(child);
+  b.graph.nodes[size_t(child)].has_parent = true;
   return 0;
 }
 

@@ -1,8 +1,12 @@
 // lua_nodes.cpp — see lua_nodes.h.
 #include "io/lua_nodes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 
@@ -14,14 +18,28 @@ class Flattener {
 public:
   Flattener(const LuaNodes& graph, int32_t default_material, Scene& scene, std::size_t max_shapes)
       : graph_(graph), default_material_(default_material), scene_(scene),
-        max_shapes_(scene.shapes.size() + max_shapes) {}
+        first_shape_(scene.shapes.size()), max_shapes_(max_shapes) {}
 
-  void visit(int32_t index, const glm::mat4& parent) {
-    const LuaNode& node = graph_.nodes[size_t(index)];
-    glm::mat4 world = parent * node.matrix;
-    add_geometry(node, world);
-    glm::mat4 below = world * node.joint;
-    for (int32_t child : node.children) visit(child, below);
+  /// Depth first with an explicit stack, not recursion: a chain of 100,000
+  /// gr.nodes must not overflow the call stack. Each node reached by a path
+  /// from the root counts; a DAG of transforms alone may have 2^60 paths.
+  void visit(int32_t root, const glm::mat4& parent) {
+    const std::size_t max_visits = 4 * max_shapes_;
+    std::size_t visits = 0;
+    std::vector<std::pair<int32_t, glm::mat4>> stack{{root, parent}};
+    while (!stack.empty()) {
+      const auto [index, above] = stack.back();
+      stack.pop_back();
+      if (++visits > max_visits)
+        throw InputError("the node tree expands to more than " + std::to_string(max_visits) +
+                         " nodes (each path from the root is one; share fewer subtrees)");
+      const LuaNode& node = graph_.nodes[size_t(index)];
+      const glm::mat4 world = above * node.matrix;
+      add_geometry(node, world);
+      const glm::mat4 below = world * node.joint;
+      for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
+        stack.emplace_back(*child, below); // popped in add_child order
+    }
   }
 
 private:
@@ -65,13 +83,16 @@ private:
   }
 
   void push(const Shape& shape) {
-    if (scene_.shapes.size() >= max_shapes_) throw InputError("too many shapes"); // reworded below
+    if (scene_.shapes.size() - first_shape_ >= max_shapes_)
+      throw InputError("the node tree expands to more than " + std::to_string(max_shapes_) +
+                       " shapes (each path from the root is one instance)");
     scene_.shapes.push_back(shape);
   }
 
   const LuaNodes& graph_;
   int32_t default_material_;
   Scene& scene_;
+  std::size_t first_shape_;
   std::size_t max_shapes_;
 };
 
@@ -93,15 +114,59 @@ bool LuaNodes::reaches(int32_t from, int32_t to) const {
   return false;
 }
 
+namespace {
+
+/// The shapes and the node visits that flattening the DAG under `root`
+/// makes, counted without making them: a post-order walk with an explicit
+/// stack, each node's totals memoised (linear in nodes and edges), the sums
+/// saturating at `cap`. A DAG that doubles at each of 40 levels is refused
+/// here in microseconds rather than after allocating millions of shapes.
+std::pair<uint64_t, uint64_t> expanded_size(const LuaNodes& graph, int32_t root, uint64_t cap) {
+  const auto add = [cap](uint64_t a, uint64_t b) { return a > cap - std::min(b, cap) ? cap : a + b; };
+  std::vector<std::pair<uint64_t, uint64_t>> total(graph.nodes.size());
+  std::vector<char> state(graph.nodes.size(), 0); // 0 new, 1 open, 2 done
+  std::vector<int32_t> stack{root};
+  while (!stack.empty()) {
+    const int32_t n = stack.back();
+    const LuaNode& node = graph.nodes[size_t(n)];
+    if (state[size_t(n)] == 0) {
+      state[size_t(n)] = 1;
+      for (int32_t child : node.children)
+        if (state[size_t(child)] == 0) stack.push_back(child);
+      continue;
+    }
+    stack.pop_back();
+    if (state[size_t(n)] == 2) continue;
+    state[size_t(n)] = 2;
+    const bool transform = node.kind == LuaNodeKind::transform || node.kind == LuaNodeKind::joint;
+    uint64_t shapes = transform ? 0 : node.kind == LuaNodeKind::mesh ? node.meshes.size() : 1;
+    uint64_t visits = 1;
+    for (int32_t child : node.children) {
+      shapes = add(shapes, total[size_t(child)].first);
+      visits = add(visits, total[size_t(child)].second);
+    }
+    total[size_t(n)] = {shapes, visits};
+  }
+  return total[size_t(root)];
+}
+
+} // namespace
+
 void flatten_nodes(const LuaNodes& graph, int32_t root, int32_t default_material, Scene& scene,
                    std::size_t max_shapes) {
+  const auto [shapes, visits] = expanded_size(graph, root, uint64_t(4) * max_shapes + 1);
+  if (shapes > max_shapes)
+    throw InputError("the node tree expands to more than " + std::to_string(max_shapes) +
+                     " shapes (each path from the root is one instance)");
+  if (visits > uint64_t(4) * max_shapes)
+    throw InputError("the node tree expands to more than " + std::to_string(4 * max_shapes) +
+                     " nodes (each path from the root is one; share fewer subtrees)");
   std::size_t before = scene.shapes.size();
   try {
     Flattener(graph, default_material, scene, max_shapes).visit(root, glm::mat4(1.0f));
   } catch (const InputError&) {
     scene.shapes.resize(before);
-    throw InputError("the node tree expands to more than " + std::to_string(max_shapes) +
-                     " shapes (each path from the root is one instance)");
+    throw;
   }
 }
 

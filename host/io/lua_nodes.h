@@ -35,6 +35,7 @@ struct LuaNode {
   std::vector<int32_t> meshes;  ///< mesh: indices into Scene::meshes (one per OBJ group)
   int32_t material = invalid_id; ///< index into Scene::materials; invalid_id: the default
   std::vector<int32_t> children; ///< indices into LuaNodes::nodes, in add_child order
+  bool has_parent = false;       ///< added under a node: only then can it close a cycle
 };
 
 struct LuaNodes {
@@ -48,7 +49,8 @@ struct LuaNodes {
 /// in add_child order: a primitive's object-to-world matrix is the product
 /// of the matrices from the root down to its node (P * M). Geometry without
 /// a material gets `default_material`. Throws InputError (message without a
-/// file name) when the tree expands to more than `max_shapes` shapes.
+/// file name) when the tree expands to more than `max_shapes` shapes or
+/// 4 `max_shapes` node visits. Iterative: any depth.
 void flatten_nodes(const LuaNodes& graph, int32_t root, int32_t default_material, Scene& scene,
                    std::size_t max_shapes = std::size_t(1) << 24);
 

@@ -3,6 +3,8 @@
 // modules it requires (io/lua_modules.h).
 #include "io/lua_scene.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,8 +14,10 @@
 
 #include "core/error.h"
 #include "core/file.h"
+#include "core/limits.h"
 #include "io/lua_api.h"
 #include "io/lua_modules.h"
+#include "io/lua_patterns.h"
 
 namespace vkray {
 
@@ -37,6 +41,22 @@ int print_to_stderr(lua_State* L) {
   return 0;
 }
 
+/// setmetatable without finalizers: Lua 5.4 runs __gc with debug hooks off
+/// (lgc.c, GCTM), so a finalizer's endless loop would escape the step budget.
+/// A metatable that has __gc when it is set is refused; one given __gc later
+/// does not mark its object for finalization (Lua 5.4 manual, section 2.5.3).
+int setmetatable_without_gc(lua_State* L) {
+  lua_pushliteral(L, "__gc");
+  if (lua_type(L, 2) == LUA_TTABLE && lua_rawget(L, 2) != LUA_TNIL)
+    return luaL_error(L, "setmetatable: vkray's sandbox runs no finalizers (__gc): they escape "
+                         "the step budget");
+  lua_settop(L, 2);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, 2, 1);
+  return 1;
+}
+
 /// The safe standard libraries: no io, os, package or debug, and no way to
 /// read files or load bytecode from the base library (require, which reads
 /// only NAME.lua beside the script, is io/lua_modules.h's).
@@ -48,6 +68,10 @@ void open_safe_libraries(lua_State* L) {
     luaL_requiref(L, library.name, library.func, 1);
     lua_pop(L, 1);
   }
+  bound_lua_patterns(L); // matching runs in C, beyond the step budget's hook
+  lua_getglobal(L, "setmetatable");
+  lua_pushcclosure(L, setmetatable_without_gc, 1);
+  lua_setglobal(L, "setmetatable");
   for (const char* unsafe : {"dofile", "loadfile", "load"}) {
     lua_pushnil(L);
     lua_setglobal(L, unsafe);
@@ -81,10 +105,62 @@ int message_handler(lua_State* L) {
   return 1;
 }
 
+/// What a script may take: bytes allocated and VM instructions run. The
+/// state's allocator and count hook find it as the allocator's userdata.
+struct LuaBudget {
+  size_t bytes = 0;           ///< allocated now
+  size_t max_bytes = 0;
+  bool out_of_memory = false; ///< an allocation was refused
+  uint64_t steps_left = 0;    ///< instructions, counted down by hook_interval
+  int hook_interval = 0;
+  bool default_steps = true;  ///< the CLI's budget (its message says how to raise it)
+};
+
+/// lua_Alloc under a memory budget: an allocation past it fails, which Lua
+/// reports as a memory error (LUA_ERRMEM) and unwinds cleanly.
+void* budget_alloc(void* ud, void* ptr, size_t osize, size_t nsize) {
+  auto& budget = *static_cast<LuaBudget*>(ud);
+  const size_t old_size = ptr != nullptr ? osize : 0; // for a new block, osize is a type tag
+  if (nsize == 0) {
+    std::free(ptr);
+    budget.bytes -= old_size;
+    return nullptr;
+  }
+  if (nsize > old_size && nsize - old_size > budget.max_bytes - budget.bytes) {
+    budget.out_of_memory = true;
+    return nullptr;
+  }
+  void* block = std::realloc(ptr, nsize);
+  if (block != nullptr) budget.bytes = budget.bytes - old_size + nsize;
+  return block;
+}
+
 /// The count hook of a step budget: a Lua error, located at the line the
-/// script had reached, once the budget is spent.
+/// script had reached, once the budget is spent. Once spent it stays spent,
+/// so that a __gc or __tostring loop run later stops at its next count.
 void budget_hook(lua_State* L, lua_Debug*) {
+  void* ud = nullptr;
+  lua_getallocf(L, &ud);
+  auto& budget = *static_cast<LuaBudget*>(ud);
+  if (budget.steps_left > uint64_t(budget.hook_interval)) {
+    budget.steps_left -= uint64_t(budget.hook_interval);
+    return;
+  }
+  budget.steps_left = 0;
+  if (budget.default_steps)
+    luaL_error(L, "the script ran past its step budget of %I Lua instructions (an endless loop? "
+                  "set VKRAY_MAX_LUA_STEPS to raise it)",
+               static_cast<lua_Integer>(max_lua_steps()));
   luaL_error(L, "the script ran past its step budget (an endless loop?)");
+}
+
+/// Outside a protected call (opening the libraries) a Lua error has nowhere
+/// to go: say so and stop, as Lua's own panic does, but in one line.
+int panic(lua_State* L) {
+  const char* message = lua_tostring(L, -1);
+  std::fprintf(stderr, "vkray: error: Lua: %s\n", message != nullptr ? message : "unknown error");
+  std::fflush(stderr);
+  std::_Exit(1);
 }
 
 } // namespace
@@ -97,28 +173,40 @@ Background cs488_background() {
   return background;
 }
 
-Scene parse_lua_scene(std::string_view text, const std::string& filename, int max_steps) {
+Scene parse_lua_scene(std::string_view text, const std::string& filename, uint64_t max_steps) {
   LuaSceneBuilder builder;
   builder.filename = filename;
   builder.base_dir = std::filesystem::path(filename).parent_path();
   builder.scene.background = cs488_background();
   builder.scene.settings.integrator = Integrator::whitted;
 
-  std::unique_ptr<lua_State, StateCloser> state(luaL_newstate());
+  // declared before the state, which its allocator uses until lua_close
+  LuaBudget budget;
+  budget.max_bytes = size_t(max_lua_bytes());
+  budget.default_steps = max_steps == 0;
+  budget.steps_left = max_steps > 0 ? max_steps : max_lua_steps();
+  budget.hook_interval = int(std::min<uint64_t>(budget.steps_left, 1'000'000));
+  std::unique_ptr<lua_State, StateCloser> state(lua_newstate(budget_alloc, &budget));
   if (!state) throw RuntimeError(filename + ": cannot create a Lua state (out of memory)");
   lua_State* L = state.get();
+  lua_atpanic(L, panic);
   open_safe_libraries(L);
   open_gr(L, builder);
   open_require(L, builder);
-  if (max_steps > 0) lua_sethook(L, budget_hook, LUA_MASKCOUNT, max_steps);
+  lua_sethook(L, budget_hook, LUA_MASKCOUNT, budget.hook_interval);
 
   // the script, as text only (binary chunks are refused)
   if (luaL_loadbufferx(L, text.data(), text.size(), lua_script_chunk, "t") != LUA_OK)
     throw InputError(lua_located(builder, lua_tostring(L, -1), ""));
   lua_pushcfunction(L, message_handler);
   lua_insert(L, -2);
-  if (lua_pcall(L, 0, 0, -2) != LUA_OK) {
-    std::string raw = lua_tostring(L, -1);
+  if (const int status = lua_pcall(L, 0, 0, -2); status != LUA_OK) {
+    if (status == LUA_ERRMEM || budget.out_of_memory)
+      throw InputError(filename + ": the script allocated more than the " +
+                       format_bytes(budget.max_bytes) + " a Lua script may use " +
+                       raise_memory_hint());
+    const char* message = lua_tostring(L, -1);
+    std::string raw = message != nullptr ? message : "\nthe error object is not a string";
     size_t newline = raw.find('\n');
     throw InputError(lua_located(builder, raw.substr(newline + 1), raw.substr(0, newline)));
   }

@@ -32,10 +32,12 @@ Background cs488_background();
 Scene load_lua_scene(const std::filesystem::path& path);
 
 /// Runs the script `text`; `filename` names it in messages and its folder
-/// is where mesh paths start. With `max_steps` > 0 a script that runs more
-/// than that many Lua VM instructions stops with an InputError at its line
-/// (the fuzzer's bound on endless loops), the modules it requires counted
-/// in; 0: no limit.
-Scene parse_lua_scene(std::string_view text, const std::string& filename, int max_steps = 0);
+/// is where mesh paths start. A script that runs more than `max_steps` Lua
+/// VM instructions (0: max_lua_steps(), core/limits.h) stops with an
+/// InputError at its line, the modules it requires counted in; one that
+/// allocates more than max_lua_bytes() stops with an InputError naming the
+/// limit. Both bound what a hostile script can do (endless loops, string
+/// doubling).
+Scene parse_lua_scene(std::string_view text, const std::string& filename, uint64_t max_steps = 0);
 
 } // namespace vkray

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <system_error>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -24,6 +25,7 @@
 
 #include "core/error.h"
 #include "core/file.h"
+#include "io/obj_check.h"
 #include "io/ply_check.h"
 
 namespace vkray {
@@ -49,16 +51,30 @@ void check_faces(const aiScene& scene, const std::string& filename) {
 }
 
 /// Assimp's file access for an OBJ file: records the other files that the
-/// reader opens (its MTL files) and fails to open.
+/// reader opens (its MTL files) and fails to open, and opens only regular
+/// files (a FIFO named as mtllib would block the reader forever).
 class RecordingIOSystem final : public Assimp::DefaultIOSystem {
 public:
   explicit RecordingIOSystem(std::string main_file) : main_file_(std::move(main_file)) {}
+  /// assimp's own Exists() fopen()s the file, which blocks on a FIFO.
+  bool Exists(const char* file) const override {
+    std::error_code ec;
+    return std::filesystem::exists(file, ec);
+  }
   Assimp::IOStream* Open(const char* file, const char* mode = "rb") override {
+    try {
+      check_input_file(file, file);
+    } catch (const InputError& e) {
+      if (file != main_file_ && refused.empty()) refused = e.what();
+      if (file != main_file_) failed.emplace_back(file);
+      return nullptr;
+    }
     Assimp::IOStream* stream = DefaultIOSystem::Open(file, mode);
     if (file != main_file_) (stream != nullptr ? opened : failed).emplace_back(file);
     return stream;
   }
   std::vector<std::string> opened, failed;
+  std::string refused; ///< why the first file refused was, when it exists but is no regular file
 
 private:
   std::string main_file_;
@@ -117,6 +133,8 @@ glm::vec3 material_color(const aiMaterial& material, const char* key, unsigned t
 /// Converts the OBJ file's materials; `index` maps assimp's to ours (invalid_id: none).
 std::vector<Material> convert_materials(const aiScene& scene, const RecordingIOSystem& io,
                                         const std::string& filename, std::vector<int32_t>& index) {
+  if (!io.refused.empty() && io.refused.find("No such file") == std::string::npos)
+    throw InputError(filename + ": material library (mtllib) " + io.refused);
   if (!io.failed.empty())
     throw InputError(filename + ": cannot open material library '" + io.failed.front() +
                      "' (mtllib)");
@@ -305,7 +323,8 @@ MeshFile load_mesh_file(const std::filesystem::path& path) {
   const aiScene* scene = nullptr;
   RecordingIOSystem* io = nullptr; // owned by `importer`
   if (is_obj) {
-    check_input_file(path, filename); // a clear message for a missing file
+    // a clear message for a missing file; indices assimp would take out of range
+    check_obj_indices(read_input_file(path, filename), filename);
     io = new RecordingIOSystem(filename);
     importer.SetIOHandler(io);
     scene = importer.ReadFile(filename, import_flags);

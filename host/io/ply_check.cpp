@@ -8,6 +8,8 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
@@ -142,6 +144,7 @@ Header parse_header(std::string_view data, const std::string& filename) {
     fail(filename, 0, "not a PLY file (the first line is not \"ply\")");
   Header header;
   bool have_format = false;
+  std::unordered_set<std::string> element_names, property_names; // of the last element
   while (true) {
     auto text = lines.next();
     if (!text) fail(filename, 0, "the header has no end_header line (truncated?)");
@@ -186,9 +189,10 @@ Header parse_header(std::string_view data, const std::string& filename) {
           element.count > std::numeric_limits<uint32_t>::max())
         fail(filename, line,
              "element count " + quoted(words[2]) + " is not a number up to 2^32 - 1");
-      for (const Element& other : header.elements)
-        if (other.name == element.name)
-          fail(filename, line, "a second element " + quoted(words[1]));
+      // sets, not scans: a header of 100,000 names must stay linear
+      if (!element_names.insert(element.name).second)
+        fail(filename, line, "a second element " + quoted(words[1]));
+      property_names.clear();
       header.elements.push_back(std::move(element));
     } else if (keyword == "property") {
       if (header.elements.empty()) fail(filename, line, "a property before any element");
@@ -207,11 +211,9 @@ Header parse_header(std::string_view data, const std::string& filename) {
              "expected \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\"");
       }
       property.name = std::string(words.back());
-      for (const Property& other : element.properties)
-        if (other.name == property.name)
-          fail(filename, line,
-               "a second property " + quoted(property.name) + " in element " +
-                   quoted(element.name));
+      if (!property_names.insert(property.name).second)
+        fail(filename, line,
+             "a second property " + quoted(property.name) + " in element " + quoted(element.name));
       property.is_face_indices =
           element.name == "face" && property.is_list &&
           (property.name == "vertex_indices" || property.name == "vertex_index");
