@@ -1,6 +1,7 @@
 // effect_options.cpp — see effect_options.h.
 #include "app/effect_options.h"
 
+#include "app/finite_number.h"
 #include "core/error.h"
 #include "shared/scene_layout.h"
 
@@ -21,7 +22,7 @@ void add_effect_options(CLI::App& render, EffectOptions& o) {
       ->group(group);
   render.add_option("--filter-radius", o.filter_radius,
                     "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->group(group);
   render.add_option("--soft-shadows", o.soft_shadows,
                     "Shadow samples per light with an extent (sphere, square, rectangle, disk)\n"
@@ -41,6 +42,7 @@ void add_effect_options(CLI::App& render, EffectOptions& o) {
                     "APERTURE [FOCUS]: thin lens of that radius, sharp at distance FOCUS along the\n"
                     "view; without FOCUS, autofocus on the surface under the image centre")
       ->expected(1, 2)
+      ->check(non_negative_number())
       ->group(group);
   render.add_flag("--dof", o.dof, "Render the scene's depth of field (the default)")->group(group);
   render.add_flag("--no-dof", o.no_dof, "A pinhole camera, whatever the scene's aperture")->group(group);
@@ -48,6 +50,7 @@ void add_effect_options(CLI::App& render, EffectOptions& o) {
                     "OPEN CLOSE: the shutter interval; motion is given over time [0, 1]\n"
                     "(default: the scene's, else 0 1)")
       ->expected(2)
+      ->check(finite_number())
       ->group(group);
   render.add_flag("--motion-blur", o.motion_blur, "Render motion blur (the default)")->group(group);
   render.add_flag("--no-motion-blur", o.no_motion_blur,

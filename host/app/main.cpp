@@ -1,13 +1,16 @@
 // main.cpp — the `vkray` executable: the command line (CLI11) and exit codes.
 //   0 success, 1 runtime failure (no device, I/O), 2 bad input, 130 interrupted.
+#include <csignal>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "app/aov_options.h"
 #include "app/convert_command.h"
 #include "app/effect_options.h"
+#include "app/finite_number.h"
 #include "app/path_options.h"
 #include "app/tonemap_options.h"
 #include "app/render_command.h"
@@ -16,6 +19,9 @@
 using namespace vkray;
 
 int main(int argc, char** argv) {
+  // past a file-size limit (ulimit -f), write(2) fails with EFBIG, which the
+  // writers report, rather than the process dying with a half-written file
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"vkray: a ray tracer whose kernels are Vulkan compute shaders.\n"
                "Renders on any Vulkan device, by default the best one found (lavapipe on a\n"
                "machine without a GPU), or with the C++ reference tracer (--device cpu).",
@@ -54,7 +60,8 @@ int main(int argc, char** argv) {
                      "first camera a node places");
   render->add_flag("--no-shadows", r.no_shadows, "Light every point as if nothing blocked the lights");
   render->add_option("--time-limit", r.time_limit_s,
-                     "Stop after this many seconds and write the samples reached");
+                     "Stop after this many seconds and write the samples reached")
+      ->check(app::non_negative_number());
   render->add_flag("--ppm-ascii", r.ppm_ascii, "Write .ppm as ASCII P3 instead of binary P6");
   render->add_flag("--validate", r.validate,
                    "Enable the Khronos validation layer; any message fails the render");
@@ -113,6 +120,10 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "vkray: error: out of memory (a limit in docs/limits.md may let the input "
+                         "through: lower VKRAY_MAX_MEMORY to refuse it early)\n");
+    return exit_runtime_failure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_runtime_failure;

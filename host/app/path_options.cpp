@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "app/finite_number.h"
 #include "core/error.h"
 
 namespace vkray::app {
@@ -26,7 +27,7 @@ void add_path_options(CLI::App& render, PathOptions& o) {
       ->group(group);
   render.add_option("--clamp", o.clamp,
                     "Clamp each sample's radiance to this, against fireflies (biased; default off)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->group(group);
 }
 

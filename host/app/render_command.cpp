@@ -13,6 +13,7 @@
 #include "app/make_renderer.h"
 #include "app/progress.h"
 #include "core/error.h"
+#include "core/file.h"
 #include "cpu/autofocus.h"
 #include "core/image_io.h"
 #include "io/load_scene.h"
@@ -45,6 +46,8 @@ RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions
   if (o.aovs) s.aovs = parse_aov_names(*o.aovs);
   if (s.width == 0 || s.height == 0 || s.spp == 0)
     throw InputError("--width, --height and --spp must be at least 1");
+  // before the film is allocated: --width 1000000 --height 1000000 is 16 TB
+  check_image_size(s.width, s.height, 4, o.has_width || o.has_height ? "--width, --height" : o.scene);
   return s;
 }
 
@@ -67,6 +70,7 @@ int run_render(const RenderCommandOptions& o) {
   std::filesystem::path output =
       o.output.empty() ? default_output(o.scene, scene) : std::filesystem::path(o.output);
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
+  check_output_folder(output); // -o into a missing folder is an error, not a new folder
   RenderSettings settings = effective_settings(scene, o);
   check_aovs_supported(settings.aovs, settings.integrator);
   // the switches given override the scene's render.tonemap

@@ -1,6 +1,7 @@
 // tonemap_options.cpp — see tonemap_options.h.
 #include "app/tonemap_options.h"
 
+#include "app/finite_number.h"
 #include "core/error.h"
 
 namespace vkray::app {
@@ -16,19 +17,20 @@ void add_tone_map_options(CLI::App& render, ToneMapOptions& o) {
   render.add_option("--exposure", o.exposure_stops,
                     "Exposure in stops: the radiance is multiplied by 2^STOPS before the operator\n"
                     "(default 0)")
+      ->check(finite_number())
       ->group(group);
   render.add_option("--key", o.key,
                     "Reinhard: the key, the display value of the log-average luminance (default 0.18)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->group(group);
   render.add_option("--burn", o.burn,
                     "Reinhard: the percentage of pixels that burn out to white, 0-100; it sets\n"
                     "L_white (default 0: the brightest pixel is white)")
-      ->check(CLI::Range(0.0f, 100.0f))
+      ->check(finite_number() & CLI::Range(0.0f, 100.0f))
       ->group(group);
   render.add_option("--gamma", o.gamma,
                     "Encode with a 1/GAMMA power curve instead of the sRGB transfer function")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->group(group);
 }
 

@@ -331,6 +331,7 @@ TEST_F(Cli, AovsAreWrittenBesideTheImageAsExr) {
 
   // a subset: nothing else is written
   fs::path only = dir_ / "only" / "normals.exr";
+  fs::create_directories(only.parent_path()); // -o into a missing folder is an error (issue 16)
   run = run_vkray("render " + scenes + "spheres.json --device cpu --width 8 --height 8 --aov normal -o " +
                   only.string());
   ASSERT_EQ(run.status, 0) << run.err;
