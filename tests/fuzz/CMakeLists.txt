@@ -89,10 +89,12 @@ set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 vkray_add_fuzzer(json_scene SOURCE fuzz_json_scene.cpp
                  SEEDS ${scenes}/bad ${scenes}/features ${scenes}/parity
                        ${scenes}/cornell-box.json ${scenes}/instances.json ${scenes}/meshes.json
-                       ${scenes}/primitives.json ${scenes}/spheres.json ${scenes}/schema.json)
+                       ${scenes}/primitives.json ${scenes}/spheres.json ${scenes}/schema.json
+                       ${corpus}/json)
 vkray_add_fuzzer(ply SOURCE fuzz_ply.cpp SEEDS ${corpus}/ply ${scenes}/meshes/blob.ply)
 vkray_add_fuzzer(obj SOURCE fuzz_obj.cpp SEEDS ${corpus}/obj)
 vkray_add_fuzzer(gltf SOURCE fuzz_gltf.cpp SEEDS ${corpus}/gltf ${scenes}/gltf/materials.gltf)
-vkray_add_fuzzer(lua SOURCE fuzz_lua.cpp SEEDS ${CMAKE_SOURCE_DIR}/tests/io/lua ${scenes}/lua)
+vkray_add_fuzzer(lua SOURCE fuzz_lua.cpp SEEDS ${CMAKE_SOURCE_DIR}/tests/io/lua ${scenes}/lua ${corpus}/lua)
+vkray_add_fuzzer(image SOURCE fuzz_image.cpp SEEDS ${corpus}/image ${scenes}/textures)
 vkray_add_fuzzer(xml SOURCE fuzz_xml.cpp SEEDS ${CMAKE_SOURCE_DIR}/tests/io/ceng795/features-2019.xml
                  ${CMAKE_SOURCE_DIR}/tests/io/ceng795/features-2021.xml)

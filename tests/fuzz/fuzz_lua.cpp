@@ -1,11 +1,17 @@
 // fuzz_lua.cpp — the CS488 Lua importer (io/lua_scene.h) on any text, with a
 // step budget so that an endless loop the fuzzer writes is an InputError
 // rather than a hang. The script is named as a file of tests/io/lua/, so the
-// seeds' mesh paths resolve.
+// seeds' mesh paths resolve. VKRAY_MAX_MEMORY=512M (unless set) gives the
+// script 64 MiB (core/limits.h), well inside libFuzzer's -rss_limit_mb, so
+// that a string-doubling input is an InputError too.
+#include <cstdlib>
+
 #include "fuzz_target.h"
 #include "io/lua_scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  static const bool budget = ::setenv("VKRAY_MAX_MEMORY", "512M", 0) == 0;
+  (void)budget;
   static const std::string filename = VKRAY_SOURCE_DIR "/tests/io/lua/fuzz-input.lua";
   return vkray::fuzz::fuzz_importer(
       [&] { vkray::parse_lua_scene(vkray::fuzz::text_of(data, size), filename, 2'000'000); });
