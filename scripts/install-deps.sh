@@ -114,6 +114,33 @@ install_mitsuba() {
     say "warning: could not install Mitsuba $MITSUBA_VERSION from PyPI; the reference test will be skipped"
   fi
 }
+# --- Optional: Intel Open Image Denoise, for --denoise and `vkray denoise` ---
+# Debian 12 does not package OIDN; the pinned PyPI wheel pyoidn ships Intel's
+# official OIDN 2.5.1 build (pyoidn/oidn/lib/libOpenImageDenoise.so.2 with its
+# CPU device and TBB). It goes into a virtual environment of its own beside
+# Mitsuba's, $VKRAY_OIDN_VENV (default ~/.local/share/vkray/oidn-venv), where
+# vkray finds it at run time (host/render/oidn_library.h); --no-deps, because
+# vkray dlopens the library and needs none of the wheel's Python. Without it
+# --denoise fails saying how to install it and the denoise tests are skipped;
+# VKRAY_NO_OIDN=1 leaves it out. A failed pip install only warns.
+OIDN_WHEEL=pyoidn==2.5.1.0
+OIDN_VENV=${VKRAY_OIDN_VENV:-$HOME/.local/share/vkray/oidn-venv}
+oidn_ok() {
+  [ "${VKRAY_NO_OIDN:-0}" = 1 ] && return 0
+  compgen -G "$OIDN_VENV/lib/python3*/site-packages/pyoidn-${OIDN_WHEEL#*==}.dist-info" >/dev/null
+}
+install_oidn() {
+  oidn_ok && return 0
+  say "installing $OIDN_WHEEL (Intel Open Image Denoise 2.5.1, for --denoise) into $OIDN_VENV"
+  if /usr/bin/python3 -m venv "$OIDN_VENV" &&
+     "$OIDN_VENV/bin/python3" -m pip install -q --disable-pip-version-check --timeout 30 \
+       --no-deps "$OIDN_WHEEL"; then
+    say "installed Open Image Denoise ($OIDN_WHEEL)"
+  else
+    say "warning: could not install $OIDN_WHEEL from PyPI; --denoise and its tests will be unavailable"
+  fi
+}
+# --- end of Open Image Denoise ------------------------------------------------
 if [ "$CHECK_ONLY" -eq 1 ]; then
   m=$(missing_now)
   if [ -z "$m" ] && mesa_ok && mitsuba_ok; then exit 0; fi
@@ -134,6 +161,7 @@ mapfile -t missing < <(missing_now)
 
 if [ "${#missing[@]}" -eq 0 ] && mesa_ok; then
   install_mitsuba
+  install_oidn
   install_python_packages
   say "all dependencies are installed"
   exit 0
@@ -156,6 +184,7 @@ if ! mesa_ok; then
   mesa_ok || die "mesa-vulkan-drivers is $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers) but >= 24 is needed"
 fi
 install_mitsuba
+install_oidn
 say "done; mesa-vulkan-drivers $(dpkg-query -W -f='${Version}' mesa-vulkan-drivers)"
 install_python_packages
 

@@ -7,6 +7,7 @@
 
 #include "app/aov_options.h"
 #include "app/convert_command.h"
+#include "app/denoise_command.h"
 #include "app/effect_options.h"
 #include "app/path_options.h"
 #include "app/tonemap_options.h"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   app::add_effect_options(*render, r.effects);
   app::add_path_options(*render, r.path);
   app::add_tone_map_options(*render, r.tone_map);
+  app::add_denoise_flag(*render, r.denoise);
 
   // vkray devices
   bool devices_json = false;
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
                       "The scene file's camera to write, by index or name (glTF); default: the\n"
                       "first camera a node places");
 
+  // vkray denoise
+  app::DenoiseCommandOptions denoise_options;
+  CLI::App* denoise = app::add_denoise_command(app, denoise_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -110,6 +116,7 @@ int main(int argc, char** argv) {
     if (*devices) return app::run_devices(devices_json);
     if (*info) return app::run_info(info_scene, info_leaf_size, info_json);
     if (*convert) return app::run_convert(convert_input, convert_output, convert_camera);
+    if (*denoise) return app::run_denoise(denoise_options);
   } catch (const InputError& e) {
     std::fprintf(stderr, "vkray: error: %s\n", e.what());
     return exit_bad_input;

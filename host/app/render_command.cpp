@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/aov_options.h"
+#include "app/denoise_command.h"
 #include "app/make_renderer.h"
 #include "app/progress.h"
 #include "core/error.h"
@@ -69,6 +70,7 @@ int run_render(const RenderCommandOptions& o) {
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
   RenderSettings settings = effective_settings(scene, o);
   check_aovs_supported(settings.aovs, settings.integrator);
+  if (o.denoise) prepare_render_denoise(settings.integrator);
   // the switches given override the scene's render.tonemap
   const ToneMapSettings tone = tone_map_settings(o.tone_map, settings.tone_map);
   apply_effect_options(o.effects, scene.camera, settings);
@@ -94,7 +96,7 @@ int run_render(const RenderCommandOptions& o) {
   kernel.mis = settings.mis;
   kernel.rr = settings.rr;
   apply_path_switches(o.path, kernel);
-  kernel.aovs = !settings.aovs.empty();
+  kernel.aovs = !settings.aovs.empty() || o.denoise; // the denoiser's albedo and normal
   if (buffers.globals.camera.lens.x > 0) {
     bool autofocus = cpu::needs_autofocus(buffers);
     cpu::resolve_autofocus(buffers);
@@ -142,6 +144,8 @@ int run_render(const RenderCommandOptions& o) {
   // EXR gets the linear radiance; 8-bit formats the tone-mapped, encoded image
   const Film& film = renderer->film();
   Image image = film.resolve();
+  std::vector<std::filesystem::path> noisy_paths;
+  if (o.denoise) image = denoise_render(film, image, output, !settings.aovs.empty(), noisy_paths);
   if (linear_output) {
     write_image(output, image, o.ppm_ascii);
   } else {
@@ -167,6 +171,10 @@ int run_render(const RenderCommandOptions& o) {
   for (size_t i = 0; i < aov_paths.size(); ++i) {
     std::fprintf(stderr, "vkray: wrote %s\n", aov_paths[i].string().c_str());
     aov_summary[aov_name(settings.aovs[i])] = aov_paths[i].string();
+  }
+  for (const std::filesystem::path& p : noisy_paths) {
+    std::fprintf(stderr, "vkray: wrote %s\n", p.string().c_str());
+    aov_summary["noisy"] = p.string();
   }
 
   if (o.json) {

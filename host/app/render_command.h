@@ -29,6 +29,7 @@ struct RenderCommandOptions {
   bool ppm_ascii = false;
   bool no_shadows = false;
   bool verbose = false;
+  bool denoise = false; ///< --denoise: OIDN on the radiance, with the albedo and normal AOVs
   double time_limit_s = 0; ///< 0: none
   std::optional<std::vector<std::string>> aovs; ///< --aov names; unset: the scene's
   PathOptions path;         ///< --nee, --mis, --rr, --rr-depth, --clamp
