@@ -1,6 +1,8 @@
 # Two GoogleTest binaries discovered by CTest:
 #   vkray_unit_tests  (label "unit")  everything that needs no Vulkan device
 #   vkray_gpu_tests   (label "gpu")   tests/gpu/ and tests/parity/: lavapipe, validation layer on
+# a third, vkray_reference_tests (label "reference"): tests/reference/*_test.cpp, slow
+# comparisons against converged renders (the denoiser's quality),
 # and a Python driver, tests/reference/ (label "reference"): vkray against Mitsuba 3.
 include(GoogleTest)
 
@@ -8,7 +10,9 @@ file(GLOB_RECURSE ALL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test
 set(GPU_TESTS ${ALL_TESTS})
 list(FILTER GPU_TESTS INCLUDE REGEX "/tests/(gpu|parity)/")
 set(UNIT_TESTS ${ALL_TESTS})
-list(FILTER UNIT_TESTS EXCLUDE REGEX "/tests/(gpu|parity)/")
+list(FILTER UNIT_TESTS EXCLUDE REGEX "/tests/(gpu|parity|reference)/")
+set(REFERENCE_TESTS ${ALL_TESTS})
+list(FILTER REFERENCE_TESTS INCLUDE REGEX "/tests/reference/")
 
 set(TEST_ENV
   "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache"
@@ -32,6 +36,7 @@ endfunction()
 
 vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
 vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
+vkray_test_binary(vkray_reference_tests reference ${REFERENCE_TESTS})
 
 # The JSON Schema agrees with the loader on the shipped scenes (Debian's
 # python3 with python3-jsonschema, installed by scripts/install-deps.sh).
