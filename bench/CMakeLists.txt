@@ -15,6 +15,7 @@ add_executable(vkray_bench
   main.cpp
   cornell_bench.cpp
   cpu_raycast.cpp
+  denoise_bench.cpp
   embree_raycast.cpp
   gpu_raycast.cpp
   raycast_bench.cpp

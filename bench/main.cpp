@@ -14,6 +14,8 @@
 //   cornell_box     the path-traced Cornell box, 256², 256 spp, on lavapipe and
 //                   the CPU reference, beside Mitsuba 3 llvm_ad_rgb rendering
 //                   mi.cornell_box() alike (bench/mitsuba_cornell.py)
+//   denoise         Intel Open Image Denoise at 256², 512² and 1920x1080, with the
+//                   albedo and normal (as render --denoise) and without
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +32,7 @@
 
 #include "bench_common.h"
 #include "cornell_bench.h"
+#include "denoise_bench.h"
 #include "core/error.h"
 #include "embree_raycast.h"
 #include "gpu_raycast.h"
@@ -93,7 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--json-out", json_out, "Also write the JSON document to this file");
   app.add_option("--only", only,
                  "Run only these parts: cow, duck, terrain (ray casting and leaf sizes), "
-                 "renders (brute force vs BVH), cornell (the path-traced Cornell box and Mitsuba 3)");
+                 "renders (brute force vs BVH), cornell (the path-traced Cornell box and Mitsuba 3), "
+                 "denoise (Open Image Denoise)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -217,6 +221,13 @@ int main(int argc, char** argv) {
           .python = no_mitsuba ? "" : mitsuba_python,
           .mitsuba_script = std::filesystem::path(VKRAY_SOURCE_DIR) / "bench" / "mitsuba_cornell.py"};
       doc["cornell_box"] = bench_cornell(cornell);
+    }
+
+    // ---- Open Image Denoise ----
+    if (wanted("denoise")) {
+      DenoiseBenchOptions denoise;
+      if (quick) denoise.sizes = {{256, 256}}, denoise.repetitions = 1;
+      doc["denoise"] = bench_denoise(denoise);
     }
 
     doc["peak_rss_mib"] = peak_rss_mib();
