@@ -1,11 +1,15 @@
 # vkray — the two commands of the README, and a few more.
-#   make render   renders scenes/cornell-box.json on lavapipe to out/cornell-box.png
+#   make render   renders scenes/cornell-box.json on lavapipe to out/cornell-box.png;
+#                 DENOISE=1: at 16 spp (or SPP), denoised with Intel Open Image Denoise,
+#                 the raw radiance beside it as out/cornell-box.noisy.exr
 #   make test     builds and runs every test (ctest), then fuzzes each importer (make fuzz)
 #   make fuzz     builds the importers' libFuzzer targets with clang in build-fuzz/ and runs
 #                 each for FUZZ_SECONDS (tests/fuzz/README.md)
 #   make bench    builds and runs the benchmarks: build/bench-results.json (bench/README.md)
 BUILD   ?= build
 DEVICE  ?= lavapipe
+DENOISE ?=
+SPP     ?= 16
 CMAKE   ?= cmake
 FUZZ_BUILD   ?= $(BUILD)-fuzz
 FUZZ_SECONDS ?= 20
@@ -30,7 +34,8 @@ build: configure
 
 render: build
 	@mkdir -p out
-	$(BUILD)/vkray render scenes/cornell-box.json -o out/cornell-box.png --device $(DEVICE)
+	$(BUILD)/vkray render scenes/cornell-box.json -o out/cornell-box.png --device $(DEVICE) \
+	  $(if $(DENOISE),--spp $(SPP) --denoise --aov albedo --aov normal)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure --timeout 600 -j $$(nproc)
