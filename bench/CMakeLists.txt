@@ -16,6 +16,7 @@ add_executable(vkray_bench
   build_bench.cpp
   cornell_bench.cpp
   cpu_raycast.cpp
+  denoise_bench.cpp
   embree_raycast.cpp
   gpu_raycast.cpp
   raycast_bench.cpp
