@@ -23,6 +23,7 @@
 layout(constant_id = SPEC_NEE) const uint nee_enabled = 1u;
 layout(constant_id = SPEC_MIS) const uint mis_enabled = 1u;
 layout(constant_id = SPEC_RR) const uint rr_enabled = 1u;
+layout(constant_id = SPEC_ENVIRONMENT) const uint environment_enabled = 1u;
 
 #include "lib/aov.glsl"
 #include "lib/aov_albedo.glsl"
@@ -64,7 +65,7 @@ uint hit_emitter(Hit hit) {
 
 /// The probability that NEE samples the environment rather than an emitter.
 float environment_probability() {
-  if (globals.path.z == 0u) return 0.0;
+  if (environment_enabled == 0u || globals.path.z == 0u) return 0.0;
   return globals.path.x > 0u ? 0.5 : 1.0;
 }
 
@@ -79,10 +80,32 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
   float previous_pdf = 0.0;
   vec3 previous_point = ray.origin;
   bool aov_albedo_pending = aovs_enabled != 0u; // only delta bounces so far
-  for (uint depth = 0u; depth < max_depth; ++depth) {
+  // One traversal per turn of the loop, of the shadow ray that next-event
+  // estimation left pending or else of the path's next ray: lavapipe inlines
+  // each call of the traversal, and runs a vector's lanes through both kinds
+  // of ray together instead of one after the other.
+  bool shadow_pending = false;
+  Ray shadow;
+  float shadow_t_max = 0.0;
+  uint shadow_key = 0u;
+  vec3 shadow_radiance = vec3(0.0); // what reaches the vertex if the shadow ray is clear
+  bool path_ended = false;          // no further ray after the pending shadow ray
+  uint depth = 0u;
+  while (true) {
+    bool tracing_shadow = shadow_pending;
+    if (!tracing_shadow && (path_ended || depth >= max_depth)) break;
+    uint alpha_key = tracing_shadow
+                         ? shadow_key
+                         : rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
     Hit hit;
-    uint alpha_key = rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
-    if (!intersect_scene(ray, 0.0, 1e30, alpha_key, hit)) {
+    bool found = trace_scene(tracing_shadow ? shadow : ray, 0.0, tracing_shadow ? shadow_t_max : 1e30,
+                             tracing_shadow, alpha_key, hit);
+    if (tracing_shadow) {
+      if (!found) radiance += shadow_radiance;
+      shadow_pending = false;
+      continue;
+    }
+    if (!found) {
       float w = 1.0;
       if (!specular && nee_enabled != 0u && p_env > 0.0)
         w = mis_enabled != 0u ? power_heuristic(previous_pdf, p_env * environment_pdf(ray.direction))
@@ -94,7 +117,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     }
     SurfaceHit s = surface_at(ray, hit);
     MaterialData m = materials[s.material];
-    uint model = uint(m.ambient.w);
+    uint model = live_type(bsdf_types, uint(m.ambient.w));
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
     // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
@@ -144,7 +167,8 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     }
 
     // next-event estimation: the environment (its importance-sampled
-    // distribution) or one emitter and one point on it
+    // distribution) or one emitter and one point on it; its shadow ray is
+    // traced at the next turn of the loop
     if (nee_enabled != 0u && (globals.path.x > 0u || p_env > 0.0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
@@ -174,14 +198,14 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
           vec3 origin = s.position + side * epsilon * s.normal;
           vec3 to_point = es.position - origin;
           float length_to_point = length(to_point);
-          Ray shadow = Ray(origin, to_point / length_to_point, ray.time);
-          uint shadow_key = rng_bits(pixel_index, sample_index,
-                                     path_dimension(depth, DIM_PATH_ALPHA), sub_seed(seed, 1u));
-          if (!occluded(shadow, 0.0, length_to_point * (1.0 - 1e-4), shadow_key)) {
-            float w = es.delta || mis_enabled == 0u ? 1.0
-                                                    : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
-            radiance += beta * f * es.radiance * (w / es.pdf);
-          }
+          shadow = Ray(origin, to_point / length_to_point, ray.time);
+          shadow_t_max = length_to_point * (1.0 - 1e-4);
+          shadow_key = rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA),
+                                sub_seed(seed, 1u));
+          float w = es.delta || mis_enabled == 0u ? 1.0
+                                                  : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
+          shadow_radiance = beta * f * es.radiance * (w / es.pdf);
+          shadow_pending = true;
         }
       }
     }
@@ -191,7 +215,10 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U), seed),
                   rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U + 1u), seed));
     BsdfSample bs = bsdf_sample(bsdf, wo, u_lobe, u);
-    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0.0))) break;
+    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0.0))) {
+      path_ended = true;
+      continue;
+    }
     beta *= bs.weight;
     specular = bs.delta;
     previous_pdf = bs.pdf;
@@ -203,9 +230,13 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     // Russian roulette
     if (rr_enabled != 0u && depth + 1u >= globals.path.y) {
       float q = max(0.05, 1.0 - max(beta.r, max(beta.g, beta.b)));
-      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
+      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) {
+        path_ended = true;
+        continue;
+      }
       beta /= 1.0 - q;
     }
+    ++depth;
   }
 
   // clamp, then drop what is not finite, counting it

@@ -25,7 +25,7 @@ VKRAY_CONST uint BENCH_GROUP_SIZE = 64u;
 
 /// Specialization constant: 0 = closest hit (intersect_scene), 1 = any hit
 /// (occluded). Its id follows the scene kernels' SPEC_* ids.
-VKRAY_CONST uint SPEC_BENCH_ANY_HIT = 16u;
+VKRAY_CONST uint SPEC_BENCH_ANY_HIT = 31u;
 
 /// A ray: it is traced for t_min < t < t_max.
 struct BenchRay {

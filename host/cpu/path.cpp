@@ -62,11 +62,31 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   glm::vec3 previous_point = camera_ray.origin;
   Ray ray = camera_ray;
   bool aov_albedo_pending = o.aovs; // only delta bounces so far
-  for (uint32_t depth = 0; depth < max_depth; ++depth) {
-    Hit hit;
+  // one traversal per turn of the loop: the pending shadow ray, else the
+  // path's next ray (as path.comp, whose lanes trace both kinds together)
+  bool shadow_pending = false;
+  Ray shadow{};
+  float shadow_t_max = 0;
+  uint32_t shadow_key = 0;
+  glm::vec3 shadow_radiance(0); // what reaches the vertex if the shadow ray is clear
+  bool path_ended = false;      // no further ray after the pending shadow ray
+  uint32_t depth = 0;
+  while (true) {
+    bool tracing_shadow = shadow_pending;
+    if (!tracing_shadow && (path_ended || depth >= max_depth)) break;
     uint32_t alpha_key =
-        rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
-    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit, alpha_key)) {
+        tracing_shadow
+            ? shadow_key
+            : rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
+    Hit hit;
+    bool found = trace_scene(scene, traversal, tracing_shadow ? shadow : ray, 0.0f,
+                             tracing_shadow ? shadow_t_max : 1e30f, tracing_shadow, alpha_key, hit);
+    if (tracing_shadow) {
+      if (!found) radiance += shadow_radiance;
+      shadow_pending = false;
+      continue;
+    }
+    if (!found) {
       float w = 1;
       if (!specular && o.nee && p_env > 0)
         w = o.mis ? power_heuristic(previous_pdf,
@@ -129,7 +149,8 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       if (depth + 1 >= max_depth) break;
     }
 
-    // next-event estimation: the environment or one emitter
+    // next-event estimation: the environment or one emitter; its shadow ray
+    // is traced at the next turn of the loop
     if (o.nee && (g.path.x > 0 || p_env > 0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
@@ -156,14 +177,13 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
           glm::vec3 origin = s.position + side * epsilon * s.normal;
           glm::vec3 to_point = es.position - origin;
           float length_to_point = glm::length(to_point);
-          Ray shadow{origin, to_point / length_to_point, ray.time};
-          uint32_t shadow_key = rng_bits(pixel_index, sample_index,
-                                         path_dimension(depth, DIM_PATH_ALPHA), sub_seed(seed, 1));
-          if (!occluded(scene, traversal, shadow, 0.0f, length_to_point * (1.0f - 1e-4f),
-                        shadow_key)) {
-            float w = es.delta || !o.mis ? 1.0f : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
-            radiance += beta * f * es.radiance * (w / es.pdf);
-          }
+          shadow = Ray{origin, to_point / length_to_point, ray.time};
+          shadow_t_max = length_to_point * (1.0f - 1e-4f);
+          shadow_key = rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA),
+                                sub_seed(seed, 1));
+          float w = es.delta || !o.mis ? 1.0f : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
+          shadow_radiance = beta * f * es.radiance * (w / es.pdf);
+          shadow_pending = true;
         }
       }
     }
@@ -173,7 +193,10 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U), seed),
                 rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_BSDF_U + 1), seed));
     BsdfSample bs = bsdf_sample(bsdf, wo, u_lobe, u);
-    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0))) break;
+    if (!positive(bs.weight) || (!bs.delta && !(bs.pdf > 0))) {
+      path_ended = true;
+      continue;
+    }
     beta *= bs.weight;
     specular = bs.delta;
     previous_pdf = bs.pdf;
@@ -185,9 +208,13 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     // Russian roulette
     if (o.rr && depth + 1 >= g.path.y) {
       float q = std::fmax(0.05f, 1.0f - std::fmax(beta.x, std::fmax(beta.y, beta.z)));
-      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
+      if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) {
+        path_ended = true;
+        continue;
+      }
       beta /= 1.0f - q;
     }
+    ++depth;
   }
 
   if (g.path_params.x > 0) radiance = glm::min(radiance, glm::vec3(g.path_params.x));

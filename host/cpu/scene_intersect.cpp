@@ -235,6 +235,15 @@ bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options,
   return intersect_scene_counted(scene, options, ray, t_min, t_max, hit, visited, alpha_key);
 }
 
+bool trace_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+                 float t_min, float t_max, bool any_hit, uint32_t alpha_key, Hit& hit) {
+  hit = Hit{t_max, 0, 0};
+  uint32_t visited = 0;
+  if (options.use_bvh)
+    return traverse_bvh(scene, options, ray, t_min, any_hit, alpha_key, hit, visited);
+  return traverse_brute_force(scene, options, ray, t_min, any_hit, alpha_key, hit);
+}
+
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
               float t_min, float t_max, uint32_t alpha_key) {
   Hit hit{t_max, 0, 0};

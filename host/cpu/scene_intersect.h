@@ -29,6 +29,11 @@ bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& 
 /// The nearest hit with t_min < t < t_max.
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
                      float t_min, float t_max, Hit& hit, uint32_t alpha_key = 0);
+/// The nearest hit with t_min < t < t_max, or with `any_hit` the first
+/// found (a shadow ray); path.cpp traces both kinds of ray through it, as
+/// path.comp does.
+bool trace_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
+                 float t_min, float t_max, bool any_hit, uint32_t alpha_key, Hit& hit);
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
               float t_min, float t_max, uint32_t alpha_key = 0);

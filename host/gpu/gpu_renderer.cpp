@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "gpu/scene_types.h"
 #include "gpu/shader_registry.h"
 
 namespace vkray::gpu {
@@ -26,6 +27,7 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                                   const KernelOptions& options) {
   check_focus_resolved(scene);
   KernelSpec spec = kernel_spec(integrator);
+  SceneTypes types = scene_types(scene);
   ComputePipelineDesc desc;
   desc.name = spec.kernel;
   desc.buffer_count = BINDING_COUNT;
@@ -42,7 +44,13 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_MIS, options.mis ? 1u : 0u},
                          {SPEC_RR, options.rr ? 1u : 0u},
                          {SPEC_AOVS, options.aovs ? 1u : 0u},
-                         {SPEC_ALPHA_MASK, uses_alpha_mask(scene) ? 1u : 0u}};
+                         {SPEC_ALPHA_MASK, uses_alpha_mask(scene) ? 1u : 0u},
+                         {SPEC_SHAPE_TYPES, types.shapes},
+                         {SPEC_BSDF_TYPES, types.bsdfs},
+                         {SPEC_LIGHT_TYPES, types.lights},
+                         {SPEC_EMITTER_TYPES, types.emitters},
+                         {SPEC_MESHES, types.meshes ? 1u : 0u},
+                         {SPEC_ENVIRONMENT, scene.globals.path.z != 0 ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;

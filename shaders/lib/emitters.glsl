@@ -15,6 +15,7 @@
 #include "lib/lights.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
+#include "lib/scene_types.glsl"
 #include "lib/shape_surface.glsl"
 #include "lib/textures.glsl"
 #include "lib/transform.glsl"
@@ -76,7 +77,7 @@ vec3 emitter_texture(EmitterData e, InstanceData inst, MaterialData m, vec3 q, v
   if (textures_enabled == 0u || globals.sampling.z == 0u || m.textures.z == TEXTURE_NONE)
     return vec3(1.0);
   vec2 uv;
-  if (e.info.x == EMITTER_TRIANGLE) {
+  if (live_type(emitter_types, e.info.x) == EMITTER_TRIANGLE) {
     uv = triangle_uv(load_attributes(e.info.z), b);
   } else {
     ShapeData shape = shapes[inst.info.y];
@@ -94,7 +95,8 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   s.pdf = 0.0;
   s.normal = vec3(0.0);
   s.radiance = vec3(0.0);
-  if (e.info.x == EMITTER_LIGHT) {
+  uint kind = live_type(emitter_types, e.info.x);
+  if (kind == EMITTER_LIGHT) {
     // what arrives from a point of the light, as the Whitted integrator sees it
     LightSample ls = sample_light(lights[e.info.y], p, u, true);
     s.position = ls.position;
@@ -108,7 +110,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   vec3 local_p, local_n;
   vec2 b = vec2(0.0);
   float coverage = 1.0;
-  if (e.info.x == EMITTER_TRIANGLE) {
+  if (kind == EMITTER_TRIANGLE) {
     TriangleData tri = load_triangle(e.info.z);
     b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it
@@ -123,7 +125,8 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {
     ShapeData shape = shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+    uint type = live_type(shape_types, shape.info.x);
+    if (type == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;
       float d2 = dot(to_centre, to_centre);
@@ -143,7 +146,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
       s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
       return s;
     }
-    if (shape.info.x == SHAPE_QUAD) {
+    if (type == SHAPE_QUAD) {
       local_p = shape.p0.xyz + u.x * shape.p1.xyz + u.y * shape.p2.xyz;
       local_n = cross(shape.p1.xyz, shape.p2.xyz);
     } else { // SHAPE_DISK: uniform in the annulus, plane y = 0
@@ -168,10 +171,10 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
 /// the point q (normal nq) of emitter `index`: for MIS when a BSDF ray hits it.
 float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
   EmitterData e = emitters[index];
-  if (e.info.x == EMITTER_SHAPE) {
+  if (live_type(emitter_types, e.info.x) == EMITTER_SHAPE) {
     InstanceData inst = instances[e.info.y];
     ShapeData shape = shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+    if (live_type(shape_types, shape.info.x) == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;
       float d2 = dot(to_centre, to_centre);

@@ -12,6 +12,7 @@
 
 #include "lib/sampling.glsl"
 #include "lib/scene_intersect.glsl"
+#include "lib/scene_types.glsl"
 
 /// 1 / (c0 + c1 d + c2 d^2); the default (0, 0, 1) is the inverse square law.
 float light_attenuation(LightData light, float distance) {
@@ -45,7 +46,7 @@ float spot_falloff(LightData light, vec3 w) {
 /// samples is 0 (--no-soft-shadows: every light is a point at its centre);
 /// spot and directional lights are delta lights: 1.
 uint light_sample_count(LightData light, uint samples) {
-  uint type = uint(light.position.w);
+  uint type = live_type(light_types, uint(light.position.w));
   bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
                 (type == LIGHT_SPHERE && light.intensity.w > 0.0);
   return extent && samples > 0u ? samples : 1u;
@@ -67,7 +68,7 @@ struct LightSample {
 /// Directional lights: a point 1e18 back along the direction (far, yet its
 /// squared distance fits a float), the irradiance unattenuated.
 LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
-  uint type = uint(light.position.w);
+  uint type = live_type(light_types, uint(light.position.w));
   vec3 centre = light.position.xyz;
   LightSample s;
   if (type == LIGHT_DIRECTIONAL) {

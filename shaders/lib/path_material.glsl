@@ -6,11 +6,12 @@
 #define VKRAY_LIB_PATH_MATERIAL_GLSL
 
 #include "lib/bsdf.glsl"
+#include "lib/scene_types.glsl"
 
 /// The BSDF of material m (its textures already applied).
 Bsdf make_bsdf(MaterialData m) {
   Bsdf b;
-  b.type = uint(m.ambient.w);
+  b.type = live_type(bsdf_types, uint(m.ambient.w));
   b.albedo = m.diffuse.rgb;
   // the glossy model's mirror colour is the reflectivity, Phong's ks the specular
   b.specular = b.type == BSDF_GLOSSY ? m.reflectivity.rgb : m.specular.rgb;

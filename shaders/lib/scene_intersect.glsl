@@ -13,6 +13,7 @@
 #include "lib/intersect_torus.glsl"
 #include "lib/motion.glsl"
 #include "lib/scene_bindings.glsl"
+#include "lib/scene_types.glsl"
 #include "lib/transform.glsl"
 
 layout(constant_id = SPEC_USE_BVH) const uint use_bvh = 1u;
@@ -22,7 +23,10 @@ layout(constant_id = SPEC_MESH_BOUNDS) const uint mesh_bounds = 0u;
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t) {
   ShapeData s = shapes[index];
-  switch (s.info.x) {
+  uint type = live_type(shape_types, s.info.x);
+  t = 0.0;
+  if (!type_present(shape_types, type)) return false;
+  switch (type) {
     case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
     case SHAPE_BOX: return intersect_box(ray, s.p0.xyz, s.p1.xyz, t_min, t_max, t);
     case SHAPE_QUAD: return intersect_quad(ray, s.p0.xyz, s.p1.xyz, s.p2.xyz, t_min, t_max, t);
@@ -31,7 +35,6 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
     case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
     case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
   }
-  t = 0.0;
   return false;
 }
 
@@ -156,7 +159,8 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hi
           found = true;
           if (any_hit) return true;
         }
-      } else if (instances[first].info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+      } else if (meshes_present == 0u || instances[first].info.x == INSTANCE_SHAPE ||
+                 mesh_bounds != 0u) {
         if (intersect_instance_shape(first, world, t_min, hit)) {
           found = true;
           if (any_hit) return true;
@@ -212,7 +216,7 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, 
   for (uint i = 0u; i < count; ++i) {
     InstanceData inst = instances[i];
     bool hit_now;
-    if (inst.info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+    if (meshes_present == 0u || inst.info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
       hit_now = intersect_instance_shape(i, world, t_min, hit);
     } else {
       vec4 r0, r1, r2;
@@ -247,6 +251,18 @@ bool intersect_scene_counted(Ray ray, float t_min, float t_max, uint alpha_key, 
 bool intersect_scene(Ray ray, float t_min, float t_max, uint alpha_key, out Hit hit) {
   uint visited;
   return intersect_scene_counted(ray, t_min, t_max, alpha_key, hit, visited);
+}
+
+/// The nearest hit with t_min < t < t_max, or with `any_hit` the first
+/// found (a shadow ray): one call site for both kinds of ray, so that a
+/// kernel inlines one traversal (path.comp).
+bool trace_scene(Ray ray, float t_min, float t_max, bool any_hit, uint alpha_key, out Hit hit) {
+  hit.t = t_max;
+  hit.instance = 0u;
+  hit.primitive = 0u;
+  uint visited = 0u;
+  if (use_bvh != 0u) return traverse_bvh(ray, t_min, any_hit, alpha_key, hit, visited);
+  return traverse_brute_force(ray, t_min, any_hit, alpha_key, hit);
 }
 
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.

@@ -36,6 +36,7 @@
 
 #include "lib/constants.glsl"
 #include "lib/intersect.glsl"
+#include "lib/scene_types.glsl"
 #include "shared/scene_layout.h"
 
 // ---- Helpers ---------------------------------------------------------------------
@@ -115,6 +116,8 @@ void shape_surface(uint type, vec4 p0, vec4 p1, vec4 p2, vec3 p, out vec3 normal
   uv = vec2(0.0);
   dpdu = vec3(0.0);
   dpdv = vec3(0.0);
+  type = live_type(shape_types, type);
+  if (!type_present(shape_types, type)) return;
   if (type == SHAPE_SPHERE) {
     normal = normalize(p - p0.xyz);
     uv = vec2(shape_angle_y(normal) / TWO_PI, acos(clamp(-normal.y, -1.0, 1.0)) / PI);

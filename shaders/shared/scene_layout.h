@@ -161,6 +161,22 @@ VKRAY_CONST uint SPEC_MOTION = 5u;
 VKRAY_CONST uint SPEC_TEXTURES = 6u;
 /// 0 when no mesh has vertex colours, else 1; as SPEC_MOTION.
 VKRAY_CONST uint SPEC_VERTEX_COLORS = 12u;
+/// Which types of each family the scene holds, one bit per tag (1u << SHAPE_*,
+/// 1u << BSDF_*, 1u << LIGHT_*, 1u << EMITTER_*; ALL_TYPES by default): the
+/// code of a type the scene lacks is compiled out, and a family the scene
+/// holds one type of reads its tag as a constant (lib/scene_bindings.glsl,
+/// live_type). lavapipe compiles every inlined branch, so this is what keeps
+/// the JIT and the kernel small. As SPEC_MOTION, they change no result.
+VKRAY_CONST uint SPEC_SHAPE_TYPES = 13u;   ///< the analytic shapes that instances place
+VKRAY_CONST uint SPEC_BSDF_TYPES = 14u;    ///< the materials' BSDF_* types (the path tracer)
+VKRAY_CONST uint SPEC_LIGHT_TYPES = 15u;   ///< the types of the scene's lights
+VKRAY_CONST uint SPEC_EMITTER_TYPES = 16u; ///< what next-event estimation samples (EMITTER_*)
+VKRAY_CONST uint SPEC_MESHES = 17u;        ///< 1 when some instance places a mesh, else 0
+/// 1 when the path tracer samples an image environment (SceneGlobals.path.z),
+/// else 0: the environment's CDF inversions are compiled out. As SPEC_MOTION.
+VKRAY_CONST uint SPEC_ENVIRONMENT = 18u;
+/// Every type of a family (the default of the SPEC_*_TYPES constants).
+VKRAY_CONST uint ALL_TYPES = 0xffffffffu;
 /// A mesh without vertex colours (MeshData.colors.x).
 VKRAY_CONST uint VERTEX_COLORS_NONE = 0xffffffffu;
 
