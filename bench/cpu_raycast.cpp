@@ -19,10 +19,10 @@ std::vector<BenchResult> trace_cpu(const SceneBuffers& scene, const std::vector<
       float t_min = r.direction_tmin.w, t_max = r.origin_tmax.w;
       glm::uvec4 out(0);
       if (any_hit) {
-        if (cpu::occluded(scene, options, ray, t_min, t_max)) out.w = 1;
+        if (cpu::occluded(scene, options, ray, t_min, t_max, 0)) out.w = 1;
       } else {
         cpu::Hit hit;
-        if (cpu::intersect_scene(scene, options, ray, t_min, t_max, hit))
+        if (cpu::intersect_scene(scene, options, ray, t_min, t_max, 0, hit))
           out = glm::uvec4(std::bit_cast<uint32_t>(hit.t), hit.instance, hit.primitive, 1);
       }
       results[i].hit = out;

@@ -56,7 +56,7 @@ GpuRaycaster::GpuRaycaster(gpu::Context& context, RaycastKernels& kernels,
   buffers_ = scene_.bindings();
   buffers_.push_back(&rays_);
   buffers_.push_back(&results_);
-  const PushConstants none{uvec4(0, 0, 0, 0), uvec4(0, 0, 0, 0)}; // zero rays
+  const PushConstants none{}; // zero rays
   for (bool any_hit : {false, true}) {
     RaycastKernels::Kernel& k = kernels.get(scene.stack_size, use_bvh, any_hit);
     kernels_[any_hit] = &k;
@@ -96,7 +96,9 @@ double GpuRaycaster::trace(bool any_hit) {
   double kernel_ms = 0;
   for (size_t first = 0; first < ray_count_; first += max_rays_per_dispatch) {
     auto count = uint32_t(std::min<size_t>(max_rays_per_dispatch, ray_count_ - first));
-    PushConstants push{uvec4(uint32_t(first), count, 0, 0), uvec4(0, 0, 0, 0)};
+    PushConstants push{};
+    push.first_sample = uint32_t(first);
+    push.sample_count = count;
     uint32_t groups = (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE;
     context_->submit_and_wait([&](VkCommandBuffer cmd) {
       timer_.begin(cmd);

@@ -50,7 +50,7 @@ glm::vec3 cosine_direction(glm::vec3 n, glm::vec2 u) {
 /// since the benchmark meshes are all triangles; then the reversed ray).
 glm::vec3 face_normal(const SceneBuffers& scene, const BenchResult& hit, glm::vec3 direction) {
   const InstanceData& inst = scene.instances[hit.hit.y];
-  if (inst.info.x != INSTANCE_MESH) return -direction;
+  if (inst.type != INSTANCE_MESH) return -direction;
   const TriangleData& tri = scene.triangles[hit.hit.z];
   glm::vec3 v0 = cpu::transform_point(inst.object_to_world, glm::vec3(tri.v0));
   glm::vec3 v1 = cpu::transform_point(inst.object_to_world, glm::vec3(tri.v1));

@@ -1,7 +1,7 @@
 // debug.comp — debug views, chosen by the SPEC_DEBUG_MODE specialization
 // constant: DEBUG_NORMALS shows 0.5 n + 0.5 of the shading normal facing
 // the viewer, black for misses; DEBUG_HEATMAP the BVH nodes visited by the
-// camera ray on a colour ramp from 0 to globals.params.y nodes. They write
+// camera ray on a colour ramp from 0 to globals.heatmap_scale nodes. They write
 // no AOVs (the host refuses --aov with them).
 // C++ twin: host/cpu/debug.cpp.
 #version 460
@@ -21,7 +21,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
   Hit hit;
   uint visited;
   bool found = intersect_scene_counted(ray, 0.0, 1e30, 0u, hit, visited);
-  if (debug_mode == DEBUG_HEATMAP) return heatmap(float(visited) / globals.params.y);
+  if (debug_mode == DEBUG_HEATMAP) return heatmap(float(visited) / globals.heatmap_scale);
   if (!found) return vec3(0.0);
   SurfaceHit surface = surface_at(ray, hit);
   face_forward(surface, ray.direction);

@@ -4,7 +4,7 @@
 // the two estimates of emitted light are combined by multiple importance
 // sampling with the power heuristic (Veach, "Robust Monte Carlo Methods for
 // Light Transport Simulation", 1997, ch. 9); Russian roulette on the
-// throughput from globals.path.y bounces on (Arvo and Kirk 1990). Samples
+// throughput from globals.rr_depth bounces on (Arvo and Kirk 1990). Samples
 // that come out NaN or infinite are dropped and counted. Inside dielectrics
 // the throughput follows Beer's law (Material absorption per unit length).
 // Each vertex k draws from its own block of RNG dimensions (scene_layout.h
@@ -58,21 +58,21 @@ uint hit_emitter(Hit hit) {
   uint first = instance_emitters[hit.instance];
   if (first == EMITTER_NONE) return first;
   InstanceData inst = instances[hit.instance];
-  if (inst.info.x == INSTANCE_MESH) return first + (hit.primitive - meshes[inst.info.y].info.y);
+  if (inst.type == INSTANCE_MESH) return first + (hit.primitive - meshes[inst.index].first_triangle);
   return first;
 }
 
 /// The probability that NEE samples the environment rather than an emitter.
 float environment_probability() {
-  if (globals.path.z == 0u) return 0.0;
-  return globals.path.x > 0u ? 0.5 : 1.0;
+  if (globals.sample_environment == 0u) return 0.0;
+  return globals.emitter_count > 0u ? 0.5 : 1.0;
 }
 
 vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, inout AovSample aov) {
-  uint seed = globals.image.w;
+  uint seed = globals.seed;
   float p_env = environment_probability();
-  uint max_depth = globals.settings.y;
-  float epsilon = globals.params.x;
+  uint max_depth = globals.max_depth;
+  float epsilon = globals.shadow_epsilon;
   vec3 radiance = vec3(0.0);
   vec3 beta = vec3(1.0);
   bool specular = true; // the camera ray counts as specular: emission seen directly is not MIS-weighted
@@ -94,7 +94,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     }
     SurfaceHit s = surface_at(ray, hit);
     MaterialData m = materials[s.material];
-    uint model = uint(m.ambient.w);
+    uint model = m.bsdf_type;
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
     // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
@@ -145,7 +145,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
 
     // next-event estimation: the environment (its importance-sampled
     // distribution) or one emitter and one point on it
-    if (nee_enabled != 0u && (globals.path.x > 0u || p_env > 0.0) && !bsdf_is_delta(bsdf)) {
+    if (nee_enabled != 0u && (globals.emitter_count > 0u || p_env > 0.0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       vec2 u = vec2(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
                     rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1u), seed));
@@ -201,7 +201,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
     ray = Ray(s.position + side * epsilon * s.normal, wi_world, ray.time);
 
     // Russian roulette
-    if (rr_enabled != 0u && depth + 1u >= globals.path.y) {
+    if (rr_enabled != 0u && depth + 1u >= globals.rr_depth) {
       float q = max(0.05, 1.0 - max(beta.r, max(beta.g, beta.b)));
       if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
       beta /= 1.0 - q;
@@ -209,7 +209,7 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
   }
 
   // clamp, then drop what is not finite, counting it
-  if (globals.path_params.x > 0.0) radiance = min(radiance, vec3(globals.path_params.x));
+  if (globals.radiance_clamp > 0.0) radiance = min(radiance, vec3(globals.radiance_clamp));
   if (any(isnan(radiance)) || any(isinf(radiance))) {
     atomicAdd(counters[COUNTER_NONFINITE], 1u);
     radiance = vec3(0.0);

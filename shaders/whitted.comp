@@ -56,9 +56,9 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, ui
   vec3 p = surface.position;
   vec3 n = surface.shading_normal;
   vec3 radiance = m.ambient.rgb * globals.ambient_light.rgb;
-  uint light_count = globals.counts.y;
-  uint samples = globals.sampling.x;
-  uint seed = globals.image.w;
+  uint light_count = globals.light_count;
+  uint samples = globals.light_samples;
+  uint seed = globals.seed;
   uint dim_u = ray_dimension(key, DIM_LIGHT_U), dim_v = ray_dimension(key, DIM_LIGHT_V);
   for (uint i = 0u; i < light_count; ++i) {
     LightData light = lights[i];
@@ -92,9 +92,9 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
   uint sp = 0u;
   stack[sp++] = RayTask(camera_ray, camera_ray.origin, vec3(1.0), 1u, 1u, 0u, aovs_enabled != 0u);
   vec3 radiance = vec3(0.0);
-  uint max_depth = globals.settings.y;
-  float epsilon = globals.params.x;
-  uint seed = globals.image.w;
+  uint max_depth = globals.max_depth;
+  float epsilon = globals.shadow_epsilon;
+  uint seed = globals.seed;
   while (sp > 0u) {
     RayTask task = stack[--sp];
     vec3 d = task.ray.direction;
@@ -119,7 +119,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     MaterialData m = materials[surface.material];
     apply_textures(m, surface);
     apply_vertex_color(m, surface);
-    uint type = uint(m.reflectivity.w);
+    uint type = m.material_type;
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency.rgb);
 
     // Beer's law over the segment just travelled inside this material
@@ -128,7 +128,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
 
     // AOVs: normal and depth at the camera hit; the albedo of this surface,
     // and, through its mirror reflection and refraction, of what they reach
-    bool glossy = m.emission.w > 0.0 && globals.sampling.y > 0u;
+    bool glossy = m.glossy_exponent > 0.0 && globals.glossy_samples > 0u;
     bool aov_chain = false;
     if (aovs_enabled != 0u && task.aov) {
       if (task.depth == 1u) {
@@ -147,10 +147,10 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
 
     // how much goes to the reflected and the refracted ray
     float cos_i = dot(surface.normal, -d);
-    float eta = entering ? m.transparency.w : 1.0 / m.transparency.w; // n_t / n_i
+    float eta = entering ? m.ior : 1.0 / m.ior; // n_t / n_i
     vec3 kr, kt;
     if (type == MATERIAL_DIELECTRIC) {
-      float f = uint(m.absorption.w) == FRESNEL_SCHLICK ? fresnel_schlick(cos_i, eta)
+      float f = m.fresnel == FRESNEL_SCHLICK ? fresnel_schlick(cos_i, eta)
                                                         : fresnel_dielectric(cos_i, eta);
       kr = vec3(f);
       kt = vec3(1.0 - f);
@@ -177,8 +177,8 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     if (!positive(kr)) continue;
     vec3 mirror = reflect(d, surface.normal);
     vec3 origin = surface.position + epsilon * surface.normal;
-    float exponent = m.emission.w;
-    uint glossy_samples = globals.sampling.y;
+    float exponent = m.glossy_exponent;
+    uint glossy_samples = globals.glossy_samples;
     if (exponent <= 0.0 || glossy_samples == 0u) {
       stack[sp++] = RayTask(Ray(origin, mirror, time), surface.position, throughput * kr,
                             task.depth + 1u, 2u * task.heap, task.branch, aov_chain);

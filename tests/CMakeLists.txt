@@ -39,6 +39,12 @@ add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
 
+# Every shared struct names each field and static_asserts its layout; no
+# source reads a packed component of one (issue 12).
+add_test(NAME Layout.NamedFieldsOnly
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_layout_access.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Layout.NamedFieldsOnly PROPERTIES LABELS unit)
+
 # The Blender exporter against Blender's own render (label "blender"): needs
 # Blender's Python module in the python3 on PATH (`pip install bpy`, which
 # scripts/install-deps.sh tries); without it the test prints why and is skipped.

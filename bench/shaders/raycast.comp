@@ -26,8 +26,8 @@ layout(std430, set = 0, binding = BINDING_BENCH_RESULTS) writeonly buffer BenchR
 
 void main() {
   uint local = gl_GlobalInvocationID.x;
-  if (local >= push.tile.y) return;
-  uint index = push.tile.x + local;
+  if (local >= push.sample_count) return;
+  uint index = push.first_sample + local;
   BenchRay r = bench_rays[index];
   Ray ray;
   ray.origin = r.origin_tmax.xyz;

@@ -4,8 +4,8 @@
 //
 // The kernel binds the scene's buffers at 0 .. BINDING_COUNT - 1
 // (gpu::GpuScene::bindings()) and these two after them. Its push constants
-// are the scene's PushConstants block, read as: tile.x = first ray of the
-// dispatch, tile.y = rays in the dispatch.
+// are the scene's PushConstants block, read as: first_sample = first ray of
+// the dispatch, sample_count = rays in the dispatch.
 #ifndef VKRAY_BENCH_RAYCAST_LAYOUT_H
 #define VKRAY_BENCH_RAYCAST_LAYOUT_H
 

@@ -82,8 +82,8 @@ int run_render(const RenderCommandOptions& o) {
                buffers.tlas_stats.build_ms + buffers.blas_stats.build_ms);
   if (settings.integrator == Integrator::heatmap)
     std::fprintf(stderr, "vkray: heatmap: black 0 nodes visited, blue %.0f, green %.0f, red %.0f, white %.0f or more\n",
-                 buffers.globals.params.y / 6, buffers.globals.params.y / 2,
-                 buffers.globals.params.y * 5 / 6, buffers.globals.params.y);
+                 buffers.globals.heatmap_scale / 6, buffers.globals.heatmap_scale / 2,
+                 buffers.globals.heatmap_scale * 5 / 6, buffers.globals.heatmap_scale);
 
   KernelOptions kernel;
   kernel.shadows = !o.no_shadows;
@@ -95,11 +95,11 @@ int run_render(const RenderCommandOptions& o) {
   kernel.rr = settings.rr;
   apply_path_switches(o.path, kernel);
   kernel.aovs = !settings.aovs.empty();
-  if (buffers.globals.camera.lens.x > 0) {
+  if (buffers.globals.camera.aperture_radius > 0) {
     bool autofocus = cpu::needs_autofocus(buffers);
     cpu::resolve_autofocus(buffers);
-    std::fprintf(stderr, "vkray: thin lens, aperture radius %g, %s %g\n", buffers.globals.camera.lens.x,
-                 autofocus ? "autofocus at distance" : "focus distance", buffers.globals.camera.lens.y);
+    std::fprintf(stderr, "vkray: thin lens, aperture radius %g, %s %g\n", buffers.globals.camera.aperture_radius,
+                 autofocus ? "autofocus at distance" : "focus distance", buffers.globals.camera.focus_distance);
   }
   auto renderer =
       make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});

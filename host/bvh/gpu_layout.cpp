@@ -1,21 +1,18 @@
 // gpu_layout.cpp — see gpu_layout.h.
 #include "bvh/gpu_layout.h"
 
-#include <bit>
 #include <limits>
 
 namespace vkray::bvh {
 
-static_assert(sizeof(BvhNode) == 64, "a BVH node is one 64-byte cache line");
-
 namespace {
 
-float as_float(uint32_t bits) { return std::bit_cast<float>(bits); }
-uint32_t as_uint(float value) { return std::bit_cast<uint32_t>(value); }
-
-void set_child(vec4& min_slot, vec4& max_slot, const BuildNode& child, uint32_t gpu_index) {
-  min_slot = vec4(child.bounds.min, as_float(child.leaf() ? child.first : gpu_index));
-  max_slot = vec4(child.bounds.max, as_float(child.count));
+void set_child(vec3& min, uint& index, vec3& max, uint& count, const BuildNode& child,
+               uint32_t gpu_index) {
+  min = child.bounds.min;
+  index = child.leaf() ? child.first : gpu_index;
+  max = child.bounds.max;
+  count = child.count;
 }
 
 } // namespace
@@ -28,12 +25,12 @@ std::vector<BvhNode> to_gpu_layout(const Bvh& bvh) {
     // the leaf on the left; on the right a one-primitive leaf whose box is a
     // point at FLT_MAX: every ray with t_max <= 1e30 misses it
     BvhNode node;
-    set_child(node.left_min, node.left_max, root, 0);
+    set_child(node.left_min, node.left_index, node.left_max, node.left_count, root, 0);
     BuildNode placeholder;
     placeholder.bounds.min = placeholder.bounds.max = glm::vec3(std::numeric_limits<float>::max());
     placeholder.first = root.first;
     placeholder.count = 1;
-    set_child(node.right_min, node.right_max, placeholder, 0);
+    set_child(node.right_min, node.right_index, node.right_max, node.right_count, placeholder, 0);
     out.push_back(node);
     return out;
   }
@@ -49,17 +46,17 @@ std::vector<BvhNode> to_gpu_layout(const Bvh& bvh) {
     BvhNode& g = out[gpu_index[i]];
     const BuildNode& l = bvh.nodes[n.first];
     const BuildNode& r = bvh.nodes[n.first + 1];
-    set_child(g.left_min, g.left_max, l, gpu_index[n.first]);
-    set_child(g.right_min, g.right_max, r, gpu_index[n.first + 1]);
+    set_child(g.left_min, g.left_index, g.left_max, g.left_count, l, gpu_index[n.first]);
+    set_child(g.right_min, g.right_index, g.right_max, g.right_count, r, gpu_index[n.first + 1]);
   }
   return out;
 }
 
 BvhChild left_child(const BvhNode& node) {
-  return {node.left_min, node.left_max, as_uint(node.left_min.w), as_uint(node.left_max.w)};
+  return {node.left_min, node.left_max, node.left_index, node.left_count};
 }
 BvhChild right_child(const BvhNode& node) {
-  return {node.right_min, node.right_max, as_uint(node.right_min.w), as_uint(node.right_max.w)};
+  return {node.right_min, node.right_max, node.right_index, node.right_count};
 }
 
 } // namespace vkray::bvh

@@ -8,15 +8,15 @@
 namespace vkray::cpu {
 
 float material_alpha_cutoff(const SceneBuffers& scene, uint32_t material) {
-  return scene.materials[material].alpha.x;
+  return scene.materials[material].alpha_cutoff;
 }
 
 float surface_alpha(const SceneBuffers& scene, uint32_t material, uint32_t mesh, uint32_t triangle,
                     glm::vec2 b) {
   const MaterialData& m = scene.materials[material];
-  float alpha = m.alpha.y * mesh_color(scene, scene.meshes[mesh], triangle, b).w;
-  uint32_t index = m.textures.x;
-  if (scene.globals.sampling.z != 0 && index != TEXTURE_NONE) {
+  float alpha = m.alpha_factor * mesh_color(scene, scene.meshes[mesh], triangle, b).w;
+  uint32_t index = m.diffuse_texture;
+  if (scene.globals.textures_on != 0 && index != TEXTURE_NONE) {
     const TextureData& t = scene.textures[index];
     if (texture_kind(t) == TEXTURE_IMAGE)
       alpha *= sample_image(t, triangle_uv(scene.attributes[triangle], b), scene.texels).w;

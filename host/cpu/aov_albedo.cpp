@@ -23,7 +23,7 @@ glm::vec3 bsdf_albedo(const Bsdf& b) {
 glm::vec3 whitted_albedo(const MaterialData& m, bool glossy) {
   glm::vec3 albedo(m.diffuse);
   if (glossy) {
-    auto type = uint32_t(m.reflectivity.w);
+    auto type = m.material_type;
     if (type == MATERIAL_DIELECTRIC) return glm::vec3(1.0f);
     albedo += type == MATERIAL_CONDUCTOR ? fresnel_conductor(1.0f, m.eta, m.k)
                                          : glm::vec3(m.reflectivity);

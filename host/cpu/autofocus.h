@@ -16,7 +16,7 @@ float autofocus_distance(const SceneBuffers& scene);
 
 /// True when the camera has a lens but no focus distance yet.
 inline bool needs_autofocus(const SceneBuffers& scene) {
-  return scene.globals.camera.lens.x > 0 && !(scene.globals.camera.lens.y > 0);
+  return scene.globals.camera.aperture_radius > 0 && !(scene.globals.camera.focus_distance > 0);
 }
 
 /// Sets CameraData.lens.y to autofocus_distance() where needs_autofocus().

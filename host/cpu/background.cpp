@@ -17,15 +17,15 @@ glm::vec2 latlong_uv(glm::vec3 d) {
 
 glm::vec3 background(const SceneBuffers& scene, glm::vec3 direction, glm::vec2 film) {
   const SceneGlobals& g = scene.globals;
-  uint32_t type = g.image.z;
+  uint32_t type = g.background_type;
   if (type == BACKGROUND_GRADIENT)
     return glm::mix(glm::vec3(g.background_b), glm::vec3(g.background_a),
                     0.5f * direction.y + 0.5f);
   bool image = type == BACKGROUND_SCREEN || type == BACKGROUND_LATLONG;
-  if (image && g.sampling.z != 0 && g.sampling.w != TEXTURE_NONE) {
+  if (image && g.textures_on != 0 && g.background_texture != TEXTURE_NONE) {
     glm::vec2 uv = type == BACKGROUND_SCREEN ? glm::vec2(film.x, 1.0f - film.y) : latlong_uv(direction);
     return glm::vec3(
-        evaluate_texture(g.sampling.w, uv, direction, scene.textures, scene.texels));
+        evaluate_texture(g.background_texture, uv, direction, scene.textures, scene.texels));
   }
   return glm::vec3(g.background_a);
 }

@@ -4,11 +4,11 @@
 namespace vkray::cpu {
 
 bool camera_orthographic(const CameraData& camera) {
-  return camera.lens.z == float(CAMERA_ORTHOGRAPHIC);
+  return camera.projection == CAMERA_ORTHOGRAPHIC;
 }
 
 glm::vec2 camera_film_offset(const CameraData& camera, glm::vec2 film) {
-  return {2.0f * film.x - 1.0f + camera.right.w, 1.0f - 2.0f * film.y + camera.up.w};
+  return {2.0f * film.x - 1.0f + camera.shift_right, 1.0f - 2.0f * film.y + camera.shift_up};
 }
 
 glm::vec3 camera_origin(const CameraData& camera, glm::vec2 film) {
@@ -30,7 +30,7 @@ Ray camera_ray(const CameraData& camera, glm::vec2 film, glm::vec2 lens_point,
   ray.origin = camera_origin(camera, film);
   ray.direction = camera_direction(camera, film);
   ray.time = time;
-  if (camera.lens.x > 0) {
+  if (camera.aperture_radius > 0) {
     glm::vec3 focus =
         ray.origin + (focus_distance / glm::dot(ray.direction, glm::vec3(camera.forward))) *
                          ray.direction;

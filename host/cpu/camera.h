@@ -8,7 +8,7 @@
 
 namespace vkray::cpu {
 
-/// True for CAMERA_ORTHOGRAPHIC (camera.lens.z).
+/// True for CAMERA_ORTHOGRAPHIC (camera.projection).
 bool camera_orthographic(const CameraData& camera);
 
 /// Film point `film` in [0, 1]^2 (x right, y down) as (sx, sy) in [-1, 1]^2
@@ -23,7 +23,7 @@ glm::vec3 camera_origin(const CameraData& camera, glm::vec2 film);
 /// (perspective) or forward (orthographic).
 glm::vec3 camera_direction(const CameraData& camera, glm::vec2 film);
 
-/// The camera ray through `film` at `time`; with a lens (camera.lens.x > 0)
+/// The camera ray through `film` at `time`; with a lens (camera.aperture_radius > 0)
 /// from `lens_point` (around the pinhole ray's origin) towards where the
 /// pinhole ray meets the plane of focus at `focus_distance`.
 Ray camera_ray(const CameraData& camera, glm::vec2 film, glm::vec2 lens_point,

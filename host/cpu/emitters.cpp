@@ -26,10 +26,10 @@ glm::vec4 emitter_sphere(const InstanceData& inst, const ShapeData& s) {
 } // namespace
 
 uint32_t pick_emitter(const SceneBuffers& scene, float u) {
-  uint32_t lo = 0, hi = scene.globals.path.x - 1;
+  uint32_t lo = 0, hi = scene.globals.emitter_count - 1;
   for (uint32_t step = 0; step < 32 && lo < hi; ++step) {
     uint32_t mid = (lo + hi) / 2;
-    if (u < scene.emitters[mid].pick.y) hi = mid;
+    if (u < scene.emitters[mid].cdf) hi = mid;
     else lo = mid + 1;
   }
   return lo;
@@ -48,42 +48,42 @@ float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq
 
 glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
                           const MaterialData& m, glm::vec3 q, glm::vec2 b) {
-  if (scene.globals.sampling.z == 0 || m.textures.z == TEXTURE_NONE) return glm::vec3(1);
+  if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE) return glm::vec3(1);
   glm::vec2 uv;
-  if (e.info.x == EMITTER_TRIANGLE) {
-    uv = triangle_uv(scene.attributes[e.info.z], b);
+  if (e.type == EMITTER_TRIANGLE) {
+    uv = triangle_uv(scene.attributes[e.triangle], b);
   } else {
-    const ShapeData& shape = scene.shapes[inst.info.y];
+    const ShapeData& shape = scene.shapes[inst.index];
     glm::vec3 n;
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, q, n, uv);
+    shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
-  return glm::vec3(evaluate_texture(m.textures.z, uv, q, scene.textures, scene.texels));
+  return glm::vec3(evaluate_texture(m.emission_texture, uv, q, scene.textures, scene.texels));
 }
 
 EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
   const EmitterData& e = scene.emitters[index];
   EmitterSample s;
-  if (e.info.x == EMITTER_LIGHT) {
-    LightSample ls = sample_light(scene.lights[e.info.y], p, u, true);
+  if (e.type == EMITTER_LIGHT) {
+    LightSample ls = sample_light(scene.lights[e.index], p, u, true);
     s.position = ls.position;
     s.radiance = ls.radiance;
-    s.pdf = e.pick.x;
+    s.pdf = e.probability;
     s.delta = true;
     return s;
   }
-  const InstanceData& inst = scene.instances[e.info.y];
-  const MaterialData& m = scene.materials[inst.info.z];
+  const InstanceData& inst = scene.instances[e.index];
+  const MaterialData& m = scene.materials[inst.material];
   glm::vec3 local_p, local_n;
   glm::vec2 b(0);
   float coverage = 1;
-  if (e.info.x == EMITTER_TRIANGLE) {
-    const TriangleData& tri = scene.triangles[e.info.z];
+  if (e.type == EMITTER_TRIANGLE) {
+    const TriangleData& tri = scene.triangles[e.triangle];
     b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it
     // too); a blended surface emits alpha of the time (BSDF rays see it as often)
-    float cutoff = material_alpha_cutoff(scene, inst.info.z);
+    float cutoff = material_alpha_cutoff(scene, inst.material);
     if (cutoff != 0) {
-      float alpha = surface_alpha(scene, inst.info.z, inst.info.y, e.info.z, b);
+      float alpha = surface_alpha(scene, inst.material, inst.index, e.triangle, b);
       if (cutoff > 0 && alpha < cutoff) return s;
       if (cutoff < 0) coverage = alpha;
     }
@@ -91,8 +91,8 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
     local_p = (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
     local_n = glm::cross(v1 - v0, v2 - v0);
   } else {
-    const ShapeData& shape = scene.shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+    const ShapeData& shape = scene.shapes[inst.index];
+    if (shape.type == SHAPE_SPHERE) {
       glm::vec4 sphere = emitter_sphere(inst, shape);
       glm::vec3 to_centre = glm::vec3(sphere) - p;
       float d2 = glm::dot(to_centre, to_centre);
@@ -108,10 +108,10 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);
       s.radiance *= emitter_texture(scene, e, inst, m, transform_point(inst.world_to_object, s.position),
                                     glm::vec2(0));
-      s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
+      s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
     }
-    if (shape.info.x == SHAPE_QUAD) {
+    if (shape.type == SHAPE_QUAD) {
       local_p = glm::vec3(shape.p0) + u.x * glm::vec3(shape.p1) + u.y * glm::vec3(shape.p2);
       local_n = glm::cross(glm::vec3(shape.p1), glm::vec3(shape.p2));
     } else {
@@ -126,26 +126,26 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
   s.normal = glm::normalize(transform_normal(inst.world_to_object, local_n));
   s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
                emitter_texture(scene, e, inst, m, local_p, b) * coverage;
-  s.pdf = e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, s.position, s.normal);
+  s.pdf = e.probability * area_to_solid_angle(1.0f / e.area, p, s.position, s.normal);
   return s;
 }
 
 float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec3 q,
                   glm::vec3 nq) {
   const EmitterData& e = scene.emitters[index];
-  if (e.info.x == EMITTER_SHAPE) {
-    const InstanceData& inst = scene.instances[e.info.y];
-    const ShapeData& shape = scene.shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+  if (e.type == EMITTER_SHAPE) {
+    const InstanceData& inst = scene.instances[e.index];
+    const ShapeData& shape = scene.shapes[inst.index];
+    if (shape.type == SHAPE_SPHERE) {
       glm::vec4 sphere = emitter_sphere(inst, shape);
       glm::vec3 to_centre = glm::vec3(sphere) - p;
       float d2 = glm::dot(to_centre, to_centre);
       float r2 = sphere.w * sphere.w;
       if (d2 <= r2) return 0;
-      return e.pick.x * uniform_cone_pdf(std::sqrt(std::fmax(0.0f, 1.0f - r2 / d2)));
+      return e.probability * uniform_cone_pdf(std::sqrt(std::fmax(0.0f, 1.0f - r2 / d2)));
     }
   }
-  return e.pick.x * area_to_solid_angle(1.0f / e.pick.z, p, q, nq);
+  return e.probability * area_to_solid_angle(1.0f / e.area, p, q, nq);
 }
 
 } // namespace vkray::cpu

@@ -15,27 +15,27 @@ float light_attenuation(const LightData& light, float distance) {
 glm::vec3 blinn_phong(const MaterialData& m, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
   glm::vec3 h = glm::normalize(l + v);
   float n_dot_h = std::fmax(glm::dot(n, h), 0.0f);
-  float specular = n_dot_h > 0 ? std::pow(n_dot_h, m.specular.w) : 0.0f;
+  float specular = n_dot_h > 0 ? std::pow(n_dot_h, m.shininess) : 0.0f;
   return glm::vec3(m.diffuse) * glm::dot(n, l) + glm::vec3(m.specular) * specular;
 }
 
 float spot_falloff(const LightData& light, glm::vec3 w) {
   float cos_theta = glm::dot(w, glm::vec3(light.edge_u));
-  float cos_inner = light.edge_u.w, cos_outer = light.edge_v.x;
+  float cos_inner = light.cos_inner, cos_outer = light.cos_outer;
   if (cos_theta >= cos_inner) return 1.0f;
   if (cos_theta <= cos_outer) return 0.0f;
-  return std::pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.edge_v.y);
+  return std::pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.falloff_exponent);
 }
 
 uint32_t light_sample_count(const LightData& light, uint32_t samples) {
-  auto type = uint32_t(light.position.w);
+  auto type = light.type;
   bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
-                (type == LIGHT_SPHERE && light.intensity.w > 0);
+                (type == LIGHT_SPHERE && light.radius > 0);
   return extent && samples > 0 ? samples : 1;
 }
 
 LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool soft) {
-  auto type = uint32_t(light.position.w);
+  auto type = light.type;
   glm::vec3 centre = light.position;
   LightSample s;
   if (type == LIGHT_DIRECTIONAL) {
@@ -59,12 +59,12 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
     float distance = glm::length(to_p);
     float cos_light = std::fabs(glm::dot(n, to_p)) / distance;
     s.radiance = glm::vec3(light.intensity) *
-                 (light.attenuation.w * cos_light * light_attenuation(light, distance));
+                 (light.area * cos_light * light_attenuation(light, distance));
     return s;
   }
   glm::vec3 to_centre = centre - p;
   float d2 = glm::dot(to_centre, to_centre);
-  float r = light.intensity.w;
+  float r = light.radius;
   if (type == LIGHT_SPHERE && soft && d2 > r * r) {
     float d = std::sqrt(d2);
     float cos_max = std::sqrt(std::fmax(0.0f, 1.0f - r * r / d2));
@@ -82,14 +82,14 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
 bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
                     glm::vec3 n, glm::vec3 light_position, float time, uint32_t alpha_key) {
   Ray shadow;
-  shadow.origin = p + scene.globals.params.x * n;
+  shadow.origin = p + scene.globals.shadow_epsilon * n;
   glm::vec3 to_light = light_position - shadow.origin;
   float distance = glm::length(to_light);
   shadow.direction = to_light / distance;
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(scene, traversal, shadow, scene.globals.params.x, distance, alpha_key);
+  return occluded(scene, traversal, shadow, scene.globals.shadow_epsilon, distance, alpha_key);
 }
 
 } // namespace vkray::cpu

@@ -42,8 +42,8 @@ glm::vec3 apply_normal_map(glm::vec3 c, const SurfaceHit& s) {
 glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index) {
   if (index >= scene.textures.size()) return glm::vec2(bump_procedural_step);
   const TextureData& t = scene.textures[index];
-  if (texture_kind(t) == TEXTURE_IMAGE && t.info.y > 0 && t.info.z > 0)
-    return {1.0f / float(t.info.y), 1.0f / float(t.info.z)};
+  if (texture_kind(t) == TEXTURE_IMAGE && t.width > 0 && t.height > 0)
+    return {1.0f / float(t.width), 1.0f / float(t.height)};
   return glm::vec2(bump_procedural_step);
 }
 
@@ -63,46 +63,52 @@ glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float sc
   return glm::normalize(bent);
 }
 
+uint32_t texture_of_read(const MaterialData& m, uint32_t k) {
+  if (k == 0) return m.diffuse_texture;
+  if (k == 1) return m.specular_texture;
+  if (k == 2) return m.emission_texture;
+  if (k == 3) return m.normal_texture;
+  return m.bump_texture;
+}
+
 glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData& m,
                                    const SurfaceHit& s) {
-  if (scene.globals.sampling.z == 0 || m.textures.z == TEXTURE_NONE) return glm::vec3(1);
-  return glm::vec3(surface_texture(scene, m.textures.z, s, glm::vec2(0)));
+  if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE) return glm::vec3(1);
+  return glm::vec3(surface_texture(scene, m.emission_texture, s, glm::vec2(0)));
 }
 
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
-  if (scene.globals.sampling.z == 0) return;
-  uint32_t bump = m.bump.x;
+  if (scene.globals.textures_on == 0) return;
+  uint32_t bump = m.bump_texture;
   glm::vec2 step = bump != TEXTURE_NONE ? bump_step(scene, bump) : glm::vec2(0);
   glm::vec4 value[texture_reads];
   for (uint32_t k = 0; k < texture_reads; ++k) {
-    uint32_t index = k < 4 ? m.textures[int(k)] : bump;
+    uint32_t index = texture_of_read(m, k);
     value[k] = glm::vec4(0);
     if (index == TEXTURE_NONE) continue;
     glm::vec2 duv = k == 5 ? glm::vec2(step.x, 0) : (k == 6 ? glm::vec2(0, step.y) : glm::vec2(0));
     value[k] = surface_texture(scene, index, s, duv);
   }
-  auto set_rgb = [](vec4& to, glm::vec3 c) { to = vec4(c, to.w); };
-  bool metallic_roughness = uint32_t(m.ambient.w) == BSDF_METALLIC_ROUGHNESS;
-  if (m.textures.x != TEXTURE_NONE)
-    set_rgb(m.diffuse, metallic_roughness ? glm::vec3(m.diffuse) * glm::vec3(value[0])
-                                          : glm::vec3(value[0]));
-  if (m.textures.y != TEXTURE_NONE) {
+  bool metallic_roughness = m.bsdf_type == BSDF_METALLIC_ROUGHNESS;
+  if (m.diffuse_texture != TEXTURE_NONE)
+    m.diffuse = metallic_roughness ? m.diffuse * glm::vec3(value[0]) : glm::vec3(value[0]);
+  if (m.specular_texture != TEXTURE_NONE) {
     if (metallic_roughness) {
-      m.diffuse.w *= value[1].y * value[1].y;
-      m.eta.w *= value[1].z;
+      m.ggx_alpha *= value[1].y * value[1].y;
+      m.metallic *= value[1].z;
     } else {
-      set_rgb(m.specular, glm::vec3(value[1]));
+      m.specular = glm::vec3(value[1]);
     }
   }
-  if (m.textures.z != TEXTURE_NONE) set_rgb(m.emission, glm::vec3(m.emission) * glm::vec3(value[2]));
-  if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
+  if (m.emission_texture != TEXTURE_NONE) m.emission *= glm::vec3(value[2]);
+  if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
   if (bump != TEXTURE_NONE)
     s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, step,
-                                      std::bit_cast<float>(m.bump.y), s);
+                                      m.bump_scale, s);
 }
 
 void apply_vertex_color(MaterialData& m, const SurfaceHit& s) {
-  m.diffuse = vec4(glm::vec3(m.diffuse) * glm::vec3(s.color), m.diffuse.w);
+  m.diffuse *= glm::vec3(s.color);
 }
 
 } // namespace vkray::cpu

@@ -41,13 +41,17 @@ glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index);
 glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float scale,
                          const SurfaceHit& s);
 
+/// The texture of read k (k < texture_reads): m's diffuse, specular,
+/// emission, normal map, then the bump map for reads 4 to 6.
+uint32_t texture_of_read(const MaterialData& m, uint32_t k);
+
 /// The emission texture's value at s, 1 without one or with textures off
 /// (what apply_textures multiplies m's emission by).
 glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData& m,
                                    const SurfaceHit& s);
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
-/// empty or textures are off (globals.sampling.z == 0, --no-textures).
+/// empty or textures are off (globals.textures_on == 0, --no-textures).
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s);
 
 /// Multiplies m's diffuse (base) colour by the hit's interpolated vertex

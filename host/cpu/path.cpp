@@ -32,13 +32,13 @@ uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   uint32_t first = scene.instance_emitters[hit.instance];
   if (first == EMITTER_NONE) return first;
   const InstanceData& inst = scene.instances[hit.instance];
-  if (inst.info.x == INSTANCE_MESH) return first + (hit.primitive - scene.meshes[inst.info.y].info.y);
+  if (inst.type == INSTANCE_MESH) return first + (hit.primitive - scene.meshes[inst.index].first_triangle);
   return first;
 }
 
 float environment_probability(const SceneGlobals& g) {
-  if (g.path.z == 0) return 0;
-  return g.path.x > 0 ? 0.5f : 1.0f;
+  if (g.sample_environment == 0) return 0;
+  return g.emitter_count > 0 ? 0.5f : 1.0f;
 }
 
 float power_heuristic(float a, float b) {
@@ -52,10 +52,10 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   const SceneGlobals& g = scene.globals;
   TraversalOptions traversal = kernel.traversal();
   const KernelOptions& o = kernel.options;
-  uint32_t seed = g.image.w;
+  uint32_t seed = g.seed;
   float p_env = environment_probability(g);
-  uint32_t max_depth = g.settings.y;
-  float epsilon = g.params.x;
+  uint32_t max_depth = g.max_depth;
+  float epsilon = g.shadow_epsilon;
   glm::vec3 radiance(0), beta(1);
   bool specular = true;
   float previous_pdf = 0;
@@ -66,7 +66,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     Hit hit;
     uint32_t alpha_key =
         rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);
-    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, hit, alpha_key)) {
+    if (!intersect_scene(scene, traversal, ray, 0.0f, 1e30f, alpha_key, hit)) {
       float w = 1;
       if (!specular && o.nee && p_env > 0)
         w = o.mis ? power_heuristic(previous_pdf,
@@ -80,7 +80,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
     MaterialData m = scene.materials[s.material];
-    auto model = uint32_t(m.ambient.w);
+    auto model = m.bsdf_type;
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
     // Beer's law (Bouguer-Lambert-Beer): a segment that ends on a dielectric's
@@ -130,7 +130,7 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     }
 
     // next-event estimation: the environment or one emitter
-    if (o.nee && (g.path.x > 0 || p_env > 0) && !bsdf_is_delta(bsdf)) {
+    if (o.nee && (g.emitter_count > 0 || p_env > 0) && !bsdf_is_delta(bsdf)) {
       float u_pick = rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT), seed);
       glm::vec2 u(rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U), seed),
                   rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_LIGHT_U + 1), seed));
@@ -183,14 +183,14 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     ray = Ray{s.position + side * epsilon * s.normal, wi_world, ray.time};
 
     // Russian roulette
-    if (o.rr && depth + 1 >= g.path.y) {
+    if (o.rr && depth + 1 >= g.rr_depth) {
       float q = std::fmax(0.05f, 1.0f - std::fmax(beta.x, std::fmax(beta.y, beta.z)));
       if (rng(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ROULETTE), seed) < q) break;
       beta /= 1.0f - q;
     }
   }
 
-  if (g.path_params.x > 0) radiance = glm::min(radiance, glm::vec3(g.path_params.x));
+  if (g.radiance_clamp > 0) radiance = glm::min(radiance, glm::vec3(g.radiance_clamp));
   if (!std::isfinite(radiance.x) || !std::isfinite(radiance.y) || !std::isfinite(radiance.z)) {
     if (kernel.nonfinite) kernel.nonfinite->fetch_add(1);
     radiance = glm::vec3(0);

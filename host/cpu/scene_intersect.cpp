@@ -14,9 +14,42 @@
 
 namespace vkray::cpu {
 
-namespace {
+bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
+                     float t_max, float& t) {
+  const ShapeData& s = scene.shapes[index];
+  switch (s.type) {
+  case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
+  case SHAPE_BOX: return intersect_box(ray, s.p0, s.p1, t_min, t_max, t);
+  case SHAPE_QUAD: return intersect_quad(ray, s.p0, s.p1, s.p2, t_min, t_max, t);
+  case SHAPE_DISK: return intersect_disk(ray, s.p0, t_min, t_max, t);
+  case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
+  case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
+  case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
+  }
+  t = 0;
+  return false;
+}
 
-uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
+
+void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+  uint32_t motion = scene.instances[i].motion;
+  if (motion == MOTION_NONE) {
+    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].world_to_object[r];
+  } else {
+    motion_world_to_object(scene.motions[motion], time, rows);
+  }
+}
+
+void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+  uint32_t motion = scene.instances[i].motion;
+  if (motion == MOTION_NONE) {
+    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].object_to_world[r];
+  } else {
+    motion_object_to_world(scene.motions[motion], time, rows);
+  }
+}
+
+namespace {
 
 /// How far instance i may be hit and still win: exact ties go to the lower
 /// instance index, so that the BVH's order and brute force's pick the same
@@ -36,10 +69,10 @@ bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& 
   float t;
   bool found;
   float t_max = hit_limit(i, hit) * scale;
-  if (inst.info.x == INSTANCE_SHAPE) {
-    found = intersect_shape(scene, inst.info.y, local, t_min * scale, t_max, t);
+  if (inst.type == INSTANCE_SHAPE) {
+    found = intersect_shape(scene, inst.index, local, t_min * scale, t_max, t);
   } else {
-    const MeshData& m = scene.meshes[inst.info.y];
+    const MeshData& m = scene.meshes[inst.index];
     found = intersect_box(local, m.bounds_min, m.bounds_max, t_min * scale, t_max, t);
   }
   if (!found) return false;
@@ -53,7 +86,7 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
                          uint32_t instance, const Ray& local, float scale, float t_min,
                          bool any_hit, uint32_t alpha_key, Hit& hit) {
   bool found = false;
-  uint32_t material = scene.instances[instance].info.z;
+  uint32_t material = scene.instances[instance].material;
   float cutoff = material_alpha_cutoff(scene, material);
   for (uint32_t k = first; k < first + count; ++k) {
     const TriangleData& tri = scene.triangles[k];
@@ -62,7 +95,7 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
     if (intersect_triangle(local, tri.v0, tri.v1, tri.v2, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
       if (cutoff != 0 &&
-          alpha_masked(scene, material, cutoff, scene.instances[instance].info.y, k, b, alpha_key))
+          alpha_masked(scene, material, cutoff, scene.instances[instance].index, k, b, alpha_key))
         continue;
       hit.t = t / scale;
       hit.instance = instance;
@@ -76,7 +109,7 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
 
 bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, const Ray& world,
                   float t_min, bool any_hit, uint32_t alpha_key, Hit& hit, uint32_t& visited) {
-  if (scene.globals.counts.x == 0) return false;
+  if (scene.globals.instance_count == 0) return false;
   uint32_t stack[MAX_STACK_SIZE];
   uint32_t sp = 0;
   bool found = false;
@@ -94,8 +127,8 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
                               hit.t * scale, t_left);
     bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d, t_min * scale,
                                hit.t * scale, t_right);
-    uint32_t left = bits(n.left_min.w), left_count = bits(n.left_max.w);
-    uint32_t right = bits(n.right_min.w), right_count = bits(n.right_max.w);
+    uint32_t left = n.left_index, left_count = n.left_count;
+    uint32_t right = n.right_index, right_count = n.right_count;
 
     // leaves now: triangles, shapes; mesh instances onto the stack
     for (int side = 0; side < 2; ++side) {
@@ -109,7 +142,7 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
           found = true;
           if (any_hit) return true;
         }
-      } else if (scene.instances[first].info.x == INSTANCE_SHAPE || options.mesh_bounds) {
+      } else if (scene.instances[first].type == INSTANCE_SHAPE || options.mesh_bounds) {
         if (intersect_instance_shape(scene, first, world, t_min, hit)) {
           found = true;
           if (any_hit) return true;
@@ -150,7 +183,7 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
       inv_d = 1.0f / ray.direction;
       in_blas = true;
       blas_base = sp;
-      node = scene.meshes[scene.instances[instance].info.y].info.x;
+      node = scene.meshes[scene.instances[instance].index].first_node;
     } else {
       node = entry;
     }
@@ -161,19 +194,19 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
                           const Ray& world, float t_min, bool any_hit, uint32_t alpha_key,
                           Hit& hit) {
   bool found = false;
-  uint32_t count = scene.globals.counts.x;
+  uint32_t count = scene.globals.instance_count;
   for (uint32_t i = 0; i < count; ++i) {
     const InstanceData& inst = scene.instances[i];
     bool hit_now;
-    if (inst.info.x == INSTANCE_SHAPE || options.mesh_bounds) {
+    if (inst.type == INSTANCE_SHAPE || options.mesh_bounds) {
       hit_now = intersect_instance_shape(scene, i, world, t_min, hit);
     } else {
       vec4 rows[3];
       instance_world_to_object(scene, i, world.time, rows);
       float scale;
       Ray local = transform_ray(rows, world, scale);
-      const MeshData& m = scene.meshes[inst.info.y];
-      hit_now = intersect_triangles(scene, m.info.y, m.info.z, i, local, scale, t_min, any_hit,
+      const MeshData& m = scene.meshes[inst.index];
+      hit_now = intersect_triangles(scene, m.first_triangle, m.triangle_count, i, local, scale, t_min, any_hit,
                                     alpha_key, hit);
     }
     if (hit_now) {
@@ -186,43 +219,9 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
 
 } // namespace
 
-void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
-  uint32_t motion = scene.instances[i].info.w;
-  if (motion == MOTION_NONE) {
-    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].world_to_object[r];
-  } else {
-    motion_world_to_object(scene.motions[motion], time, rows);
-  }
-}
-
-void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
-  uint32_t motion = scene.instances[i].info.w;
-  if (motion == MOTION_NONE) {
-    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].object_to_world[r];
-  } else {
-    motion_object_to_world(scene.motions[motion], time, rows);
-  }
-}
-
-bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
-                     float t_max, float& t) {
-  const ShapeData& s = scene.shapes[index];
-  switch (s.info.x) {
-  case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
-  case SHAPE_BOX: return intersect_box(ray, s.p0, s.p1, t_min, t_max, t);
-  case SHAPE_QUAD: return intersect_quad(ray, s.p0, s.p1, s.p2, t_min, t_max, t);
-  case SHAPE_DISK: return intersect_disk(ray, s.p0, t_min, t_max, t);
-  case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
-  case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
-  case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
-  }
-  t = 0;
-  return false;
-}
-
 bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
-                             const Ray& ray, float t_min, float t_max, Hit& hit,
-                             uint32_t& visited, uint32_t alpha_key) {
+                             const Ray& ray, float t_min, float t_max, uint32_t alpha_key,
+                             Hit& hit, uint32_t& visited) {
   hit = Hit{t_max, 0, 0};
   visited = 0;
   if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, false, alpha_key, hit, visited);
@@ -230,9 +229,9 @@ bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& 
 }
 
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-                     float t_min, float t_max, Hit& hit, uint32_t alpha_key) {
+                     float t_min, float t_max, uint32_t alpha_key, Hit& hit) {
   uint32_t visited;
-  return intersect_scene_counted(scene, options, ray, t_min, t_max, hit, visited, alpha_key);
+  return intersect_scene_counted(scene, options, ray, t_min, t_max, alpha_key, hit, visited);
 }
 
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,

@@ -13,24 +13,24 @@ struct TraversalOptions {
   bool mesh_bounds = false; ///< SPEC_MESH_BOUNDS
 };
 
+/// One analytic shape in its object space (by its type tag).
+bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
+                     float t_max, float& t);
 /// The world-to-object rows of instance i at `time`: the stored rows, or for
 /// a moving instance its motion at that time (cpu/motion.h).
 void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
-/// One analytic shape in its object space (by its type tag).
-bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, float t_min,
-                     float t_max, float& t);
 /// The nearest hit with t_min < t < t_max, counting BVH nodes visited;
 /// `alpha_key` is the ray's coverage key (cpu/alpha_mask.h, blend).
 bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
-                             const Ray& ray, float t_min, float t_max, Hit& hit,
-                             uint32_t& visited, uint32_t alpha_key = 0);
+                             const Ray& ray, float t_min, float t_max, uint32_t alpha_key,
+                             Hit& hit, uint32_t& visited);
 /// The nearest hit with t_min < t < t_max.
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-                     float t_min, float t_max, Hit& hit, uint32_t alpha_key = 0);
+                     float t_min, float t_max, uint32_t alpha_key, Hit& hit);
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
-              float t_min, float t_max, uint32_t alpha_key = 0);
+              float t_min, float t_max, uint32_t alpha_key);
 
 } // namespace vkray::cpu

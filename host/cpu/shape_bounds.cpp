@@ -10,7 +10,7 @@ namespace vkray::cpu {
 
 std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape) {
   const glm::vec4& p0 = shape.p0;
-  switch (shape.info.x) {
+  switch (shape.type) {
   case SHAPE_SPHERE: {
     glm::vec3 centre(p0);
     return {centre - glm::vec3(p0.w), centre + glm::vec3(p0.w)};
@@ -46,7 +46,7 @@ std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape) {
   }
   default:
     throw std::invalid_argument("shape_object_bounds: unknown shape type tag " +
-                                std::to_string(shape.info.x));
+                                std::to_string(shape.type));
   }
 }
 

@@ -38,19 +38,19 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
   const InstanceData& inst = scene.instances[hit.instance];
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
-  s.material = inst.info.z;
+  s.material = inst.material;
   vec4 rows[3];
   instance_world_to_object(scene, hit.instance, ray.time, rows);
   glm::vec3 p = transform_point(rows, s.position);
   s.object_point = p;
   glm::vec3 n, shading;
   glm::vec3 dpdu(0), dpdv(0);
-  if (inst.info.x == INSTANCE_SHAPE) {
-    const ShapeData& shape = scene.shapes[inst.info.y];
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
+  if (inst.type == INSTANCE_SHAPE) {
+    const ShapeData& shape = scene.shapes[inst.index];
+    shape_surface(shape.type, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
     shading = n;
   } else if (mesh_bounds) {
-    const MeshData& m = scene.meshes[inst.info.y];
+    const MeshData& m = scene.meshes[inst.index];
     n = box_normal(m.bounds_min, m.bounds_max, p);
     s.uv = glm::vec2(0);
     shading = n;
@@ -62,14 +62,14 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     glm::vec2 b = triangle_barycentrics(p, tri.v0, tri.v1, tri.v2);
     float b0 = 1.0f - b.x - b.y;
     shading = n;
-    const MeshData& mesh = scene.meshes[inst.info.y];
-    if (mesh.info.w != 0) {
+    const MeshData& mesh = scene.meshes[inst.index];
+    if (mesh.has_normals != 0) {
       glm::vec3 interpolated = b0 * glm::vec3(a.n0) + b.x * glm::vec3(a.n1) + b.y * glm::vec3(a.n2);
       if (glm::dot(interpolated, interpolated) > 0) shading = glm::normalize(interpolated);
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
       if (glm::dot(n, shading) < 0) n = -n;
     }
-    glm::vec2 uv0(a.n0.w, a.n1.w), uv1(a.n2.w, a.uv.x), uv2(a.uv.y, a.uv.z);
+    glm::vec2 uv0(a.u0, a.v0), uv1(a.u1, a.v1), uv2(a.u2, a.v2);
     s.uv = triangle_uv(a, b);
     triangle_derivatives(tri.v0, tri.v1, tri.v2, uv0, uv1, uv2, dpdu, dpdv);
     s.color = mesh_color(scene, mesh, hit.primitive, b);

@@ -11,19 +11,19 @@ namespace vkray::cpu {
 // ---- Flags ---------------------------------------------------------------------
 
 uint32_t texture_kind(const TextureData& t) {
-  return (t.info.w >> TEXTURE_KIND_SHIFT) & TEXTURE_KIND_MASK;
+  return (t.flags >> TEXTURE_KIND_SHIFT) & TEXTURE_KIND_MASK;
 }
 uint32_t texture_wrap(const TextureData& t) {
-  return (t.info.w >> TEXTURE_WRAP_SHIFT) & TEXTURE_WRAP_MASK;
+  return (t.flags >> TEXTURE_WRAP_SHIFT) & TEXTURE_WRAP_MASK;
 }
 uint32_t texture_filter(const TextureData& t) {
-  return (t.info.w >> TEXTURE_FILTER_SHIFT) & TEXTURE_FILTER_MASK;
+  return (t.flags >> TEXTURE_FILTER_SHIFT) & TEXTURE_FILTER_MASK;
 }
 uint32_t texture_space(const TextureData& t) {
-  return (t.info.w >> TEXTURE_SPACE_SHIFT) & TEXTURE_SPACE_MASK;
+  return (t.flags >> TEXTURE_SPACE_SHIFT) & TEXTURE_SPACE_MASK;
 }
 uint32_t texture_noise(const TextureData& t) {
-  return (t.info.w >> TEXTURE_NOISE_SHIFT) & TEXTURE_NOISE_MASK;
+  return (t.flags >> TEXTURE_NOISE_SHIFT) & TEXTURE_NOISE_MASK;
 }
 
 // ---- Image textures --------------------------------------------------------------
@@ -48,17 +48,17 @@ int wrap_texel_index(int i, int n, uint32_t wrap) {
 }
 
 glm::vec4 texel_fetch(const TextureData& t, glm::ivec2 xy, std::span<const glm::vec4> texels) {
-  int w = int(t.info.y), h = int(t.info.z);
+  int w = int(t.width), h = int(t.height);
   if (w <= 0 || h <= 0) return glm::vec4(0);
   uint32_t wrap = texture_wrap(t);
   int x = wrap_texel_index(xy.x, w, wrap);
   int y = wrap_texel_index(xy.y, h, wrap);
-  size_t i = size_t(t.info.x) + size_t(y) * size_t(w) + size_t(x);
+  size_t i = size_t(t.first_texel) + size_t(y) * size_t(w) + size_t(x);
   return i < texels.size() ? texels[i] : glm::vec4(0);
 }
 
 glm::vec4 sample_image(const TextureData& t, glm::vec2 uv, std::span<const glm::vec4> texels) {
-  glm::vec2 size = glm::vec2(float(t.info.y), float(t.info.z));
+  glm::vec2 size = glm::vec2(float(t.width), float(t.height));
   if (texture_filter(t) == FILTER_NEAREST) {
     glm::vec2 p = uv * size;
     glm::vec2 cell =
@@ -87,7 +87,7 @@ glm::vec3 texture_point(const TextureData& t, glm::vec2 uv, glm::vec3 object_poi
 }
 
 glm::vec4 checkerboard(const TextureData& t, glm::vec2 uv, glm::vec3 object_point) {
-  glm::vec3 cell = glm::floor(t.params.x * texture_point(t, uv, object_point));
+  glm::vec3 cell = glm::floor(t.scale * texture_point(t, uv, object_point));
   float sum = cell.x + cell.y + cell.z;
   float parity = sum - 2.0f * std::floor(0.5f * sum);
   return parity == 0.0f ? t.color_a : t.color_b;
@@ -144,7 +144,7 @@ float turbulence(glm::vec3 p, int octaves) {
 }
 
 int noise_octaves(const TextureData& t) {
-  float o = t.params.y >= 1.0f ? std::min(t.params.y, float(MAX_NOISE_OCTAVES)) : 1.0f;
+  float o = t.octaves >= 1.0f ? std::min(t.octaves, float(MAX_NOISE_OCTAVES)) : 1.0f;
   return int(o);
 }
 
@@ -157,13 +157,13 @@ float noise_value(const TextureData& t, glm::vec3 p) {
   int octaves = noise_octaves(t);
   if (mode == NOISE_TURBULENCE) return std::min(turbulence(p, octaves), 1.0f);
   // NOISE_VEIN: marble, sin(x + strength * turbulence)
-  float phase = p.x + t.params.z * turbulence(p, octaves);
+  float phase = p.x + t.vein_strength * turbulence(p, octaves);
   float v = 0.5f * (1.0f + std::sin(phase));
   return std::clamp(v, 0.0f, 1.0f);
 }
 
 glm::vec4 noise_texture(const TextureData& t, glm::vec2 uv, glm::vec3 object_point) {
-  glm::vec3 p = t.params.x * texture_point(t, uv, object_point);
+  glm::vec3 p = t.scale * texture_point(t, uv, object_point);
   float v = noise_value(t, p);
   return t.color_a * (1.0f - v) + t.color_b * v;
 }

@@ -38,9 +38,9 @@ glm::vec3 local_shading(const Kernel& kernel, const TraversalOptions& traversal,
   glm::vec3 p = surface.position;
   glm::vec3 n = surface.shading_normal;
   glm::vec3 radiance = glm::vec3(m.ambient) * glm::vec3(scene.globals.ambient_light);
-  uint32_t light_count = scene.globals.counts.y;
-  uint32_t samples = scene.globals.sampling.x;
-  uint32_t seed = scene.globals.image.w;
+  uint32_t light_count = scene.globals.light_count;
+  uint32_t samples = scene.globals.light_samples;
+  uint32_t seed = scene.globals.seed;
   uint32_t dim_u = ray_dimension(key, DIM_LIGHT_U), dim_v = ray_dimension(key, DIM_LIGHT_V);
   for (uint32_t i = 0; i < light_count; ++i) {
     const LightData& light = scene.lights[i];
@@ -79,9 +79,9 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
   const bool aovs = kernel.options.aovs;
   stack[sp++] = RayTask{camera_ray, camera_ray.origin, glm::vec3(1), 1, 1, 0, aovs};
   glm::vec3 radiance(0);
-  uint32_t max_depth = scene.globals.settings.y;
-  float epsilon = scene.globals.params.x;
-  uint32_t seed = scene.globals.image.w;
+  uint32_t max_depth = scene.globals.max_depth;
+  float epsilon = scene.globals.shadow_epsilon;
+  uint32_t seed = scene.globals.seed;
   while (sp > 0) {
     RayTask task = stack[--sp];
     glm::vec3 d = task.ray.direction;
@@ -94,7 +94,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     uint32_t alpha_key = rng_bits(pixel_index, sample_index,
                                   ray_dimension(ray_key(task.heap, task.branch), DIM_GLOSSY_U),
                                   sub_seed(seed, 1));
-    if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, hit, alpha_key)) {
+    if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, alpha_key, hit)) {
       glm::vec3 le = background(scene, d, film_point);
       radiance += task.throughput * le;
       if (aovs && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);
@@ -106,7 +106,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     MaterialData m = scene.materials[surface.material];
     apply_textures(scene, m, surface);
     apply_vertex_color(m, surface);
-    auto type = uint32_t(m.reflectivity.w);
+    auto type = m.material_type;
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency);
 
     // Beer's law over the segment just travelled inside this material
@@ -116,7 +116,7 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
 
     // AOVs: normal and depth at the camera hit; the albedo of this surface,
     // and, through its mirror reflection and refraction, of what they reach
-    bool glossy = m.emission.w > 0 && scene.globals.sampling.y > 0;
+    bool glossy = m.glossy_exponent > 0 && scene.globals.glossy_samples > 0;
     bool aov_chain = false;
     if (aovs && task.aov) {
       if (task.depth == 1) {
@@ -136,10 +136,10 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
 
     // how much goes to the reflected and the refracted ray
     float cos_i = glm::dot(surface.normal, -d);
-    float eta = entering ? m.transparency.w : 1.0f / m.transparency.w; // n_t / n_i
+    float eta = entering ? m.ior : 1.0f / m.ior; // n_t / n_i
     glm::vec3 kr, kt;
     if (type == MATERIAL_DIELECTRIC) {
-      float f = uint32_t(m.absorption.w) == FRESNEL_SCHLICK ? fresnel_schlick(cos_i, eta)
+      float f = m.fresnel == FRESNEL_SCHLICK ? fresnel_schlick(cos_i, eta)
                                                             : fresnel_dielectric(cos_i, eta);
       kr = glm::vec3(f);
       kt = glm::vec3(1.0f - f);
@@ -166,8 +166,8 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     if (!positive(kr)) continue;
     glm::vec3 mirror = glm::reflect(d, surface.normal);
     glm::vec3 origin = surface.position + epsilon * surface.normal;
-    float exponent = m.emission.w;
-    uint32_t glossy_samples = scene.globals.sampling.y;
+    float exponent = m.glossy_exponent;
+    uint32_t glossy_samples = scene.globals.glossy_samples;
     if (exponent <= 0 || glossy_samples == 0) {
       stack[sp++] = RayTask{Ray{origin, mirror, time}, surface.position, throughput * kr,
                             task.depth + 1, 2 * task.heap, task.branch, aov_chain};

@@ -36,7 +36,7 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_MESH_BOUNDS, spec.mesh_bounds ? 1u : 0u},
                          {SPEC_DEBUG_MODE, spec.debug_mode},
                          {SPEC_MOTION, scene.motions.empty() ? 0u : 1u},
-                         {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u},
+                         {SPEC_TEXTURES, scene.globals.textures_on != 0 && !scene.textures.empty() ? 1u : 0u},
                          {SPEC_VERTEX_COLORS, scene.colors.empty() ? 0u : 1u},
                          {SPEC_NEE, options.nee ? 1u : 0u},
                          {SPEC_MIS, options.mis ? 1u : 0u},
@@ -86,9 +86,11 @@ void GpuRenderer::render_samples(uint32_t count) {
     for (uint32_t y = 0; y < height_; y += TILE_SIZE) {
       for (uint32_t x = 0; x < width_; x += TILE_SIZE) {
         uint32_t w = std::min(TILE_SIZE, width_ - x), h = std::min(TILE_SIZE, height_ - y);
-        WorkItem item;
-        item.push.tile = uvec4(x, y, w, h);
-        item.push.samples = uvec4(next_sample_ + first, n, 0, 0);
+        WorkItem item{};
+        item.push.tile_origin = uvec2(x, y);
+        item.push.tile_size = uvec2(w, h);
+        item.push.first_sample = next_sample_ + first;
+        item.push.sample_count = n;
         item.groups_x = (w + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
         item.groups_y = (h + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
         items.push_back(item);
@@ -104,7 +106,7 @@ void GpuRenderer::render_samples(uint32_t count) {
     uint64_t samples = 0;
     while (end < items.size()) {
       const PushConstants& p = items[end].push;
-      uint64_t s = uint64_t(p.tile.z) * p.tile.w * p.samples.y;
+      uint64_t s = uint64_t(p.tile_size.x) * p.tile_size.y * p.sample_count;
       if (end > begin && samples + s > max_samples_per_submit) break;
       samples += s;
       ++end;

@@ -13,10 +13,10 @@ glm::uvec2 split_address(VkDeviceAddress a) { return {uint32_t(a), uint32_t(a >>
 /// The globals with the device addresses of the large arrays.
 SceneGlobals with_addresses(SceneGlobals globals, const Buffer& blas, const Buffer& triangles,
                             const Buffer& attributes, const Buffer& colors) {
-  globals.blas_triangles_addresses =
-      uvec4(split_address(blas.device_address()), split_address(triangles.device_address()));
-  globals.attributes_address =
-      uvec4(split_address(attributes.device_address()), split_address(colors.device_address()));
+  globals.blas_address = split_address(blas.device_address());
+  globals.triangles_address = split_address(triangles.device_address());
+  globals.attributes_address = split_address(attributes.device_address());
+  globals.colors_address = split_address(colors.device_address());
   return globals;
 }
 

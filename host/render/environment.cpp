@@ -17,7 +17,6 @@
 namespace vkray {
 
 // The layout is std430 in GLSL; the float array starts right after the header.
-static_assert(sizeof(EnvironmentData) == 48 && alignof(EnvironmentData) == 4);
 
 namespace {
 
@@ -58,16 +57,17 @@ EnvironmentDistribution build_environment(uint32_t width, uint32_t height,
 
   EnvironmentDistribution env;
   EnvironmentData& d = env.data;
-  d.info = glm::uvec4(width, height, 0, 0);
-  d.offsets.x = 0;                               // marginal CDF, h + 1
-  d.offsets.y = uint32_t(h + 1);                 // row bounds, h + 1
-  d.offsets.z = uint32_t(2 * (h + 1));           // conditional CDFs, h (w + 1)
-  d.offsets.w = uint32_t(2 * (h + 1) + h * (w + 1)); // cell pdfs, w h
+  d.columns = width;
+  d.rows = height;
+  d.marginal_offset = 0;                                     // marginal CDF, h + 1
+  d.row_bounds_offset = uint32_t(h + 1);                     // row bounds, h + 1
+  d.conditional_offset = uint32_t(2 * (h + 1));              // conditional CDFs, h (w + 1)
+  d.pdf_offset = uint32_t(2 * (h + 1) + h * (w + 1));        // cell pdfs, w h
   env.cdf.assign(floats, 0.0f);
-  float* marginal = env.cdf.data() + d.offsets.x;
-  float* bounds = env.cdf.data() + d.offsets.y;
-  float* conditional = env.cdf.data() + d.offsets.z;
-  float* pdf = env.cdf.data() + d.offsets.w;
+  float* marginal = env.cdf.data() + d.marginal_offset;
+  float* bounds = env.cdf.data() + d.row_bounds_offset;
+  float* conditional = env.cdf.data() + d.conditional_offset;
+  float* pdf = env.cdf.data() + d.pdf_offset;
 
   // row bounds z_j = -cos(pi j / h); each row's solid angle (2 pi / w)(z_{j+1} - z_j)
   for (size_t j = 0; j <= h; ++j) bounds[j] = float(-std::cos(pi * double(j) / double(h)));
@@ -104,18 +104,18 @@ EnvironmentDistribution build_environment(uint32_t width, uint32_t height,
 
   // pdf per steradian of each cell: its luminance over the sphere's integral
   for (size_t k = 0; k < cells; ++k) pdf[k] = float(lum[k] / integral);
-  d.params = glm::vec4(float(integral), 0, 0, 0);
+  d.luminance_integral = float(integral);
   return env;
 }
 
 EnvironmentDistribution build_image_environment(const TextureData& t,
                                                 std::span<const glm::vec4> texels) {
-  const uint32_t w = t.info.y, h = t.info.z;
+  const uint32_t w = t.width, h = t.height;
   if (cpu::texture_kind(t) != TEXTURE_IMAGE)
     throw InputError("environment map: the texture is not an image");
-  if (size_t(t.info.x) + size_t(w) * size_t(h) > texels.size())
+  if (size_t(t.first_texel) + size_t(w) * size_t(h) > texels.size())
     throw InputError("environment map: its " + std::to_string(w) + " x " + std::to_string(h) +
-                     " texels from " + std::to_string(t.info.x) + " are not in the texel array");
+                     " texels from " + std::to_string(t.first_texel) + " are not in the texel array");
   const bool bilinear = cpu::texture_filter(t) == FILTER_BILINEAR;
   std::vector<double> lum(size_t(w) * size_t(h));
   for (uint32_t j = 0; j < h; ++j)
@@ -151,13 +151,13 @@ EnvironmentDistribution build_gradient_environment(glm::vec3 top, glm::vec3 bott
 
 EnvironmentDistribution build_scene_environment(const SceneBuffers& scene) {
   const SceneGlobals& g = scene.globals;
-  const uint32_t type = g.image.z;
+  const uint32_t type = g.background_type;
   if (type == BACKGROUND_GRADIENT)
     return build_gradient_environment(glm::vec3(g.background_a), glm::vec3(g.background_b));
-  if (type == BACKGROUND_LATLONG && g.sampling.z != 0 && g.sampling.w != TEXTURE_NONE &&
-      g.sampling.w < scene.textures.size() &&
-      cpu::texture_kind(scene.textures[g.sampling.w]) == TEXTURE_IMAGE)
-    return build_image_environment(scene.textures[g.sampling.w], scene.texels);
+  if (type == BACKGROUND_LATLONG && g.textures_on != 0 && g.background_texture != TEXTURE_NONE &&
+      g.background_texture < scene.textures.size() &&
+      cpu::texture_kind(scene.textures[g.background_texture]) == TEXTURE_IMAGE)
+    return build_image_environment(scene.textures[g.background_texture], scene.texels);
   return build_constant_environment();
 }
 

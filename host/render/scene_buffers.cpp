@@ -20,20 +20,6 @@
 namespace vkray {
 
 // The layouts are std430 in GLSL; these sizes are what the shaders see.
-static_assert(sizeof(CameraData) == 80 && alignof(CameraData) == 4);
-static_assert(sizeof(MaterialData) == 192);
-static_assert(sizeof(LightData) == 80);
-static_assert(sizeof(MotionData) == 160);
-static_assert(sizeof(ShapeData) == 64);
-static_assert(sizeof(InstanceData) == 112);
-static_assert(sizeof(MeshData) == 64);
-static_assert(sizeof(BvhNode) == 64);
-static_assert(sizeof(TriangleData) == 48);
-static_assert(sizeof(TriangleAttributes) == 64);
-static_assert(sizeof(TriangleColors) == 48);
-static_assert(sizeof(SceneGlobals) == 80 + 12 * 16 + 16);
-static_assert(sizeof(EmitterData) == 32);
-static_assert(sizeof(PushConstants) == 32);
 
 namespace {
 
@@ -61,19 +47,19 @@ glm::vec2 tan_half_fov(const Camera& camera, float aspect) {
 /// An analytic shape's parameters in the GPU layout.
 ShapeData shape_data(const Shape& s) {
   switch (s.type) {
-  case ShapeType::sphere: return {uvec4(SHAPE_SPHERE, 0, 0, 0), v4(s.center, s.radius), {}, {}};
-  case ShapeType::box: return {uvec4(SHAPE_BOX, 0, 0, 0), v4(s.min), v4(s.max), {}};
+  case ShapeType::sphere: return {SHAPE_SPHERE, 0, 0, 0, v4(s.center, s.radius), {}, {}};
+  case ShapeType::box: return {SHAPE_BOX, 0, 0, 0, v4(s.min), v4(s.max), {}};
   case ShapeType::quad:
-    return {uvec4(SHAPE_QUAD, 0, 0, 0), v4(s.corner), v4(s.edge_u), v4(s.edge_v)};
+    return {SHAPE_QUAD, 0, 0, 0, v4(s.corner), v4(s.edge_u), v4(s.edge_v)};
   case ShapeType::disk:
-    return {uvec4(SHAPE_DISK, 0, 0, 0), vec4(s.radius, s.inner_radius, 0, 0), {}, {}};
+    return {SHAPE_DISK, 0, 0, 0, vec4(s.radius, s.inner_radius, 0, 0), {}, {}};
   case ShapeType::cylinder:
-    return {uvec4(SHAPE_CYLINDER, 0, 0, 0), vec4(s.radius, s.height, s.capped ? 1 : 0, 0), {}, {}};
+    return {SHAPE_CYLINDER, 0, 0, 0, vec4(s.radius, s.height, s.capped ? 1 : 0, 0), {}, {}};
   case ShapeType::cone:
-    return {uvec4(SHAPE_CONE, 0, 0, 0),
+    return {SHAPE_CONE, 0, 0, 0,
             vec4(s.radius, s.height, s.top_radius, s.capped ? 1 : 0), {}, {}};
   case ShapeType::torus:
-    return {uvec4(SHAPE_TORUS, 0, 0, 0), vec4(s.major_radius, s.minor_radius, 0, 0), {}, {}};
+    return {SHAPE_TORUS, 0, 0, 0, vec4(s.major_radius, s.minor_radius, 0, 0), {}, {}};
   case ShapeType::mesh: break;
   }
   throw RuntimeError("shape_data: not an analytic shape");
@@ -105,22 +91,34 @@ MaterialData compile_material(const Material& m) {
   case PathBsdf::metallic_roughness: bsdf = BSDF_METALLIC_ROUGHNESS; break;
   }
   MaterialData d{};
-  d.ambient = v4(m.ambient, float(bsdf));
-  d.diffuse = v4(m.diffuse, m.roughness * m.roughness);
-  d.specular = v4(m.specular, m.shininess);
-  d.reflectivity = v4(m.reflectivity, float(type));
-  d.transparency = v4(m.transparency, m.ior);
-  d.absorption = v4(m.absorption, float(fresnel));
-  d.eta = v4(m.eta, m.metallic);
-  d.k = v4(m.k, m.sigma);
-  d.emission = v4(m.emission, m.glossiness);
-  d.textures = uvec4(texture_slot(m.diffuse_texture), texture_slot(m.specular_texture),
-                     texture_slot(m.emission_texture), texture_slot(m.normal_texture));
-  d.bump = uvec4(texture_slot(m.bump_texture), std::bit_cast<uint32_t>(m.bump_scale), 0, 0);
-  d.alpha = vec4(m.alpha_mode == AlphaMode::mask    ? m.alpha_cutoff
-                 : m.alpha_mode == AlphaMode::blend ? ALPHA_BLEND
-                                                    : 0.0f,
-                 m.alpha, 0, 0);
+  d.ambient = m.ambient;
+  d.bsdf_type = bsdf;
+  d.diffuse = m.diffuse;
+  d.ggx_alpha = m.roughness * m.roughness;
+  d.specular = m.specular;
+  d.shininess = m.shininess;
+  d.reflectivity = m.reflectivity;
+  d.material_type = type;
+  d.transparency = m.transparency;
+  d.ior = m.ior;
+  d.absorption = m.absorption;
+  d.fresnel = fresnel;
+  d.eta = m.eta;
+  d.metallic = m.metallic;
+  d.k = m.k;
+  d.glossy_sigma = m.sigma;
+  d.emission = m.emission;
+  d.glossy_exponent = m.glossiness;
+  d.diffuse_texture = texture_slot(m.diffuse_texture);
+  d.specular_texture = texture_slot(m.specular_texture);
+  d.emission_texture = texture_slot(m.emission_texture);
+  d.normal_texture = texture_slot(m.normal_texture);
+  d.bump_texture = texture_slot(m.bump_texture);
+  d.bump_scale = m.bump_scale;
+  d.alpha_cutoff = m.alpha_mode == AlphaMode::mask    ? m.alpha_cutoff
+                   : m.alpha_mode == AlphaMode::blend ? ALPHA_BLEND
+                                                      : 0.0f;
+  d.alpha_factor = m.alpha;
   return d;
 }
 
@@ -129,36 +127,48 @@ MaterialData compile_material(const Material& m) {
 /// the edge slots (scene_layout.h LightData).
 LightData compile_light(const Light& l) {
   LightData d{};
-  d.intensity = v4(l.intensity, l.type == LightType::sphere ? l.radius : 0.0f);
-  d.attenuation = v4(l.attenuation);
+  d.intensity = l.intensity;
+  d.radius = l.type == LightType::sphere ? l.radius : 0.0f;
+  d.attenuation = l.attenuation;
   switch (l.type) {
-  case LightType::point: d.position = v4(l.position, float(LIGHT_POINT)); break;
-  case LightType::sphere: d.position = v4(l.position, float(LIGHT_SPHERE)); break;
+  case LightType::point:
+    d.position = l.position;
+    d.type = LIGHT_POINT;
+    break;
+  case LightType::sphere:
+    d.position = l.position;
+    d.type = LIGHT_SPHERE;
+    break;
   case LightType::quad:
-    d.position = v4(l.position, float(LIGHT_QUAD));
-    d.edge_u = v4(l.edge_u);
-    d.edge_v = v4(l.edge_v);
-    d.attenuation.w = glm::length(glm::cross(l.edge_u, l.edge_v));
+    d.position = l.position;
+    d.type = LIGHT_QUAD;
+    d.edge_u = l.edge_u;
+    d.edge_v = l.edge_v;
+    d.area = glm::length(glm::cross(l.edge_u, l.edge_v));
     break;
   case LightType::disk: {
-    d.position = v4(l.position, float(LIGHT_DISK));
+    d.position = l.position;
+    d.type = LIGHT_DISK;
     glm::vec3 n = glm::normalize(l.normal);
     glm::vec3 t = glm::normalize(std::fabs(n.x) > 0.9f ? glm::cross(n, glm::vec3(0, 1, 0))
                                                        : glm::cross(n, glm::vec3(1, 0, 0)));
     glm::vec3 b = glm::cross(n, t);
-    d.edge_u = v4(l.radius * t);
-    d.edge_v = v4(l.radius * b);
-    d.attenuation.w = float(M_PI) * l.radius * l.radius;
+    d.edge_u = l.radius * t;
+    d.edge_v = l.radius * b;
+    d.area = float(M_PI) * l.radius * l.radius;
     break;
   }
   case LightType::spot:
-    d.position = v4(l.position, float(LIGHT_SPOT));
-    d.edge_u = v4(glm::normalize(l.direction), l.cos_inner);
-    d.edge_v = vec4(l.cos_outer, l.spot_exponent, 0, 0);
+    d.position = l.position;
+    d.type = LIGHT_SPOT;
+    d.edge_u = glm::normalize(l.direction);
+    d.cos_inner = l.cos_inner;
+    d.cos_outer = l.cos_outer;
+    d.falloff_exponent = l.spot_exponent;
     break;
   case LightType::directional:
-    d.position = v4(glm::vec3(0), float(LIGHT_DIRECTIONAL));
-    d.edge_u = v4(glm::normalize(l.direction));
+    d.type = LIGHT_DIRECTIONAL;
+    d.edge_u = glm::normalize(l.direction);
     break;
   }
   return d;
@@ -208,8 +218,8 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
       if (has_normals) n[k] = mesh.normals[tri[k]];
       if (has_uvs) uv[k] = mesh.uvs[tri[k]];
     }
-    out.attributes.push_back({v4(n[0], uv[0].x), v4(n[1], uv[0].y), v4(n[2], uv[1].x),
-                              vec4(uv[1].y, uv[2].x, uv[2].y, 0)});
+    out.attributes.push_back({n[0], uv[0].x, n[1], uv[0].y, n[2], uv[1].x, uv[1].y, uv[2].x,
+                              uv[2].y, 0});
     if (has_colors)
       out.colors.push_back({mesh.colors[tri.x], mesh.colors[tri.y], mesh.colors[tri.z]});
   }
@@ -217,33 +227,33 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers&
   add_stats(out.blas_stats, tree, nodes.size());
   // make the tree's indices global: inner nodes by first_node, leaves by first_triangle
   for (BvhNode& node : nodes) {
-    for (vec4* slot : {&node.left_min, &node.right_min}) {
-      bool leaf = std::bit_cast<uint32_t>((slot == &node.left_min ? node.left_max : node.right_max).w) > 0;
-      uint32_t index = std::bit_cast<uint32_t>(slot->w) + (leaf ? first_triangle : first_node);
-      slot->w = std::bit_cast<float>(index);
-    }
+    node.left_index += node.left_count > 0 ? first_triangle : first_node;
+    node.right_index += node.right_count > 0 ? first_triangle : first_node;
   }
   out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
   MeshData data{};
-  data.info = uvec4(first_node, first_triangle, uint32_t(mesh.triangles.size()), has_normals ? 1 : 0);
+  data.first_node = first_node;
+  data.first_triangle = first_triangle;
+  data.triangle_count = uint32_t(mesh.triangles.size());
+  data.has_normals = has_normals ? 1 : 0;
   data.bounds_min = v4(all.min);
   data.bounds_max = v4(all.max);
-  data.colors = uvec4(has_colors ? first_color : VERTEX_COLORS_NONE, 0, 0, 0);
+  data.first_color = has_colors ? first_color : VERTEX_COLORS_NONE;
   return data;
 }
 
 } // namespace
 
 void check_focus_resolved(const SceneBuffers& scene) {
-  const vec4& lens = scene.globals.camera.lens;
-  if (lens.x > 0 && !(lens.y > 0))
+  const CameraData& camera = scene.globals.camera;
+  if (camera.aperture_radius > 0 && !(camera.focus_distance > 0))
     throw RuntimeError("the thin lens has no focus distance: autofocus it first "
                        "(cpu::resolve_autofocus, which app::make_renderer calls)");
 }
 
 bool uses_alpha_mask(const SceneBuffers& scene) {
   for (const MaterialData& m : scene.materials)
-    if (m.alpha.x != 0) return true;
+    if (m.alpha_cutoff != 0) return true;
   return false;
 }
 
@@ -262,7 +272,7 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
   bool orthographic = camera.model == CameraModel::orthographic;
   // a window (CENG795 NearPlane, or an orthographic film in world units):
   // its half-size, and its centre's shift off the view axis in half-sizes
-  // (right.w, up.w)
+  // (shift_right, shift_up)
   glm::vec2 half_size(0), shift(0);
   if (camera.model == CameraModel::window || orthographic) {
     const glm::vec4& w = camera.window; // left, right, bottom, top
@@ -275,12 +285,15 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
   glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
   glm::vec3 up = glm::cross(right, forward);
   CameraData data{};
-  data.origin = v4(camera.position, 1);
-  data.forward = v4(forward);
-  data.right = v4(right * half_size.x, shift.x);
-  data.up = v4(up * half_size.y, shift.y);
-  data.lens = vec4(camera.aperture_radius, camera.focus_distance.value_or(0.0f),
-                   float(orthographic ? CAMERA_ORTHOGRAPHIC : CAMERA_PERSPECTIVE), 0);
+  data.origin = camera.position;
+  data.forward = forward;
+  data.right = right * half_size.x;
+  data.shift_right = shift.x;
+  data.up = up * half_size.y;
+  data.shift_up = shift.y;
+  data.aperture_radius = camera.aperture_radius;
+  data.focus_distance = camera.focus_distance.value_or(0.0f);
+  data.projection = orthographic ? CAMERA_ORTHOGRAPHIC : CAMERA_PERSPECTIVE;
   return data;
 }
 
@@ -318,17 +331,23 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       const MeshData& m = out.meshes.at(size_t(s.mesh));
       object.grow(glm::vec3(m.bounds_min));
       object.grow(glm::vec3(m.bounds_max));
-      inst.info = uvec4(INSTANCE_MESH, uint32_t(s.mesh), uint32_t(s.material), MOTION_NONE);
+      inst.type = INSTANCE_MESH;
+      inst.index = uint32_t(s.mesh);
+      inst.material = uint32_t(s.material);
+      inst.motion = MOTION_NONE;
     } else {
       ShapeData data = shape_data(s);
       auto [lo, hi] = cpu::shape_object_bounds(data);
       object.grow(lo);
       object.grow(hi);
-      inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), MOTION_NONE);
+      inst.type = INSTANCE_SHAPE;
+      inst.index = uint32_t(out.shapes.size());
+      inst.material = uint32_t(s.material);
+      inst.motion = MOTION_NONE;
       out.shapes.push_back(data);
     }
     if (motion) {
-      inst.info.w = uint32_t(out.motions.size());
+      inst.motion = uint32_t(out.motions.size());
       out.motions.push_back(*motion);
     }
     instances.push_back(inst);
@@ -362,15 +381,20 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
 
   SceneGlobals& g = out.globals;
   g.camera = compile_camera(scene.camera, settings.width, settings.height);
-  if (!settings.depth_of_field) g.camera.lens.x = g.camera.lens.y = 0; // a pinhole, same projection
+  if (!settings.depth_of_field) g.camera.aperture_radius = g.camera.focus_distance = 0; // a pinhole, same projection
   const Background& bg = scene.background;
   bool gradient = bg.type == BackgroundType::gradient;
   g.background_a = v4(gradient ? bg.top : bg.color);
   g.background_b = v4(gradient ? bg.bottom : bg.color);
   g.ambient_light = v4(scene.ambient_light);
-  g.image = uvec4(settings.width, settings.height, background_type(bg), settings.seed);
-  g.counts = uvec4(out.instances.size(), out.lights.size(), out.materials.size(),
-                   out.triangles.size());
+  g.width = settings.width;
+  g.height = settings.height;
+  g.background_type = background_type(bg);
+  g.seed = settings.seed;
+  g.instance_count = uint32_t(out.instances.size());
+  g.light_count = uint32_t(out.lights.size());
+  g.material_count = uint32_t(out.materials.size());
+  g.triangle_count = uint32_t(out.triangles.size());
   if (settings.max_depth > MAX_RAY_DEPTH)
     throw InputError("max_depth " + std::to_string(settings.max_depth) + " is more than the " +
                      std::to_string(MAX_RAY_DEPTH) + " the kernels trace");
@@ -378,23 +402,33 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
   uint32_t filter = settings.filter == PixelFilter::tent       ? PIXEL_FILTER_TENT
                     : settings.filter == PixelFilter::gaussian ? PIXEL_FILTER_GAUSSIAN
                                                                : PIXEL_FILTER_BOX;
-  g.settings = uvec4(settings.spp, settings.max_depth, aa, filter);
+  g.spp = settings.spp;
+  g.max_depth = settings.max_depth;
+  g.aa = aa;
+  g.pixel_filter = filter;
   if (settings.light_samples > MAX_LIGHT_SAMPLES)
     throw InputError("soft shadow samples " + std::to_string(settings.light_samples) +
                      " are more than the " + std::to_string(MAX_LIGHT_SAMPLES) + " the kernels take");
   if (settings.glossy_samples > MAX_GLOSSY_SAMPLES)
     throw InputError("glossy samples " + std::to_string(settings.glossy_samples) +
                      " are more than the " + std::to_string(MAX_GLOSSY_SAMPLES) + " the kernels take");
-  g.sampling = uvec4(settings.light_samples, settings.glossy_samples, settings.textures ? 1 : 0,
-                     background_texture(bg, settings.textures));
+  g.light_samples = settings.light_samples;
+  g.glossy_samples = settings.glossy_samples;
+  g.textures_on = settings.textures ? 1 : 0;
+  g.background_texture = background_texture(bg, settings.textures);
   // the heatmap's full scale: three nodes per level of both trees
   float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));
-  g.params = vec4(settings.shadow_epsilon, heatmap_scale, pixel_filter_radius(settings),
-                  settings.gaussian_sigma);
+  g.shadow_epsilon = settings.shadow_epsilon;
+  g.heatmap_scale = heatmap_scale;
+  g.filter_radius = pixel_filter_radius(settings);
+  g.filter_sigma = settings.gaussian_sigma;
   float close = settings.motion_blur ? settings.shutter_close : settings.shutter_open;
-  g.shutter = vec4(settings.shutter_open, close, 0, 0);
-  g.path = uvec4(0, settings.rr_depth, 0, 0);
-  g.path_params = vec4(settings.clamp, 0, 0, 0);
+  g.shutter_open = settings.shutter_open;
+  g.shutter_close = close;
+  g.emitter_count = 0;
+  g.rr_depth = settings.rr_depth;
+  g.sample_environment = 0;
+  g.radiance_clamp = settings.clamp;
   if (settings.integrator == Integrator::path) {
     // the radius of a sphere about the scene's bounds (directional lights' power)
     bvh::Bounds3 all;
@@ -402,13 +436,13 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
     float radius = world_bounds.empty() ? 0.0f : 0.5f * glm::length(all.extent());
     compile_emitters(scene, out, radius);
     // the background as a light for NEE, unless it is black
-    bool black = g.image.z <= BACKGROUND_GRADIENT && g.background_a == vec4(0) &&
+    bool black = g.background_type <= BACKGROUND_GRADIENT && g.background_a == vec4(0) &&
                  g.background_b == vec4(0);
     if (!black) {
       EnvironmentDistribution env = build_scene_environment(out);
       out.environment = env.data;
       out.env_cdf = std::move(env.cdf);
-      g.path.z = 1;
+      g.sample_environment = 1;
     }
   }
   else out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);

@@ -46,15 +46,15 @@ struct SceneBuffers {
   std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
   std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
   std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)
-  EnvironmentData environment{};         ///< the path tracer's environment distribution (globals.path.z)
+  EnvironmentData environment{};         ///< the path tracer's environment distribution (globals.sample_environment)
   std::vector<float> env_cdf;            ///< its CDFs, row bounds and cell pdfs (environment_layout.h)
   std::vector<EmitterData> emitters;     ///< what next-event estimation samples
   std::vector<uint32_t> instance_emitters; ///< per instance: its first emitter, or EMITTER_NONE
   uint32_t stack_size = 4;               ///< SPEC_STACK_SIZE the trees need
   AccelStats tlas_stats, blas_stats;
 
-  uint32_t width() const { return globals.image.x; }
-  uint32_t height() const { return globals.image.y; }
+  uint32_t width() const { return globals.width; }
+  uint32_t height() const { return globals.height; }
 };
 
 /// Throws RuntimeError when the camera has a lens but no focus distance: the

@@ -43,24 +43,24 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius)
   std::vector<EmitterData> emitters;
   std::vector<float> power;
   for (size_t i = 0; i < scene.lights.size(); ++i) {
-    emitters.push_back({uvec4(EMITTER_LIGHT, uint32_t(i), 0, 0), vec4(0)});
+    emitters.push_back({EMITTER_LIGHT, uint32_t(i), 0, 0, 0, 0, 0, 0});
     power.push_back(light_power(scene.lights[i], scene_radius));
   }
   out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   for (size_t i = 0; i < out.instances.size(); ++i) {
     const InstanceData& inst = out.instances[i];
-    glm::vec3 emission = out.materials.at(inst.info.z).emission;
+    glm::vec3 emission = out.materials.at(inst.material).emission;
     float radiance = luminance(emission);
-    if (!(radiance > 0) || inst.info.w != MOTION_NONE) continue;
+    if (!(radiance > 0) || inst.motion != MOTION_NONE) continue;
     auto add = [&](uint32_t kind, uint32_t triangle, float area) {
       if (!(area > 0)) return;
       if (out.instance_emitters[i] == EMITTER_NONE) out.instance_emitters[i] = uint32_t(emitters.size());
-      emitters.push_back({uvec4(kind, uint32_t(i), triangle, 0), vec4(0, 0, area, 0)});
+      emitters.push_back({kind, uint32_t(i), triangle, 0, 0, 0, area, 0});
       power.push_back(float(M_PI) * radiance * area);
     };
-    if (inst.info.x == INSTANCE_MESH) {
-      const MeshData& mesh = out.meshes[inst.info.y];
-      for (uint32_t k = mesh.info.y; k < mesh.info.y + mesh.info.z; ++k) {
+    if (inst.type == INSTANCE_MESH) {
+      const MeshData& mesh = out.meshes[inst.index];
+      for (uint32_t k = mesh.first_triangle; k < mesh.first_triangle + mesh.triangle_count; ++k) {
         const TriangleData& t = out.triangles[k];
         glm::vec3 e1 = linear_part(inst.object_to_world, glm::vec3(t.v1 - t.v0));
         glm::vec3 e2 = linear_part(inst.object_to_world, glm::vec3(t.v2 - t.v0));
@@ -68,21 +68,21 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius)
         // offset from the first one holds; degenerate ones with probability 0
         float area = 0.5f * glm::length(glm::cross(e1, e2));
         if (out.instance_emitters[i] == EMITTER_NONE) out.instance_emitters[i] = uint32_t(emitters.size());
-        emitters.push_back({uvec4(EMITTER_TRIANGLE, uint32_t(i), k, 0), vec4(0, 0, area, 0)});
+        emitters.push_back({EMITTER_TRIANGLE, uint32_t(i), k, 0, 0, 0, area, 0});
         power.push_back(float(M_PI) * radiance * area);
       }
       continue;
     }
-    const ShapeData& s = out.shapes[inst.info.y];
-    if (s.info.x == SHAPE_QUAD) {
+    const ShapeData& s = out.shapes[inst.index];
+    if (s.type == SHAPE_QUAD) {
       add(EMITTER_SHAPE, 0, glm::length(glm::cross(linear_part(inst.object_to_world, s.p1),
                                                     linear_part(inst.object_to_world, s.p2))));
-    } else if (s.info.x == SHAPE_DISK) {
+    } else if (s.type == SHAPE_DISK) {
       glm::vec3 ex = linear_part(inst.object_to_world, {1, 0, 0});
       glm::vec3 ez = linear_part(inst.object_to_world, {0, 0, 1});
       float ring = float(M_PI) * (s.p0.x * s.p0.x - s.p0.y * s.p0.y);
       add(EMITTER_SHAPE, 0, ring * glm::length(glm::cross(ex, ez)));
-    } else if (s.info.x == SHAPE_SPHERE) {
+    } else if (s.type == SHAPE_SPHERE) {
       float sx = glm::length(linear_part(inst.object_to_world, {1, 0, 0}));
       float sy = glm::length(linear_part(inst.object_to_world, {0, 1, 0}));
       float sz = glm::length(linear_part(inst.object_to_world, {0, 0, 1}));
@@ -99,15 +99,15 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius)
   double running = 0;
   for (size_t k = 0; k < emitters.size(); ++k) {
     running += power[k];
-    emitters[k].pick.x = total > 0 ? float(power[k] / total) : 0.0f;
-    emitters[k].pick.y = total > 0 ? float(running / total) : 0.0f;
+    emitters[k].probability = total > 0 ? float(power[k] / total) : 0.0f;
+    emitters[k].cdf = total > 0 ? float(running / total) : 0.0f;
   }
-  if (!emitters.empty()) emitters.back().pick.y = 1.0f;
+  if (!emitters.empty()) emitters.back().cdf = 1.0f;
   // a table with no power samples nothing
   if (!(total > 0)) emitters.clear();
   if (emitters.empty()) out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   out.emitters = std::move(emitters);
-  out.globals.path.x = uint32_t(out.emitters.size());
+  out.globals.emitter_count = uint32_t(out.emitters.size());
 }
 
 } // namespace vkray

@@ -16,7 +16,7 @@ namespace vkray {
 /// the two-sided quad and disk lights.
 float light_power(const Light& light, float scene_radius);
 
-/// Fills out.emitters, out.instance_emitters and out.globals.path.x from the
+/// Fills out.emitters, out.instance_emitters and out.globals.emitter_count from the
 /// scene's lights and the instances (already in TLAS order) whose material
 /// emits. Power: pi x luminance(emission) x world area for surfaces,
 /// light_power() for lights. Emissive boxes, cylinders, cones, tori and

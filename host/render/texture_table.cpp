@@ -23,7 +23,6 @@
 namespace vkray {
 
 // The layout is std430 in GLSL; this size is what the shaders see.
-static_assert(sizeof(TextureData) == 64 && alignof(TextureData) == 4);
 
 namespace {
 
@@ -199,7 +198,7 @@ uint32_t TextureTable::add_image(const fs::path& path, uint32_t wrap, uint32_t f
     file = files_.emplace(std::make_pair(key, srgb), append_pixels(path.string(), image)).first;
   }
   const Pixels& p = file->second;
-  const uint32_t index = push({glm::uvec4(p.offset, p.width, p.height, flags), {}, {}, {}});
+  const uint32_t index = push({p.offset, p.width, p.height, flags, 0, 0, 0, 0, {}, {}});
   entries_.emplace(std::make_tuple(key, srgb, flags), index);
   return index;
 }
@@ -216,7 +215,7 @@ uint32_t TextureTable::add_image_bytes(const std::string& name,
     file = files_.emplace(std::make_pair(key, srgb),
                           append_pixels(name, read_texture_bytes(name, bytes, srgb))).first;
   const Pixels& p = file->second;
-  const uint32_t index = push({glm::uvec4(p.offset, p.width, p.height, flags), {}, {}, {}});
+  const uint32_t index = push({p.offset, p.width, p.height, flags, 0, 0, 0, 0, {}, {}});
   entries_.emplace(std::make_tuple(key, srgb, flags), index);
   return index;
 }
@@ -225,15 +224,14 @@ uint32_t TextureTable::add_image_pixels(const std::string& name, const Image& im
                                         uint32_t filter) {
   check_wrap_filter(name, wrap, filter);
   const Pixels p = append_pixels(name, image);
-  return push({glm::uvec4(p.offset, p.width, p.height, image_flags(wrap, filter)), {}, {}, {}});
+  return push({p.offset, p.width, p.height, image_flags(wrap, filter), 0, 0, 0, 0, {}, {}});
 }
 
 uint32_t TextureTable::add_checker(const CheckerDesc& desc) {
   check_scale("checker", desc.scale);
   check_space("checker", desc.space);
   const uint32_t flags = TEXTURE_CHECKER << TEXTURE_KIND_SHIFT | desc.space << TEXTURE_SPACE_SHIFT;
-  return push(
-      {glm::uvec4(0, 0, 0, flags), glm::vec4(desc.scale, 0, 0, 0), desc.color_a, desc.color_b});
+  return push({0, 0, 0, flags, desc.scale, 0, 0, 0, desc.color_a, desc.color_b});
 }
 
 uint32_t TextureTable::add_noise(const NoiseDesc& desc) {
@@ -249,9 +247,8 @@ uint32_t TextureTable::add_noise(const NoiseDesc& desc) {
     throw InputError("noise texture: vein strength is not finite");
   const uint32_t flags = TEXTURE_NOISE << TEXTURE_KIND_SHIFT | desc.space << TEXTURE_SPACE_SHIFT |
                          desc.mode << TEXTURE_NOISE_SHIFT;
-  return push({glm::uvec4(0, 0, 0, flags),
-               glm::vec4(desc.scale, float(desc.octaves), desc.vein_strength, 0), desc.color_a,
-               desc.color_b});
+  return push({0, 0, 0, flags, desc.scale, float(desc.octaves), desc.vein_strength, 0,
+               desc.color_a, desc.color_b});
 }
 
 TextureTable::Pixels TextureTable::append_pixels(const std::string& name, const Image& image) {

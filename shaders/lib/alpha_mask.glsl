@@ -1,5 +1,5 @@
 // alpha_mask.glsl — alpha-masked and blended triangles (glTF 2.0 alphaMode
-// MASK and BLEND, section 3.9.4). A triangle's alpha is MaterialData.alpha.y
+// MASK and BLEND, section 3.9.4). A triangle's alpha is MaterialData.alpha_factor
 // (the coverage factor) times the alpha of the diffuse texture at the hit's
 // uv (when that is an image texture and textures are on) times the mesh's
 // interpolated vertex colour alpha.
@@ -27,15 +27,15 @@ layout(constant_id = SPEC_ALPHA_MASK) const uint alpha_mask_enabled = 0u;
 /// The alpha cutoff of a material: 0 when it is opaque (nothing is cut),
 /// negative for stochastic coverage (blend).
 float material_alpha_cutoff(uint material) {
-  return alpha_mask_enabled != 0u ? materials[material].alpha.x : 0.0;
+  return alpha_mask_enabled != 0u ? materials[material].alpha_cutoff : 0.0;
 }
 
 /// The alpha of triangle `triangle` of mesh `mesh`, drawn with `material`,
 /// at barycentrics b.
 float surface_alpha(uint material, uint mesh, uint triangle, vec2 b) {
-  float alpha = materials[material].alpha.y * mesh_color(meshes[mesh], triangle, b).w;
-  uint index = materials[material].textures.x;
-  if (textures_enabled != 0u && globals.sampling.z != 0u && index != TEXTURE_NONE) {
+  float alpha = materials[material].alpha_factor * mesh_color(meshes[mesh], triangle, b).w;
+  uint index = materials[material].diffuse_texture;
+  if (textures_enabled != 0u && globals.textures_on != 0u && index != TEXTURE_NONE) {
     TextureData t = textures[index];
     if (texture_kind(t) == TEXTURE_IMAGE)
       alpha *= sample_image(t, triangle_uv(load_attributes(triangle), b)).a;

@@ -35,7 +35,7 @@ vec3 bsdf_albedo(Bsdf b) {
 vec3 whitted_albedo(MaterialData m, bool glossy) {
   vec3 albedo = m.diffuse.rgb;
   if (glossy) {
-    uint type = uint(m.reflectivity.w);
+    uint type = m.material_type;
     if (type == MATERIAL_DIELECTRIC) return vec3(1.0);
     albedo += type == MATERIAL_CONDUCTOR ? fresnel_conductor(1.0, m.eta.rgb, m.k.rgb)
                                          : m.reflectivity.rgb;

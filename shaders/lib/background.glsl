@@ -1,7 +1,7 @@
 // background.glsl — radiance of rays that leave the scene. C++ twin:
 // host/cpu/background.cpp.
 //
-// Image backgrounds read texture globals.sampling.w:
+// Image backgrounds read texture globals.background_texture:
 //   BACKGROUND_SCREEN   at uv = (film.x, 1 - film.y): the picture fills the
 //                       frame, upright (texture v runs up, the film's y down).
 //   BACKGROUND_LATLONG  by direction d (unit), an equirectangular map:
@@ -28,14 +28,14 @@ vec2 latlong_uv(vec3 d) {
 /// screen space or by direction. `film` is the camera sample's film position
 /// in [0, 1]^2 (x right, y down).
 vec3 background(vec3 direction, vec2 film) {
-  uint type = globals.image.z;
+  uint type = globals.background_type;
   if (type == BACKGROUND_GRADIENT)
     return mix(globals.background_b.rgb, globals.background_a.rgb, 0.5 * direction.y + 0.5);
   bool image = type == BACKGROUND_SCREEN || type == BACKGROUND_LATLONG;
-  if (image && textures_enabled != 0u && globals.sampling.z != 0u &&
-      globals.sampling.w != TEXTURE_NONE) {
+  if (image && textures_enabled != 0u && globals.textures_on != 0u &&
+      globals.background_texture != TEXTURE_NONE) {
     vec2 uv = type == BACKGROUND_SCREEN ? vec2(film.x, 1.0 - film.y) : latlong_uv(direction);
-    return evaluate_texture(globals.sampling.w, uv, direction).rgb;
+    return evaluate_texture(globals.background_texture, uv, direction).rgb;
   }
   return globals.background_a.rgb;
 }

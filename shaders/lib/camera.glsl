@@ -10,15 +10,15 @@
 #include "lib/ray.glsl"
 #include "shared/scene_layout.h"
 
-/// True for CAMERA_ORTHOGRAPHIC (camera.lens.z).
+/// True for CAMERA_ORTHOGRAPHIC (camera.projection).
 bool camera_orthographic(CameraData camera) {
-  return camera.lens.z == float(CAMERA_ORTHOGRAPHIC);
+  return camera.projection == CAMERA_ORTHOGRAPHIC;
 }
 
 /// Film point `film` in [0, 1]^2 (x right, y down) as (sx, sy) in [-1, 1]^2
 /// (y up), shifted by right.w and up.w off the axis (an off-centre window).
 vec2 camera_film_offset(CameraData camera, vec2 film) {
-  return vec2(2.0 * film.x - 1.0 + camera.right.w, 1.0 - 2.0 * film.y + camera.up.w);
+  return vec2(2.0 * film.x - 1.0 + camera.shift_right, 1.0 - 2.0 * film.y + camera.shift_up);
 }
 
 /// Where the pinhole ray through `film` starts: the eye point (perspective)
@@ -38,7 +38,7 @@ vec3 camera_direction(CameraData camera, vec2 film) {
   return normalize(camera.forward.xyz + s.x * camera.right.xyz + s.y * camera.up.xyz);
 }
 
-/// The camera ray through `film` at `time`. With a lens (camera.lens.x > 0)
+/// The camera ray through `film` at `time`. With a lens (camera.aperture_radius > 0)
 /// it leaves `lens_point` of the lens plane (camera right and up, from
 /// sample_thin_lens, around the pinhole ray's origin) towards where the
 /// pinhole ray meets the plane of focus, `focus_distance` along forward;
@@ -48,7 +48,7 @@ Ray camera_ray(CameraData camera, vec2 film, vec2 lens_point, float focus_distan
   ray.origin = camera_origin(camera, film);
   ray.direction = camera_direction(camera, film);
   ray.time = time;
-  if (camera.lens.x > 0.0) {
+  if (camera.aperture_radius > 0.0) {
     vec3 focus = ray.origin + (focus_distance / dot(ray.direction, camera.forward.xyz)) * ray.direction;
     ray.origin += lens_point.x * normalize(camera.right.xyz) + lens_point.y * normalize(camera.up.xyz);
     ray.direction = normalize(focus - ray.origin);

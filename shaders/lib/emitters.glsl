@@ -37,10 +37,10 @@ struct EmitterSample {
 
 /// The emitter whose CDF interval holds u (binary search, fixed steps).
 uint pick_emitter(float u) {
-  uint lo = 0u, hi = globals.path.x - 1u;
+  uint lo = 0u, hi = globals.emitter_count - 1u;
   for (uint step = 0u; step < 32u && lo < hi; ++step) {
     uint mid = (lo + hi) / 2u;
-    if (u < emitters[mid].pick.y) hi = mid;
+    if (u < emitters[mid].cdf) hi = mid;
     else lo = mid + 1u;
   }
   return lo;
@@ -73,17 +73,17 @@ vec4 emitter_sphere(InstanceData inst, ShapeData s) {
 /// m) was sampled, at object-space point q (a triangle: barycentrics b): what
 /// apply_textures multiplies the emission of a ray's hit there by; 1 without one.
 vec3 emitter_texture(EmitterData e, InstanceData inst, MaterialData m, vec3 q, vec2 b) {
-  if (textures_enabled == 0u || globals.sampling.z == 0u || m.textures.z == TEXTURE_NONE)
+  if (textures_enabled == 0u || globals.textures_on == 0u || m.emission_texture == TEXTURE_NONE)
     return vec3(1.0);
   vec2 uv;
-  if (e.info.x == EMITTER_TRIANGLE) {
-    uv = triangle_uv(load_attributes(e.info.z), b);
+  if (e.type == EMITTER_TRIANGLE) {
+    uv = triangle_uv(load_attributes(e.triangle), b);
   } else {
-    ShapeData shape = shapes[inst.info.y];
+    ShapeData shape = shapes[inst.index];
     vec3 n;
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, q, n, uv);
+    shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
-  return evaluate_texture(m.textures.z, uv, q).rgb;
+  return evaluate_texture(m.emission_texture, uv, q).rgb;
 }
 
 /// Samples emitter `index` from p with u in [0, 1)^2.
@@ -94,36 +94,36 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   s.pdf = 0.0;
   s.normal = vec3(0.0);
   s.radiance = vec3(0.0);
-  if (e.info.x == EMITTER_LIGHT) {
+  if (e.type == EMITTER_LIGHT) {
     // what arrives from a point of the light, as the Whitted integrator sees it
-    LightSample ls = sample_light(lights[e.info.y], p, u, true);
+    LightSample ls = sample_light(lights[e.index], p, u, true);
     s.position = ls.position;
     s.radiance = ls.radiance;
-    s.pdf = e.pick.x;
+    s.pdf = e.probability;
     s.delta = true;
     return s;
   }
-  InstanceData inst = instances[e.info.y];
-  MaterialData m = materials[inst.info.z];
+  InstanceData inst = instances[e.index];
+  MaterialData m = materials[inst.material];
   vec3 local_p, local_n;
   vec2 b = vec2(0.0);
   float coverage = 1.0;
-  if (e.info.x == EMITTER_TRIANGLE) {
-    TriangleData tri = load_triangle(e.info.z);
+  if (e.type == EMITTER_TRIANGLE) {
+    TriangleData tri = load_triangle(e.triangle);
     b = sample_uniform_triangle(u);
     // a hole of an alpha mask emits nothing (no sample; BSDF rays pass it
     // too); a blended surface emits alpha of the time (BSDF rays see it as often)
-    float cutoff = material_alpha_cutoff(inst.info.z);
+    float cutoff = material_alpha_cutoff(inst.material);
     if (cutoff != 0.0) {
-      float alpha = surface_alpha(inst.info.z, inst.info.y, e.info.z, b);
+      float alpha = surface_alpha(inst.material, inst.index, e.triangle, b);
       if (cutoff > 0.0 && alpha < cutoff) return s;
       if (cutoff < 0.0) coverage = alpha;
     }
     local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {
-    ShapeData shape = shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+    ShapeData shape = shapes[inst.index];
+    if (shape.type == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;
       float d2 = dot(to_centre, to_centre);
@@ -140,10 +140,10 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
       vec3 q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
                                inst.world_to_object[2], s.position);
       s.radiance *= emitter_texture(e, inst, m, q, vec2(0.0));
-      s.pdf = e.pick.x * uniform_cone_pdf(cos_max);
+      s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
     }
-    if (shape.info.x == SHAPE_QUAD) {
+    if (shape.type == SHAPE_QUAD) {
       local_p = shape.p0.xyz + u.x * shape.p1.xyz + u.y * shape.p2.xyz;
       local_n = cross(shape.p1.xyz, shape.p2.xyz);
     } else { // SHAPE_DISK: uniform in the annulus, plane y = 0
@@ -160,7 +160,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
                                         inst.world_to_object[2], local_n));
   s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position)) *
                emitter_texture(e, inst, m, local_p, b) * coverage;
-  s.pdf = e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, s.position, s.normal);
+  s.pdf = e.probability * area_to_solid_angle(1.0 / e.area, p, s.position, s.normal);
   return s;
 }
 
@@ -168,19 +168,19 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
 /// the point q (normal nq) of emitter `index`: for MIS when a BSDF ray hits it.
 float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
   EmitterData e = emitters[index];
-  if (e.info.x == EMITTER_SHAPE) {
-    InstanceData inst = instances[e.info.y];
-    ShapeData shape = shapes[inst.info.y];
-    if (shape.info.x == SHAPE_SPHERE) {
+  if (e.type == EMITTER_SHAPE) {
+    InstanceData inst = instances[e.index];
+    ShapeData shape = shapes[inst.index];
+    if (shape.type == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;
       float d2 = dot(to_centre, to_centre);
       float r2 = sphere.w * sphere.w;
       if (d2 <= r2) return 0.0;
-      return e.pick.x * uniform_cone_pdf(sqrt(max(0.0, 1.0 - r2 / d2)));
+      return e.probability * uniform_cone_pdf(sqrt(max(0.0, 1.0 - r2 / d2)));
     }
   }
-  return e.pick.x * area_to_solid_angle(1.0 / e.pick.z, p, q, nq);
+  return e.probability * area_to_solid_angle(1.0 / e.area, p, q, nq);
 }
 
 #endif

@@ -89,23 +89,23 @@ uint environment_search(uint offset, uint n, float x) {
 /// A direction with pdf proportional to the weighted luminance of its cell,
 /// from u in [0, 1)^2 (u.y picks the row, u.x the column).
 EnvironmentSample sample_environment(vec2 u) {
-  uint w = environment.info.x;
-  uint h = environment.info.y;
+  uint w = environment.columns;
+  uint h = environment.rows;
   vec2 s = min(u, vec2(SAMPLE_ONE_MINUS_EPSILON));
   // row by the marginal CDF, and where in it
-  uint mo = environment.offsets.x;
+  uint mo = environment.marginal_offset;
   uint j = environment_search(mo, h, s.y);
   float m0 = environment_cdf(mo + j);
   float m1 = environment_cdf(mo + j + 1u);
   precise float fy = (s.y - m0) / (m1 - m0);
   // column by the row's conditional CDF
-  uint co = environment.offsets.z + j * (w + 1u);
+  uint co = environment.conditional_offset + j * (w + 1u);
   uint i = environment_search(co, w, s.x);
   float c0 = environment_cdf(co + i);
   float c1 = environment_cdf(co + i + 1u);
   precise float fx = (s.x - c0) / (c1 - c0);
   // uniform in solid angle inside the cell: z linear between the row bounds
-  uint bo = environment.offsets.y;
+  uint bo = environment.row_bounds_offset;
   float z0 = environment_cdf(bo + j);
   float z1 = environment_cdf(bo + j + 1u);
   precise float z = z0 + fy * (z1 - z0);
@@ -114,7 +114,7 @@ EnvironmentSample sample_environment(vec2 u) {
   precise float v = 0.5 + fast_asin(z) / PI;
   EnvironmentSample es;
   es.direction = environment_direction(uu, z);
-  es.pdf = environment_cdf(environment.offsets.w + j * w + i);
+  es.pdf = environment_cdf(environment.pdf_offset + j * w + i);
   es.uv = vec2(uu, clamp(v, 0.0, 1.0));
   es.cell = uvec2(i, j);
   return es;
@@ -123,10 +123,10 @@ EnvironmentSample sample_environment(vec2 u) {
 /// The cell (column, row) unit direction d lies in: its row by a search of
 /// the row bounds, its column from environment_u.
 uvec2 environment_cell(vec3 d) {
-  uint w = environment.info.x;
-  uint h = environment.info.y;
+  uint w = environment.columns;
+  uint h = environment.rows;
   float z = clamp(d.y, -1.0, 1.0);
-  uint j = environment_search(environment.offsets.y, h, z);
+  uint j = environment_search(environment.row_bounds_offset, h, z);
   uint i = min(uint(environment_u(d) * float(w)), w - 1u);
   return uvec2(i, j);
 }
@@ -135,7 +135,7 @@ uvec2 environment_cell(vec3 d) {
 /// d: the stored pdf of its cell.
 float environment_pdf(vec3 d) {
   uvec2 cell = environment_cell(d);
-  return environment_cdf(environment.offsets.w + cell.y * environment.info.x + cell.x);
+  return environment_cdf(environment.pdf_offset + cell.y * environment.columns + cell.x);
 }
 
 #endif

@@ -24,7 +24,7 @@ float light_attenuation(LightData light, float distance) {
 vec3 blinn_phong(MaterialData m, vec3 n, vec3 l, vec3 v) {
   vec3 h = normalize(l + v);
   float n_dot_h = max(dot(n, h), 0.0);
-  float specular = n_dot_h > 0.0 ? pow(n_dot_h, m.specular.w) : 0.0;
+  float specular = n_dot_h > 0.0 ? pow(n_dot_h, m.shininess) : 0.0;
   return m.diffuse.rgb * dot(n, l) + m.specular.rgb * specular;
 }
 
@@ -34,10 +34,10 @@ vec3 blinn_phong(MaterialData m, vec3 n, vec3 l, vec3 v) {
 /// outer one, a hard edge when the two are equal.
 float spot_falloff(LightData light, vec3 w) {
   float cos_theta = dot(w, light.edge_u.xyz);
-  float cos_inner = light.edge_u.w, cos_outer = light.edge_v.x;
+  float cos_inner = light.cos_inner, cos_outer = light.cos_outer;
   if (cos_theta >= cos_inner) return 1.0;
   if (cos_theta <= cos_outer) return 0.0;
-  return pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.edge_v.y);
+  return pow((cos_theta - cos_outer) / (cos_inner - cos_outer), light.falloff_exponent);
 }
 
 /// How many shadow samples a light takes at each shading point: `samples`
@@ -45,9 +45,9 @@ float spot_falloff(LightData light, vec3 w) {
 /// samples is 0 (--no-soft-shadows: every light is a point at its centre);
 /// spot and directional lights are delta lights: 1.
 uint light_sample_count(LightData light, uint samples) {
-  uint type = uint(light.position.w);
+  uint type = light.type;
   bool extent = type == LIGHT_QUAD || type == LIGHT_DISK ||
-                (type == LIGHT_SPHERE && light.intensity.w > 0.0);
+                (type == LIGHT_SPHERE && light.radius > 0.0);
   return extent && samples > 0u ? samples : 1u;
 }
 
@@ -67,7 +67,7 @@ struct LightSample {
 /// Directional lights: a point 1e18 back along the direction (far, yet its
 /// squared distance fits a float), the irradiance unattenuated.
 LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
-  uint type = uint(light.position.w);
+  uint type = light.type;
   vec3 centre = light.position.xyz;
   LightSample s;
   if (type == LIGHT_DIRECTIONAL) {
@@ -90,12 +90,12 @@ LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
     float distance = length(to_p);
     float cos_light = abs(dot(n, to_p)) / distance;
     s.radiance = light.intensity.rgb *
-                 (light.attenuation.w * cos_light * light_attenuation(light, distance));
+                 (light.area * cos_light * light_attenuation(light, distance));
     return s;
   }
   vec3 to_centre = centre - p;
   float d2 = dot(to_centre, to_centre);
-  float r = light.intensity.w;
+  float r = light.radius;
   if (type == LIGHT_SPHERE && soft && d2 > r * r) {
     float d = sqrt(d2);
     float cos_max = sqrt(max(0.0, 1.0 - r * r / d2));
@@ -114,14 +114,14 @@ LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
 /// blocked at `time`? `alpha_key` is the shadow ray's coverage key.
 bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time, uint alpha_key) {
   Ray shadow;
-  shadow.origin = p + globals.params.x * n;
+  shadow.origin = p + globals.shadow_epsilon * n;
   vec3 to_light = light_position - shadow.origin;
   float distance = length(to_light);
   shadow.direction = to_light / distance;
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(shadow, globals.params.x, distance, alpha_key);
+  return occluded(shadow, globals.shadow_epsilon, distance, alpha_key);
 }
 
 #endif

@@ -88,8 +88,8 @@ vec3 apply_normal_map(vec3 c, SurfaceHit s) {
 /// The u and v steps of bump map `index`'s finite differences.
 vec2 bump_step(uint index) {
   TextureData t = textures[index];
-  if (texture_kind(t) == TEXTURE_IMAGE && t.info.y > 0u && t.info.z > 0u)
-    return vec2(1.0 / float(t.info.y), 1.0 / float(t.info.z));
+  if (texture_kind(t) == TEXTURE_IMAGE && t.width > 0u && t.height > 0u)
+    return vec2(1.0 / float(t.width), 1.0 / float(t.height));
   return vec2(BUMP_PROCEDURAL_STEP);
 }
 
@@ -114,46 +114,56 @@ vec3 apply_bump_map(float h, float h_u, float h_v, vec2 step, float scale, Surfa
 /// normal map, then the bump map at s, one step along u, one along v.
 const uint TEXTURE_READS = 7u;
 
+/// The texture of read k (k < TEXTURE_READS): m's diffuse, specular,
+/// emission, normal map, then the bump map for reads 4 to 6.
+uint texture_of_read(MaterialData m, uint k) {
+  if (k == 0u) return m.diffuse_texture;
+  if (k == 1u) return m.specular_texture;
+  if (k == 2u) return m.emission_texture;
+  if (k == 3u) return m.normal_texture;
+  return m.bump_texture;
+}
+
 /// The emission texture's value at s, 1 without one or with textures off:
 /// what apply_textures multiplies m's emission by, for the path tracer, which
 /// reads the emission before the textures that need the faced normal.
 vec3 surface_emission_texture(MaterialData m, SurfaceHit s) {
-  if (textures_enabled == 0u || globals.sampling.z == 0u || m.textures.z == TEXTURE_NONE)
+  if (textures_enabled == 0u || globals.textures_on == 0u || m.emission_texture == TEXTURE_NONE)
     return vec3(1.0);
-  return surface_texture(m.textures.z, s, vec2(0.0)).rgb;
+  return surface_texture(m.emission_texture, s, vec2(0.0)).rgb;
 }
 
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
-/// empty or textures are off (globals.sampling.z == 0, --no-textures).
+/// empty or textures are off (globals.textures_on == 0, --no-textures).
 void apply_textures(inout MaterialData m, inout SurfaceHit s) {
-  if (textures_enabled == 0u || globals.sampling.z == 0u) return;
-  uint bump = m.bump.x;
+  if (textures_enabled == 0u || globals.textures_on == 0u) return;
+  uint bump = m.bump_texture;
   vec2 step = bump != TEXTURE_NONE ? bump_step(bump) : vec2(0.0);
   vec4 value[TEXTURE_READS];
   [[dont_unroll]] for (uint k = 0u; k < TEXTURE_READS; ++k) {
-    uint index = k < 4u ? m.textures[k] : bump;
+    uint index = texture_of_read(m, k);
     value[k] = vec4(0.0);
     if (index == TEXTURE_NONE) continue;
     vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
     value[k] = surface_texture(index, s, duv);
   }
-  bool metallic_roughness = uint(m.ambient.w) == BSDF_METALLIC_ROUGHNESS;
-  if (m.textures.x != TEXTURE_NONE)
+  bool metallic_roughness = m.bsdf_type == BSDF_METALLIC_ROUGHNESS;
+  if (m.diffuse_texture != TEXTURE_NONE)
     m.diffuse.rgb = metallic_roughness ? m.diffuse.rgb * value[0].rgb : value[0].rgb;
-  if (m.textures.y != TEXTURE_NONE) {
+  if (m.specular_texture != TEXTURE_NONE) {
     if (metallic_roughness) {
-      m.diffuse.w *= value[1].g * value[1].g;
-      m.eta.w *= value[1].b;
+      m.ggx_alpha *= value[1].g * value[1].g;
+      m.metallic *= value[1].b;
     } else {
       m.specular.rgb = value[1].rgb;
     }
   }
-  if (m.textures.z != TEXTURE_NONE) m.emission.rgb *= value[2].rgb;
-  if (m.textures.w != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
+  if (m.emission_texture != TEXTURE_NONE) m.emission.rgb *= value[2].rgb;
+  if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
   if (bump != TEXTURE_NONE)
     s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, step,
-                                      uintBitsToFloat(m.bump.y), s);
+                                      m.bump_scale, s);
 }
 
 /// Multiplies m's diffuse (base) colour by the hit's interpolated vertex

@@ -10,17 +10,17 @@
 /// The BSDF of material m (its textures already applied).
 Bsdf make_bsdf(MaterialData m) {
   Bsdf b;
-  b.type = uint(m.ambient.w);
+  b.type = m.bsdf_type;
   b.albedo = m.diffuse.rgb;
   // the glossy model's mirror colour is the reflectivity, Phong's ks the specular
   b.specular = b.type == BSDF_GLOSSY ? m.reflectivity.rgb : m.specular.rgb;
-  b.exponent = m.specular.w;
-  b.alpha = m.diffuse.w;
-  b.ior = m.transparency.w;
+  b.exponent = m.shininess;
+  b.alpha = m.ggx_alpha;
+  b.ior = m.ior;
   b.eta = m.eta.rgb;
   b.k = m.k.rgb;
-  b.metallic = m.eta.w;
-  b.sigma = m.k.w;
+  b.metallic = m.metallic;
+  b.sigma = m.glossy_sigma;
   // a conductor's tint: white unless the material gives a specular colour
   if (b.type == BSDF_CONDUCTOR && !any(greaterThan(b.specular, vec3(0.0)))) b.specular = vec3(1.0);
   return b;

@@ -24,44 +24,44 @@ layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE, local_size_
 /// filter is importance sampled from it (Ernst et al. 2006), so every
 /// sample weighs the same.
 vec2 film_sample(uvec2 pixel, uint pixel_index, uint sample_index) {
-  uint spp = globals.settings.x;
-  uint aa = globals.settings.z;
+  uint spp = globals.spp;
+  uint aa = globals.aa;
   vec2 offset = vec2(0.0);
   if (spp > 1u && aa != AA_NONE) {
     vec2 u;
     if (aa == AA_GRID) {
       u = grid_sample(sample_index, spp);
     } else {
-      uint seed = globals.image.w;
+      uint seed = globals.seed;
       u = stratified_sample(sample_index, spp,
                             vec2(rng(pixel_index, sample_index, DIM_FILM_X, seed),
                                  rng(pixel_index, sample_index, DIM_FILM_Y, seed)));
     }
-    float radius = globals.params.z;
-    uint filter_type = globals.settings.w;
+    float radius = globals.filter_radius;
+    uint filter_type = globals.pixel_filter;
     if (filter_type == PIXEL_FILTER_TENT) offset = sample_tent_filter(u, radius);
     else if (filter_type == PIXEL_FILTER_GAUSSIAN)
-      offset = sample_gaussian_filter(u, globals.params.w, radius);
+      offset = sample_gaussian_filter(u, globals.filter_sigma, radius);
     else offset = sample_box_filter(u, radius);
   }
-  return (vec2(pixel) + 0.5 + offset) / vec2(globals.image.xy);
+  return (vec2(pixel) + 0.5 + offset) / vec2(globals.width, globals.height);
 }
 
 /// The sample's time: uniform in the shutter interval, its opening when it is empty.
 float time_sample(uint pixel_index, uint sample_index) {
-  vec4 shutter = globals.shutter;
-  if (!(shutter.y > shutter.x)) return shutter.x;
-  float u = rng(pixel_index, sample_index, DIM_TIME, globals.image.w);
-  return min(mix(shutter.x, shutter.y, u), shutter.y);
+  float t_open = globals.shutter_open, t_close = globals.shutter_close;
+  if (!(t_close > t_open)) return t_open;
+  float u = rng(pixel_index, sample_index, DIM_TIME, globals.seed);
+  return min(mix(t_open, t_close, u), t_close);
 }
 
 void main() {
   uvec2 local = gl_GlobalInvocationID.xy;
-  if (local.x >= push.tile.z || local.y >= push.tile.w) return;
-  uvec2 pixel = push.tile.xy + local;
-  uint pixel_index = pixel.y * globals.image.x + pixel.x;
+  if (local.x >= push.tile_size.x || local.y >= push.tile_size.y) return;
+  uvec2 pixel = push.tile_origin + local;
+  uint pixel_index = pixel.y * globals.width + pixel.x;
   CameraData camera = globals.camera;
-  float focus = camera.lens.y; // autofocus was resolved on the host (cpu::resolve_autofocus)
+  float focus = camera.focus_distance; // autofocus was resolved on the host (cpu::resolve_autofocus)
 
   // trace this invocation's samples, adding each onto the pixel's running
   // sum in sample order: N samples now and M later then give the same float
@@ -74,15 +74,15 @@ void main() {
     albedo_depth_sum = aov_film[aov_index + AOV_FILM_ALBEDO_DEPTH];
     normal_sum = aov_film[aov_index + AOV_FILM_NORMAL];
   }
-  for (uint k = 0u; k < push.samples.y; ++k) {
-    uint sample_index = push.samples.x + k;
+  for (uint k = 0u; k < push.sample_count; ++k) {
+    uint sample_index = push.first_sample + k;
     vec2 film_point = film_sample(pixel, pixel_index, sample_index);
     vec2 lens = vec2(0.0);
-    if (camera.lens.x > 0.0) {
-      uint seed = globals.image.w;
+    if (camera.aperture_radius > 0.0) {
+      uint seed = globals.seed;
       vec2 u = vec2(rng(pixel_index, sample_index, DIM_LENS_U, seed),
                     rng(pixel_index, sample_index, DIM_LENS_V, seed));
-      lens = sample_thin_lens(u, camera.lens.x);
+      lens = sample_thin_lens(u, camera.aperture_radius);
     }
     Ray ray = camera_ray(camera, film_point, lens, focus, time_sample(pixel_index, sample_index));
     AovSample aov = aov_miss();
@@ -92,7 +92,7 @@ void main() {
       normal_sum += vec4(aov.normal, 0.0);
     }
   }
-  film[pixel_index] = vec4(sum, film_sum.a + float(push.samples.y));
+  film[pixel_index] = vec4(sum, film_sum.a + float(push.sample_count));
   if (aovs_enabled != 0u) {
     aov_film[aov_index + AOV_FILM_ALBEDO_DEPTH] = albedo_depth_sum;
     aov_film[aov_index + AOV_FILM_NORMAL] = normal_sum;

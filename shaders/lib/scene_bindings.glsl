@@ -59,13 +59,13 @@ layout(push_constant) uniform Push {
   PushConstants push;
 };
 
-BvhNode load_blas_node(uint i) { return BvhNodes(globals.blas_triangles_addresses.xy).nodes[i]; }
+BvhNode load_blas_node(uint i) { return BvhNodes(globals.blas_address).nodes[i]; }
 TriangleData load_triangle(uint i) {
-  return Triangles(globals.blas_triangles_addresses.zw).triangles[i];
+  return Triangles(globals.triangles_address).triangles[i];
 }
 TriangleAttributes load_attributes(uint i) {
-  return Attributes(globals.attributes_address.xy).attributes[i];
+  return Attributes(globals.attributes_address).attributes[i];
 }
-TriangleColors load_colors(uint i) { return Colors(globals.attributes_address.zw).colors[i]; }
+TriangleColors load_colors(uint i) { return Colors(globals.colors_address).colors[i]; }
 
 #endif

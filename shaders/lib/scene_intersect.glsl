@@ -22,7 +22,7 @@ layout(constant_id = SPEC_MESH_BOUNDS) const uint mesh_bounds = 0u;
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t) {
   ShapeData s = shapes[index];
-  switch (s.info.x) {
+  switch (s.type) {
     case SHAPE_SPHERE: return intersect_sphere(ray, s.p0, t_min, t_max, t);
     case SHAPE_BOX: return intersect_box(ray, s.p0.xyz, s.p1.xyz, t_min, t_max, t);
     case SHAPE_QUAD: return intersect_quad(ray, s.p0.xyz, s.p1.xyz, s.p2.xyz, t_min, t_max, t);
@@ -38,7 +38,7 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
 /// The world-to-object rows of instance i at `time`: the stored rows, or
 /// for a moving instance its motion at that time (lib/motion.glsl).
 void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = instances[i].info.w;
+  uint motion = instances[i].motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
     r0 = instances[i].world_to_object[0];
     r1 = instances[i].world_to_object[1];
@@ -50,7 +50,7 @@ void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out 
 
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = instances[i].info.w;
+  uint motion = instances[i].motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
     r0 = instances[i].object_to_world[0];
     r1 = instances[i].object_to_world[1];
@@ -77,10 +77,10 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   float t;
   bool found;
   float t_max = hit_limit(i, hit) * scale;
-  if (inst.info.x == INSTANCE_SHAPE) {
-    found = intersect_shape(inst.info.y, local, t_min * scale, t_max, t);
+  if (inst.type == INSTANCE_SHAPE) {
+    found = intersect_shape(inst.index, local, t_min * scale, t_max, t);
   } else {
-    MeshData m = meshes[inst.info.y];
+    MeshData m = meshes[inst.index];
     found = intersect_box(local, m.bounds_min.xyz, m.bounds_max.xyz, t_min * scale, t_max, t);
   }
   if (!found) return false;
@@ -95,7 +95,7 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
 bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
                          float t_min, bool any_hit, uint alpha_key, inout Hit hit) {
   bool found = false;
-  uint material = instances[instance].info.z;
+  uint material = instances[instance].material;
   float cutoff = material_alpha_cutoff(material);
   for (uint k = first; k < first + count; ++k) {
     TriangleData tri = load_triangle(k);
@@ -103,7 +103,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff != 0.0 && alpha_masked(material, cutoff, instances[instance].info.y, k, b, alpha_key))
+      if (cutoff != 0.0 && alpha_masked(material, cutoff, instances[instance].index, k, b, alpha_key))
         continue;
       hit.t = t / scale;
       hit.instance = instance;
@@ -121,7 +121,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
 /// nearer first. `visited` counts nodes (the heatmap view).
 bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hit hit,
                   inout uint visited) {
-  if (globals.counts.x == 0u) return false;
+  if (globals.instance_count == 0u) return false;
   uint stack[stack_size];
   uint sp = 0u;
   bool found = false;
@@ -138,12 +138,12 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hi
     else n = tlas[node];
     ++visited;
     float t_left, t_right;
-    bool hit_left = slab_test(n.left_min.xyz, n.left_max.xyz, ray.origin, inv_d, t_min * scale,
+    bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min * scale,
                               hit.t * scale, t_left);
-    bool hit_right = slab_test(n.right_min.xyz, n.right_max.xyz, ray.origin, inv_d,
+    bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d,
                                t_min * scale, hit.t * scale, t_right);
-    uint left = floatBitsToUint(n.left_min.w), left_count = floatBitsToUint(n.left_max.w);
-    uint right = floatBitsToUint(n.right_min.w), right_count = floatBitsToUint(n.right_max.w);
+    uint left = n.left_index, left_count = n.left_count;
+    uint right = n.right_index, right_count = n.right_count;
 
     // leaves now: triangles, shapes; mesh instances onto the stack
     for (int side = 0; side < 2; ++side) {
@@ -156,7 +156,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hi
           found = true;
           if (any_hit) return true;
         }
-      } else if (instances[first].info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+      } else if (instances[first].type == INSTANCE_SHAPE || mesh_bounds != 0u) {
         if (intersect_instance_shape(first, world, t_min, hit)) {
           found = true;
           if (any_hit) return true;
@@ -197,7 +197,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hi
       inv_d = 1.0 / ray.direction;
       in_blas = true;
       blas_base = sp;
-      node = meshes[instances[instance].info.y].info.x;
+      node = meshes[instances[instance].index].first_node;
     } else {
       node = entry;
     }
@@ -208,19 +208,19 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hi
 /// Every primitive of every instance (--accel none).
 bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, inout Hit hit) {
   bool found = false;
-  uint count = globals.counts.x;
+  uint count = globals.instance_count;
   for (uint i = 0u; i < count; ++i) {
     InstanceData inst = instances[i];
     bool hit_now;
-    if (inst.info.x == INSTANCE_SHAPE || mesh_bounds != 0u) {
+    if (inst.type == INSTANCE_SHAPE || mesh_bounds != 0u) {
       hit_now = intersect_instance_shape(i, world, t_min, hit);
     } else {
       vec4 r0, r1, r2;
       instance_world_to_object(i, world.time, r0, r1, r2);
       float scale;
       Ray local = transform_ray(r0, r1, r2, world, scale);
-      MeshData m = meshes[inst.info.y];
-      hit_now = intersect_triangles(m.info.y, m.info.z, i, local, scale, t_min, any_hit, alpha_key,
+      MeshData m = meshes[inst.index];
+      hit_now = intersect_triangles(m.first_triangle, m.triangle_count, i, local, scale, t_min, any_hit, alpha_key,
                                     hit);
     }
     if (hit_now) {

@@ -56,7 +56,7 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   InstanceData inst = instances[hit.instance];
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
-  s.material = inst.info.z;
+  s.material = inst.material;
   s.color = vec4(1.0);
   vec4 r0, r1, r2;
   instance_world_to_object(hit.instance, ray.time, r0, r1, r2);
@@ -64,12 +64,12 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   s.object_point = p;
   vec3 n, shading;
   vec3 dpdu = vec3(0.0), dpdv = vec3(0.0);
-  if (inst.info.x == INSTANCE_SHAPE) {
-    ShapeData shape = shapes[inst.info.y];
-    shape_surface(shape.info.x, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
+  if (inst.type == INSTANCE_SHAPE) {
+    ShapeData shape = shapes[inst.index];
+    shape_surface(shape.type, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
     shading = n;
   } else if (mesh_bounds != 0u) {
-    MeshData m = meshes[inst.info.y];
+    MeshData m = meshes[inst.index];
     n = box_normal(m.bounds_min.xyz, m.bounds_max.xyz, p);
     s.uv = vec2(0.0);
     shading = n;
@@ -81,14 +81,14 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     vec2 b = triangle_barycentrics(p, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
     float b0 = 1.0 - b.x - b.y;
     shading = n;
-    MeshData mesh = meshes[inst.info.y];
-    if (mesh.info.w != 0u) {
+    MeshData mesh = meshes[inst.index];
+    if (mesh.has_normals != 0u) {
       vec3 interpolated = b0 * a.n0.xyz + b.x * a.n1.xyz + b.y * a.n2.xyz;
       if (dot(interpolated, interpolated) > 0.0) shading = normalize(interpolated);
       // vertex normals say where outside is; the winding may disagree (as pbrt-v4 does it)
       if (dot(n, shading) < 0.0) n = -n;
     }
-    vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
+    vec2 uv0 = vec2(a.u0, a.v0), uv1 = vec2(a.u1, a.v1), uv2 = vec2(a.u2, a.v2);
     s.uv = triangle_uv(a, b);
     triangle_derivatives(tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, uv0, uv1, uv2, dpdu, dpdv);
     s.color = mesh_color(mesh, hit.primitive, b);

@@ -21,7 +21,7 @@ layout(std430, set = 0, binding = TEXTURE_TABLE_BINDING) readonly buffer Texture
   TextureData textures[];
 };
 layout(std430, set = 0, binding = TEXEL_BINDING) readonly buffer TexelBuffer {
-  vec4 texels[];  // linear RGBA; each image row-major from its info.x, bottom row first
+  vec4 texels[];  // linear RGBA; each image row-major from its first_texel, bottom row first
 };
 
 #endif

@@ -23,13 +23,13 @@
 
 // ---- Flags ---------------------------------------------------------------------
 
-uint texture_kind(TextureData t) { return (t.info.w >> TEXTURE_KIND_SHIFT) & TEXTURE_KIND_MASK; }
-uint texture_wrap(TextureData t) { return (t.info.w >> TEXTURE_WRAP_SHIFT) & TEXTURE_WRAP_MASK; }
+uint texture_kind(TextureData t) { return (t.flags >> TEXTURE_KIND_SHIFT) & TEXTURE_KIND_MASK; }
+uint texture_wrap(TextureData t) { return (t.flags >> TEXTURE_WRAP_SHIFT) & TEXTURE_WRAP_MASK; }
 uint texture_filter(TextureData t) {
-  return (t.info.w >> TEXTURE_FILTER_SHIFT) & TEXTURE_FILTER_MASK;
+  return (t.flags >> TEXTURE_FILTER_SHIFT) & TEXTURE_FILTER_MASK;
 }
-uint texture_space(TextureData t) { return (t.info.w >> TEXTURE_SPACE_SHIFT) & TEXTURE_SPACE_MASK; }
-uint texture_noise(TextureData t) { return (t.info.w >> TEXTURE_NOISE_SHIFT) & TEXTURE_NOISE_MASK; }
+uint texture_space(TextureData t) { return (t.flags >> TEXTURE_SPACE_SHIFT) & TEXTURE_SPACE_MASK; }
+uint texture_noise(TextureData t) { return (t.flags >> TEXTURE_NOISE_SHIFT) & TEXTURE_NOISE_MASK; }
 
 // ---- Image textures --------------------------------------------------------------
 
@@ -61,17 +61,17 @@ int wrap_texel_index(int i, int n, uint wrap) {
 /// Texel xy of image texture t (row 0 at the bottom), xy wrapped by t's mode.
 /// Zero for an image without texels.
 vec4 texel_fetch(TextureData t, ivec2 xy) {
-  int w = int(t.info.y), h = int(t.info.z);
+  int w = int(t.width), h = int(t.height);
   if (w <= 0 || h <= 0) return vec4(0.0);
   uint wrap = texture_wrap(t);
   int x = wrap_texel_index(xy.x, w, wrap);
   int y = wrap_texel_index(xy.y, h, wrap);
-  return texels[t.info.x + uint(y) * uint(w) + uint(x)];
+  return texels[t.first_texel + uint(y) * uint(w) + uint(x)];
 }
 
 /// Image texture t at uv, filtered nearest or bilinear.
 vec4 sample_image(TextureData t, vec2 uv) {
-  vec2 size = vec2(t.info.yz);
+  vec2 size = vec2(t.width, t.height);
   if (texture_filter(t) == FILTER_NEAREST) {
     vec2 p = uv * size;
     vec2 cell = floor(vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
@@ -101,9 +101,9 @@ vec3 texture_point(TextureData t, vec2 uv, vec3 object_point) {
 }
 
 /// color_a where floor(s x) + floor(s y) + floor(s z) is even, color_b where
-/// odd, at the texture point scaled by s = params.x.
+/// odd, at the texture point scaled by s = t.scale.
 vec4 checkerboard(TextureData t, vec2 uv, vec3 object_point) {
-  vec3 cell = floor(t.params.x * texture_point(t, uv, object_point));
+  vec3 cell = floor(t.scale * texture_point(t, uv, object_point));
   precise float sum = cell.x + cell.y + cell.z;
   precise float parity = sum - 2.0 * floor(0.5 * sum);
   return parity == 0.0 ? t.color_a : t.color_b;
@@ -182,9 +182,9 @@ float turbulence(vec3 p, int octaves) {
   return sum;
 }
 
-/// params.y as a whole number of octaves in [1, MAX_NOISE_OCTAVES].
+/// t.octaves as a whole number of octaves in [1, MAX_NOISE_OCTAVES].
 int noise_octaves(TextureData t) {
-  float o = t.params.y >= 1.0 ? min(t.params.y, float(MAX_NOISE_OCTAVES)) : 1.0;
+  float o = t.octaves >= 1.0 ? min(t.octaves, float(MAX_NOISE_OCTAVES)) : 1.0;
   return int(o);
 }
 
@@ -198,14 +198,14 @@ float noise_value(TextureData t, vec3 p) {
   int octaves = noise_octaves(t);
   if (mode == NOISE_TURBULENCE) return min(turbulence(p, octaves), 1.0);
   // NOISE_VEIN: marble, sin(x + strength * turbulence)
-  precise float phase = p.x + t.params.z * turbulence(p, octaves);
+  precise float phase = p.x + t.vein_strength * turbulence(p, octaves);
   precise float v = 0.5 * (1.0 + sin(phase));
   return clamp(v, 0.0, 1.0);
 }
 
 /// mix(color_a, color_b, value) of noise texture t at scale * the texture point.
 vec4 noise_texture(TextureData t, vec2 uv, vec3 object_point) {
-  vec3 p = t.params.x * texture_point(t, uv, object_point);
+  vec3 p = t.scale * texture_point(t, uv, object_point);
   float v = noise_value(t, p);
   precise vec4 c = t.color_a * (1.0 - v) + t.color_b * v;
   return c;

@@ -10,7 +10,7 @@
 /// The uv of a triangle at barycentrics b (the weights of vertices 1 and 2),
 /// interpolated from its attributes (scene_layout.h TriangleAttributes).
 vec2 triangle_uv(TriangleAttributes a, vec2 b) {
-  vec2 uv0 = vec2(a.n0.w, a.n1.w), uv1 = vec2(a.n2.w, a.uv.x), uv2 = a.uv.yz;
+  vec2 uv0 = vec2(a.u0, a.v0), uv1 = vec2(a.u1, a.v1), uv2 = vec2(a.u2, a.v2);
   precise vec2 uv = (1.0 - b.x - b.y) * uv0 + b.x * uv1 + b.y * uv2;
   return uv;
 }
@@ -25,8 +25,8 @@ vec4 triangle_color(TriangleColors c, vec2 b) {
 /// The vertex colour of mesh `mesh` at triangle `primitive` (a global index
 /// in leaf order), barycentrics b; 1 when the mesh has none.
 vec4 mesh_color(MeshData mesh, uint primitive, vec2 b) {
-  if (vertex_colors_enabled == 0u || mesh.colors.x == VERTEX_COLORS_NONE) return vec4(1.0);
-  return triangle_color(load_colors(mesh.colors.x + (primitive - mesh.info.y)), b);
+  if (vertex_colors_enabled == 0u || mesh.first_color == VERTEX_COLORS_NONE) return vec4(1.0);
+  return triangle_color(load_colors(mesh.first_color + (primitive - mesh.first_triangle)), b);
 }
 
 #endif

@@ -4,8 +4,8 @@
 // EnvironmentData header and then a flat float array.
 //
 // Included by C++ (host/) and GLSL (shaders/), with the conventions of
-// scene_layout.h: std430, members packed in vec4-sized groups, the size
-// static_asserted in host/render/environment.cpp. Built by
+// scene_layout.h: std430, members packed in vec4-sized groups, the layout
+// static_asserted below. Built by
 // host/render/environment.h; sampled by shaders/lib/environment.glsl and its
 // C++ twin host/cpu/environment.h.
 //
@@ -23,10 +23,11 @@
 // sine of the row centre's polar angle, exactly).
 //
 // env_cdf[] (all offsets in floats from the start of the array):
-//   [offsets.x, + h + 1)       marginal CDF over rows: 0, ..., 1
-//   [offsets.y, + h + 1)       row bounds z_j = -cos(pi j / h): -1, ..., 1
-//   [offsets.z, + h (w + 1))   conditional CDF of each row j at offsets.z + j (w + 1)
-//   [offsets.w, + w h)         pdf per steradian of cell (i, j) at offsets.w + j w + i
+//   [marginal_offset, + h + 1)        marginal CDF over rows: 0, ..., 1
+//   [row_bounds_offset, + h + 1)      row bounds z_j = -cos(pi j / h): -1, ..., 1
+//   [conditional_offset, + h (w + 1)) conditional CDF of each row j at
+//                                     conditional_offset + j (w + 1)
+//   [pdf_offset, + w h)               pdf per steradian of cell (i, j) at pdf_offset + j w + i
 #ifndef VKRAY_SHARED_ENVIRONMENT_LAYOUT_H
 #define VKRAY_SHARED_ENVIRONMENT_LAYOUT_H
 
@@ -52,12 +53,36 @@ VKRAY_CONST uint ENVIRONMENT_MAX_CELLS = 65536u;
 
 /// The header of the distribution buffer.
 struct EnvironmentData {
-  uvec4 info;    ///< x = columns w, y = rows h (both >= 1), z = 0, w = 0
-  uvec4 offsets; ///< into env_cdf[]: x = marginal CDF, y = row bounds, z = conditional CDFs,
-                 ///< w = cell pdfs
-  vec4 params;   ///< x = integral over the sphere of the cells' luminance (sum of luminance x
-                 ///< solid angle; cell pdf = luminance / x), y = 0, z = 0, w = 0
+  uint columns; ///< w >= 1
+  uint rows;    ///< h >= 1
+  uint unused0;
+  uint unused1;
+  uint marginal_offset;    ///< into env_cdf[]: the marginal CDF over rows
+  uint row_bounds_offset;  ///< the row bounds
+  uint conditional_offset; ///< the conditional CDFs
+  uint pdf_offset;         ///< the cell pdfs
+  /// integral over the sphere of the cells' luminance (sum of luminance x
+  /// solid angle; cell pdf = luminance / luminance_integral)
+  float luminance_integral;
+  uint unused2;
+  uint unused3;
+  uint unused4;
 };
+#ifdef __cplusplus
+static_assert(sizeof(EnvironmentData) == 48 && alignof(EnvironmentData) == 4);
+static_assert(offsetof(EnvironmentData, columns) == 0);
+static_assert(offsetof(EnvironmentData, rows) == 4);
+static_assert(offsetof(EnvironmentData, unused0) == 8);
+static_assert(offsetof(EnvironmentData, unused1) == 12);
+static_assert(offsetof(EnvironmentData, marginal_offset) == 16);
+static_assert(offsetof(EnvironmentData, row_bounds_offset) == 20);
+static_assert(offsetof(EnvironmentData, conditional_offset) == 24);
+static_assert(offsetof(EnvironmentData, pdf_offset) == 28);
+static_assert(offsetof(EnvironmentData, luminance_integral) == 32);
+static_assert(offsetof(EnvironmentData, unused2) == 36);
+static_assert(offsetof(EnvironmentData, unused3) == 40);
+static_assert(offsetof(EnvironmentData, unused4) == 44);
+#endif
 
 VKRAY_END_NAMESPACE
 

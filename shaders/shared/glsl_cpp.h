@@ -7,6 +7,7 @@
 #define VKRAY_SHARED_GLSL_CPP_H
 
 #ifdef __cplusplus
+#include <cstddef> // offsetof in the layout static_asserts
 #include <cstdint>
 #include <glm/glm.hpp>
 #define VKRAY_BEGIN_NAMESPACE namespace vkray {

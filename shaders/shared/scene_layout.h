@@ -1,8 +1,9 @@
 // scene_layout.h — every struct, binding and constant that crosses to the GPU.
 //
 // Included by C++ (host/) and GLSL (shaders/). std430 layout, members packed
-// in vec4-sized groups so that C++ and GLSL agree without padding fields;
-// host/render/scene_buffers.cpp static_asserts each size.
+// in vec4-sized groups (a vec3 always at a 16-byte offset, followed by one
+// 4-byte scalar) so that C++ and GLSL agree; each struct's size, alignment
+// and field offsets are static_asserted at the end of this file.
 #ifndef VKRAY_SHARED_SCENE_LAYOUT_H
 #define VKRAY_SHARED_SCENE_LAYOUT_H
 
@@ -38,13 +39,13 @@ VKRAY_CONST uint BINDING_COUNTERS = 14u;  ///< uint[]: COUNTER_* totals the kern
 VKRAY_CONST uint BINDING_AOV_FILM = 15u;  ///< vec4[AOV_FILM_STRIDE per pixel]: AOV sums (SPEC_AOVS)
 VKRAY_CONST uint BINDING_COUNT = 16u;
 // The arrays that grow with the triangle count are reached by buffer device
-// address (SceneGlobals.addresses), so a scene may pass the 128 MiB that one
+// address (SceneGlobals.*_address), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
-//   BvhNode[] blas            every mesh's tree, each from MeshData.info.x
+//   BvhNode[] blas            every mesh's tree, each from MeshData.first_node
 //   TriangleData[] triangles  every mesh's triangles, in BLAS leaf order
 //   TriangleAttributes[]      parallel to triangles
 //   TriangleColors[]          the vertex colours of the meshes that have them, each
-//                             mesh's run in its BLAS leaf order from MeshData.colors.x
+//                             mesh's run in its BLAS leaf order from MeshData.first_color
 
 // ---- Type tags -------------------------------------------------------------
 
@@ -58,10 +59,10 @@ VKRAY_CONST uint SHAPE_CONE = 5u;     ///< axis +y: p0 = (base radius at y = 0, 
 VKRAY_CONST uint SHAPE_TORUS = 6u;    ///< around the y axis in the xz plane: p0 = (major radius, minor radius)
 
 /// What an instance places.
-VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.info.y indexes shapes[]
-VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.info.y indexes meshes[]
+VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.index indexes shapes[]
+VKRAY_CONST uint INSTANCE_MESH = 1u;  ///< InstanceData.index indexes meshes[]
 
-/// Light types (LightData.position.w). Point, sphere and spot lights have an
+/// Light types (LightData.type). Point, sphere and spot lights have an
 /// intensity; area lights (quad, disk) a radiance, emitted from both sides;
 /// a directional light an irradiance.
 VKRAY_CONST uint LIGHT_POINT = 0u;  ///< at position
@@ -71,10 +72,10 @@ VKRAY_CONST uint LIGHT_DISK = 3u;   ///< position + x edge_u + y edge_v, x^2 + y
 VKRAY_CONST uint LIGHT_SPOT = 4u;   ///< a point light at position whose intensity falls off about an axis
 VKRAY_CONST uint LIGHT_DIRECTIONAL = 5u; ///< light from infinitely far along one direction
 
-/// What the path tracer's next-event estimation samples (EmitterData.info.x).
-VKRAY_CONST uint EMITTER_LIGHT = 0u;    ///< lights[info.y], any light of the scene's `lights` (sample_light)
-VKRAY_CONST uint EMITTER_SHAPE = 1u;    ///< instance info.y, an emissive quad, disk or sphere
-VKRAY_CONST uint EMITTER_TRIANGLE = 2u; ///< triangle info.z of mesh instance info.y
+/// What the path tracer's next-event estimation samples (EmitterData.type).
+VKRAY_CONST uint EMITTER_LIGHT = 0u;    ///< lights[index], any light of the scene's `lights` (sample_light)
+VKRAY_CONST uint EMITTER_SHAPE = 1u;    ///< instance index, an emissive quad, disk or sphere
+VKRAY_CONST uint EMITTER_TRIANGLE = 2u; ///< triangle `triangle` of mesh instance index
 VKRAY_CONST uint EMITTER_NONE = 0xffffffffu;
 /// Kernel counters (BINDING_COUNTERS).
 VKRAY_CONST uint COUNTER_NONFINITE = 0u; ///< samples that came out NaN or infinite (dropped)
@@ -96,11 +97,11 @@ VKRAY_CONST uint SPEC_RR = 9u;  ///< 1: Russian roulette (--rr / --no-rr)
 /// 1: the integrators also write each sample's albedo, normal and depth
 /// (lib/aov.glsl) onto the AOV film (--aov); 0 compiles that code out.
 VKRAY_CONST uint SPEC_AOVS = 10u;
-/// 1 when some material has an alpha mask (MaterialData.alpha.x > 0): the
+/// 1 when some material has an alpha mask (MaterialData.alpha_cutoff > 0): the
 /// traversal then tests each triangle hit's alpha (lib/alpha_mask.glsl);
 /// 0 compiles that out. Like SPEC_MOTION it changes no result.
 VKRAY_CONST uint SPEC_ALPHA_MASK = 11u;
-/// MaterialData.alpha.x of a blended material (glTF BLEND): coverage is
+/// MaterialData.alpha_cutoff of a blended material (glTF BLEND): coverage is
 /// stochastic, each ray keeping the surface with probability alpha.
 VKRAY_CONST float ALPHA_BLEND = -1.0f;
 
@@ -110,16 +111,16 @@ VKRAY_CONST uint AOV_FILM_ALBEDO_DEPTH = 0u; ///< rgb = albedo, a = depth (camer
 VKRAY_CONST uint AOV_FILM_NORMAL = 1u;       ///< xyz = world-space shading normal, w = 0
 VKRAY_CONST uint AOV_FILM_STRIDE = 2u;
 
-/// An instance without motion (InstanceData.info.w).
+/// An instance without motion (InstanceData.motion).
 VKRAY_CONST uint MOTION_NONE = 0xffffffffu;
-/// No texture in a material's slot (MaterialData.textures*), or no background image.
+/// No texture in a material's slot (MaterialData.*_texture), or no background image.
 VKRAY_CONST uint TEXTURE_NONE = 0xffffffffu;
 
-/// Anti-aliasing: where in the pixel the samples go (SceneGlobals.settings.z).
+/// Anti-aliasing: where in the pixel the samples go (SceneGlobals.aa).
 VKRAY_CONST uint AA_JITTER = 0u; ///< stratified jittered (Cook 1986)
 VKRAY_CONST uint AA_GRID = 1u;   ///< the centres of the strata: a regular grid
 VKRAY_CONST uint AA_NONE = 2u;   ///< the pixel centre, every sample
-/// Reconstruction filters, importance sampled (SceneGlobals.settings.w).
+/// Reconstruction filters, importance sampled (SceneGlobals.pixel_filter).
 VKRAY_CONST uint PIXEL_FILTER_BOX = 0u;
 VKRAY_CONST uint PIXEL_FILTER_TENT = 1u;
 VKRAY_CONST uint PIXEL_FILTER_GAUSSIAN = 2u;
@@ -140,7 +141,7 @@ VKRAY_CONST uint MAX_RAY_DEPTH = 16u;
 
 VKRAY_CONST uint BACKGROUND_CONSTANT = 0u; ///< background_a
 VKRAY_CONST uint BACKGROUND_GRADIENT = 1u; ///< lerp(bottom=b, top=a, 0.5 dir.y + 0.5)
-VKRAY_CONST uint BACKGROUND_SCREEN = 2u;   ///< image texture at the film position (background.x)
+VKRAY_CONST uint BACKGROUND_SCREEN = 2u;   ///< image texture at the film position (SceneGlobals.background_texture)
 VKRAY_CONST uint BACKGROUND_LATLONG = 3u;  ///< image texture by direction, latitude-longitude
 
 /// Modes of debug.comp, chosen by its SPEC_DEBUG_MODE specialization constant.
@@ -161,7 +162,7 @@ VKRAY_CONST uint SPEC_MOTION = 5u;
 VKRAY_CONST uint SPEC_TEXTURES = 6u;
 /// 0 when no mesh has vertex colours, else 1; as SPEC_MOTION.
 VKRAY_CONST uint SPEC_VERTEX_COLORS = 12u;
-/// A mesh without vertex colours (MeshData.colors.x).
+/// A mesh without vertex colours (MeshData.first_color).
 VKRAY_CONST uint VERTEX_COLORS_NONE = 0xffffffffu;
 
 /// Largest traversal stack; the host rejects trees that would need more.
@@ -190,12 +191,12 @@ VKRAY_CONST uint DIM_RAY_BLOCK = 4u;
 
 // ---- Structs ----------------------------------------------------------------
 
-/// Camera projections (CameraData.lens.z, as a float).
+/// Camera projections (CameraData.projection).
 VKRAY_CONST uint CAMERA_PERSPECTIVE = 0u;  ///< rays from one eye point through the film
 VKRAY_CONST uint CAMERA_ORTHOGRAPHIC = 1u; ///< parallel rays along forward from the film
 
 /// The camera, resolved on the host. The film point (sx, sy) in [-1, 1]^2
-/// (x right, y up), shifted by the window's (right.w, up.w), gives the ray:
+/// (x right, y up), shifted by the window's (shift_right, shift_up), gives the ray:
 ///  - CAMERA_PERSPECTIVE: a pinhole; the ray leaves `origin` in direction
 ///    normalize(forward + sx * right + sy * up), where right and up are
 ///    scaled by tan(fov / 2) of their axis;
@@ -204,76 +205,191 @@ VKRAY_CONST uint CAMERA_ORTHOGRAPHIC = 1u; ///< parallel rays along forward from
 ///    forward; right and up are the film's half-width and half-height in
 ///    world units.
 /// A thin lens (Potmesil and Chakravarty 1981; Cook et al. 1984) when
-/// lens.x > 0: rays leave a disk of that radius in the (right, up) plane
-/// around that ray's origin and meet again where the ray crosses the plane
-/// at lens.y along forward (orthographic: a telecentric lens, whose chief
-/// rays are parallel).
+/// aperture_radius > 0: rays leave a disk of that radius in the (right, up)
+/// plane around that ray's origin and meet again where the ray crosses the
+/// plane at focus_distance along forward (orthographic: a telecentric lens,
+/// whose chief rays are parallel).
 struct CameraData {
-  vec4 origin;  ///< xyz
-  vec4 forward; ///< xyz, unit
-  /// xyz: length tan(horizontal fov / 2), or the half-width (orthographic);
-  /// w = the window centre's shift right, in half-widths
-  vec4 right;
-  vec4 up; ///< xyz: tan(vertical fov / 2), or the half-height; w = its shift up, in half-heights
-  /// x = aperture radius (0: pinhole), y = focus distance (0: autofocus),
-  /// z = the projection (CAMERA_*)
-  vec4 lens;
+  vec3 origin;
+  uint unused0;
+  vec3 forward; ///< unit
+  uint unused1;
+  vec3 right;   ///< length tan(horizontal fov / 2), or the half-width (orthographic)
+  float shift_right; ///< the window centre's shift right, in half-widths
+  vec3 up;      ///< tan(vertical fov / 2), or the half-height
+  float shift_up;    ///< the window centre's shift up, in half-heights
+  float aperture_radius; ///< 0: pinhole
+  float focus_distance;  ///< 0: autofocus (resolved on the host before upload)
+  uint projection;       ///< CAMERA_*
+  uint unused2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(CameraData) == 80 && alignof(CameraData) == 4);
+static_assert(offsetof(CameraData, origin) == 0);
+static_assert(offsetof(CameraData, unused0) == 12);
+static_assert(offsetof(CameraData, forward) == 16);
+static_assert(offsetof(CameraData, unused1) == 28);
+static_assert(offsetof(CameraData, right) == 32);
+static_assert(offsetof(CameraData, shift_right) == 44);
+static_assert(offsetof(CameraData, up) == 48);
+static_assert(offsetof(CameraData, shift_up) == 60);
+static_assert(offsetof(CameraData, aperture_radius) == 64);
+static_assert(offsetof(CameraData, focus_distance) == 68);
+static_assert(offsetof(CameraData, projection) == 72);
+static_assert(offsetof(CameraData, unused2) == 76);
+#endif
 
 /// A material: Blinn–Phong and the reflection and refraction weights of the
-/// Whitted integrator, and the path tracer's BSDF (its BSDF_* type in
-/// ambient.w, GGX alpha in diffuse.w, metallic in eta.w, glossy sigma in k.w).
+/// Whitted integrator, and the path tracer's BSDF (bsdf_type, ggx_alpha,
+/// metallic, glossy_sigma).
 struct MaterialData {
-  vec4 ambient;      ///< rgb ambient reflectance (times the scene's ambient light), w = BSDF_* type
-  vec4 diffuse;      ///< rgb kd (the path tracer's albedo or base colour), w = GGX alpha
-  vec4 specular;     ///< rgb ks, w = shininess (Blinn–Phong exponent)
-  vec4 reflectivity; ///< rgb mirror colour, w = MATERIAL_* type tag
-  vec4 transparency; ///< rgb transmission colour, w = index of refraction
-  vec4 absorption;   ///< rgb Beer absorption per unit length inside, w = FRESNEL_*
-  vec4 eta;          ///< conductor: rgb real part of the complex IOR, w = metallic
-  vec4 k;            ///< conductor: rgb imaginary part (extinction), w = glossy sigma
-  vec4 emission;     ///< rgb emitted radiance, w = glossy exponent of the reflection lobe (0: mirror)
-  uvec4 textures;    ///< textures of diffuse, specular, emission, normal map (TEXTURE_NONE: none)
-  uvec4 bump;        ///< x = bump map texture, y = floatBitsToUint(bump height scale)
-  vec4 alpha;        ///< x = alpha cutoff (0: opaque, nothing is cut), y = alpha factor
-                     ///< (times the diffuse texture's alpha; lib/alpha_mask.glsl)
+  vec3 ambient;        ///< ambient reflectance (times the scene's ambient light)
+  uint bsdf_type;      ///< BSDF_* (bsdf_layout.h)
+  vec3 diffuse;        ///< kd (the path tracer's albedo or base colour)
+  float ggx_alpha;     ///< GGX roughness alpha
+  vec3 specular;       ///< ks
+  float shininess;     ///< Blinn–Phong exponent
+  vec3 reflectivity;   ///< mirror colour
+  uint material_type;  ///< MATERIAL_*
+  vec3 transparency;   ///< transmission colour
+  float ior;           ///< index of refraction
+  vec3 absorption;     ///< Beer absorption per unit length inside
+  uint fresnel;        ///< FRESNEL_*
+  vec3 eta;            ///< conductor: real part of the complex IOR
+  float metallic;
+  vec3 k;              ///< conductor: imaginary part (extinction)
+  float glossy_sigma;
+  vec3 emission;       ///< emitted radiance
+  float glossy_exponent; ///< of the Whitted reflection lobe (0: mirror)
+  uint diffuse_texture;  ///< TEXTURE_NONE: none (likewise every *_texture)
+  uint specular_texture;
+  uint emission_texture;
+  uint normal_texture;   ///< normal map
+  uint bump_texture;
+  float bump_scale;      ///< bump height scale
+  uint unused0;
+  uint unused1;
+  float alpha_cutoff;    ///< 0: opaque, nothing is cut; ALPHA_BLEND: stochastic
+  float alpha_factor;    ///< times the diffuse texture's alpha (lib/alpha_mask.glsl)
+  uint unused2;
+  uint unused3;
 };
+#ifdef __cplusplus
+static_assert(sizeof(MaterialData) == 192 && alignof(MaterialData) == 4);
+static_assert(offsetof(MaterialData, ambient) == 0);
+static_assert(offsetof(MaterialData, bsdf_type) == 12);
+static_assert(offsetof(MaterialData, diffuse) == 16);
+static_assert(offsetof(MaterialData, ggx_alpha) == 28);
+static_assert(offsetof(MaterialData, specular) == 32);
+static_assert(offsetof(MaterialData, shininess) == 44);
+static_assert(offsetof(MaterialData, reflectivity) == 48);
+static_assert(offsetof(MaterialData, material_type) == 60);
+static_assert(offsetof(MaterialData, transparency) == 64);
+static_assert(offsetof(MaterialData, ior) == 76);
+static_assert(offsetof(MaterialData, absorption) == 80);
+static_assert(offsetof(MaterialData, fresnel) == 92);
+static_assert(offsetof(MaterialData, eta) == 96);
+static_assert(offsetof(MaterialData, metallic) == 108);
+static_assert(offsetof(MaterialData, k) == 112);
+static_assert(offsetof(MaterialData, glossy_sigma) == 124);
+static_assert(offsetof(MaterialData, emission) == 128);
+static_assert(offsetof(MaterialData, glossy_exponent) == 140);
+static_assert(offsetof(MaterialData, diffuse_texture) == 144);
+static_assert(offsetof(MaterialData, specular_texture) == 148);
+static_assert(offsetof(MaterialData, emission_texture) == 152);
+static_assert(offsetof(MaterialData, normal_texture) == 156);
+static_assert(offsetof(MaterialData, bump_texture) == 160);
+static_assert(offsetof(MaterialData, bump_scale) == 164);
+static_assert(offsetof(MaterialData, unused0) == 168);
+static_assert(offsetof(MaterialData, unused1) == 172);
+static_assert(offsetof(MaterialData, alpha_cutoff) == 176);
+static_assert(offsetof(MaterialData, alpha_factor) == 180);
+static_assert(offsetof(MaterialData, unused2) == 184);
+static_assert(offsetof(MaterialData, unused3) == 188);
+#endif
 
 /// A light of both integrators (the path tracer samples it as EMITTER_LIGHT).
 /// What arrives at distance d from a point or sphere light is intensity /
 /// (c0 + c1 d + c2 d^2) (d to the centre); from a spot light the same times
-/// its falloff t^exponent, t = clamp((cos θ - cos_outer) / (cos_inner -
+/// its falloff t^falloff_exponent, t = clamp((cos θ - cos_outer) / (cos_inner -
 /// cos_outer), 0, 1), θ from the axis; from a point q of an area light it is
 /// radiance x area x |cos at q| / (c0 + c1 d + c2 d^2), averaged over the
 /// light's samples; from a directional light its irradiance, unattenuated.
 struct LightData {
-  vec4 position;    ///< xyz (the centre; unused by directional), w = type tag (LIGHT_*)
-  vec4 intensity;   ///< rgb intensity (point, sphere, spot), radiance (quad, disk) or irradiance
-                    ///< (directional), w = sphere radius
-  vec4 attenuation; ///< c0, c1, c2 (unused by directional), w = area (quad, disk)
-  vec4 edge_u;      ///< quad: edge vector; disk: radius x tangent;
-                    ///< spot, directional: xyz = unit direction the light travels (spot: the axis),
-                    ///< spot: w = cos_inner
-  vec4 edge_v;      ///< quad: edge vector; disk: radius x bitangent (normal = edge_u x edge_v);
-                    ///< spot: x = cos_outer, y = falloff exponent
+  vec3 position;    ///< the centre; unused by directional
+  uint type;        ///< LIGHT_*
+  vec3 intensity;   ///< intensity (point, sphere, spot), radiance (quad, disk) or irradiance (directional)
+  float radius;     ///< sphere
+  vec3 attenuation; ///< c0, c1, c2 (unused by directional)
+  float area;       ///< quad, disk
+  vec3 edge_u;      ///< quad: edge vector; disk: radius x tangent;
+                    ///< spot, directional: unit direction the light travels (spot: the axis)
+  float cos_inner;  ///< spot
+  vec3 edge_v;      ///< quad: edge vector; disk: radius x bitangent (normal = edge_u x edge_v)
+  float cos_outer;  ///< spot
+  float falloff_exponent; ///< spot
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(LightData) == 96 && alignof(LightData) == 4);
+static_assert(offsetof(LightData, position) == 0);
+static_assert(offsetof(LightData, type) == 12);
+static_assert(offsetof(LightData, intensity) == 16);
+static_assert(offsetof(LightData, radius) == 28);
+static_assert(offsetof(LightData, attenuation) == 32);
+static_assert(offsetof(LightData, area) == 44);
+static_assert(offsetof(LightData, edge_u) == 48);
+static_assert(offsetof(LightData, cos_inner) == 60);
+static_assert(offsetof(LightData, edge_v) == 64);
+static_assert(offsetof(LightData, cos_outer) == 76);
+static_assert(offsetof(LightData, falloff_exponent) == 80);
+static_assert(offsetof(LightData, unused0) == 84);
+static_assert(offsetof(LightData, unused1) == 88);
+static_assert(offsetof(LightData, unused2) == 92);
+#endif
 
 /// One analytic shape's parameters in its object space (SHAPE_* says which p* count).
 struct ShapeData {
-  uvec4 info; ///< x = type tag (SHAPE_*)
+  uint type; ///< SHAPE_*
+  uint unused0;
+  uint unused1;
+  uint unused2;
   vec4 p0;
   vec4 p1;
   vec4 p2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(ShapeData) == 64 && alignof(ShapeData) == 4);
+static_assert(offsetof(ShapeData, type) == 0);
+static_assert(offsetof(ShapeData, unused0) == 4);
+static_assert(offsetof(ShapeData, unused1) == 8);
+static_assert(offsetof(ShapeData, unused2) == 12);
+static_assert(offsetof(ShapeData, p0) == 16);
+static_assert(offsetof(ShapeData, p1) == 32);
+static_assert(offsetof(ShapeData, p2) == 48);
+#endif
 
 /// A shape or a mesh placed in the world. Matrices are 3x4, stored as rows:
 /// world = (dot(row0, p), dot(row1, p), dot(row2, p)) for p = (x, y, z, 1).
 struct InstanceData {
   vec4 object_to_world[3];
   vec4 world_to_object[3];
-  uvec4 info; ///< x = INSTANCE_SHAPE or INSTANCE_MESH, y = shape or mesh index, z = material,
-              ///< w = index into motions[] or MOTION_NONE
+  uint type;     ///< INSTANCE_SHAPE or INSTANCE_MESH
+  uint index;    ///< into shapes[] or meshes[]
+  uint material; ///< into materials[]
+  uint motion;   ///< into motions[], or MOTION_NONE
 };
+#ifdef __cplusplus
+static_assert(sizeof(InstanceData) == 112 && alignof(InstanceData) == 4);
+static_assert(offsetof(InstanceData, object_to_world) == 0);
+static_assert(offsetof(InstanceData, world_to_object) == 48);
+static_assert(offsetof(InstanceData, type) == 96);
+static_assert(offsetof(InstanceData, index) == 100);
+static_assert(offsetof(InstanceData, material) == 104);
+static_assert(offsetof(InstanceData, motion) == 108);
+#endif
 
 /// An instance's motion (Shoemake, "Animating Rotation with Quaternion
 /// Curves", SIGGRAPH 1985; pbrt's AnimatedTransform): its object-to-world
@@ -286,28 +402,69 @@ struct MotionData {
   vec4 stretch0[3];    ///< S at time 0, rows
   vec4 stretch1[3];    ///< S at time 1, rows
 };
+#ifdef __cplusplus
+static_assert(sizeof(MotionData) == 160 && alignof(MotionData) == 4);
+static_assert(offsetof(MotionData, translation) == 0);
+static_assert(offsetof(MotionData, rotation) == 32);
+static_assert(offsetof(MotionData, stretch0) == 64);
+static_assert(offsetof(MotionData, stretch1) == 112);
+#endif
 
 /// A mesh's place in the BLAS, triangle, attribute and colour arrays.
 struct MeshData {
-  uvec4 info;      ///< x = first BLAS node, y = first triangle, z = triangle count, w = 1 when it has vertex normals
-  vec4 bounds_min; ///< object-space bounds (the `bounds` view draws these)
+  uint first_node;     ///< its BLAS root in blas[]
+  uint first_triangle; ///< in triangles[] and the attributes
+  uint triangle_count;
+  uint has_normals;    ///< 1 when it has vertex normals
+  vec4 bounds_min;     ///< xyz: object-space bounds (the `bounds` view draws these)
   vec4 bounds_max;
-  uvec4 colors;    ///< x = its first triangle's TriangleColors entry (triangle i of the
-                   ///< mesh, in leaf order, at x + i - info.y), or VERTEX_COLORS_NONE; yzw unused
+  /// its first triangle's TriangleColors entry (triangle i of the mesh, in
+  /// leaf order, at first_color + i - first_triangle), or VERTEX_COLORS_NONE
+  uint first_color;
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(MeshData) == 64 && alignof(MeshData) == 4);
+static_assert(offsetof(MeshData, first_node) == 0);
+static_assert(offsetof(MeshData, first_triangle) == 4);
+static_assert(offsetof(MeshData, triangle_count) == 8);
+static_assert(offsetof(MeshData, has_normals) == 12);
+static_assert(offsetof(MeshData, bounds_min) == 16);
+static_assert(offsetof(MeshData, bounds_max) == 32);
+static_assert(offsetof(MeshData, first_color) == 48);
+static_assert(offsetof(MeshData, unused0) == 52);
+static_assert(offsetof(MeshData, unused1) == 56);
+static_assert(offsetof(MeshData, unused2) == 60);
+#endif
 
 /// A BVH node holding both children's bounds (Aila and Laine, "Understanding
 /// the Efficiency of Ray Traversal on GPUs", HPG 2009; tinybvh's BVH_GPU).
-/// For each child, the w of its max is floatBitsToUint(count) and the w of
-/// its min is floatBitsToUint(index): count 0 means an inner node at `index`
-/// (within the same tree); count > 0 means a leaf of primitives
-/// [index, index + count) (instances for the TLAS, triangles for a BLAS).
+/// For each child: count 0 means an inner node at `index` (within the same
+/// tree); count > 0 means a leaf of primitives [index, index + count)
+/// (instances for the TLAS, triangles for a BLAS).
 struct BvhNode {
-  vec4 left_min;
-  vec4 left_max;
-  vec4 right_min;
-  vec4 right_max;
+  vec3 left_min;
+  uint left_index;
+  vec3 left_max;
+  uint left_count;
+  vec3 right_min;
+  uint right_index;
+  vec3 right_max;
+  uint right_count;
 };
+#ifdef __cplusplus
+static_assert(sizeof(BvhNode) == 64 && alignof(BvhNode) == 4, "a BVH node is one 64-byte cache line");
+static_assert(offsetof(BvhNode, left_min) == 0);
+static_assert(offsetof(BvhNode, left_index) == 12);
+static_assert(offsetof(BvhNode, left_max) == 16);
+static_assert(offsetof(BvhNode, left_count) == 28);
+static_assert(offsetof(BvhNode, right_min) == 32);
+static_assert(offsetof(BvhNode, right_index) == 44);
+static_assert(offsetof(BvhNode, right_max) == 48);
+static_assert(offsetof(BvhNode, right_count) == 60);
+#endif
 
 /// A triangle's vertices in object space; w unused.
 struct TriangleData {
@@ -315,15 +472,40 @@ struct TriangleData {
   vec4 v1;
   vec4 v2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(TriangleData) == 48 && alignof(TriangleData) == 4);
+static_assert(offsetof(TriangleData, v0) == 0);
+static_assert(offsetof(TriangleData, v1) == 16);
+static_assert(offsetof(TriangleData, v2) == 32);
+#endif
 
-/// A triangle's vertex normals and uvs: n0 = (n0.xyz, u0), n1 = (n1.xyz, v0),
-/// n2 = (n2.xyz, u1), uv = (v1, u2, v2, 0). Normals are zero when the mesh has none.
+/// A triangle's vertex normals and uvs (u_i, v_i at vertex i). Normals are
+/// zero when the mesh has none.
 struct TriangleAttributes {
-  vec4 n0;
-  vec4 n1;
-  vec4 n2;
-  vec4 uv;
+  vec3 n0;
+  float u0;
+  vec3 n1;
+  float v0;
+  vec3 n2;
+  float u1;
+  float v1;
+  float u2;
+  float v2;
+  uint unused0;
 };
+#ifdef __cplusplus
+static_assert(sizeof(TriangleAttributes) == 64 && alignof(TriangleAttributes) == 4);
+static_assert(offsetof(TriangleAttributes, n0) == 0);
+static_assert(offsetof(TriangleAttributes, u0) == 12);
+static_assert(offsetof(TriangleAttributes, n1) == 16);
+static_assert(offsetof(TriangleAttributes, v0) == 28);
+static_assert(offsetof(TriangleAttributes, n2) == 32);
+static_assert(offsetof(TriangleAttributes, u1) == 44);
+static_assert(offsetof(TriangleAttributes, v1) == 48);
+static_assert(offsetof(TriangleAttributes, u2) == 52);
+static_assert(offsetof(TriangleAttributes, v2) == 56);
+static_assert(offsetof(TriangleAttributes, unused0) == 60);
+#endif
 
 /// A triangle's vertex colours, linear RGBA (alpha kept for alpha masks),
 /// in the order of its TriangleData vertices.
@@ -332,43 +514,143 @@ struct TriangleColors {
   vec4 c1;
   vec4 c2;
 };
+#ifdef __cplusplus
+static_assert(sizeof(TriangleColors) == 48 && alignof(TriangleColors) == 4);
+static_assert(offsetof(TriangleColors, c0) == 0);
+static_assert(offsetof(TriangleColors, c1) == 16);
+static_assert(offsetof(TriangleColors, c2) == 32);
+#endif
 
 /// One thing next-event estimation may pick, with probability in proportion
 /// to its power (an emissive triangle or shape: pi x emission x area; a
 /// light of `lights`: its power, see host/render/scene_emitters.h).
 struct EmitterData {
-  uvec4 info; ///< x = EMITTER_*, y = instance (or light), z = triangle (EMITTER_TRIANGLE)
-  vec4 pick;  ///< x = probability of picking it, y = CDF up to and including it, z = world area
+  uint type;      ///< EMITTER_*
+  uint index;     ///< the instance (EMITTER_SHAPE, EMITTER_TRIANGLE) or the light (EMITTER_LIGHT)
+  uint triangle;  ///< EMITTER_TRIANGLE: the triangle of the mesh
+  uint unused0;
+  float probability; ///< of picking it
+  float cdf;         ///< up to and including it
+  float area;        ///< in world space
+  uint unused1;
 };
+#ifdef __cplusplus
+static_assert(sizeof(EmitterData) == 32 && alignof(EmitterData) == 4);
+static_assert(offsetof(EmitterData, type) == 0);
+static_assert(offsetof(EmitterData, index) == 4);
+static_assert(offsetof(EmitterData, triangle) == 8);
+static_assert(offsetof(EmitterData, unused0) == 12);
+static_assert(offsetof(EmitterData, probability) == 16);
+static_assert(offsetof(EmitterData, cdf) == 20);
+static_assert(offsetof(EmitterData, area) == 24);
+static_assert(offsetof(EmitterData, unused1) == 28);
+#endif
 
 /// Everything per scene that is not an array.
 struct SceneGlobals {
   CameraData camera;
-  vec4 background_a;  ///< constant colour, or the gradient's top colour
-  vec4 background_b;  ///< the gradient's bottom colour
+  vec4 background_a;  ///< rgb: constant colour, or the gradient's top colour
+  vec4 background_b;  ///< rgb: the gradient's bottom colour
   vec4 ambient_light; ///< rgb
-  uvec4 image;        ///< x = width, y = height, z = background type, w = seed
-  uvec4 counts;       ///< x = instances, y = lights, z = materials, w = triangles
-  uvec4 settings;     ///< x = samples per pixel of the render (1: pixel centres), y = max depth,
-                      ///< z = AA_*, w = PIXEL_FILTER_*
-  uvec4 sampling;     ///< x = shadow samples per light (0: every light a point), y = glossy
-                      ///< samples of a camera hit (0: mirrors), z = 1 when textures are on,
-                      ///< w = background texture (TEXTURE_NONE: none)
-  vec4 params;        ///< x = shadow ray epsilon, y = heatmap full scale in nodes,
-                      ///< z = filter radius in pixels, w = Gaussian filter sigma
-  vec4 shutter;       ///< x = open, y = close (equal: no motion blur)
-  uvec4 path;         ///< x = emitters, y = Russian roulette from this depth, z = 1 when an image environment is sampled
-  vec4 path_params;   ///< x = radiance clamp (0: none)
-  uvec4 blas_triangles_addresses; ///< device addresses (lo, hi) of the BLAS nodes and triangles
-  uvec4 attributes_address;       ///< xy = device address of the triangle attributes,
-                                  ///< zw = of the TriangleColors
+  uint width;
+  uint height;
+  uint background_type; ///< BACKGROUND_*
+  uint seed;
+  uint instance_count;
+  uint light_count;
+  uint material_count;
+  uint triangle_count;
+  uint spp;           ///< samples per pixel of the render (1: pixel centres)
+  uint max_depth;
+  uint aa;            ///< AA_*
+  uint pixel_filter;  ///< PIXEL_FILTER_*
+  uint light_samples;  ///< shadow samples per light (0: every light a point)
+  uint glossy_samples; ///< glossy samples of a camera hit (0: mirrors)
+  uint textures_on;    ///< 1 when textures are on
+  uint background_texture; ///< TEXTURE_NONE: none
+  float shadow_epsilon;
+  float heatmap_scale; ///< heatmap full scale in nodes
+  float filter_radius; ///< in pixels
+  float filter_sigma;  ///< Gaussian filter
+  float shutter_open;
+  float shutter_close; ///< equal to shutter_open: no motion blur
+  uint unused0;
+  uint unused1;
+  uint emitter_count;
+  uint rr_depth;           ///< Russian roulette from this depth
+  uint sample_environment; ///< 1 when an image environment is sampled
+  uint unused2;
+  float radiance_clamp;    ///< 0: none
+  uint unused3;
+  uint unused4;
+  uint unused5;
+  uvec2 blas_address;       ///< device address (lo, hi) of the BLAS nodes
+  uvec2 triangles_address;  ///< of the TriangleData
+  uvec2 attributes_address; ///< of the TriangleAttributes
+  uvec2 colors_address;     ///< of the TriangleColors
 };
+#ifdef __cplusplus
+static_assert(sizeof(SceneGlobals) == 288 && alignof(SceneGlobals) == 4);
+static_assert(offsetof(SceneGlobals, camera) == 0);
+static_assert(offsetof(SceneGlobals, background_a) == 80);
+static_assert(offsetof(SceneGlobals, background_b) == 96);
+static_assert(offsetof(SceneGlobals, ambient_light) == 112);
+static_assert(offsetof(SceneGlobals, width) == 128);
+static_assert(offsetof(SceneGlobals, height) == 132);
+static_assert(offsetof(SceneGlobals, background_type) == 136);
+static_assert(offsetof(SceneGlobals, seed) == 140);
+static_assert(offsetof(SceneGlobals, instance_count) == 144);
+static_assert(offsetof(SceneGlobals, light_count) == 148);
+static_assert(offsetof(SceneGlobals, material_count) == 152);
+static_assert(offsetof(SceneGlobals, triangle_count) == 156);
+static_assert(offsetof(SceneGlobals, spp) == 160);
+static_assert(offsetof(SceneGlobals, max_depth) == 164);
+static_assert(offsetof(SceneGlobals, aa) == 168);
+static_assert(offsetof(SceneGlobals, pixel_filter) == 172);
+static_assert(offsetof(SceneGlobals, light_samples) == 176);
+static_assert(offsetof(SceneGlobals, glossy_samples) == 180);
+static_assert(offsetof(SceneGlobals, textures_on) == 184);
+static_assert(offsetof(SceneGlobals, background_texture) == 188);
+static_assert(offsetof(SceneGlobals, shadow_epsilon) == 192);
+static_assert(offsetof(SceneGlobals, heatmap_scale) == 196);
+static_assert(offsetof(SceneGlobals, filter_radius) == 200);
+static_assert(offsetof(SceneGlobals, filter_sigma) == 204);
+static_assert(offsetof(SceneGlobals, shutter_open) == 208);
+static_assert(offsetof(SceneGlobals, shutter_close) == 212);
+static_assert(offsetof(SceneGlobals, unused0) == 216);
+static_assert(offsetof(SceneGlobals, unused1) == 220);
+static_assert(offsetof(SceneGlobals, emitter_count) == 224);
+static_assert(offsetof(SceneGlobals, rr_depth) == 228);
+static_assert(offsetof(SceneGlobals, sample_environment) == 232);
+static_assert(offsetof(SceneGlobals, unused2) == 236);
+static_assert(offsetof(SceneGlobals, radiance_clamp) == 240);
+static_assert(offsetof(SceneGlobals, unused3) == 244);
+static_assert(offsetof(SceneGlobals, unused4) == 248);
+static_assert(offsetof(SceneGlobals, unused5) == 252);
+static_assert(offsetof(SceneGlobals, blas_address) == 256);
+static_assert(offsetof(SceneGlobals, triangles_address) == 264);
+static_assert(offsetof(SceneGlobals, attributes_address) == 272);
+static_assert(offsetof(SceneGlobals, colors_address) == 280);
+#endif
 
 /// Per dispatch: one tile and a range of samples.
 struct PushConstants {
-  uvec4 tile;    ///< x0, y0, width, height in pixels
-  uvec4 samples; ///< x = first sample index, y = sample count
+  uvec2 tile_origin; ///< x0, y0 in pixels
+  uvec2 tile_size;   ///< width, height in pixels
+  uint first_sample;
+  uint sample_count;
+  uint unused0;
+  uint unused1;
 };
+#ifdef __cplusplus
+static_assert(sizeof(PushConstants) == 32 && alignof(PushConstants) == 4);
+static_assert(offsetof(PushConstants, tile_origin) == 0);
+static_assert(offsetof(PushConstants, tile_size) == 8);
+static_assert(offsetof(PushConstants, first_sample) == 16);
+static_assert(offsetof(PushConstants, sample_count) == 20);
+static_assert(offsetof(PushConstants, unused0) == 24);
+static_assert(offsetof(PushConstants, unused1) == 28);
+#endif
 
 VKRAY_END_NAMESPACE
 

@@ -2,12 +2,12 @@
 // TextureData per texture, the texels of every image texture in one vec4 buffer.
 //
 // Included by C++ (host/) and GLSL (shaders/), with the conventions of
-// scene_layout.h: std430, members packed in vec4-sized groups, sizes
-// static_asserted in host/render/texture_table.cpp.
+// scene_layout.h: std430, members packed in vec4-sized groups, layout
+// static_asserted below.
 //
 // Image textures: the texels of all images live in ONE storage buffer of vec4
 // (linear RGBA float), each image a run of width * height texels starting at
-// info.x, row-major with row 0 at the BOTTOM of the picture (the loader flips
+// first_texel, row-major with row 0 at the BOTTOM of the picture (the loader flips
 // files, which store the top row first), so texel (i, j) covers uv
 // [i / w, (i + 1) / w] x [j / h, (j + 1) / h] and (0, 0) is bottom-left. A
 // table of (offset, size, format) instead of one sampler per image means no
@@ -29,7 +29,7 @@ VKRAY_BEGIN_NAMESPACE
 VKRAY_CONST uint BINDING_TEXTURE_TABLE = 20u; ///< TextureData[]
 VKRAY_CONST uint BINDING_TEXELS = 21u;        ///< vec4[]: every image's texels, linear RGBA
 
-// ---- Flags: TextureData.info.w ---------------------------------------------
+// ---- Flags: TextureData.flags ----------------------------------------------
 // Bit fields; read them with texture_kind(), texture_wrap() ... of
 // textures.glsl and host/cpu/textures.h.
 
@@ -47,8 +47,8 @@ VKRAY_CONST uint TEXTURE_FORMAT_SHIFT = 12u; ///< bits 12-15: TEXEL_FORMAT_* (im
 VKRAY_CONST uint TEXTURE_FORMAT_MASK = 0xfu;
 
 /// What a texture is.
-VKRAY_CONST uint TEXTURE_IMAGE = 0u;   ///< texels[info.x ..], info.y x info.z, sampled at uv
-VKRAY_CONST uint TEXTURE_CHECKER = 1u; ///< alternating color_a / color_b squares, params.x per unit
+VKRAY_CONST uint TEXTURE_IMAGE = 0u;   ///< texels[first_texel ..], width x height, sampled at uv
+VKRAY_CONST uint TEXTURE_CHECKER = 1u; ///< alternating color_a / color_b squares, scale per unit
 VKRAY_CONST uint TEXTURE_NOISE = 2u;   ///< Perlin noise blending color_a (low) to color_b (high)
 
 /// How texel indices outside [0, w) x [0, h) map back into the image.
@@ -75,7 +75,7 @@ VKRAY_CONST uint TEXEL_FORMAT_RGBA32F = 0u;
 
 // ---- Noise -------------------------------------------------------------------
 
-/// Most octaves a turbulence sums; params.y is clamped to [1, this].
+/// Most octaves a turbulence sums; TextureData.octaves is clamped to [1, this].
 VKRAY_CONST uint MAX_NOISE_OCTAVES = 16u;
 
 /// Ken Perlin's permutation of 0..255 from the reference implementation of
@@ -102,21 +102,40 @@ VKRAY_CONST uint MAX_NOISE_OCTAVES = 16u;
 
 // ---- Structs ----------------------------------------------------------------
 
-/// One texture. info = (texel offset, width, height, flags); for an image,
-/// params, color_a and color_b are zero. The other kinds use no texels
-/// (offset, width, height 0):
-///   TEXTURE_CHECKER  params.x = squares per unit of uv or object space; the
+/// One texture. For an image, scale, octaves, vein_strength, color_a and
+/// color_b are zero. The other kinds use no texels (first_texel, width,
+/// height 0):
+///   TEXTURE_CHECKER  scale = squares per unit of uv or object space; the
 ///                    square of floor(s u) + floor(s v) (+ floor(s z) in object
 ///                    space) even is color_a, odd color_b.
-///   TEXTURE_NOISE    params = (scale: p = scale * point, octaves of the
-///                    turbulence (a whole number >= 1), vein strength, 0);
-///                    the result is mix(color_a, color_b, value).
+///   TEXTURE_NOISE    p = scale * point, octaves of the turbulence (a whole
+///                    number >= 1), vein_strength; the result is
+///                    mix(color_a, color_b, value).
 struct TextureData {
-  uvec4 info;   ///< x = first texel, y = width, z = height, w = flags (TEXTURE_*_SHIFT)
-  vec4 params;  ///< per kind, see above
-  vec4 color_a; ///< linear RGBA
-  vec4 color_b; ///< linear RGBA
+  uint first_texel; ///< into texels[]
+  uint width;
+  uint height;
+  uint flags;       ///< bit fields, TEXTURE_*_SHIFT / TEXTURE_*_MASK
+  float scale;
+  float octaves;
+  float vein_strength;
+  uint unused0;
+  vec4 color_a;     ///< linear RGBA
+  vec4 color_b;     ///< linear RGBA
 };
+#ifdef __cplusplus
+static_assert(sizeof(TextureData) == 64 && alignof(TextureData) == 4);
+static_assert(offsetof(TextureData, first_texel) == 0);
+static_assert(offsetof(TextureData, width) == 4);
+static_assert(offsetof(TextureData, height) == 8);
+static_assert(offsetof(TextureData, flags) == 12);
+static_assert(offsetof(TextureData, scale) == 16);
+static_assert(offsetof(TextureData, octaves) == 20);
+static_assert(offsetof(TextureData, vein_strength) == 24);
+static_assert(offsetof(TextureData, unused0) == 28);
+static_assert(offsetof(TextureData, color_a) == 32);
+static_assert(offsetof(TextureData, color_b) == 48);
+#endif
 
 VKRAY_END_NAMESPACE
 

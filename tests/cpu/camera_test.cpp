@@ -43,17 +43,21 @@ TEST(OrthographicCamera, CompilesTheWindowIntoHalfExtentsAndShift) {
   EXPECT_EQ(glm::vec3(d.forward), glm::vec3(0, 0, -1));
   EXPECT_EQ(glm::vec3(d.right), glm::vec3(2, 0, 0));
   EXPECT_EQ(glm::vec3(d.up), glm::vec3(0, 1, 0));
-  EXPECT_EQ(d.right.w, 0.0f);
-  EXPECT_EQ(d.up.w, 0.0f);
-  EXPECT_EQ(d.lens, vec4(0, 0, float(CAMERA_ORTHOGRAPHIC), 0));
+  EXPECT_EQ(d.shift_right, 0.0f);
+  EXPECT_EQ(d.shift_up, 0.0f);
+  EXPECT_EQ(d.aperture_radius, 0.0f);
+  EXPECT_EQ(d.focus_distance, 0.0f);
+  EXPECT_EQ(d.projection, CAMERA_ORTHOGRAPHIC);
   EXPECT_TRUE(cpu::camera_orthographic(d));
   // an off-centre window [0, 4] x [-1, 3]: half-size (2, 2), shifted by one half-size each way
   d = compile_camera(orthographic({0, 0, 0}, {0, 4, -1, 3}), 8, 8);
-  EXPECT_EQ(glm::vec4(d.right), vec4(2, 0, 0, 1));
-  EXPECT_EQ(glm::vec4(d.up), vec4(0, 2, 0, 0.5f));
+  EXPECT_EQ(d.right, glm::vec3(2, 0, 0));
+  EXPECT_EQ(d.shift_right, 1.0f);
+  EXPECT_EQ(d.up, glm::vec3(0, 2, 0));
+  EXPECT_EQ(d.shift_up, 0.5f);
   // a perspective camera keeps its tag, 0
   Camera pinhole;
-  EXPECT_EQ(compile_camera(pinhole, 8, 8).lens.z, float(CAMERA_PERSPECTIVE));
+  EXPECT_EQ(compile_camera(pinhole, 8, 8).projection, CAMERA_PERSPECTIVE);
   EXPECT_FALSE(cpu::camera_orthographic(compile_camera(pinhole, 8, 8)));
 }
 
@@ -160,10 +164,12 @@ TEST(OrthographicCamera, AutofocusMeasuresFromTheFilmCentre) {
   ASSERT_TRUE(cpu::needs_autofocus(b));
   EXPECT_NEAR(cpu::autofocus_distance(b), 2.0f, 1e-5f);
   cpu::resolve_autofocus(b);
-  EXPECT_NEAR(b.globals.camera.lens.y, 2.0f, 1e-5f);
+  EXPECT_NEAR(b.globals.camera.focus_distance, 2.0f, 1e-5f);
 
   // depth of field off: a pinhole, still orthographic
   s.settings.depth_of_field = false;
   b = compile_scene(s, s.settings);
-  EXPECT_EQ(b.globals.camera.lens, vec4(0, 0, float(CAMERA_ORTHOGRAPHIC), 0));
+  EXPECT_EQ(b.globals.camera.aperture_radius, 0.0f);
+  EXPECT_EQ(b.globals.camera.focus_distance, 0.0f);
+  EXPECT_EQ(b.globals.camera.projection, CAMERA_ORTHOGRAPHIC);
 }

@@ -42,17 +42,24 @@ SceneBuffers with_textures(const TextureTable& table) {
   SceneBuffers b;
   b.textures = table.textures();
   b.texels = table.texels();
-  b.globals.sampling = uvec4(1, 1, 1, TEXTURE_NONE);
+  b.globals.light_samples = 1;
+  b.globals.glossy_samples = 1;
+  b.globals.textures_on = 1;
+  b.globals.background_texture = TEXTURE_NONE;
   return b;
 }
 
 MaterialData plain_material() {
   MaterialData m{};
-  m.diffuse = vec4(0.1f, 0.2f, 0.3f, 0);
-  m.specular = vec4(0.4f, 0.5f, 0.6f, 77);
-  m.emission = vec4(2, 3, 4, 9);
-  m.textures = uvec4(TEXTURE_NONE);
-  m.bump = uvec4(TEXTURE_NONE, std::bit_cast<uint32_t>(1.0f), 0, 0);
+  m.diffuse = vec3(0.1f, 0.2f, 0.3f);
+  m.ggx_alpha = 0;
+  m.specular = vec3(0.4f, 0.5f, 0.6f);
+  m.shininess = 77;
+  m.emission = vec3(2, 3, 4);
+  m.glossy_exponent = 9;
+  m.diffuse_texture = m.specular_texture = m.emission_texture = m.normal_texture = TEXTURE_NONE;
+  m.bump_texture = TEXTURE_NONE;
+  m.bump_scale = 1.0f;
   return m;
 }
 
@@ -92,7 +99,7 @@ TEST(ApplyTextures, DiffuseSlotReturnsTheTexelAtItsCentre) {
   for (uint32_t y = 0; y < 3; ++y)
     for (uint32_t x = 0; x < 4; ++x) {
       MaterialData m = plain_material();
-      m.textures.x = 0;
+      m.diffuse_texture = 0;
       cpu::SurfaceHit s = plane_point({(float(x) + 0.5f) / 4, (float(y) + 0.5f) / 3});
       cpu::apply_textures(b, m, s);
       glm::vec4 expected = colour(x, y);
@@ -108,11 +115,13 @@ TEST(ApplyTextures, SpecularKeepsShininessAndEmissionMultiplies) {
   table.add_checker({.scale = 1, .color_a = glm::vec4(0.5f, 0.25f, 1, 1), .color_b = glm::vec4(0)});
   SceneBuffers b = with_textures(table);
   MaterialData m = plain_material();
-  m.textures = uvec4(TEXTURE_NONE, 0, 0, TEXTURE_NONE);
+  m.specular_texture = m.emission_texture = 0;
   cpu::SurfaceHit s = plane_point({0.5f, 0.5f});
   cpu::apply_textures(b, m, s);
-  EXPECT_EQ(m.specular, vec4(0.5f, 0.25f, 1, 77));
-  EXPECT_EQ(m.emission, vec4(1, 0.75f, 4, 9)) << "rgb times the texture, w (glossiness) kept";
+  EXPECT_EQ(m.specular, vec3(0.5f, 0.25f, 1));
+  EXPECT_EQ(m.shininess, 77);
+  EXPECT_EQ(m.emission, vec3(1, 0.75f, 4)) << "rgb times the texture";
+  EXPECT_EQ(m.glossy_exponent, 9) << "glossiness kept";
   EXPECT_EQ(m.diffuse, plain_material().diffuse);
   EXPECT_EQ(s.shading_normal, glm::vec3(0, 1, 0));
 }
@@ -124,15 +133,17 @@ TEST(ApplyTextures, MetallicRoughnessReadsTheSlotsAsGltfDoes) {
   table.add_checker({.scale = 1, .color_a = glm::vec4(0.5f, 0.25f, 0.75f, 1), .color_b = glm::vec4(0)});
   SceneBuffers b = with_textures(table);
   MaterialData m = plain_material();
-  m.ambient.w = float(BSDF_METALLIC_ROUGHNESS);
-  m.diffuse = vec4(0.5f, 1, 0.25f, 0.64f); // w: GGX alpha = roughness 0.8 squared
-  m.eta.w = 0.5f;                          // metallic
-  m.textures = uvec4(0, 0, TEXTURE_NONE, TEXTURE_NONE);
+  m.bsdf_type = BSDF_METALLIC_ROUGHNESS;
+  m.diffuse = vec3(0.5f, 1, 0.25f);
+  m.ggx_alpha = 0.64f; // roughness 0.8 squared
+  m.metallic = 0.5f;                          // metallic
+  m.diffuse_texture = m.specular_texture = 0;
   cpu::SurfaceHit s = plane_point({0.5f, 0.5f});
   cpu::apply_textures(b, m, s);
-  EXPECT_EQ(m.diffuse, vec4(0.25f, 0.25f, 0.1875f, 0.64f * 0.25f * 0.25f))
+  EXPECT_EQ(m.diffuse, vec3(0.25f, 0.25f, 0.1875f));
+  EXPECT_EQ(m.ggx_alpha, 0.64f * 0.25f * 0.25f)
       << "alpha = (0.8 x 0.25)^2";
-  EXPECT_EQ(m.eta.w, 0.5f * 0.75f);
+  EXPECT_EQ(m.metallic, 0.5f * 0.75f);
   EXPECT_EQ(m.specular, plain_material().specular) << "the slot holds no specular colour";
 }
 
@@ -143,10 +154,11 @@ TEST(ApplyTextures, TexturesOffLeaveMaterialAndNormalUnchanged) {
                            return glm::vec4(1, 0.5f, 0.5f, 1);
                          }));
   SceneBuffers b = with_textures(table);
-  b.globals.sampling.z = 0; // --no-textures
+  b.globals.textures_on = 0; // --no-textures
   MaterialData m = plain_material();
-  m.textures = uvec4(0, 0, 0, 1);
-  m.bump.x = 0;
+  m.diffuse_texture = m.specular_texture = m.emission_texture = 0;
+  m.normal_texture = 1;
+  m.bump_texture = 0;
   MaterialData before = m;
   cpu::SurfaceHit s = plane_point({0.3f, 0.7f});
   cpu::apply_textures(b, m, s);
@@ -162,22 +174,25 @@ TEST(ApplyVertexColor, MultipliesTheTexturedBaseColourAndKeepsTheRest) {
   table.add_checker({.scale = 1, .color_a = glm::vec4(0.5f, 0.25f, 0.75f, 1), .color_b = glm::vec4(0)});
   SceneBuffers b = with_textures(table);
   MaterialData m = plain_material();
-  m.ambient.w = float(BSDF_METALLIC_ROUGHNESS);
-  m.diffuse = vec4(0.5f, 1, 0.25f, 0.64f);
-  m.textures.x = 0;
+  m.bsdf_type = BSDF_METALLIC_ROUGHNESS;
+  m.diffuse = vec3(0.5f, 1, 0.25f);
+  m.ggx_alpha = 0.64f;
+  m.diffuse_texture = 0;
   cpu::SurfaceHit s = plane_point({0.5f, 0.5f});
   s.color = glm::vec4(0.5f, 2, 0.25f, 0.125f);
   cpu::apply_textures(b, m, s);
   cpu::apply_vertex_color(m, s);
-  EXPECT_EQ(m.diffuse, vec4(0.125f, 0.5f, 0.25f * 0.75f * 0.25f, 0.64f)) << "w (GGX alpha) kept";
+  EXPECT_EQ(m.diffuse, vec3(0.125f, 0.5f, 0.25f * 0.75f * 0.25f));
+  EXPECT_EQ(m.ggx_alpha, 0.64f) << "GGX alpha kept";
   EXPECT_EQ(m.specular, plain_material().specular);
   EXPECT_EQ(m.emission, plain_material().emission) << "emission is not the base colour";
   // a Phong material's diffuse texture replaces kd; the colour multiplies that
   MaterialData phong = plain_material();
-  phong.textures.x = 0;
+  phong.diffuse_texture = 0;
   cpu::apply_textures(b, phong, s);
   cpu::apply_vertex_color(phong, s);
-  EXPECT_EQ(phong.diffuse, vec4(0.25f, 0.5f, 0.1875f, 0));
+  EXPECT_EQ(phong.diffuse, vec3(0.25f, 0.5f, 0.1875f));
+  EXPECT_EQ(phong.ggx_alpha, 0.0f);
   // white leaves the material as it is
   MaterialData plain = plain_material(), before = plain;
   s.color = glm::vec4(1);
@@ -197,7 +212,7 @@ TEST(ApplyTextures, FlatNormalMapLeavesTheNormalUnchanged) {
   glm::vec3 tilted = glm::normalize(glm::vec3(0.3f, 1, -0.2f));
   for (glm::vec3 n : {glm::vec3(0, 1, 0), tilted}) {
     MaterialData m = plain_material();
-    m.textures.w = 0;
+    m.normal_texture = 0;
     cpu::SurfaceHit s = plane_point({0.37f, 0.61f}, 2, 3);
     s.shading_normal = n;
     cpu::apply_textures(b, m, s);
@@ -214,7 +229,7 @@ TEST(ApplyTextures, NormalMapTiltsInTheTangentFrame) {
                          }));
   SceneBuffers b = with_textures(table);
   MaterialData m = plain_material();
-  m.textures.w = 0;
+  m.normal_texture = 0;
   cpu::SurfaceHit s = plane_point({0.25f, 0.25f}, 5, 5);
   cpu::apply_textures(b, m, s);
   expect_vec3_near(s.shading_normal, glm::vec3(std::sin(a), std::cos(a), 0), 1e-6f);
@@ -255,7 +270,8 @@ TEST(ApplyTextures, BumpMapOfConstantSlopeTiltsByTheExpectedAngle) {
   for (float scale : {1.0f, 0.5f, -2.0f}) {
     for (float length_u : {1.0f, 2.0f}) {
       MaterialData m = plain_material();
-      m.bump = uvec4(0, std::bit_cast<uint32_t>(scale), 0, 0);
+      m.bump_texture = 0;
+      m.bump_scale = scale;
       cpu::SurfaceHit s = plane_point({3.5f / 8, 1.5f / 4}, length_u, 3);
       cpu::apply_textures(b, m, s);
       // dh/du = scale 0.8; on a plane with |dp/du| = L the normal tilts by atan(dh/du / L),
@@ -281,14 +297,14 @@ TEST(ApplyTextures, BumpMapSlopeInVAndFlatMap) {
                          }));
   SceneBuffers b = with_textures(table);
   MaterialData m = plain_material();
-  m.bump.x = 0;
+  m.bump_texture = 0;
   cpu::SurfaceHit s = plane_point({0.5f, 4.5f / 10}, 1, 2);
   cpu::apply_textures(b, m, s);
   // dh/dv = 0.05 x 10 = 0.5, |dp/dv| = 2; +v runs along -z, so the normal leans to +z
   EXPECT_NEAR(angle_between(s.shading_normal, glm::vec3(0, 1, 0)), std::atan(0.25f), 1e-5f);
   EXPECT_GT(s.shading_normal.z, 0);
   EXPECT_NEAR(s.shading_normal.x, 0, 1e-6f);
-  m.bump.x = 1;
+  m.bump_texture = 1;
   s = plane_point({0.3f, 0.3f});
   cpu::apply_textures(b, m, s);
   expect_vec3_near(s.shading_normal, glm::vec3(0, 1, 0), 1e-6f);
@@ -313,7 +329,7 @@ cpu::SurfaceHit hit_shape(const Shape& shape, const cpu::Ray& ray) {
   scene.shapes = {shape};
   SceneBuffers b = compile_scene(scene, scene.settings);
   cpu::Hit hit;
-  EXPECT_TRUE(cpu::intersect_scene(b, {}, ray, 0, 1e30f, hit));
+  EXPECT_TRUE(cpu::intersect_scene(b, {}, ray, 0, 1e30f, 0, hit));
   return cpu::surface_at(b, false, ray, hit);
 }
 
@@ -385,17 +401,17 @@ TEST(Background, ScreenAndLatLongImagesAndTheFallback) {
                          WRAP_CLAMP, FILTER_NEAREST);
   SceneBuffers b = with_textures(table);
   b.globals.background_a = vec4(0.25f, 0.5f, 0.75f, 0);
-  b.globals.image.z = BACKGROUND_SCREEN;
-  b.globals.sampling.w = 0;
+  b.globals.background_type = BACKGROUND_SCREEN;
+  b.globals.background_texture = 0;
   glm::vec3 d(0, 0, -1);
   // film y runs down: the film's top-left shows the image's top-left
   EXPECT_EQ(cpu::background(b, d, {0.25f, 0.25f}), glm::vec3(0, 0, 1));
   EXPECT_EQ(cpu::background(b, d, {0.75f, 0.25f}), glm::vec3(1, 1, 1));
   EXPECT_EQ(cpu::background(b, d, {0.25f, 0.75f}), glm::vec3(1, 0, 0));
   EXPECT_EQ(cpu::background(b, d, {0.75f, 0.75f}), glm::vec3(0, 1, 0));
-  b.globals.image.z = BACKGROUND_LATLONG;
+  b.globals.background_type = BACKGROUND_LATLONG;
   EXPECT_EQ(cpu::background(b, glm::normalize(glm::vec3(1, 1, -1)), {0, 0}), glm::vec3(1, 1, 1));
   EXPECT_EQ(cpu::background(b, glm::normalize(glm::vec3(-1, -1, -1)), {0, 0}), glm::vec3(1, 0, 0));
-  b.globals.sampling.z = 0; // --no-textures
+  b.globals.textures_on = 0; // --no-textures
   EXPECT_EQ(cpu::background(b, d, {0.25f, 0.25f}), glm::vec3(0.25f, 0.5f, 0.75f));
 }

@@ -92,24 +92,24 @@ Scene emitter_scene(bool latlong) {
 /// The closed-form light pdf per steradian at p for a point q of emitter e.
 double closed_form_light_pdf(const SceneBuffers& b, const EmitterData& e, glm::vec3 p, glm::vec3 q,
                              glm::vec3 nq) {
-  if (e.info.x == EMITTER_SHAPE) {
-    const ShapeData& shape = b.shapes[b.instances[e.info.y].info.y];
-    if (shape.info.x == SHAPE_SPHERE) { // the sphere of the scene, centre (-2, 0, 1), radius 0.5
+  if (e.type == EMITTER_SHAPE) {
+    const ShapeData& shape = b.shapes[b.instances[e.index].index];
+    if (shape.type == SHAPE_SPHERE) { // the sphere of the scene, centre (-2, 0, 1), radius 0.5
       glm::dvec3 d = glm::dvec3(-2, 0, 1) - glm::dvec3(p);
       double cos_max = std::sqrt(1 - 0.25 / glm::dot(d, d));
-      return e.pick.x / (2 * M_PI * (1 - cos_max));
+      return e.probability / (2 * M_PI * (1 - cos_max));
     }
   }
   glm::dvec3 d = glm::dvec3(q) - glm::dvec3(p);
   double d2 = glm::dot(d, d);
   double cos_q = std::fabs(glm::dot(glm::normalize(glm::dvec3(nq)), d)) / std::sqrt(d2);
-  return e.pick.x * d2 / (e.pick.z * cos_q);
+  return e.probability * d2 / (e.area * cos_q);
 }
 
 /// "sphere", "quad", "disk" or "triangle".
 std::string emitter_kind(const SceneBuffers& b, const EmitterData& e) {
-  if (e.info.x == EMITTER_TRIANGLE) return "triangle";
-  uint32_t shape = b.shapes[b.instances[e.info.y].info.y].info.x;
+  if (e.type == EMITTER_TRIANGLE) return "triangle";
+  uint32_t shape = b.shapes[b.instances[e.index].index].type;
   return shape == SHAPE_SPHERE ? "sphere" : shape == SHAPE_QUAD ? "quad" : shape == SHAPE_DISK ? "disk" : "?";
 }
 
@@ -143,15 +143,15 @@ class MisWeights : public ::testing::TestWithParam<bool> {};
 TEST_P(MisWeights, LightAndBsdfStrategiesSeeTheSamePdfs) {
   Scene scene = emitter_scene(GetParam());
   SceneBuffers b = compile_scene(scene, scene.settings);
-  ASSERT_EQ(b.globals.path.x, 5u) << "quad, disk, sphere and two triangles";
-  ASSERT_EQ(b.globals.path.z, 1u) << "the sky is a light";
+  ASSERT_EQ(b.globals.emitter_count, 5u) << "quad, disk, sphere and two triangles";
+  ASSERT_EQ(b.globals.sample_environment, 1u) << "the sky is a light";
   const float p_env = cpu::environment_probability(b.globals);
   EXPECT_EQ(p_env, 0.5f);
   // the pick probabilities are the widths of the CDF's intervals
   float cdf = 0;
   for (const EmitterData& e : b.emitters) {
-    EXPECT_NEAR(e.pick.y - cdf, e.pick.x, 1e-6f);
-    cdf = e.pick.y;
+    EXPECT_NEAR(e.cdf - cdf, e.probability, 1e-6f);
+    cdf = e.cdf;
   }
   EXPECT_NEAR(cdf, 1.0f, 1e-6f);
 
@@ -197,7 +197,7 @@ TEST_P(MisWeights, LightAndBsdfStrategiesSeeTheSamePdfs) {
       // the BSDF ray that finds this point, and the pdf path.cpp gives it at the hit
       cpu::Ray ray{p, wi_world, 0};
       cpu::Hit hit;
-      ASSERT_TRUE(cpu::intersect_scene(b, traversal, ray, 0.0f, 1e30f, hit));
+      ASSERT_TRUE(cpu::intersect_scene(b, traversal, ray, 0.0f, 1e30f, 0, hit));
       if (cpu::hit_emitter(b, hit) != e) continue; // another emitter is in the way
       cpu::SurfaceHit s = cpu::surface_at(b, false, ray, hit);
       hit_pdf = (1.0f - p_env) * cpu::emitter_pdf(b, e, p, s.position, s.normal);

@@ -17,7 +17,7 @@ using glm::vec4;
 
 namespace {
 ShapeData shape(uint32_t type, vec4 p0, vec4 p1 = vec4(0), vec4 p2 = vec4(0)) {
-  return ShapeData{glm::uvec4(type, 0, 0, 0), p0, p1, p2};
+  return ShapeData{type, 0, 0, 0, p0, p1, p2};
 }
 
 /// Surface points on a (2 n + 1) x (2 n + 1) grid of each shape's two
@@ -32,7 +32,7 @@ std::vector<vec3> samples(const ShapeData& s, int n = 32) {
         add(float(i) / (4 * n), float(j) / (2 * n));
   };
   auto ring = [](float a) { return vec3(std::cos(two_pi * a), 0, -std::sin(two_pi * a)); };
-  switch (s.info.x) {
+  switch (s.type) {
   case SHAPE_SPHERE:
     grid([&](float a, float b) {
       float theta = pi * b;
@@ -80,15 +80,15 @@ void expect_tight(const ShapeData& s) {
   vec3 seen_lo(1e30f), seen_hi(-1e30f);
   for (vec3 p : points) {
     for (int k = 0; k < 3; ++k) {
-      EXPECT_GE(p[k], lo[k] - 1e-5f) << "type " << s.info.x << " axis " << k;
-      EXPECT_LE(p[k], hi[k] + 1e-5f) << "type " << s.info.x << " axis " << k;
+      EXPECT_GE(p[k], lo[k] - 1e-5f) << "type " << s.type << " axis " << k;
+      EXPECT_LE(p[k], hi[k] + 1e-5f) << "type " << s.type << " axis " << k;
     }
     seen_lo = glm::min(seen_lo, p);
     seen_hi = glm::max(seen_hi, p);
   }
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(seen_lo[k], lo[k], 1e-4f) << "type " << s.info.x << " axis " << k;
-    EXPECT_NEAR(seen_hi[k], hi[k], 1e-4f) << "type " << s.info.x << " axis " << k;
+    EXPECT_NEAR(seen_lo[k], lo[k], 1e-4f) << "type " << s.type << " axis " << k;
+    EXPECT_NEAR(seen_hi[k], hi[k], 1e-4f) << "type " << s.type << " axis " << k;
   }
 }
 } // namespace

@@ -36,7 +36,7 @@ SceneBuffers one_triangle(bool reversed, bool vertex_normals) {
 cpu::SurfaceHit hit_from_above(const SceneBuffers& b, glm::vec2 at) {
   cpu::Ray ray{glm::vec3(at, 2), glm::vec3(0, 0, -1)};
   cpu::Hit hit;
-  EXPECT_TRUE(cpu::intersect_scene(b, {}, ray, 0, 1e30f, hit));
+  EXPECT_TRUE(cpu::intersect_scene(b, {}, ray, 0, 1e30f, 0, hit));
   cpu::SurfaceHit s = cpu::surface_at(b, false, ray, hit);
   cpu::face_forward(s, ray.direction);
   return s;
@@ -122,9 +122,9 @@ TEST(Surface, VertexColorsInterpolateInLeafOrder) {
   const int n = 6;
   SceneBuffers b = coloured_grid(n);
   ASSERT_EQ(b.colors.size(), size_t(2 * n * n)) << "only the coloured mesh has entries";
-  EXPECT_EQ(b.meshes[0].colors.x, VERTEX_COLORS_NONE);
-  EXPECT_EQ(b.meshes[1].colors.x, 0u);
-  EXPECT_EQ(b.meshes[1].info.y, 1u) << "its triangles start after the plain mesh's one";
+  EXPECT_EQ(b.meshes[0].first_color, VERTEX_COLORS_NONE);
+  EXPECT_EQ(b.meshes[1].first_color, 0u);
+  EXPECT_EQ(b.meshes[1].first_triangle, 1u) << "its triangles start after the plain mesh's one";
   // the colour is linear in x and y over the whole grid: (x / n, y / n, 1 - x / n, 1 - y / 2n)
   for (glm::vec2 p : {glm::vec2(0.5f, 0.25f), glm::vec2(3.3f, 4.9f), glm::vec2(5.75f, 0.1f),
                       glm::vec2(2.0f / 3.0f, 5.5f)}) {

@@ -38,7 +38,7 @@ std::vector<vec4> test_texels() {
 TextureData image(uint32_t wrap, uint32_t filter) {
   uint32_t flags = TEXTURE_IMAGE << TEXTURE_KIND_SHIFT | wrap << TEXTURE_WRAP_SHIFT |
                    filter << TEXTURE_FILTER_SHIFT;
-  return {glm::uvec4(3, W, H, flags), vec4(0), vec4(0), vec4(0)};
+  return {3, W, H, flags, 0, 0, 0, 0, vec4(0), vec4(0)};
 }
 
 /// uv of the centre of texel (i, j).
@@ -53,8 +53,7 @@ vec4 sample(uint32_t wrap, uint32_t filter, vec2 uv) {
 TextureData noise(uint32_t mode, float octaves = 4, float strength = 10, float scale = 1) {
   uint32_t flags = TEXTURE_NOISE << TEXTURE_KIND_SHIFT | mode << TEXTURE_NOISE_SHIFT |
                    TEXTURE_SPACE_OBJECT << TEXTURE_SPACE_SHIFT;
-  return {glm::uvec4(0, 0, 0, flags), vec4(scale, octaves, strength, 0), vec4(0, 0, 0, 1),
-          vec4(1, 0.5f, 0.25f, 1)};
+  return {0, 0, 0, flags, scale, octaves, strength, 0, vec4(0, 0, 0, 1), vec4(1, 0.5f, 0.25f, 1)};
 }
 
 } // namespace
@@ -173,8 +172,7 @@ TEST(TextureSampling, HugeAndNonFiniteUvStayInside) {
 
 TEST(TextureChecker, UvAndObjectSpace) {
   const vec4 a(1, 0, 0, 1), b(0, 0, 1, 1);
-  TextureData uv{glm::uvec4(0, 0, 0, TEXTURE_CHECKER << TEXTURE_KIND_SHIFT), vec4(2, 0, 0, 0), a,
-                 b};
+  TextureData uv{0, 0, 0, TEXTURE_CHECKER << TEXTURE_KIND_SHIFT, 2, 0, 0, 0, a, b};
   EXPECT_EQ(checkerboard(uv, {0.1f, 0.1f}, vec3(5)), a);   // cell (0, 0)
   EXPECT_EQ(checkerboard(uv, {0.6f, 0.1f}, vec3(5)), b);   // (1, 0)
   EXPECT_EQ(checkerboard(uv, {0.6f, 0.6f}, vec3(5)), a);   // (1, 1)
@@ -183,7 +181,7 @@ TEST(TextureChecker, UvAndObjectSpace) {
   EXPECT_EQ(checkerboard(uv, {0.5f, 0.0f}, vec3(5)), b);   // an edge belongs to the cell above
   EXPECT_EQ(checkerboard(uv, {1e6f + 0.75f, 0.25f}, vec3(5)), b); // (2000001, 0)
   TextureData obj = uv;
-  obj.info.w |= TEXTURE_SPACE_OBJECT << TEXTURE_SPACE_SHIFT;
+  obj.flags |= TEXTURE_SPACE_OBJECT << TEXTURE_SPACE_SHIFT;
   EXPECT_EQ(checkerboard(obj, vec2(0), {0.1f, 0.1f, 0.1f}), a);   // (0, 0, 0)
   EXPECT_EQ(checkerboard(obj, vec2(0), {0.1f, 0.1f, 0.6f}), b);   // (0, 0, 1)
   EXPECT_EQ(checkerboard(obj, vec2(0), {0.6f, -0.1f, 0.6f}), b);  // (1, -1, 1): odd
@@ -296,7 +294,7 @@ TEST(TextureNoise, TurbulenceVeinAndBlend) {
 TEST(TextureNoise, EvaluateDispatchesOnTheKind) {
   std::vector<TextureData> table = {image(WRAP_REPEAT, FILTER_BILINEAR),
                                     noise(NOISE_TURBULENCE),
-                                    {glm::uvec4(0, 0, 0, 15), vec4(1), vec4(1), vec4(1)}};
+                                    {0, 0, 0, 15, 1, 1, 1, 0, vec4(1), vec4(1)}};
   const vec2 uv(0.3f, 0.8f);
   const vec3 p(1.5f, -0.25f, 0.6f);
   EXPECT_EQ(evaluate_texture(0, uv, p, table, texels), sample_image(table[0], uv, texels));
@@ -305,6 +303,6 @@ TEST(TextureNoise, EvaluateDispatchesOnTheKind) {
   EXPECT_EQ(evaluate_texture(3, uv, p, table, texels), vec4(0)); // past the table
   // uv space: the point is (u, v, 0)
   TextureData in_uv = table[1];
-  in_uv.info.w &= ~(TEXTURE_SPACE_MASK << TEXTURE_SPACE_SHIFT);
+  in_uv.flags &= ~(TEXTURE_SPACE_MASK << TEXTURE_SPACE_SHIFT);
   EXPECT_EQ(noise_texture(in_uv, uv, p), noise_texture(table[1], vec2(0), vec3(uv, 0)));
 }

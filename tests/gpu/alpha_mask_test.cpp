@@ -381,7 +381,7 @@ TEST(AlphaMaskEmitter, HolesEmitNothing) {
       KernelOptions options;
       options.mis = mis;
       for (float alpha : {0.25f, 1.0f}) {
-        b.materials[0].alpha.y = alpha;
+        b.materials[0].alpha_factor = alpha;
         auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
         renderer->render_samples(4);
         EXPECT_EQ(renderer->stats().validation_messages, 0u);

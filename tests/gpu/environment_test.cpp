@@ -98,11 +98,11 @@ std::vector<Query> make_queries(const EnvironmentDistribution& env) {
 
 /// True when d is within eps of an edge of its cell (in u or in z).
 bool near_cell_edge(const EnvironmentDistribution& env, vec3 d, double eps) {
-  const uint32_t w = env.data.info.x, h = env.data.info.y;
+  const uint32_t w = env.data.columns, h = env.data.rows;
   double u = cpu::environment_u(d) * w;
   if (std::abs(u - std::round(u)) < eps * w) return true;
   for (uint32_t j = 0; j <= h; ++j)
-    if (std::abs(double(d.y) - env.cdf[env.data.offsets.y + j]) < eps) return true;
+    if (std::abs(double(d.y) - env.cdf[env.data.row_bounds_offset + j]) < eps) return true;
   return false;
 }
 } // namespace

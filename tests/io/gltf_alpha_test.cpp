@@ -38,8 +38,8 @@ TEST(GltfAlpha, MaskBecomesAnAlphaMaskedMaterial) {
   EXPECT_TRUE(uses_alpha_mask(b));
   int masked = 0;
   for (const MaterialData& m : b.materials) {
-    masked += m.alpha.x > 0;
-    EXPECT_TRUE(m.alpha.x == 0.0f || m.alpha.x == 0.5f);
+    masked += m.alpha_cutoff > 0;
+    EXPECT_TRUE(m.alpha_cutoff == 0.0f || m.alpha_cutoff == 0.5f);
   }
   EXPECT_EQ(masked, 1);
   // the texture keeps its alpha: the gaps of lattice_alpha.png are 0, the bars 1
@@ -78,7 +78,7 @@ TEST_F(GltfAlphaErrors, FactorCutoffBlendAndUnknownModes) {
   EXPECT_EQ(blend.scene.materials.at(0).alpha_mode, AlphaMode::blend);
   EXPECT_EQ(blend.scene.materials.at(0).alpha, 0.4f);
   EXPECT_FALSE(has_note(blend, "alphaMode"));
-  EXPECT_EQ(compile_scene(blend.scene, blend.scene.settings).materials.at(0).alpha.x, ALPHA_BLEND);
+  EXPECT_EQ(compile_scene(blend.scene, blend.scene.settings).materials.at(0).alpha_cutoff, ALPHA_BLEND);
 
   EXPECT_EQ(error_of([](json& m) {
               m["materials"] = json::parse(R"([{"alphaMode": "CUTOUT"}])");

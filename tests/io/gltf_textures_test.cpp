@@ -86,7 +86,10 @@ TEST(GltfTextures, DuckEmbeddedImageDecodesLikeItsFile) {
   compile_textures(import_gltf(sample("Duck", "glTF-Binary", "Duck.glb"), "Duck.glb").scene, glb);
   ASSERT_FALSE(file.texels.empty());
   EXPECT_EQ(file.texels, glb.texels);
-  EXPECT_EQ(file.textures[0].info, glb.textures[0].info);
+  EXPECT_EQ(file.textures[0].first_texel, glb.textures[0].first_texel);
+  EXPECT_EQ(file.textures[0].width, glb.textures[0].width);
+  EXPECT_EQ(file.textures[0].height, glb.textures[0].height);
+  EXPECT_EQ(file.textures[0].flags, glb.textures[0].flags);
 }
 
 } // namespace

@@ -88,12 +88,12 @@ double cell_solid_angle(uint32_t j, uint32_t w, uint32_t h) {
 
 /// The stored pdf of cell (i, j).
 float cell_pdf(const EnvironmentDistribution& env, uint32_t i, uint32_t j) {
-  return env.cdf[env.data.offsets.w + j * env.data.info.x + i];
+  return env.cdf[env.data.pdf_offset + j * env.data.columns + i];
 }
 
 /// The direction at the centre (in phi and z) of cell (i, j).
 vec3 cell_centre(const EnvironmentDistribution& env, uint32_t i, uint32_t j) {
-  uint32_t w = env.data.info.x, h = env.data.info.y;
+  uint32_t w = env.data.columns, h = env.data.rows;
   double z = 0.5 * (row_z(j, h) + row_z(j + 1, h));
   return cpu::environment_direction(float((i + 0.5) / w), float(z));
 }
@@ -123,7 +123,7 @@ double chi2_p_value(const char* name, const std::vector<double>& observed,
 /// rectangle in (phi, z), so a bin takes pdf x the area of the overlap).
 double grid_p_value(const char* name, const EnvironmentDistribution& env, int res_phi, int res_z,
                     uint32_t seed) {
-  const uint32_t w = env.data.info.x, h = env.data.info.y;
+  const uint32_t w = env.data.columns, h = env.data.rows;
   const size_t samples = 1000000;
   std::vector<double> observed(size_t(res_phi) * res_z, 0), expected(observed.size(), 0);
   Uniform uniform(seed);
@@ -184,7 +184,7 @@ TEST(EnvironmentChi2, DetectsAWrongPdf) {
   TestMap m = test_map();
   EnvironmentDistribution wrong = m.env;
   for (uint32_t j = 24; j <= 25; ++j)
-    for (uint32_t i = 40; i <= 42; ++i) wrong.cdf[wrong.data.offsets.w + j * map_w + i] *= 0.9f;
+    for (uint32_t i = 40; i <= 42; ++i) wrong.cdf[wrong.data.pdf_offset + j * map_w + i] *= 0.9f;
   EnvironmentDistribution sampled = m.env;
   const size_t samples = 1000000;
   std::vector<double> observed(map_w * map_h, 0), expected(observed.size());
@@ -228,7 +228,7 @@ TEST(EnvironmentPdf, IntegratesToOneOverTheSphere) {
   for (uint32_t j = 0; j < map_h; ++j)
     for (uint32_t i = 0; i < map_w; ++i)
       lum += environment_luminance(vec3(test_texel(i, j))) * cell_solid_angle(j, map_w, map_h);
-  EXPECT_NEAR(env.data.params.x, lum, 1e-5 * lum);
+  EXPECT_NEAR(env.data.luminance_integral, lum, 1e-5 * lum);
 }
 
 TEST(EnvironmentPdf, ProportionalToLuminance) {
@@ -379,16 +379,17 @@ TEST(EnvironmentBuild, LayoutAndBuffer) {
   TestMap m = test_map();
   const EnvironmentDistribution& env = m.env;
   const EnvironmentData& d = env.data;
-  EXPECT_EQ(d.info, glm::uvec4(map_w, map_h, 0, 0));
+  EXPECT_EQ(d.columns, map_w);
+  EXPECT_EQ(d.rows, map_h);
   EXPECT_EQ(env.cdf.size(), 2 * (map_h + 1) + map_h * (map_w + 1) + map_w * map_h);
-  EXPECT_EQ(env.cdf[d.offsets.x], 0.0f);
-  EXPECT_EQ(env.cdf[d.offsets.x + map_h], 1.0f);
-  EXPECT_EQ(env.cdf[d.offsets.y], -1.0f);
-  EXPECT_EQ(env.cdf[d.offsets.y + map_h], 1.0f);
+  EXPECT_EQ(env.cdf[d.marginal_offset], 0.0f);
+  EXPECT_EQ(env.cdf[d.marginal_offset + map_h], 1.0f);
+  EXPECT_EQ(env.cdf[d.row_bounds_offset], -1.0f);
+  EXPECT_EQ(env.cdf[d.row_bounds_offset + map_h], 1.0f);
   for (uint32_t j = 0; j < map_h; ++j) {
-    EXPECT_LT(env.cdf[d.offsets.y + j], env.cdf[d.offsets.y + j + 1]);
-    EXPECT_EQ(env.cdf[d.offsets.z + j * (map_w + 1)], 0.0f);
-    EXPECT_EQ(env.cdf[d.offsets.z + j * (map_w + 1) + map_w], 1.0f);
+    EXPECT_LT(env.cdf[d.row_bounds_offset + j], env.cdf[d.row_bounds_offset + j + 1]);
+    EXPECT_EQ(env.cdf[d.conditional_offset + j * (map_w + 1)], 0.0f);
+    EXPECT_EQ(env.cdf[d.conditional_offset + j * (map_w + 1) + map_w], 1.0f);
   }
   std::vector<uint32_t> words = environment_buffer(env);
   ASSERT_EQ(words.size(), 12 + env.cdf.size());
@@ -401,19 +402,22 @@ TEST(EnvironmentBuild, LayoutAndBuffer) {
 
 TEST(EnvironmentBuild, SceneBackgrounds) {
   SceneBuffers scene;
-  scene.globals.image.z = BACKGROUND_CONSTANT;
-  EXPECT_EQ(build_scene_environment(scene).data.info, glm::uvec4(1, 1, 0, 0));
-  scene.globals.image.z = BACKGROUND_GRADIENT;
+  scene.globals.background_type = BACKGROUND_CONSTANT;
+  EnvironmentDistribution constant = build_scene_environment(scene);
+  EXPECT_EQ(constant.data.columns, 1u);
+  EXPECT_EQ(constant.data.rows, 1u);
+  scene.globals.background_type = BACKGROUND_GRADIENT;
   scene.globals.background_a = vec4(1);
   scene.globals.background_b = vec4(0);
   EnvironmentDistribution sky = build_scene_environment(scene);
-  EXPECT_EQ(sky.data.info, glm::uvec4(1, 64, 0, 0));
+  EXPECT_EQ(sky.data.columns, 1u);
+  EXPECT_EQ(sky.data.rows, 64u);
   EXPECT_GT(cpu::environment_pdf(sky.data, sky.cdf, vec3(0, 1, 0)),
             10 * cpu::environment_pdf(sky.data, sky.cdf, vec3(0, -0.99f, 0.14f)));
   TestMap m = test_map();
-  scene.globals.image.z = BACKGROUND_LATLONG;
-  scene.globals.sampling.z = 1;
-  scene.globals.sampling.w = 0;
+  scene.globals.background_type = BACKGROUND_LATLONG;
+  scene.globals.textures_on = 1;
+  scene.globals.background_texture = 0;
   scene.textures = m.table.textures();
   scene.texels = m.table.texels();
   EXPECT_EQ(build_scene_environment(scene).cdf, m.env.cdf);
@@ -429,7 +433,7 @@ TEST(EnvironmentBuild, BadInputThrows) {
   TextureTable table;
   const TextureData checker = table.textures()[table.add_checker({})];
   EXPECT_THROW(build_image_environment(checker, table.texels()), InputError);
-  TextureData past{glm::uvec4(0, 4, 4, 0), {}, {}, {}};
+  TextureData past{0, 4, 4, 0, 0, 0, 0, 0, {}, {}};
   EXPECT_THROW(build_image_environment(past, table.texels()), InputError);
 }
 

@@ -95,12 +95,12 @@ TEST(CompileScene, InstancesMeshesAndTrees) {
   s.shapes = {sphere, mesh, moved};
   SceneBuffers b = compile_scene(s, s.settings);
   EXPECT_EQ(b.instances.size(), 3u);
-  EXPECT_EQ(b.globals.counts.x, 3u);
+  EXPECT_EQ(b.globals.instance_count, 3u);
   ASSERT_EQ(b.shapes.size(), 1u);
   EXPECT_EQ(b.shapes[0].p0, glm::vec4(0, 0, -3, 0.5f));
   ASSERT_EQ(b.meshes.size(), 1u) << "a mesh used twice is stored once";
   EXPECT_EQ(b.triangles.size(), 2u);
-  EXPECT_EQ(b.meshes[0].info.z, 2u);
+  EXPECT_EQ(b.meshes[0].triangle_count, 2u);
   EXPECT_EQ(b.meshes[0].bounds_max, glm::vec4(1, 1, 0, 0));
   // the translated instance's world_to_object undoes the translation
   int translated = 0;

@@ -88,10 +88,10 @@ TEST(SceneEmitters, EveryLightTypeGetsAnEntryByPower) {
   float total = 0;
   for (float p : power) total += p;
   for (size_t i = 0; i < power.size(); ++i) {
-    EXPECT_EQ(b.emitters[i].info.x, EMITTER_LIGHT);
-    EXPECT_EQ(b.emitters[i].info.y, uint32_t(i));
-    EXPECT_NEAR(b.emitters[i].pick.x, power[i] / total, 1e-4f) << i;
+    EXPECT_EQ(b.emitters[i].type, EMITTER_LIGHT);
+    EXPECT_EQ(b.emitters[i].index, uint32_t(i));
+    EXPECT_NEAR(b.emitters[i].probability, power[i] / total, 1e-4f) << i;
   }
-  EXPECT_EQ(b.emitters.back().pick.y, 1.0f);
-  EXPECT_EQ(b.globals.path.x, uint32_t(s.lights.size()));
+  EXPECT_EQ(b.emitters.back().cdf, 1.0f);
+  EXPECT_EQ(b.globals.emitter_count, uint32_t(s.lights.size()));
 }

@@ -53,22 +53,26 @@ TEST(SceneTextures, AFileUsedTwiceIsLoadedOnce) {
   EXPECT_EQ(out.texels.size(), 64u * 64u) << "the texels of one 64 x 64 image";
   for (size_t i : {0u, 2u, 3u}) {
     EXPECT_EQ(cpu::texture_kind(out.textures[i]), TEXTURE_IMAGE);
-    EXPECT_EQ(out.textures[i].info.x, 0u);
-    EXPECT_EQ(out.textures[i].info.y, 64u);
-    EXPECT_EQ(out.textures[i].info.z, 64u);
+    EXPECT_EQ(out.textures[i].first_texel, 0u);
+    EXPECT_EQ(out.textures[i].width, 64u);
+    EXPECT_EQ(out.textures[i].height, 64u);
   }
   EXPECT_EQ(cpu::texture_wrap(out.textures[0]), WRAP_REPEAT);
   EXPECT_EQ(cpu::texture_wrap(out.textures[2]), WRAP_CLAMP);
   EXPECT_EQ(cpu::texture_kind(out.textures[1]), TEXTURE_CHECKER);
-  EXPECT_EQ(out.textures[1].params.x, 3.0f);
+  EXPECT_EQ(out.textures[1].scale, 3.0f);
 
   // through compile_scene, the materials' slots index the same entries
   SceneBuffers buffers = compile_scene(scene, scene.settings);
   EXPECT_EQ(buffers.texels.size(), 64u * 64u);
   ASSERT_EQ(buffers.textures.size(), 4u);
-  EXPECT_EQ(buffers.materials[0].textures, uvec4(0, 3, TEXTURE_NONE, TEXTURE_NONE));
-  EXPECT_EQ(buffers.materials[1].textures, uvec4(2, TEXTURE_NONE, 0, TEXTURE_NONE));
-  EXPECT_EQ(buffers.globals.sampling.z, 1u);
+  const MaterialData& m0 = buffers.materials[0];
+  const MaterialData& m1 = buffers.materials[1];
+  EXPECT_EQ(uvec4(m0.diffuse_texture, m0.specular_texture, m0.emission_texture, m0.normal_texture),
+            uvec4(0, 3, TEXTURE_NONE, TEXTURE_NONE));
+  EXPECT_EQ(uvec4(m1.diffuse_texture, m1.specular_texture, m1.emission_texture, m1.normal_texture),
+            uvec4(2, TEXTURE_NONE, 0, TEXTURE_NONE));
+  EXPECT_EQ(buffers.globals.textures_on, 1u);
 }
 
 TEST(SceneTextures, ImageBackgroundsAndNoTextures) {
@@ -78,20 +82,20 @@ TEST(SceneTextures, ImageBackgroundsAndNoTextures) {
   scene.background.mapping = BackgroundMapping::latlong;
   scene.background.color = {0.5f, 0.25f, 1};
   SceneBuffers b = compile_scene(scene, scene.settings);
-  EXPECT_EQ(b.globals.image.z, BACKGROUND_LATLONG);
-  EXPECT_EQ(b.globals.sampling.w, 2u);
+  EXPECT_EQ(b.globals.background_type, BACKGROUND_LATLONG);
+  EXPECT_EQ(b.globals.background_texture, 2u);
   EXPECT_EQ(glm::vec3(b.globals.background_a), glm::vec3(0.5f, 0.25f, 1));
   scene.background.mapping = BackgroundMapping::screen;
-  EXPECT_EQ(compile_scene(scene, scene.settings).globals.image.z, BACKGROUND_SCREEN);
+  EXPECT_EQ(compile_scene(scene, scene.settings).globals.background_type, BACKGROUND_SCREEN);
 
   RenderSettings off = scene.settings;
   off.textures = false;
   SceneBuffers none = compile_scene(scene, off);
   EXPECT_TRUE(none.textures.empty());
   EXPECT_TRUE(none.texels.empty());
-  EXPECT_EQ(none.globals.sampling.z, 0u);
-  EXPECT_EQ(none.globals.sampling.w, TEXTURE_NONE);
-  EXPECT_EQ(none.materials[0].textures.x, 0u) << "the slots stay; the kernels leave them unread";
+  EXPECT_EQ(none.globals.textures_on, 0u);
+  EXPECT_EQ(none.globals.background_texture, TEXTURE_NONE);
+  EXPECT_EQ(none.materials[0].diffuse_texture, 0u) << "the slots stay; the kernels leave them unread";
 }
 
 } // namespace

@@ -75,12 +75,12 @@ protected:
   /// The four texels of the 2 x 2 texture `index`, checked against the file.
   void expect_flipped_codes(const TextureTable& table, uint32_t index, bool srgb = true) {
     const TextureData& t = table.textures()[index];
-    ASSERT_EQ(t.info.y, 2u);
-    ASSERT_EQ(t.info.z, 2u);
+    ASSERT_EQ(t.width, 2u);
+    ASSERT_EQ(t.height, 2u);
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) {
         // texel row j counts from the bottom: file row 1 - j
-        EXPECT_EQ(table.texels()[t.info.x + 2 * j + i], decoded(i, 1 - j, srgb))
+        EXPECT_EQ(table.texels()[t.first_texel + 2 * j + i], decoded(i, 1 - j, srgb))
             << "texel " << i << "," << j;
       }
     // uv (0, 0) side: the bottom-left texel of the file, at its centre
@@ -132,7 +132,7 @@ TEST_F(TextureTableTest, PpmAsciiAndBinary) {
   expect_flipped_codes(table, table.add_image(write_bytes("p6.ppm", ppm_p6())));
   EXPECT_EQ(table.files_loaded(), 2u);
   EXPECT_EQ(table.texels().size(), 8u);
-  EXPECT_EQ(table.textures()[1].info.x, 4u); // the second image follows the first
+  EXPECT_EQ(table.textures()[1].first_texel, 4u); // the second image follows the first
 }
 
 TEST_F(TextureTableTest, SixteenBitGreyAndAlpha) {
@@ -141,13 +141,13 @@ TEST_F(TextureTableTest, SixteenBitGreyAndAlpha) {
   const TextureData t = table.textures()[table.add_image(
       write_oiio("g.png", 2, 2, 1, OIIO::TypeDesc::UINT16, grey.data()))];
   const float c = srgb_decode(40000.0f / 65535.0f);
-  EXPECT_EQ(table.texels()[t.info.x + 2], glm::vec4(c, c, c, 1)); // file (0, 0): texel (0, 1)
-  EXPECT_EQ(table.texels()[t.info.x + 1].x, srgb_decode(257.0f / 65535.0f));
+  EXPECT_EQ(table.texels()[t.first_texel + 2], glm::vec4(c, c, c, 1)); // file (0, 0): texel (0, 1)
+  EXPECT_EQ(table.texels()[t.first_texel + 1].x, srgb_decode(257.0f / 65535.0f));
   // RGBA 8-bit: alpha is coverage, never decoded, and the colour is not multiplied by it
   const std::vector<uint8_t> rgba = {188, 188, 188, 51};
   const TextureData a = table.textures()[table.add_image(
       write_oiio("a.png", 1, 1, 4, OIIO::TypeDesc::UINT8, rgba.data()))];
-  EXPECT_EQ(table.texels()[a.info.x],
+  EXPECT_EQ(table.texels()[a.first_texel],
             glm::vec4(glm::vec3(srgb_decode(188.0f / 255.0f)), 51.0f / 255.0f));
 }
 
@@ -160,24 +160,24 @@ TEST_F(TextureTableTest, ExrAndHdrStayLinear) {
   write_image(dir / "a.exr", image);
   TextureTable table;
   const TextureData t = table.textures()[table.add_image(dir / "a.exr")];
-  EXPECT_EQ(table.texels()[t.info.x + 0], image.at(0, 1)); // bottom row first
-  EXPECT_EQ(table.texels()[t.info.x + 1], image.at(1, 1));
-  EXPECT_EQ(table.texels()[t.info.x + 2], image.at(0, 0));
-  EXPECT_EQ(table.texels()[t.info.x + 3], image.at(1, 0));
+  EXPECT_EQ(table.texels()[t.first_texel + 0], image.at(0, 1)); // bottom row first
+  EXPECT_EQ(table.texels()[t.first_texel + 1], image.at(1, 1));
+  EXPECT_EQ(table.texels()[t.first_texel + 2], image.at(0, 0));
+  EXPECT_EQ(table.texels()[t.first_texel + 3], image.at(1, 0));
   // Radiance RGBE: these values share exponents, so they survive exactly
   const std::vector<float> hdr = {0.5f, 1.0f, 2.0f, 0.25f, 4.0f, 0.125f}; // 2 x 1
   const TextureData h = table.textures()[table.add_image(
       write_oiio("a.hdr", 2, 1, 3, OIIO::TypeDesc::FLOAT, hdr.data()))];
-  EXPECT_EQ(table.texels()[h.info.x], glm::vec4(0.5f, 1.0f, 2.0f, 1.0f));
-  EXPECT_EQ(table.texels()[h.info.x + 1], glm::vec4(0.25f, 4.0f, 0.125f, 1.0f));
+  EXPECT_EQ(table.texels()[h.first_texel], glm::vec4(0.5f, 1.0f, 2.0f, 1.0f));
+  EXPECT_EQ(table.texels()[h.first_texel + 1], glm::vec4(0.25f, 4.0f, 0.125f, 1.0f));
 }
 
 TEST_F(TextureTableTest, JpegLoadsApproximately) {
   write_image(dir / "a.jpg", Image(8, 8, glm::vec4(0.2f, 0.5f, 0.8f, 1.0f)));
   TextureTable table;
   const TextureData t = table.textures()[table.add_image(dir / "a.jpg")];
-  ASSERT_EQ(t.info.y, 8u);
-  const glm::vec4 c = table.texels()[t.info.x + 27];
+  ASSERT_EQ(t.width, 8u);
+  const glm::vec4 c = table.texels()[t.first_texel + 27];
   EXPECT_NEAR(srgb_encode(c.x), srgb_encode(0.2f), 2.0f / 255);
   EXPECT_NEAR(srgb_encode(c.y), srgb_encode(0.5f), 2.0f / 255);
   EXPECT_NEAR(srgb_encode(c.z), srgb_encode(0.8f), 2.0f / 255);
@@ -197,7 +197,7 @@ TEST_F(TextureTableTest, AFileUsedTwiceIsLoadedOnce) {
   EXPECT_NE(clamped, a);
   EXPECT_EQ(table.files_loaded(), 1u);
   EXPECT_EQ(table.texels().size(), 4u);
-  EXPECT_EQ(table.textures()[clamped].info.x, table.textures()[a].info.x);
+  EXPECT_EQ(table.textures()[clamped].first_texel, table.textures()[a].first_texel);
   EXPECT_EQ(cpu::texture_wrap(table.textures()[clamped]), WRAP_CLAMP);
   EXPECT_EQ(cpu::texture_filter(table.textures()[clamped]), FILTER_NEAREST);
   // another decode is another file
@@ -220,14 +220,14 @@ TEST_F(TextureTableTest, ProceduralEntries) {
   const TextureData& tc = table.textures()[c];
   EXPECT_EQ(cpu::texture_kind(tc), TEXTURE_CHECKER);
   EXPECT_EQ(cpu::texture_space(tc), TEXTURE_SPACE_OBJECT);
-  EXPECT_EQ(tc.params.x, 4.0f);
+  EXPECT_EQ(tc.scale, 4.0f);
   EXPECT_EQ(tc.color_a, red);
   EXPECT_EQ(tc.color_b, blue);
   const TextureData& tn = table.textures()[n];
   EXPECT_EQ(cpu::texture_kind(tn), TEXTURE_NOISE);
   EXPECT_EQ(cpu::texture_noise(tn), NOISE_VEIN);
   EXPECT_EQ(cpu::texture_space(tn), TEXTURE_SPACE_OBJECT);
-  EXPECT_EQ(tn.params, glm::vec4(2, 5, 7, 0));
+  EXPECT_EQ(glm::vec3(tn.scale, tn.octaves, tn.vein_strength), glm::vec3(2, 5, 7));
   EXPECT_TRUE(table.texels().empty());
   // (0.3, 0.1, 0.1) * 4 is cell (1, 0, 0): odd
   EXPECT_EQ(
@@ -241,7 +241,7 @@ TEST_F(TextureTableTest, ImagePixelsInMemory) {
   image.at(0, 1) = glm::vec4(0.5f);
   TextureTable table;
   const TextureData t = table.textures()[table.add_image_pixels("mem", image, WRAP_MIRROR)];
-  EXPECT_EQ(table.texels()[t.info.x], glm::vec4(0.5f));
+  EXPECT_EQ(table.texels()[t.first_texel], glm::vec4(0.5f));
   EXPECT_EQ(cpu::texture_wrap(t), WRAP_MIRROR);
 }
 
