@@ -9,7 +9,8 @@
 # Every scene under scenes/ that the BEFORE binary loads (scenes/bad/ and
 # schema.json skipped) is rendered on each of DEVICES (default: lavapipe cpu)
 # with each of INTEGRATORS (default: whitted path) at WIDTH x HEIGHT, SPP
-# samples, seed SEED, to linear .exr; a pair whose files differ is compared
+# samples, seed SEED, to linear .exr (SCENES, a list of paths under the
+# repository, renders just those); a pair whose files differ is compared
 # pixel by pixel with oiiotool (--fail 0: any difference fails). A render the
 # BEFORE binary refuses (exit status 2: the integrator does not apply) is
 # skipped, and AFTER must refuse it too. Prints one line per render and a
@@ -36,8 +37,8 @@ differ=0
 skipped=0
 failed=0
 cd "$root"
-scenes=$(find scenes -type f \( -name '*.json' -o -name '*.gltf' -o -name '*.glb' -o -name '*.lua' \
-  -o -name '*.xml' \) -not -path 'scenes/bad/*' -not -name schema.json | sort)
+scenes=${SCENES:-$(find scenes -type f \( -name '*.json' -o -name '*.gltf' -o -name '*.glb' -o -name '*.lua' \
+  -o -name '*.xml' \) -not -path 'scenes/bad/*' -not -name schema.json | sort)}
 for scene in $scenes; do
   for device in $devices; do
     for integrator in $integrators; do

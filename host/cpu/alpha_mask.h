@@ -1,9 +1,9 @@
 // alpha_mask.h — C++ twin of shaders/lib/alpha_mask.glsl: alpha-masked and
 // blended triangles (glTF 2.0 alphaMode MASK and BLEND; blend is stochastic,
 // each ray keeping the surface with probability alpha). A triangle hit is a hole when
-// MaterialData.alpha.y times the diffuse image texture's alpha at the hit's
+// MaterialData.alpha_factor times the diffuse image texture's alpha at the hit's
 // uv (when textures are on) times the vertex colour's alpha is below the
-// material's cutoff MaterialData.alpha.x.
+// material's cutoff MaterialData.alpha_cutoff.
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // how far along the view the surface under the image centre lies (from the
 // eye point, or from the orthographic film's centre). Done once on the host,
 // with the CPU reference's traversal, so the kernels read a plain distance
-// (CameraData.lens.y) and carry no extra traversal.
+// (CameraData.focus_distance) and carry no extra traversal.
 #pragma once
 
 #include "render/scene_buffers.h"
@@ -19,7 +19,7 @@ inline bool needs_autofocus(const SceneBuffers& scene) {
   return scene.globals.camera.aperture_radius > 0 && !(scene.globals.camera.focus_distance > 0);
 }
 
-/// Sets CameraData.lens.y to autofocus_distance() where needs_autofocus().
+/// Sets CameraData.focus_distance to autofocus_distance() where needs_autofocus().
 void resolve_autofocus(SceneBuffers& scene);
 
 } // namespace vkray::cpu

@@ -12,7 +12,7 @@ namespace vkray::cpu {
 bool camera_orthographic(const CameraData& camera);
 
 /// Film point `film` in [0, 1]^2 (x right, y down) as (sx, sy) in [-1, 1]^2
-/// (y up), shifted by right.w and up.w (an off-centre window).
+/// (y up), shifted by shift_right and shift_up (an off-centre window).
 glm::vec2 camera_film_offset(const CameraData& camera, glm::vec2 film);
 
 /// Where the pinhole ray through `film` starts: the eye point (perspective)

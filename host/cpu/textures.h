@@ -60,7 +60,7 @@ glm::vec4 sample_image(const TextureData& t, glm::vec2 uv, std::span<const glm::
 glm::vec3 texture_point(const TextureData& t, glm::vec2 uv, glm::vec3 object_point);
 
 /// color_a where floor(s x) + floor(s y) + floor(s z) is even, color_b where
-/// odd, at the texture point scaled by s = params.x.
+/// odd, at the texture point scaled by s = t.scale.
 glm::vec4 checkerboard(const TextureData& t, glm::vec2 uv, glm::vec3 object_point);
 
 // ---- Perlin noise ----------------------------------------------------------------
@@ -88,7 +88,7 @@ float perlin_noise(glm::vec3 p);
 /// Turbulence: sum over k < octaves of |noise(2^k p)| / 2^k.
 float turbulence(glm::vec3 p, int octaves);
 
-/// params.y as a whole number of octaves in [1, MAX_NOISE_OCTAVES].
+/// t.octaves as a whole number of octaves in [1, MAX_NOISE_OCTAVES].
 int noise_octaves(const TextureData& t);
 
 /// The blend value in [0, 1] of noise texture t (NOISE_* mode) at the scaled point p.

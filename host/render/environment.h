@@ -67,7 +67,7 @@ EnvironmentDistribution build_constant_environment();
 EnvironmentDistribution build_gradient_environment(glm::vec3 top, glm::vec3 bottom,
                                                    uint32_t rows = 64);
 
-/// The distribution of the scene's background (SceneGlobals.image.z):
+/// The distribution of the scene's background (SceneGlobals.background_type):
 /// BACKGROUND_LATLONG with its texture (textures on) from the image, the
 /// gradient from background_a / background_b, anything else constant.
 EnvironmentDistribution build_scene_environment(const SceneBuffers& scene);

@@ -43,7 +43,7 @@ struct SceneBuffers {
   std::vector<TriangleData> triangles;   ///< every mesh's triangles in BLAS leaf order
   std::vector<TriangleAttributes> attributes;
   std::vector<TriangleColors> colors;    ///< vertex colours of the meshes with them (MeshData.colors)
-  std::vector<MotionData> motions;       ///< InstanceData.info.w indexes these
+  std::vector<MotionData> motions;       ///< InstanceData.motion indexes these
   std::vector<TextureData> textures;     ///< MaterialData.textures and the background index these
   std::vector<glm::vec4> texels;         ///< every image texture's texels (texture_layout.h)
   EnvironmentData environment{};         ///< the path tracer's environment distribution (globals.sample_environment)
@@ -58,10 +58,10 @@ struct SceneBuffers {
 };
 
 /// Throws RuntimeError when the camera has a lens but no focus distance: the
-/// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it).
+/// kernels read CameraData.focus_distance as it is (cpu::resolve_autofocus sets it).
 void check_focus_resolved(const SceneBuffers& scene);
 
-/// Whether some material has an alpha mask or blends (MaterialData.alpha.x != 0):
+/// Whether some material has an alpha mask or blends (MaterialData.alpha_cutoff != 0):
 /// SPEC_ALPHA_MASK.
 bool uses_alpha_mask(const SceneBuffers& scene);
 

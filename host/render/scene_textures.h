@@ -16,11 +16,11 @@ namespace vkray {
 /// the file when an image cannot be read.
 size_t compile_textures(const Scene& scene, SceneBuffers& out);
 
-/// SceneGlobals.image.z of `background`: BACKGROUND_CONSTANT, _GRADIENT,
+/// SceneGlobals.background_type of `background`: BACKGROUND_CONSTANT, _GRADIENT,
 /// _SCREEN or _LATLONG.
 uint32_t background_type(const Background& background);
 
-/// SceneGlobals.sampling.w: the image background's texture, TEXTURE_NONE for
+/// SceneGlobals.background_texture: the image background's texture, TEXTURE_NONE for
 /// other backgrounds and when textures are off.
 uint32_t background_texture(const Background& background, bool textures);
 

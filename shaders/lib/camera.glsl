@@ -16,7 +16,7 @@ bool camera_orthographic(CameraData camera) {
 }
 
 /// Film point `film` in [0, 1]^2 (x right, y down) as (sx, sy) in [-1, 1]^2
-/// (y up), shifted by right.w and up.w off the axis (an off-centre window).
+/// (y up), shifted by shift_right and shift_up off the axis (an off-centre window).
 vec2 camera_film_offset(CameraData camera, vec2 film) {
   return vec2(2.0 * film.x - 1.0 + camera.shift_right, 1.0 - 2.0 * film.y + camera.shift_up);
 }

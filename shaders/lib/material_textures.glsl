@@ -4,7 +4,7 @@
 // of operations).
 //
 // Colour slots: the diffuse and specular textures replace kd and ks (rgb; the
-// shininess in specular.w stays), the emission texture multiplies the
+// shininess stays), the emission texture multiplies the
 // emitted radiance. A BSDF_METALLIC_ROUGHNESS material reads them as glTF 2.0
 // does (section 3.9.2): the diffuse texture multiplies the base colour, and
 // the specular slot holds the metallic-roughness texture, whose green channel
