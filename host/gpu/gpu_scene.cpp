@@ -55,11 +55,51 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
   aov_film_.fill_zero();
 }
 
+/// Each BINDING_* with the member bound there, in any order: a binding left
+/// out, named twice or out of range fails to compile.
+struct GpuScene::Binding {
+  uint32_t binding;
+  Buffer GpuScene::*buffer;
+};
+
+namespace {
+
+template <size_t N>
+constexpr bool covers_each_binding_once(const GpuScene::Binding (&table)[N]) {
+  if (N != BINDING_COUNT) return false;
+  for (uint32_t b = 0; b < BINDING_COUNT; ++b) {
+    size_t count = 0;
+    for (const GpuScene::Binding& row : table) count += row.binding == b;
+    if (count != 1) return false;
+  }
+  return true;
+}
+
+} // namespace
+
 std::vector<const Buffer*> GpuScene::bindings() const {
-  return {&globals_,  &materials_, &lights_,   &instances_, &shapes_,
-          &meshes_,   &tlas_,      &film_,     &motions_,   &textures_,
-          &texels_,   &env_distribution_, &emitters_, &instance_emitters_, &counters_,
-          &aov_film_};
+  static constexpr Binding table[] = {
+      {BINDING_GLOBALS, &GpuScene::globals_},
+      {BINDING_MATERIALS, &GpuScene::materials_},
+      {BINDING_LIGHTS, &GpuScene::lights_},
+      {BINDING_INSTANCES, &GpuScene::instances_},
+      {BINDING_SHAPES, &GpuScene::shapes_},
+      {BINDING_MESHES, &GpuScene::meshes_},
+      {BINDING_TLAS, &GpuScene::tlas_},
+      {BINDING_FILM, &GpuScene::film_},
+      {BINDING_MOTIONS, &GpuScene::motions_},
+      {BINDING_SCENE_TEXTURES, &GpuScene::textures_},
+      {BINDING_SCENE_TEXELS, &GpuScene::texels_},
+      {BINDING_ENV_DISTRIBUTION, &GpuScene::env_distribution_},
+      {BINDING_EMITTERS, &GpuScene::emitters_},
+      {BINDING_INSTANCE_EMITTERS, &GpuScene::instance_emitters_},
+      {BINDING_COUNTERS, &GpuScene::counters_},
+      {BINDING_AOV_FILM, &GpuScene::aov_film_},
+  };
+  static_assert(covers_each_binding_once(table), "one row per BINDING_*, each once");
+  std::vector<const Buffer*> buffers(BINDING_COUNT);
+  for (const Binding& row : table) buffers[row.binding] = &(this->*row.buffer);
+  return buffers;
 }
 
 } // namespace vkray::gpu

@@ -18,8 +18,10 @@ public:
   /// (else it is a placeholder the kernels never read).
   GpuScene(Context& context, const SceneBuffers& scene, bool aovs = false);
 
-  /// The buffers for bindings 0 .. BINDING_COUNT - 1, in BINDING_* order.
+  /// The buffers for bindings 0 .. BINDING_COUNT - 1, in BINDING_* order,
+  /// from a table keyed by BINDING_* (gpu_scene.cpp).
   std::vector<const Buffer*> bindings() const;
+  struct Binding; ///< a row of that table
   Buffer& film() { return film_; }
   Buffer& counters() { return counters_; }
   Buffer& aov_film() { return aov_film_; }
