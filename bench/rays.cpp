@@ -8,7 +8,7 @@
 
 #include "cpu/camera.h"
 #include "cpu/rng.h"
-#include "cpu/transform.h"
+#include "core/transform.h"
 
 namespace vkray::bench {
 

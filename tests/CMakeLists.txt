@@ -39,6 +39,12 @@ add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
 
+# Imports run only downward (DESIGN.md): app -> gpu, cpu -> render, bvh, io
+# -> scene -> core -> shaders/shared; fails naming each include that runs up.
+add_test(NAME Layers.IncludesRunDownward
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_includes.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Layers.IncludesRunDownward PROPERTIES LABELS unit)
+
 # The Blender exporter against Blender's own render (label "blender"): needs
 # Blender's Python module in the python3 on PATH (`pip install bpy`, which
 # scripts/install-deps.sh tries); without it the test prints why and is skipped.

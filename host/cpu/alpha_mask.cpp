@@ -2,7 +2,7 @@
 #include "cpu/alpha_mask.h"
 
 #include "cpu/rng.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "cpu/triangle_attributes.h"
 
 namespace vkray::cpu {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cpu/constants.h"
-#include "cpu/textures.h"
+#include "core/constants.h"
+#include "core/textures.h"
 
 namespace vkray::cpu {
 

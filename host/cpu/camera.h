@@ -3,7 +3,7 @@
 // Porter and Carpenter 1984; telecentric for the orthographic camera).
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 #include "shared/scene_layout.h"
 
 namespace vkray::cpu {

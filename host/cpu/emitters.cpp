@@ -4,13 +4,13 @@
 #include <cmath>
 
 #include "cpu/alpha_mask.h"
-#include "cpu/constants.h"
+#include "core/constants.h"
 #include "cpu/lights.h"
 #include "cpu/sampling.h"
 #include "cpu/shape_surface.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "cpu/triangle_attributes.h"
-#include "cpu/transform.h"
+#include "core/transform.h"
 
 namespace vkray::cpu {
 

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cpu/constants.h"
-#include "cpu/fast_math.h"
+#include "core/constants.h"
+#include "core/fast_math.h"
 #include "cpu/sampling.h"
 
 namespace vkray::cpu {

@@ -39,7 +39,7 @@ float environment_cdf(std::span<const float> cdf, uint32_t i);
 // ---- Angles --------------------------------------------------------------------
 
 /// The lat-long u of unit direction d, in [0, 1]; 0.5 straight up and down
-/// (by fast_atan2, host/cpu/fast_math.h).
+/// (by fast_atan2, host/core/fast_math.h).
 float environment_u(glm::vec3 d);
 /// The unit direction at lat-long u and height z = d.y: (r sin phi, z, -r cos phi),
 /// phi = 2 pi (u - 0.5), r = sqrt((1 - z)(1 + z)).

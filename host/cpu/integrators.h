@@ -5,7 +5,7 @@
 #include <atomic>
 
 #include "cpu/aov.h"
-#include "cpu/ray.h"
+#include "core/ray.h"
 #include "cpu/scene_intersect.h"
 #include "render/kernel_options.h"
 #include "render/scene_buffers.h"

@@ -3,7 +3,7 @@
 // Each returns true when the ray hits at t_min < t < t_max and writes t.
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 
 namespace vkray::cpu {
 

@@ -8,7 +8,7 @@
 // Surfaces are two-sided. Normals and UVs: cpu/shape_surface.h.
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 
 namespace vkray::cpu {
 

@@ -8,7 +8,7 @@
 // follows it line by line.
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 
 namespace vkray::cpu {
 

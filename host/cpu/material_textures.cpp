@@ -5,7 +5,7 @@
 #include <bit>
 
 #include "cpu/sampling.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "shared/bsdf_layout.h"
 
 namespace vkray::cpu {

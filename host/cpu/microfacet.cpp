@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cpu/constants.h"
+#include "core/constants.h"
 
 namespace vkray::cpu {
 

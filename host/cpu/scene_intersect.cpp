@@ -9,8 +9,8 @@
 #include "cpu/intersect.h"
 #include "cpu/intersect_quadrics.h"
 #include "cpu/intersect_torus.h"
-#include "cpu/motion.h"
-#include "cpu/transform.h"
+#include "core/motion.h"
+#include "core/transform.h"
 
 namespace vkray::cpu {
 

@@ -2,7 +2,7 @@
 // nearest-hit and shadow queries over the two-level BVH (or brute force).
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
@@ -14,7 +14,7 @@ struct TraversalOptions {
 };
 
 /// The world-to-object rows of instance i at `time`: the stored rows, or for
-/// a moving instance its motion at that time (cpu/motion.h).
+/// a moving instance its motion at that time (core/motion.h).
 void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);

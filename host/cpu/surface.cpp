@@ -6,7 +6,7 @@
 #include "cpu/intersect.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/shape_surface.h"
-#include "cpu/transform.h"
+#include "core/transform.h"
 #include "cpu/triangle_attributes.h"
 
 namespace vkray::cpu {

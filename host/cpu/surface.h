@@ -1,7 +1,7 @@
 // surface.h — C++ twin of shaders/lib/surface.glsl.
 #pragma once
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "render/texture_table.h"
 
 namespace vkray {

@@ -7,8 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "cpu/motion.h"
-#include "cpu/transform.h"
+#include "core/motion.h"
+#include "core/transform.h"
 
 namespace vkray {
 

@@ -9,8 +9,8 @@
 #include "bvh/build.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
-#include "cpu/motion.h"
-#include "cpu/shape_bounds.h"
+#include "core/motion.h"
+#include "bvh/shape_bounds.h"
 #include "render/motion.h"
 #include "shared/bsdf_layout.h"
 #include "render/environment.h"
@@ -321,7 +321,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       inst.info = uvec4(INSTANCE_MESH, uint32_t(s.mesh), uint32_t(s.material), MOTION_NONE);
     } else {
       ShapeData data = shape_data(s);
-      auto [lo, hi] = cpu::shape_object_bounds(data);
+      auto [lo, hi] = bvh::shape_object_bounds(data);
       object.grow(lo);
       object.grow(hi);
       inst.info = uvec4(INSTANCE_SHAPE, uint32_t(out.shapes.size()), uint32_t(s.material), MOTION_NONE);

@@ -21,7 +21,7 @@
 #include "cpu/statistics.h"
 
 #include "cpu/bsdf.h"
-#include "cpu/constants.h"
+#include "core/constants.h"
 #include "cpu/fresnel.h"
 
 using namespace vkray;

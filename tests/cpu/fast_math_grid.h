@@ -1,5 +1,5 @@
 // fast_math_grid.h — the arguments on which tests/cpu/fast_math_test.cpp and
-// tests/gpu/fast_math_test.cpp check the polynomials of host/cpu/fast_math.h,
+// tests/gpu/fast_math_test.cpp check the polynomials of host/core/fast_math.h,
 // and the error bounds both sides are held to (absolute, in radians, against
 // the C library in double precision; float rounding of the argument and of
 // pi / 2 and pi, not the polynomials' 2e-8, sets them).

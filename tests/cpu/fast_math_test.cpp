@@ -1,5 +1,5 @@
 // fast_math_test.cpp — the polynomial inverse trigonometric functions of
-// host/cpu/fast_math.h (Abramowitz and Stegun 4.4.49 and 4.4.46) against the
+// host/core/fast_math.h (Abramowitz and Stegun 4.4.49 and 4.4.46) against the
 // C library in double precision: the largest error over a grid of each
 // domain is bounded, and the exact points (axes, +-1, (0, 0)) are exact.
 // tests/gpu/fast_math_test.cpp holds the GLSL twin to the same bounds.
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu/constants.h"
-#include "cpu/fast_math.h"
+#include "core/constants.h"
+#include "core/fast_math.h"
 #include "cpu/fast_math_grid.h"
 
 using namespace vkray::cpu;

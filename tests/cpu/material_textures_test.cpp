@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "cpu/background.h"
-#include "cpu/constants.h"
+#include "core/constants.h"
 #include "cpu/material_textures.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/surface.h"

@@ -18,7 +18,7 @@
 
 #include "cpu/statistics.h"
 
-#include "cpu/constants.h"
+#include "core/constants.h"
 #include "cpu/sampling.h"
 
 using namespace vkray::cpu;

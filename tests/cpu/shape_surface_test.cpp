@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu/constants.h"
+#include "core/constants.h"
 #include "cpu/intersect.h"
 #include "cpu/intersect_quadrics.h"
 #include "cpu/intersect_torus.h"

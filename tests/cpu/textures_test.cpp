@@ -1,4 +1,4 @@
-// textures_test.cpp — the C++ texture twin (host/cpu/textures.h) on texels
+// textures_test.cpp — the C++ texture twin (host/core/textures.h) on texels
 // built by hand: exact values at texel centres, bilinear midpoints that are
 // exact averages, every wrap mode outside [0, 1], nearest vs bilinear,
 // checkerboards in uv and object space, and Perlin noise (Perlin's reference
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "shared/texture_layout.h"
 
 using namespace vkray;

@@ -19,7 +19,7 @@
 #include "gpu/query_kernel.h"
 
 #include "cpu/environment.h"
-#include "cpu/fast_math.h"
+#include "core/fast_math.h"
 #include "cpu/sampling.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"

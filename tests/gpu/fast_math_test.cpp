@@ -11,7 +11,7 @@
 
 #include "gpu/query_kernel.h"
 
-#include "cpu/fast_math.h"
+#include "core/fast_math.h"
 #include "cpu/fast_math_grid.h"
 #include "gpu/context.h"
 

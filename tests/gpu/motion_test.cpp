@@ -1,6 +1,6 @@
 // motion_test.cpp — the GLSL motion module (shaders/lib/motion.glsl, run by
 // tests/shaders/motion_test.comp on lavapipe) agrees with its C++ twin
-// (host/cpu/motion.h): world-to-object and object-to-world rows and the
+// (host/core/motion.h): world-to-object and object-to-world rows and the
 // slerped rotation of random motions (turns up to 180 degrees, nearly still
 // ones on the nlerp branch, changing stretches) at random times, the clamped
 // ones outside [0, 1] among them. Each row is compared relative to its size.
@@ -15,7 +15,7 @@
 
 #include "gpu/query_kernel.h"
 
-#include "cpu/motion.h"
+#include "core/motion.h"
 #include "gpu/context.h"
 #include "render/motion.h"
 

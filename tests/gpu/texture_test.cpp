@@ -1,6 +1,6 @@
 // texture_test.cpp — the GLSL textures (shaders/lib/textures.glsl, run by
 // tests/shaders/texture_test.comp on lavapipe) agree with the C++ twin
-// (host/cpu/textures.h): image textures of odd sizes in every wrap mode and
+// (host/core/textures.h): image textures of odd sizes in every wrap mode and
 // filter at uv far outside [0, 1], checkerboards and all noise modes in uv
 // and object space, raw Perlin noise, turbulence, the fade curve and wrapped
 // texel fetches. Prints the largest difference of each group.
@@ -16,7 +16,7 @@
 
 #include "gpu/query_kernel.h"
 
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 #include "render/texture_table.h"

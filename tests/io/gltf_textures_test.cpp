@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/color.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "gltf_test_util.h"
 #include "render/scene_buffers.h"
 #include "render/scene_textures.h"

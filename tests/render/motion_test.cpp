@@ -10,11 +10,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cpu/cpu_renderer.h"
-#include "cpu/fast_math.h"
-#include "cpu/motion.h"
+#include "core/fast_math.h"
+#include "core/motion.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/surface.h"
-#include "cpu/transform.h"
+#include "core/transform.h"
 #include "render/motion.h"
 #include "render/scene_buffers.h"
 

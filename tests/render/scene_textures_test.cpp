@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu/textures.h"
+#include "core/textures.h"
 #include "render/scene_buffers.h"
 
 #ifndef VKRAY_SOURCE_DIR

@@ -18,7 +18,7 @@
 #include "core/color.h"
 #include "core/error.h"
 #include "core/image_io.h"
-#include "cpu/textures.h"
+#include "core/textures.h"
 
 namespace vkray {
 namespace {

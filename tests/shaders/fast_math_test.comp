@@ -1,6 +1,6 @@
 // fast_math_test.comp — runs shaders/lib/fast_math.glsl on a batch of
 // arguments, so that tests/gpu/fast_math_test.cpp can compare GLSL with the
-// C++ twin (host/cpu/fast_math.h) and with the C library. One invocation is
+// C++ twin (host/core/fast_math.h) and with the C library. One invocation is
 // one query.
 #version 460
 #extension GL_GOOGLE_include_directive : require

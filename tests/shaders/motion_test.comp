@@ -1,6 +1,6 @@
 // motion_test.comp — runs shaders/lib/motion.glsl on a batch of motions and
 // times, so that tests/gpu/motion_test.cpp can compare GLSL with the C++
-// twin (host/cpu/motion.h). One invocation is one query.
+// twin (host/core/motion.h). One invocation is one query.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 

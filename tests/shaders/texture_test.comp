@@ -1,6 +1,6 @@
 // texture_test.comp — evaluates textures (shaders/lib/textures.glsl) at a batch
 // of queries, so that tests/gpu/texture_test.cpp can compare GLSL with the C++
-// twin (host/cpu/textures.h). The texture buffers sit at bindings 0 and 1,
+// twin (host/core/textures.h). The texture buffers sit at bindings 0 and 1,
 // the queries at 2, the answers at 3.
 #version 460
 #extension GL_GOOGLE_include_directive : require

@@ -1,7 +1,7 @@
 // textures.cpp — see textures.h; the order of operations follows
 // shaders/lib/textures.glsl line by line (the GLSL marks the same steps
 // `precise`, and C++ in ISO mode does not contract them into fmas).
-#include "cpu/textures.h"
+#include "core/textures.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // shape_bounds_test.cpp — object-space bounds of every analytic shape
-// (host/cpu/shape_bounds.h): they contain points sampled on the surface, and
+// (host/bvh/shape_bounds.h): they contain points sampled on the surface, and
 // are tight: each of the six faces is touched by a sample within 1e-4.
 #include <functional>
 #include <stdexcept>
@@ -7,11 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "cpu/constants.h"
-#include "cpu/shape_bounds.h"
+#include "core/constants.h"
+#include "bvh/shape_bounds.h"
 
 using namespace vkray;
-using namespace vkray::cpu;
+using namespace vkray::cpu; // pi (core/constants.h)
+using namespace vkray::bvh;
 using glm::vec3;
 using glm::vec4;
 

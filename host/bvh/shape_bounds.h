@@ -10,7 +10,7 @@
 
 #include "shared/scene_layout.h"
 
-namespace vkray::cpu {
+namespace vkray::bvh {
 
 /// (min, max) of the shape in object space, tight: every face of the box
 /// touches the surface. Flat shapes (quad, disk) give a box of zero thickness
@@ -24,4 +24,4 @@ namespace vkray::cpu {
 ///   torus     (-(R + r), -r, -(R + r)) to (R + r, r, R + r)
 std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape);
 
-} // namespace vkray::cpu
+} // namespace vkray::bvh

@@ -1,10 +1,10 @@
 // motion.cpp — see motion.h; follows shaders/lib/motion.glsl step by step.
-#include "cpu/motion.h"
+#include "core/motion.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cpu/fast_math.h"
+#include "core/fast_math.h"
 
 namespace vkray::cpu {
 

@@ -1,10 +1,14 @@
 // transform.h — C++ twin of shaders/lib/transform.glsl: 3x4 affine
 // transforms stored as rows (InstanceData).
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 #include <glm/glm.hpp>
 
-#include "cpu/ray.h"
+#include "core/ray.h"
 #include "shared/scene_layout.h"
 
 namespace vkray::cpu {

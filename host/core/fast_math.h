@@ -5,6 +5,10 @@
 // because lavapipe's own atan, asin and acos are good to only about 1e-4;
 // the CPU reference uses these rather than the C library so that both sides
 // round alike. Same names and order of operations as the GLSL.
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 namespace vkray::cpu {

@@ -9,6 +9,10 @@
 //
 // Where GLSL reads the textures[] and texels[] buffers, these functions take
 // the TextureTable's arrays (host/render/texture_table.h) as spans.
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 #include <cstdint>

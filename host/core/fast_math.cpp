@@ -1,10 +1,10 @@
 // fast_math.cpp — see fast_math.h; follows shaders/lib/fast_math.glsl step by step.
-#include "cpu/fast_math.h"
+#include "core/fast_math.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cpu/constants.h"
+#include "core/constants.h"
 
 namespace vkray::cpu {
 

@@ -1,4 +1,8 @@
 // ray.h — C++ twin of shaders/lib/ray.glsl.
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 #include <cstdint>

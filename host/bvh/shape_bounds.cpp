@@ -1,12 +1,12 @@
 // shape_bounds.cpp — see shape_bounds.h; each case follows the canonical form
 // in shaders/shared/scene_layout.h.
-#include "cpu/shape_bounds.h"
+#include "bvh/shape_bounds.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-namespace vkray::cpu {
+namespace vkray::bvh {
 
 std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape) {
   const glm::vec4& p0 = shape.p0;
@@ -50,4 +50,4 @@ std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape) {
   }
 }
 
-} // namespace vkray::cpu
+} // namespace vkray::bvh

@@ -3,6 +3,10 @@
 // translation lerped, rotation slerped (Shoemake 1985), stretch lerped, as
 // the 3x4 rows that InstanceData stores. Same names and order of operations
 // as the GLSL; tests/gpu/motion_test.cpp compares the two.
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -18,7 +22,7 @@ inline constexpr float motion_nlerp_cos = 0.9995f;
 /// Spherical linear interpolation of unit quaternions (x, y, z, w)
 /// (Shoemake, "Animating Rotation with Quaternion Curves", SIGGRAPH 1985;
 /// pbrt-v3's Slerp): q0 turned towards q1 by t of the angle between them,
-/// 2 fast_atan(|q1 - q0| / |q1 + q0|) (host/cpu/fast_math.h).
+/// 2 fast_atan(|q1 - q0| / |q1 + q0|) (host/core/fast_math.h).
 glm::vec4 motion_slerp(glm::vec4 q0, glm::vec4 q1, float t);
 /// The rotation matrix of unit quaternion q = (x, y, z, w).
 glm::mat3 motion_rotation_matrix(glm::vec4 q);

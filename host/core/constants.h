@@ -1,4 +1,8 @@
 // constants.h — C++ twin of shaders/lib/constants.glsl: mathematical constants.
+// It lives in core/ rather than cpu/ because the host build (render/'s
+// compile_scene and environment tables) needs it as well as the CPU
+// reference, and imports run only downward (scripts/check_includes.py);
+// it keeps the cpu:: namespace of the twins.
 #pragma once
 
 #include <limits>
