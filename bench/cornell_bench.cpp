@@ -86,11 +86,12 @@ nlohmann::ordered_json run_mitsuba(const CornellBenchOptions& o) {
 nlohmann::ordered_json bench_cornell(const CornellBenchOptions& o) {
   using json = nlohmann::ordered_json;
   Scene scene = load_scene(o.scene);
-  RenderSettings settings = scene.settings;
+  RenderConfig config = scene_render_config(scene);
+  RenderSettings& settings = config.settings;
   settings.width = settings.height = o.size;
   settings.spp = o.spp;
   settings.integrator = Integrator::path;
-  SceneBuffers buffers = compile_scene(scene, settings);
+  SceneBuffers buffers = compile_scene(scene, config);
   const double samples = double(o.size) * o.size * o.spp;
 
   json out;
@@ -104,7 +105,7 @@ nlohmann::ordered_json bench_cornell(const CornellBenchOptions& o) {
   // JIT compile) apart from the timed renders; Mitsuba runs between them
   std::fprintf(stderr, "vkray_bench: Cornell box %ux%u, %u spp, on lavapipe\n", o.size, o.size, o.spp);
   auto setup = Clock::now();
-  gpu::GpuRenderer gpu(buffers, Integrator::path, {}, gpu::ContextOptions{.device = "lavapipe"});
+  gpu::GpuRenderer gpu(buffers, config, gpu::ContextOptions{.device = "lavapipe"});
   double setup_ms = ms_since(setup);
   auto warm = Clock::now();
   gpu.render_samples(1);
@@ -122,7 +123,7 @@ nlohmann::ordered_json bench_cornell(const CornellBenchOptions& o) {
   const std::vector<double> gpu_mean = mean_rgb(gpu.film());
 
   std::fprintf(stderr, "vkray_bench: Cornell box on the CPU reference\n");
-  cpu::CpuRenderer cpu(buffers, Integrator::path, {}, o.threads);
+  cpu::CpuRenderer cpu(buffers, config, o.threads);
   double cpu_s = time_render(cpu, o.spp, nullptr);
 
   double gpu_s = minimum(gpu_runs);

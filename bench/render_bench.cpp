@@ -67,14 +67,15 @@ nlohmann::ordered_json bench_render(const BenchScene& scene, const RenderBenchOp
     std::unique_ptr<Renderer> renderers[2];
     double setup_ms[2] = {0, 0};
     for (bool use_bvh : {false, true}) {
-      KernelOptions kernel{.shadows = true, .use_bvh = use_bvh};
+      RenderConfig config = scene_render_config(scene.scene);
+      config.settings.integrator = Integrator::whitted;
+      config.use_bvh = use_bvh;
       auto setup = Clock::now();
       if (gpu)
         renderers[use_bvh] = std::make_unique<gpu::GpuRenderer>(
-            buffers, Integrator::whitted, kernel, gpu::ContextOptions{.device = "lavapipe"});
+            buffers, config, gpu::ContextOptions{.device = "lavapipe"});
       else
-        renderers[use_bvh] = std::make_unique<cpu::CpuRenderer>(buffers, Integrator::whitted,
-                                                                kernel, options.threads);
+        renderers[use_bvh] = std::make_unique<cpu::CpuRenderer>(buffers, config, options.threads);
       setup_ms[use_bvh] = ms_since(setup);
     }
     std::vector<double> runs[2];

@@ -1,5 +1,5 @@
 // render_bench.h — whole renders (the Whitted integrator) with brute force
-// (KernelOptions::use_bvh = false: every primitive tested) against the BVH,
+// (RenderConfig::use_bvh = false: every primitive tested) against the BVH,
 // on lavapipe (gpu::GpuRenderer) and on the CPU reference (cpu::CpuRenderer).
 #pragma once
 

@@ -31,7 +31,7 @@ function(vkray_test_binary name label)
 endfunction()
 
 vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
-vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
+vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp gpu/render_util.cpp)
 
 # The JSON Schema agrees with the loader on the shipped scenes (Debian's
 # python3 with python3-jsonschema, installed by scripts/install-deps.sh).

@@ -1,9 +1,6 @@
 // aov_options.cpp — see aov_options.h.
 #include "app/aov_options.h"
 
-#include <algorithm>
-
-#include "core/error.h"
 #include "core/image_io.h"
 
 namespace vkray::app {
@@ -16,28 +13,6 @@ void add_aov_option(CLI::App& render, std::optional<std::vector<std::string>>& n
                   "comma separated (whitted, path and bounds integrators)")
       ->delimiter(',')
       ->type_name("LIST");
-}
-
-std::vector<Aov> parse_aov_names(const std::vector<std::string>& names) {
-  std::vector<Aov> aovs;
-  for (const std::string& name : names) {
-    auto aov = aov_from_name(name);
-    if (!aov)
-      throw InputError("--aov: unknown AOV '" + name + "' (expected one of: " + aov_names() + ")");
-    if (std::find(aovs.begin(), aovs.end(), *aov) != aovs.end())
-      throw InputError("--aov: '" + name + "' is given twice");
-    aovs.push_back(*aov);
-  }
-  return aovs;
-}
-
-void check_aovs_supported(const std::vector<Aov>& aovs, Integrator integrator) {
-  if (aovs.empty()) return;
-  if (integrator == Integrator::normals || integrator == Integrator::heatmap)
-    throw InputError(std::string("--aov: the ") + integrator_name(integrator) +
-                     " integrator writes no AOVs (use whitted, path or bounds)");
-  if (!can_write_exr())
-    throw RuntimeError("--aov: this OpenImageIO has no OpenEXR writer, and AOVs are written as .exr");
 }
 
 std::filesystem::path aov_output_path(const std::filesystem::path& output, Aov aov) {

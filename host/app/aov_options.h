@@ -18,16 +18,8 @@ namespace vkray::app {
 
 /// Adds --aov to `render`, writing the names given (comma separated, or
 /// the option repeated) into `names`; unset leaves the scene's `aovs`.
+/// resolve_render_config() checks them.
 void add_aov_option(CLI::App& render, std::optional<std::vector<std::string>>& names);
-
-/// --aov's names as AOVs, in the order given. Throws InputError for an
-/// unknown or repeated name, listing the valid ones.
-std::vector<Aov> parse_aov_names(const std::vector<std::string>& names);
-
-/// Throws InputError when `integrator` writes no AOVs (the debug views),
-/// RuntimeError when OpenImageIO cannot write OpenEXR. Does nothing for an
-/// empty list.
-void check_aovs_supported(const std::vector<Aov>& aovs, Integrator integrator);
 
 /// Where an AOV of the image `output` goes: beside it, STEM.NAME.exr
 /// (out/box.png -> out/box.albedo.exr).

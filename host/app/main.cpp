@@ -29,30 +29,27 @@ int main(int argc, char** argv) {
   render->add_option("scene", r.scene, "Scene file: .json (docs/scene-format.md), .gltf or .glb (glTF 2.0,\ndocs/gltf.md), .lua (CS488 script, docs/cs488-lua.md)")->required();
   render->add_option("-o,--output", r.output,
                      "Output image: .png, .jpg, .exr (linear float radiance, never tone mapped) or\n.ppm; default: the name a .lua script gives gr.render, else SCENE-NAME.png");
-  auto* width = render->add_option("--width", r.width, "Image width in pixels (default: the scene's)");
-  auto* height = render->add_option("--height", r.height, "Image height in pixels (default: the scene's)");
-  auto* spp = render->add_option("--spp", r.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
-  auto* seed = render->add_option("--seed", r.seed, "Seed of the random numbers (default: the scene's, else 0)");
-  auto* max_depth = render->add_option("--max-depth", r.max_depth,
-                                       "Most rays in a path of the Whitted ray tree, the camera ray counting 1\n"
-                                       "(default: the scene's, else 5)")
-                        ->check(CLI::Range(1, 16));
-  render->add_option("--integrator", r.integrator,
+  render->add_option("--width", r.render.width, "Image width in pixels (default: the scene's)");
+  render->add_option("--height", r.render.height, "Image height in pixels (default: the scene's)");
+  render->add_option("--spp", r.render.spp, "Samples per pixel; 1 samples pixel centres (default: the scene's)");
+  render->add_option("--seed", r.render.seed, "Seed of the random numbers (default: the scene's, else 0)");
+  render->add_option("--max-depth", r.render.max_depth,
+                     "Most rays in a path of the Whitted ray tree, the camera ray counting 1,\n"
+                     "1 to 16 (default: the scene's, else 5)");
+  render->add_option("--integrator", r.render.integrator,
                      "whitted (Whitted and distribution ray tracing) | path (path tracing: NEE,\n"
                      "MIS, Russian roulette) | normals | heatmap (BVH nodes visited) | bounds\n"
-                     "(meshes as their bounding boxes); default: the scene's")
-      ->check(CLI::IsMember({"whitted", "path", "normals", "heatmap", "bounds"}));
-  render->add_option("--accel", r.accel, "bvh | none (brute force, for comparisons)")
-      ->check(CLI::IsMember({"bvh", "none"}))
-      ->capture_default_str();
+                     "(meshes as their bounding boxes); default: the scene's");
+  render->add_option("--accel", r.render.accel,
+                     "bvh (the default) | none (brute force, for comparisons)");
   render->add_option("--device", r.device,
                      "auto | lavapipe | cpu | INDEX | NAME-SUBSTRING; auto picks a discrete GPU,\n"
                      "then an integrated one, then lavapipe; cpu is the C++ reference tracer")
       ->capture_default_str();
-  render->add_option("--camera", r.camera,
+  render->add_option("--camera", r.render.camera,
                      "The scene file's camera to render, by index or name (glTF); default: the\n"
                      "first camera a node places");
-  render->add_flag("--no-shadows", r.no_shadows, "Light every point as if nothing blocked the lights");
+  render->add_flag("--no-shadows", r.render.no_shadows, "Light every point as if nothing blocked the lights");
   render->add_option("--time-limit", r.time_limit_s,
                      "Stop after this many seconds and write the samples reached");
   render->add_flag("--ppm-ascii", r.ppm_ascii, "Write .ppm as ASCII P3 instead of binary P6");
@@ -60,10 +57,10 @@ int main(int argc, char** argv) {
                    "Enable the Khronos validation layer; any message fails the render");
   render->add_flag("--json", r.json, "Print a one-line JSON summary on stdout");
   render->add_flag("-v,--verbose", r.verbose, "Report every Vulkan device seen and why it was chosen or rejected");
-  app::add_aov_option(*render, r.aovs);
-  app::add_effect_options(*render, r.effects);
-  app::add_path_options(*render, r.path);
-  app::add_tone_map_options(*render, r.tone_map);
+  app::add_aov_option(*render, r.render.aovs);
+  app::add_effect_options(*render, r.render.effects);
+  app::add_path_options(*render, r.render.path);
+  app::add_tone_map_options(*render, r.render.tone_map);
 
   // vkray devices
   bool devices_json = false;
@@ -99,11 +96,6 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
   }
-  r.has_width = width->count() > 0;
-  r.has_height = height->count() > 0;
-  r.has_spp = spp->count() > 0;
-  r.has_seed = seed->count() > 0;
-  r.has_max_depth = max_depth->count() > 0;
 
   try {
     if (*render) return app::run_render(r);

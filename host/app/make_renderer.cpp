@@ -7,20 +7,15 @@
 
 namespace vkray::app {
 
-std::unique_ptr<Renderer> make_renderer(const SceneBuffers& scene, Integrator integrator,
-                                        const KernelOptions& kernel,
+std::unique_ptr<Renderer> make_renderer(SceneBuffers& scene, const RenderConfig& config,
                                         const DeviceOptions& device) {
-  if (cpu::needs_autofocus(scene)) {
-    SceneBuffers focused = scene;
-    cpu::resolve_autofocus(focused);
-    return make_renderer(focused, integrator, kernel, device);
-  }
-  if (device.device == "cpu") return std::make_unique<cpu::CpuRenderer>(scene, integrator, kernel);
+  cpu::resolve_autofocus(scene);
+  if (device.device == "cpu") return std::make_unique<cpu::CpuRenderer>(scene, config);
   gpu::ContextOptions options;
   options.device = device.device;
   options.validate = device.validate;
   options.verbose = device.verbose;
-  return std::make_unique<gpu::GpuRenderer>(scene, integrator, kernel, options);
+  return std::make_unique<gpu::GpuRenderer>(scene, config, options);
 }
 
 } // namespace vkray::app

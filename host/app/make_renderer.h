@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "cpu/integrators.h"
+#include "render/render_config.h"
 #include "render/renderer.h"
 #include "render/scene_buffers.h"
 
@@ -16,10 +16,11 @@ struct DeviceOptions {
   bool verbose = false;        ///< print every device seen and why it was chosen or rejected
 };
 
-/// "cpu" gives the C++ reference; anything else a Vulkan renderer. A thin
-/// lens without a focus distance is autofocused first (cpu/autofocus.h).
-std::unique_ptr<Renderer> make_renderer(const SceneBuffers& scene, Integrator integrator,
-                                        const KernelOptions& kernel,
+/// "cpu" gives the C++ reference; anything else a Vulkan renderer; either
+/// renders `scene` (compiled with `config`) as `config` says. A thin lens
+/// without a focus distance is autofocused first, in `scene` itself
+/// (cpu/autofocus.h): the one place it is resolved, with no copy of the scene.
+std::unique_ptr<Renderer> make_renderer(SceneBuffers& scene, const RenderConfig& config,
                                         const DeviceOptions& device);
 
 } // namespace vkray::app

@@ -29,25 +29,6 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// The scene's render settings with the command line's overrides.
-RenderSettings effective_settings(const Scene& scene, const RenderCommandOptions& o) {
-  RenderSettings s = scene.settings;
-  if (o.has_width) s.width = o.width;
-  if (o.has_height) s.height = o.height;
-  if (o.has_spp) s.spp = o.spp;
-  if (o.has_seed) s.seed = o.seed;
-  if (o.has_max_depth) s.max_depth = o.max_depth;
-  if (!o.integrator.empty()) {
-    auto integrator = integrator_from_name(o.integrator);
-    if (!integrator) throw InputError("--integrator: unknown integrator '" + o.integrator + "'");
-    s.integrator = *integrator;
-  }
-  if (o.aovs) s.aovs = parse_aov_names(*o.aovs);
-  if (s.width == 0 || s.height == 0 || s.spp == 0)
-    throw InputError("--width, --height and --spp must be at least 1");
-  return s;
-}
-
 /// What the scene file names (CS488's gr.render), else the scene's name with
 /// .png; both in the working directory.
 std::filesystem::path default_output(const std::string& scene_file, const Scene& scene) {
@@ -63,17 +44,13 @@ int run_render(const RenderCommandOptions& o) {
   if (!o.output.empty()) image_format_for(o.output, o.ppm_ascii);
 
   Scene scene = load_scene(o.scene);
-  if (!o.camera.empty()) select_camera(scene, o.camera);
+  const RenderConfig config = resolve_render_config(scene, o.render);
+  const RenderSettings& settings = config.settings;
+  const ToneMapSettings& tone = settings.tone_map;
   std::filesystem::path output =
       o.output.empty() ? default_output(o.scene, scene) : std::filesystem::path(o.output);
   const bool linear_output = image_format_for(output, o.ppm_ascii) == ImageFormat::exr;
-  RenderSettings settings = effective_settings(scene, o);
-  check_aovs_supported(settings.aovs, settings.integrator);
-  // the switches given override the scene's render.tonemap
-  const ToneMapSettings tone = tone_map_settings(o.tone_map, settings.tone_map);
-  apply_effect_options(o.effects, scene.camera, settings);
-  apply_path_options(o.path, settings);
-  SceneBuffers buffers = compile_scene(scene, settings);
+  SceneBuffers buffers = compile_scene(scene, config);
   std::fprintf(stderr,
                "vkray: scene %s: %zu instances, %zu meshes (%zu triangles), %zu lights, %zu "
                "materials; BVH built in %.1f ms\n",
@@ -85,24 +62,11 @@ int run_render(const RenderCommandOptions& o) {
                  buffers.globals.params.y / 6, buffers.globals.params.y / 2,
                  buffers.globals.params.y * 5 / 6, buffers.globals.params.y);
 
-  KernelOptions kernel;
-  kernel.shadows = !o.no_shadows;
-  if (o.accel != "bvh" && o.accel != "none")
-    throw InputError("--accel: expected bvh or none, got '" + o.accel + "'");
-  kernel.use_bvh = o.accel == "bvh";
-  kernel.nee = settings.nee;
-  kernel.mis = settings.mis;
-  kernel.rr = settings.rr;
-  apply_path_switches(o.path, kernel);
-  kernel.aovs = !settings.aovs.empty();
-  if (buffers.globals.camera.lens.x > 0) {
-    bool autofocus = cpu::needs_autofocus(buffers);
-    cpu::resolve_autofocus(buffers);
+  const bool autofocus = cpu::needs_autofocus(buffers);
+  auto renderer = make_renderer(buffers, config, {o.device, o.validate, o.verbose});
+  if (buffers.globals.camera.lens.x > 0)
     std::fprintf(stderr, "vkray: thin lens, aperture radius %g, %s %g\n", buffers.globals.camera.lens.x,
                  autofocus ? "autofocus at distance" : "focus distance", buffers.globals.camera.lens.y);
-  }
-  auto renderer =
-      make_renderer(buffers, settings.integrator, kernel, {o.device, o.validate, o.verbose});
   std::fprintf(stderr, "vkray: device %s (set up in %.0f ms)\n",
                renderer->device_description().c_str(), renderer->stats().setup_ms);
   std::fprintf(stderr, "vkray: %ux%u, %u spp, %s integrator\n", settings.width, settings.height,

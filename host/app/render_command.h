@@ -2,38 +2,25 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "app/effect_options.h"
-#include "app/path_options.h"
-#include "app/tonemap_options.h"
+#include "render/render_config.h"
 
 namespace vkray::app {
 
-/// Everything `vkray render` takes on the command line. Unset overrides
-/// (has_* false) leave the scene file's render settings alone.
+/// Everything `vkray render` takes on the command line: what it renders
+/// with (RenderOverrides, merged over the scene's settings by
+/// resolve_render_config()) and how it runs and reports.
 struct RenderCommandOptions {
   std::string scene;
   std::string output; ///< default: the scene's name with .png, in the working directory
-  uint32_t width = 0, height = 0, spp = 0, seed = 0, max_depth = 0;
-  bool has_width = false, has_height = false, has_spp = false, has_seed = false,
-       has_max_depth = false;
-  std::string integrator; ///< empty: the scene's
-  std::string camera;     ///< --camera NAME|INDEX; empty: the scene's default camera
-  std::string accel = "bvh"; ///< bvh | none
   std::string device = "auto";
   bool validate = false;
   bool json = false;
   bool ppm_ascii = false;
-  bool no_shadows = false;
   bool verbose = false;
   double time_limit_s = 0; ///< 0: none
-  std::optional<std::vector<std::string>> aovs; ///< --aov names; unset: the scene's
-  PathOptions path;         ///< --nee, --mis, --rr, --rr-depth, --clamp
-  EffectOptions effects;    ///< --aa, --soft-shadows, --glossy, --depth-of-field, --shutter ...
-  ToneMapOptions tone_map;  ///< --tonemap, --exposure, --key, --burn, --gamma
+  RenderOverrides render;  ///< --width ... --integrator, --accel, --aov, effects, path, tone map
 };
 
 /// Runs the command; returns the exit status. Throws InputError for bad

@@ -22,9 +22,9 @@ IntegrateFn integrate_for(const KernelSpec& spec) {
 
 } // namespace
 
-CpuRenderer::CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOptions options,
-                         uint32_t threads)
-    : scene_(std::move(scene)), integrator_(integrator), options_(options),
+CpuRenderer::CpuRenderer(SceneBuffers scene, const RenderConfig& config, uint32_t threads)
+    : scene_(std::move(scene)), integrator_(config.settings.integrator),
+      options_(kernel_options(config)),
       threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
       film_(scene_.width(), scene_.height(), options_.aovs) {
   check_focus_resolved(scene_);

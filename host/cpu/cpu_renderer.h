@@ -4,17 +4,19 @@
 #include <memory>
 
 #include "cpu/integrators.h"
+#include "render/render_config.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
 namespace vkray::cpu {
 
-/// Traces SceneBuffers exactly as the GPU kernels do, on host threads.
+/// Traces SceneBuffers exactly as the GPU kernels do, on host threads, with
+/// the integrator and switches of `config` (the one the buffers were
+/// compiled with).
 class CpuRenderer final : public Renderer {
 public:
   /// `threads` = 0 uses every hardware thread.
-  CpuRenderer(SceneBuffers scene, Integrator integrator, KernelOptions options = {},
-              uint32_t threads = 0);
+  CpuRenderer(SceneBuffers scene, const RenderConfig& config, uint32_t threads = 0);
 
   void render_samples(uint32_t count) override;
   const Film& film() override { return film_; }

@@ -22,10 +22,10 @@ std::unique_ptr<Context> make_context(const ContextOptions& options) {
 }
 
 /// The kernel of an integrator and its specialization constants.
-ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrator,
-                                  const KernelOptions& options) {
+ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, const RenderConfig& config) {
   check_focus_resolved(scene);
-  KernelSpec spec = kernel_spec(integrator);
+  const KernelOptions options = kernel_options(config);
+  const KernelSpec spec = kernel_spec(config.settings.integrator);
   ComputePipelineDesc desc;
   desc.name = spec.kernel;
   desc.buffer_count = BINDING_COUNT;
@@ -36,7 +36,7 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, Integrator integrat
                          {SPEC_MESH_BOUNDS, spec.mesh_bounds ? 1u : 0u},
                          {SPEC_DEBUG_MODE, spec.debug_mode},
                          {SPEC_MOTION, scene.motions.empty() ? 0u : 1u},
-                         {SPEC_TEXTURES, scene.globals.sampling.z != 0 && !scene.textures.empty() ? 1u : 0u},
+                         {SPEC_TEXTURES, config.settings.textures && !scene.textures.empty() ? 1u : 0u},
                          {SPEC_VERTEX_COLORS, scene.colors.empty() ? 0u : 1u},
                          {SPEC_NEE, options.nee ? 1u : 0u},
                          {SPEC_MIS, options.mis ? 1u : 0u},
@@ -56,12 +56,12 @@ struct WorkItem {
 
 } // namespace
 
-GpuRenderer::GpuRenderer(const SceneBuffers& scene, Integrator integrator,
-                         const KernelOptions& kernel, const ContextOptions& options)
+GpuRenderer::GpuRenderer(const SceneBuffers& scene, const RenderConfig& config,
+                         const ContextOptions& options)
     : context_(make_context(options)), width_(scene.width()), height_(scene.height()),
-      aovs_(kernel.aovs), scene_(*context_, scene, kernel.aovs),
-      pipeline_(*context_, pipeline_desc(scene, integrator, kernel)), timer_(*context_),
-      film_(width_, height_, kernel.aovs) {
+      aovs_(kernel_options(config).aovs), scene_(*context_, scene, aovs_),
+      pipeline_(*context_, pipeline_desc(scene, config)), timer_(*context_),
+      film_(width_, height_, aovs_) {
   auto start = Clock::now();
   pipeline_.bind_buffers(scene_.bindings());
   // lavapipe compiles the kernel with LLVM at its first dispatch: do that

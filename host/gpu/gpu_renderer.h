@@ -8,7 +8,7 @@
 #include "gpu/context.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/timer.h"
-#include "render/kernel_options.h"
+#include "render/render_config.h"
 #include "render/renderer.h"
 #include "render/scene_buffers.h"
 #include "scene/scene.h"
@@ -16,11 +16,12 @@
 namespace vkray::gpu {
 
 /// Uploads SceneBuffers to storage buffers once, then dispatches the
-/// integrator's kernel over tiles of the image in bounded submits.
+/// integrator's kernel over tiles of the image in bounded submits. The
+/// kernel and its specialization constants come from `config` (the one the
+/// buffers were compiled with), never from the buffers.
 class GpuRenderer final : public Renderer {
 public:
-  GpuRenderer(const SceneBuffers& scene, Integrator integrator, const KernelOptions& kernel,
-              const ContextOptions& options);
+  GpuRenderer(const SceneBuffers& scene, const RenderConfig& config, const ContextOptions& options);
 
   void render_samples(uint32_t count) override;
   const Film& film() override;

@@ -238,7 +238,7 @@ void check_focus_resolved(const SceneBuffers& scene) {
   const vec4& lens = scene.globals.camera.lens;
   if (lens.x > 0 && !(lens.y > 0))
     throw RuntimeError("the thin lens has no focus distance: autofocus it first "
-                       "(cpu::resolve_autofocus, which app::make_renderer calls)");
+                       "(cpu::resolve_autofocus, which app::make_renderer calls once)");
 }
 
 bool uses_alpha_mask(const SceneBuffers& scene) {
@@ -285,6 +285,11 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
 }
 
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
+                           const AccelOptions& accel) {
+  return compile_scene(scene, scene.camera, settings, accel);
+}
+
+SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                            const AccelOptions& accel) {
   SceneBuffers out;
   if (settings.textures) compile_textures(scene, out);
@@ -361,7 +366,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                        std::to_string(MAX_STACK_SIZE) + " available)");
 
   SceneGlobals& g = out.globals;
-  g.camera = compile_camera(scene.camera, settings.width, settings.height);
+  g.camera = compile_camera(camera, settings.width, settings.height);
   if (!settings.depth_of_field) g.camera.lens.x = g.camera.lens.y = 0; // a pinhole, same projection
   const Background& bg = scene.background;
   bool gradient = bg.type == BackgroundType::gradient;

@@ -58,7 +58,8 @@ struct SceneBuffers {
 };
 
 /// Throws RuntimeError when the camera has a lens but no focus distance: the
-/// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it).
+/// kernels read CameraData.lens.y as it is (cpu::resolve_autofocus sets it,
+/// which app::make_renderer calls once, in place).
 void check_focus_resolved(const SceneBuffers& scene);
 
 /// Whether some material has an alpha mask or blends (MaterialData.alpha.x != 0):
@@ -76,6 +77,10 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
 /// possibly overridden on the command line). Throws RuntimeError when a
 /// tree is deeper than the kernels' largest stack (MAX_STACK_SIZE).
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
+                           const AccelOptions& accel = {});
+/// The same with `camera` rendered instead of scene.camera (a camera chosen
+/// or changed by the render configuration, render/render_config.h).
+SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                            const AccelOptions& accel = {});
 
 } // namespace vkray

@@ -298,6 +298,9 @@ struct Scene {
 /// its name. Throws InputError "--camera CHOICE: ..." naming the cameras there
 /// are when none matches or the match is unusable.
 void select_camera(Scene& scene, const std::string& choice);
+/// The camera select_camera() would make the rendered one, the scene left as
+/// it is; throws as it does.
+const Camera& chosen_camera(const Scene& scene, const std::string& choice);
 
 /// The Whitted glossy lobe's Phong exponent for a microfacet roughness r:
 /// 2 / r^2 - 2 (Walter et al. 2007's Beckmann correspondence), at least 1e-3;

@@ -25,7 +25,7 @@ std::string camera_list(const Scene& scene) {
 
 } // namespace
 
-void select_camera(Scene& scene, const std::string& choice) {
+const Camera& chosen_camera(const Scene& scene, const std::string& choice) {
   const std::string what = "--camera " + choice + ": ";
   if (scene.cameras.empty()) throw InputError(what + "the scene defines no cameras to choose from");
   size_t index = scene.cameras.size();
@@ -44,7 +44,11 @@ void select_camera(Scene& scene, const std::string& choice) {
   const NamedCamera& chosen = scene.cameras[index];
   if (!chosen.unusable.empty())
     throw InputError(what + "camera " + std::to_string(index) + " " + chosen.unusable);
-  scene.camera = chosen.camera;
+  return chosen.camera;
+}
+
+void select_camera(Scene& scene, const std::string& choice) {
+  scene.camera = chosen_camera(scene, choice);
 }
 
 } // namespace vkray

@@ -26,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "cpu/camera.h"
 #include "render/scene_buffers.h"
 
@@ -169,12 +170,9 @@ struct Render {
   CameraData camera;
 };
 
-Render render(const Scene& scene, const std::string& device) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, scene.settings.integrator, {}, {device, true, false});
-  renderer->render_samples(1);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  return {renderer->film().resolve(), b.globals.camera};
+Render render(const Scene& scene, const std::string& device, uint32_t spp = 1) {
+  test::Rendered r = test::render_scene(scene, test::config_for(scene, scene.settings.integrator), device, spp);
+  return {r.image(), r.camera};
 }
 
 /// Pixel (x, y)'s ray from the camera, in double precision.
@@ -309,14 +307,7 @@ TEST_P(AlphaMask, BlendCoversAlphaOnAverage) {
     s.settings.spp = spp;
     return s;
   };
-  auto render_spp = [&](const Scene& scene) {
-    SceneBuffers b = compile_scene(scene, scene.settings);
-    auto renderer =
-        app::make_renderer(b, scene.settings.integrator, {}, {GetParam().device, true, false});
-    renderer->render_samples(spp);
-    EXPECT_EQ(renderer->stats().validation_messages, 0u);
-    return Render{renderer->film().resolve(), b.globals.camera};
-  };
+  auto render_spp = [&](const Scene& scene) { return render(scene, GetParam().device, spp); };
   {
     Render r = render_spp(blended(camera_scene(GetParam().integrator)));
     double kept = 0;
@@ -378,11 +369,11 @@ TEST(AlphaMaskEmitter, HolesEmitNothing) {
       s.settings.mis = mis;
       SceneBuffers b = compile_scene(s, s.settings);
       ASSERT_EQ(b.emitters.size(), 2u) << "the quad mesh's two triangles";
-      KernelOptions options;
-      options.mis = mis;
+      RenderConfig config = test::config_for(s, Integrator::path);
+      config.settings.mis = mis;
       for (float alpha : {0.25f, 1.0f}) {
         b.materials[0].alpha.y = alpha;
-        auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
+        auto renderer = app::make_renderer(b, config, {device, true, false});
         renderer->render_samples(4);
         EXPECT_EQ(renderer->stats().validation_messages, 0u);
         Image image = renderer->film().resolve();

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -61,10 +61,9 @@ glm::dvec3 expected_radiance(uint32_t x, uint32_t y) {
 
 void check_device(const std::string& device) {
   Scene scene = diffuse_sphere_scene();
-  SceneBuffers buffers = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(buffers, Integrator::whitted, {}, {device, true, false});
-  renderer->render_samples(1);
-  Image image = renderer->film().resolve();
+  test::Rendered rendered =
+      test::render_scene(scene, test::config_for(scene, Integrator::whitted), device, 1);
+  Image image = rendered.image();
 
   // the centre, lit points towards the light, the terminator's dark side, a miss
   const glm::uvec2 pixels[] = {{32, 32}, {40, 25}, {45, 20}, {36, 30}, {20, 44}, {28, 36}, {16, 48}, {2, 2}};
@@ -78,7 +77,7 @@ void check_device(const std::string& device) {
   // the centre pixel's value, worked by hand: p = (0,0,1), l = (3,4,4)/sqrt(41)
   EXPECT_NEAR(image.at(32, 32).x, 0.5 * 10 * 4 / std::pow(41.0, 1.5), 1e-5);
   EXPECT_EQ(image.at(16, 48).x, 0.0f) << "a point facing away from the light is black";
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
+  EXPECT_EQ(rendered.stats.validation_messages, 0u);
 }
 
 } // namespace

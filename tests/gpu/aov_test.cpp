@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -70,9 +71,7 @@ Material diffuse(glm::vec3 colour) {
 std::unique_ptr<Renderer> render(const Scene& scene, const AovCase& c, bool aovs = true,
                                  uint32_t spp = 1) {
   SceneBuffers b = compile_scene(scene, scene.settings);
-  KernelOptions options;
-  options.aovs = aovs;
-  auto renderer = app::make_renderer(b, c.integrator, options, {c.device, true, false});
+  auto renderer = app::make_renderer(b, test::config_for(scene, c.integrator, aovs), {c.device, true, false});
   renderer->render_samples(spp);
   EXPECT_EQ(renderer->stats().validation_messages, 0u);
   return renderer;
@@ -204,10 +203,9 @@ TEST_P(AovTest, AovsAreProgressive) {
   ball.material = 1;
   s.shapes = {plane(-2, true, 0), ball};
   SceneBuffers b = compile_scene(s, s.settings);
-  KernelOptions options;
-  options.aovs = true;
-  auto whole = app::make_renderer(b, GetParam().integrator, options, {GetParam().device, true, false});
-  auto split = app::make_renderer(b, GetParam().integrator, options, {GetParam().device, true, false});
+  RenderConfig config = test::config_for(s, GetParam().integrator, /*aovs=*/true);
+  auto whole = app::make_renderer(b, config, {GetParam().device, true, false});
+  auto split = app::make_renderer(b, config, {GetParam().device, true, false});
   whole->render_samples(5);
   split->render_samples(2);
   split->render_samples(3);

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -20,11 +20,9 @@ using namespace vkray;
 namespace {
 
 Image render(const Scene& scene, const std::string& device) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, Integrator::whitted, {}, {device, true, false});
-  renderer->render_samples(scene.settings.spp);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  return renderer->film().resolve();
+  return test::render_scene(scene, test::config_for(scene, Integrator::whitted), device,
+                            scene.settings.spp)
+      .image();
 }
 
 void expect_identical(const Image& a, const Image& b) {

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -87,12 +87,11 @@ Scene emitter_scene(EmitterShape shape, float emission, bool textured, glm::vec3
   return s;
 }
 
-Image render(const Scene& scene, const std::string& device, KernelOptions options = {}) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
-  renderer->render_samples(scene.settings.spp);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  return renderer->film().resolve();
+/// With `nee` false, next-event estimation off (--no-nee).
+Image render(const Scene& scene, const std::string& device, bool nee = true) {
+  RenderConfig config = test::config_for(scene, Integrator::path);
+  config.settings.nee = nee;
+  return test::render_scene(scene, config, device, scene.settings.spp).image();
 }
 
 double mean_red(const Image& image) {
@@ -113,10 +112,8 @@ class EmitterTexture : public ::testing::TestWithParam<Case> {};
 TEST_P(EmitterTexture, LightSamplesReadTheTexture) {
   const Case& c = GetParam();
   for (bool nee : {true, false}) { // light samples and BSDF hits; BSDF hits alone
-    KernelOptions options;
-    options.nee = nee;
-    Image textured = render(emitter_scene(c.shape, 4, true), c.device, options);
-    Image plain = render(emitter_scene(c.shape, 1, false), c.device, options);
+    Image textured = render(emitter_scene(c.shape, 4, true), c.device, nee);
+    Image plain = render(emitter_scene(c.shape, 1, false), c.device, nee);
     ASSERT_GT(mean_red(plain), 0.01) << "the floor must be lit";
     int differing = 0;
     for (std::size_t i = 0; i < plain.pixels.size(); ++i)

@@ -73,8 +73,9 @@ TEST(GpuLargeScene, TwoMillionTrianglesPastOneBindingRender) {
         << "the test must need more than one binding holds";
   }
 
-  auto gpu = app::make_renderer(buffers, Integrator::whitted, {}, {"lavapipe", true, false});
-  auto cpu = app::make_renderer(buffers, Integrator::whitted, {}, {"cpu", false, false});
+  const RenderConfig config = scene_render_config(scene);
+  auto gpu = app::make_renderer(buffers, config, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, config, {"cpu", false, false});
   gpu->render_samples(1);
   cpu->render_samples(1);
   Image gi = gpu->film().resolve(), ci = cpu->film().resolve();

@@ -20,7 +20,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -32,13 +32,9 @@ constexpr float inv_pi = float(1.0 / M_PI);
 
 /// The plane y = 0 and a camera above it whose centre pixel looks at `target`.
 Scene plane_scene(Integrator integrator, glm::vec3 target) {
-  Scene s;
-  s.camera.position = target + glm::vec3(0, 3, 2);
-  s.camera.forward = glm::normalize(target - s.camera.position);
-  s.camera.fov_y_degrees = 1;
+  glm::vec3 eye = target + glm::vec3(0, 3, 2);
+  Scene s = test::camera_scene(3, eye, glm::normalize(target - eye), 1);
   s.settings.integrator = integrator;
-  s.settings.width = s.settings.height = 3;
-  s.settings.spp = 1;
   s.settings.aa = AaMode::none;
   s.settings.max_depth = 2;
   s.ambient_light = glm::vec3(0);
@@ -58,12 +54,8 @@ Scene plane_scene(Integrator integrator, glm::vec3 target) {
 }
 
 Image render(const Scene& scene, const std::string& device, uint32_t spp = 1) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, scene.settings.integrator, {}, {device, true, false});
-  renderer->render_samples(spp);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
-  return renderer->film().resolve();
+  return test::render_finite(scene, test::config_for(scene, scene.settings.integrator), device, spp)
+      .image();
 }
 
 float centre_red(const Scene& scene, const std::string& device) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -70,9 +71,7 @@ glm::dvec2 film_point(uint32_t x, uint32_t y) {
 
 std::unique_ptr<Renderer> render(const Scene& scene, const OrthoCase& c, bool aovs) {
   SceneBuffers b = compile_scene(scene, scene.settings);
-  KernelOptions options;
-  options.aovs = aovs;
-  auto renderer = app::make_renderer(b, c.integrator, options, {c.device, true, false});
+  auto renderer = app::make_renderer(b, test::config_for(scene, c.integrator, aovs), {c.device, true, false});
   renderer->render_samples(1);
   EXPECT_EQ(renderer->stats().validation_messages, 0u);
   return renderer;

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -55,14 +55,9 @@ Scene slab_scene(glm::vec3 absorption, PathBsdf bsdf, float roughness) {
 }
 
 glm::vec3 centre_pixel(const Scene& scene, const std::string& device) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  KernelOptions options;
-  options.rr = false;
-  auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
-  renderer->render_samples(scene.settings.spp);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
-  return glm::vec3(renderer->film().resolve().at(1, 1));
+  RenderConfig config = test::config_for(scene, Integrator::path);
+  config.settings.rr = false;
+  return glm::vec3(test::render_finite(scene, config, device, scene.settings.spp).image().at(1, 1));
 }
 
 struct SlabCase {

@@ -11,20 +11,19 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
 
 namespace {
 
-Image render(const Scene& scene, const std::string& device, const KernelOptions& options = {}) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, Integrator::path, options, {device, true, false});
-  renderer->render_samples(scene.settings.spp);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
-  return renderer->film().resolve();
+/// With `nee` or `rr` false, that switch off (--no-nee, --no-rr).
+Image render(const Scene& scene, const std::string& device, bool nee = true, bool rr = true) {
+  RenderConfig config = test::config_for(scene, Integrator::path);
+  config.settings.nee = nee;
+  config.settings.rr = rr;
+  return test::render_finite(scene, config, device, scene.settings.spp).image();
 }
 
 double mean_red(const Image& image) {
@@ -60,9 +59,7 @@ TEST_P(PathAnalytic, FurnaceWhiteSphereInWhiteEnvironmentIsOne) {
   s.background.color = glm::vec3(1);
   s.settings.spp = 4;
   // by BSDF sampling alone every path is worth exactly 1
-  KernelOptions no_nee;
-  no_nee.nee = false;
-  for (const glm::vec4& p : render(s, GetParam(), no_nee).pixels) EXPECT_NEAR(p.x, 1.0f, 1e-5f);
+  for (const glm::vec4& p : render(s, GetParam(), /*nee=*/false).pixels) EXPECT_NEAR(p.x, 1.0f, 1e-5f);
   // with the environment sampled by NEE and MIS, 1 in expectation
   s.settings.spp = 256;
   Image image = render(s, GetParam());
@@ -90,10 +87,8 @@ TEST_P(PathAnalytic, SkyLightWithAndWithoutNeeAgree) {
   s.settings.height = 12;
   s.settings.spp = 256;
   s.settings.max_depth = 3;
-  KernelOptions no_nee;
-  no_nee.nee = false;
   double with_nee = mean_red(render(s, GetParam()));
-  double without = mean_red(render(s, GetParam(), no_nee));
+  double without = mean_red(render(s, GetParam(), /*nee=*/false));
   EXPECT_GT(with_nee, 0.3);
   EXPECT_NEAR(with_nee, without, 0.02 * with_nee);
 }
@@ -104,9 +99,8 @@ TEST_P(PathAnalytic, InsideADiffuseSphereWithAPointLightRadianceIsOne) {
   s.camera.forward = {0, 0, -1};
   s.lights = {{.position = {0, 0, 0}, .intensity = glm::vec3(float(M_PI))}};
   s.settings.spp = 256;
-  KernelOptions no_rr;
-  no_rr.rr = false; // depth 16 truncates the series at 1 - 0.5^15: 3e-5 low
-  double mean = mean_red(render(s, GetParam(), no_rr));
+  // Russian roulette off: depth 16 truncates the series at 1 - 0.5^15: 3e-5 low
+  double mean = mean_red(render(s, GetParam(), /*nee=*/true, /*rr=*/false));
   EXPECT_NEAR(mean, 1.0, 0.01);
   // Russian roulette keeps it unbiased
   EXPECT_NEAR(mean_red(render(s, GetParam())), 1.0, 0.015);
@@ -142,10 +136,8 @@ TEST_P(PathAnalytic, EmissionSeenDirectlyAndThroughNeeAgree) {
   light.edge_v = {0, 0, 1}; // normal -y: facing the floor
   light.material = 1;
   s.shapes = {floor, light};
-  KernelOptions no_nee;
-  no_nee.nee = false;
   double with_nee = mean_red(render(s, GetParam()));
-  double without = mean_red(render(s, GetParam(), no_nee));
+  double without = mean_red(render(s, GetParam(), /*nee=*/false));
   EXPECT_GT(with_nee, 0.05);
   EXPECT_NEAR(with_nee, without, 0.03 * with_nee);
 }

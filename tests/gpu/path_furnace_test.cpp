@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "cpu/camera.h"
 #include "render/scene_buffers.h"
 
@@ -94,9 +94,9 @@ Scene furnace_scene(float roughness) {
 
 /// The cosine between the sphere's normal and the direction to the camera
 /// where pixel (x, y)'s centre ray meets the unit sphere at the origin; 0 for a miss.
-double view_cosine(const SceneBuffers& b, uint32_t x, uint32_t y) {
-  glm::vec3 d = cpu::camera_direction(b.globals.camera, (glm::vec2(x, y) + 0.5f) / float(size));
-  Dir o{b.globals.camera.origin.x, b.globals.camera.origin.y, b.globals.camera.origin.z};
+double view_cosine(const CameraData& camera, uint32_t x, uint32_t y) {
+  glm::vec3 d = cpu::camera_direction(camera, (glm::vec2(x, y) + 0.5f) / float(size));
+  Dir o{camera.origin.x, camera.origin.y, camera.origin.z};
   Dir dir{d.x, d.y, d.z};
   double half_b = dot(o, dir), c = dot(o, o) - 1, disc = half_b * half_b - c;
   if (disc <= 0) return 0;
@@ -143,14 +143,10 @@ TEST_P(PathFurnace, RoughConductorSphereShowsItsDirectionalAlbedo) {
     SCOPED_TRACE("roughness " + std::to_string(roughness));
     const double alpha = double(roughness) * roughness;
     Scene scene = furnace_scene(roughness);
-    SceneBuffers b = compile_scene(scene, scene.settings);
-    KernelOptions options;
-    options.nee = c.nee;
-    auto renderer = app::make_renderer(b, Integrator::path, options, {c.device, true, false});
-    renderer->render_samples(scene.settings.spp);
-    EXPECT_EQ(renderer->stats().validation_messages, 0u);
-    EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
-    Image image = renderer->film().resolve();
+    RenderConfig config = test::config_for(scene, Integrator::path);
+    config.settings.nee = c.nee;
+    test::Rendered rendered = test::render_finite(scene, config, c.device, scene.settings.spp);
+    Image image = rendered.image();
 
     // each sample is worth G2 / G1(wo) in [0, 1] (BSDF sampling of visible
     // normals), so a pixel's standard error is below 0.5 / sqrt(spp) = 0.008; with
@@ -159,7 +155,7 @@ TEST_P(PathFurnace, RoughConductorSphereShowsItsDirectionalAlbedo) {
     int pixels = 0;
     for (uint32_t y = 0; y < size; ++y)
       for (uint32_t x = 0; x < size; ++x) {
-        double cos_o = view_cosine(b, x, y);
+        double cos_o = view_cosine(rendered.camera, x, y);
         float value = image.at(x, y).x;
         if (cos_o == 0) {
           EXPECT_FLOAT_EQ(value, 1.0f) << "the sky at " << x << ", " << y;

@@ -5,6 +5,7 @@
 // additions are the same however the samples are batched.
 #include <gtest/gtest.h>
 
+#include "gpu/render_util.h"
 #include "app/make_renderer.h"
 #include "render/scene_buffers.h"
 
@@ -63,7 +64,7 @@ Film render_in_batches(const std::string& device, const std::vector<uint32_t>& b
   for (uint32_t n : batches) total += n;
   Scene scene = progressive_scene(total);
   SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, Integrator::whitted, {}, {device, true, false});
+  auto renderer = app::make_renderer(b, test::config_for(scene, Integrator::whitted), {device, true, false});
   for (uint32_t n : batches) renderer->render_samples(n);
   EXPECT_EQ(renderer->stats().validation_messages, 0u);
   return renderer->film();

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -108,9 +109,8 @@ TEST_P(VertexColors, PixelsAreTheBarycentricBlendOfTheCorners) {
   Scene scene = coloured_square(c.integrator);
   SceneBuffers b = compile_scene(scene, scene.settings);
   ASSERT_EQ(b.colors.size(), 2u) << "entries for the coloured mesh's triangles only";
-  KernelOptions options;
-  options.aovs = true;
-  auto renderer = app::make_renderer(b, c.integrator, options, {c.device, true, false});
+  auto renderer = app::make_renderer(b, test::config_for(scene, c.integrator, /*aovs=*/true),
+                                     {c.device, true, false});
   renderer->render_samples(1);
   EXPECT_EQ(renderer->stats().validation_messages, 0u);
   EXPECT_EQ(renderer->stats().nonfinite_samples, 0u);
@@ -139,9 +139,9 @@ TEST_P(VertexColors, TheColourlessMeshKeepsItsMaterial) {
   scene.camera.position = {5.25f, 2, 5.25f}; // above the plain triangle
   scene.camera.fov_y_degrees = 1;
   SceneBuffers b = compile_scene(scene, scene.settings);
-  KernelOptions options;
-  options.aovs = true; // the first test's pipeline, compiled once
-  auto renderer = app::make_renderer(b, c.integrator, options, {c.device, true, false});
+  // AOVs on: the first test's pipeline, compiled once
+  auto renderer = app::make_renderer(b, test::config_for(scene, c.integrator, /*aovs=*/true),
+                                     {c.device, true, false});
   renderer->render_samples(1);
   const float brdf = c.integrator == Integrator::path ? kd / float(M_PI) : kd;
   glm::vec4 centre = renderer->film().resolve().at(side / 2, side / 2);

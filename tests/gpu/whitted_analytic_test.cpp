@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "cpu/fresnel.h"
 #include "render/scene_buffers.h"
 
@@ -21,13 +21,7 @@ namespace {
 
 /// A 3x3 image whose centre pixel's ray runs along `forward`.
 Scene base_scene(glm::vec3 forward, glm::vec3 up) {
-  Scene s;
-  s.camera.position = {0, 0, 0};
-  s.camera.forward = forward;
-  s.camera.up = up;
-  s.camera.fov_y_degrees = 10;
-  s.settings.width = s.settings.height = 3;
-  s.settings.spp = 1;
+  Scene s = test::camera_scene(3, {0, 0, 0}, forward, 10, up);
   s.ambient_light = glm::vec3(0);
   return s;
 }
@@ -39,11 +33,8 @@ Material black_material() {
 }
 
 glm::vec3 centre_pixel(const Scene& scene, const std::string& device) {
-  SceneBuffers b = compile_scene(scene, scene.settings);
-  auto renderer = app::make_renderer(b, Integrator::whitted, {}, {device, true, false});
-  renderer->render_samples(1);
-  EXPECT_EQ(renderer->stats().validation_messages, 0u);
-  return glm::vec3(renderer->film().resolve().at(1, 1));
+  Image image = test::render_scene(scene, test::config_for(scene, Integrator::whitted), device, 1).image();
+  return glm::vec3(image.at(1, 1));
 }
 
 /// A slab y in [1, 1 + thickness], wide, of the given glass, above the camera.

@@ -52,12 +52,13 @@ struct TempDir {
 
 /// The scene rendered at 24 x 24 pixels, at most 4 spp, on the CPU reference.
 Film render_small(const Scene& scene) {
-  RenderSettings settings = scene.settings;
+  RenderConfig config = scene_render_config(scene);
+  RenderSettings& settings = config.settings;
   settings.width = settings.height = 24;
   settings.spp = std::min(settings.spp, 4u);
-  SceneBuffers buffers = compile_scene(scene, settings);
+  SceneBuffers buffers = compile_scene(scene, config);
   if (cpu::needs_autofocus(buffers)) cpu::resolve_autofocus(buffers);
-  cpu::CpuRenderer renderer(buffers, settings.integrator, {}, 2);
+  cpu::CpuRenderer renderer(buffers, config, 2);
   renderer.render_samples(settings.spp);
   return renderer.film();
 }

@@ -24,7 +24,7 @@ TEST_P(Ceng795Reference, CpuMatchesTheCoursePng) {
                  << " is absent): ../shared is needed for this test";
   Scene scene = load_scene(dir / (std::string(GetParam()) + ".xml"));
   SceneBuffers buffers = compile_scene(scene, scene.settings);
-  auto cpu = app::make_renderer(buffers, scene.settings.integrator, {}, {"cpu", false, false});
+  auto cpu = app::make_renderer(buffers, scene_render_config(scene), {"cpu", false, false});
   cpu->render_samples(scene.settings.spp);
   test::Bytes ours = test::display_bytes(cpu->film().resolve(), scene);
   test::Bytes reference = test::read_png8(dir / (std::string(GetParam()) + ".png"));

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "gpu/render_util.h"
 #include "io/load_scene.h"
 #include "parity/image_compare.h"
 #include "render/scene_buffers.h"
@@ -38,16 +39,15 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
 
 TEST_P(AovParity, SameSamples) {
   Scene scene = load_scene(std::string(VKRAY_SOURCE_DIR "/scenes/") + GetParam());
-  RenderSettings settings = scene.settings;
+  RenderConfig config = test::config_for(scene, scene.settings.integrator, /*aovs=*/true);
+  RenderSettings& settings = config.settings;
   float scale = std::min(1.0f, 64.0f / float(std::max(settings.width, settings.height)));
   settings.width = std::max(1u, uint32_t(float(settings.width) * scale));
   settings.height = std::max(1u, uint32_t(float(settings.height) * scale));
   settings.spp = 4;
-  SceneBuffers buffers = compile_scene(scene, settings);
-  KernelOptions options;
-  options.aovs = true;
-  auto gpu = app::make_renderer(buffers, settings.integrator, options, {"lavapipe", true, false});
-  auto cpu = app::make_renderer(buffers, settings.integrator, options, {"cpu", false, false});
+  SceneBuffers buffers = compile_scene(scene, config);
+  auto gpu = app::make_renderer(buffers, config, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, config, {"cpu", false, false});
   gpu->render_samples(settings.spp);
   cpu->render_samples(settings.spp);
   AovImages g = gpu->film().resolve_aovs(), c = cpu->film().resolve_aovs();

@@ -23,9 +23,11 @@ struct Renders {
 };
 
 Renders render_both(const Scene& scene, const RenderSettings& settings) {
-  SceneBuffers buffers = compile_scene(scene, settings);
-  auto gpu = app::make_renderer(buffers, settings.integrator, {}, {"lavapipe", true, false});
-  auto cpu = app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+  RenderConfig config = scene_render_config(scene);
+  config.settings = settings;
+  SceneBuffers buffers = compile_scene(scene, config);
+  auto gpu = app::make_renderer(buffers, config, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, config, {"cpu", false, false});
   gpu->render_samples(settings.spp);
   cpu->render_samples(settings.spp);
   return {gpu->film().resolve(), cpu->film().resolve(), gpu->stats().validation_messages};

@@ -85,12 +85,15 @@ class Parity : public ::testing::TestWithParam<ParityCase> {};
 TEST_P(Parity, SameSamples) {
   const ParityCase& c = GetParam();
   Scene scene = load_scene(std::string(VKRAY_SOURCE_DIR "/scenes/") + c.scene);
-  RenderSettings settings = test_settings(scene, c);
-  SceneBuffers buffers = compile_scene(scene, settings);
+  RenderConfig config = scene_render_config(scene);
+  config.settings = test_settings(scene, c);
+  const RenderSettings& settings = config.settings;
+  SceneBuffers buffers = compile_scene(scene, config);
 
-  KernelOptions options{.use_bvh = !c.brute_force};
-  auto gpu = app::make_renderer(buffers, settings.integrator, options, {"lavapipe", true, false});
-  auto cpu = app::make_renderer(buffers, settings.integrator, options, {"cpu", false, false});
+  RenderConfig brute = config;
+  brute.use_bvh = !c.brute_force;
+  auto gpu = app::make_renderer(buffers, brute, {"lavapipe", true, false});
+  auto cpu = app::make_renderer(buffers, brute, {"cpu", false, false});
   // the GPU in two batches, the CPU in one: counter-based samples make them equal
   gpu->render_samples(c.spp / 2 + c.spp % 2);
   if (c.spp > 1) gpu->render_samples(c.spp / 2);
@@ -112,7 +115,7 @@ TEST_P(Parity, SameSamples) {
 
   if (c.brute_force) {
     // the same samples through the CPU reference's BVH
-    auto cpu_bvh = app::make_renderer(buffers, settings.integrator, {}, {"cpu", false, false});
+    auto cpu_bvh = app::make_renderer(buffers, config, {"cpu", false, false});
     cpu_bvh->render_samples(c.spp);
     Image bi = cpu_bvh->film().resolve();
     test::SameSamplesResult bvh = test::compare_same_samples(bi, ci);

@@ -247,7 +247,7 @@ const InstanceData* find_sphere(const SceneBuffers& b) {
 }
 
 Image render_cpu(const Scene& s) {
-  cpu::CpuRenderer r(compile_scene(s, s.settings), Integrator::whitted, {}, 2);
+  cpu::CpuRenderer r(compile_scene(s, s.settings), scene_render_config(s), 2);
   r.render_samples(s.settings.spp);
   return r.film().resolve();
 }
