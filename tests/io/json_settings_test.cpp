@@ -1,7 +1,7 @@
 // json_settings_test.cpp — the scene-wide settings of a JSON scene and their
 // defaults: the camera (direction, field of view or focal length, resolution),
 // the background, the render block (sizes, samples, integrator, AOVs, tone
-// mapping), and the integrator names.
+// mapping). The integrator names: tests/scene/scene_names_test.cpp.
 #include "io/json_test_util.h"
 
 namespace vkray {
@@ -159,22 +159,6 @@ TEST(JsonSceneDefaults, Backgrounds) {
 
 TEST(JsonSceneDefaults, SchemaKeyIsAccepted) {
   EXPECT_EQ(parse_error(R"({"$schema": "schema.json", )" + scene_text().substr(1)), "");
-}
-
-// ---- Integrator names ---------------------------------------------------------------
-
-TEST(SceneNames, IntegratorRoundTrip) {
-  for (Integrator integrator :
-       {Integrator::whitted, Integrator::path, Integrator::normals, Integrator::heatmap,
-        Integrator::bounds})
-    EXPECT_EQ(integrator_from_name(integrator_name(integrator)), integrator);
-  EXPECT_STREQ(integrator_name(Integrator::whitted), "whitted");
-  EXPECT_STREQ(integrator_name(Integrator::normals), "normals");
-  EXPECT_STREQ(integrator_name(Integrator::heatmap), "heatmap");
-  EXPECT_STREQ(integrator_name(Integrator::bounds), "bounds");
-  EXPECT_STREQ(integrator_name(Integrator::path), "path");
-  EXPECT_EQ(integrator_from_name("photon-mapping"), std::nullopt);
-  EXPECT_EQ(integrator_from_name("Whitted"), std::nullopt);
 }
 
 } // namespace
