@@ -39,7 +39,7 @@ function(vkray_test_binary name label)
 endfunction()
 
 vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
-vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
+vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp gpu/render_util.cpp)
 vkray_test_binary(vkray_hostile_tests hostile ${HOSTILE_TESTS})
 vkray_test_binary(vkray_reference_tests reference ${REFERENCE_TESTS})
 
@@ -54,6 +54,12 @@ set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
 add_test(NAME Layout.NamedFieldsOnly
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_layout_access.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(Layout.NamedFieldsOnly PROPERTIES LABELS unit)
+
+# Imports run only downward (DESIGN.md): app -> gpu, cpu -> render, bvh, io
+# -> scene -> core -> shaders/shared; fails naming each include that runs up.
+add_test(NAME Layers.IncludesRunDownward
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_includes.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Layers.IncludesRunDownward PROPERTIES LABELS unit)
 
 # The Blender exporter against Blender's own render (label "blender"): needs
 # Blender's Python module in the python3 on PATH (`pip install bpy`, which

@@ -9,8 +9,8 @@
 #include "bvh/build.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
-#include "cpu/motion.h"
-#include "cpu/shape_bounds.h"
+#include "core/motion.h"
+#include "bvh/shape_bounds.h"
 #include "render/motion.h"
 #include "shared/bsdf_layout.h"
 #include "render/environment.h"
@@ -248,7 +248,7 @@ void check_focus_resolved(const SceneBuffers& scene) {
   const CameraData& camera = scene.globals.camera;
   if (camera.aperture_radius > 0 && !(camera.focus_distance > 0))
     throw RuntimeError("the thin lens has no focus distance: autofocus it first "
-                       "(cpu::resolve_autofocus, which app::make_renderer calls)");
+                       "(cpu::resolve_autofocus, which app::make_renderer calls once)");
 }
 
 bool uses_alpha_mask(const SceneBuffers& scene) {
@@ -299,6 +299,11 @@ CameraData compile_camera(const Camera& camera, uint32_t width, uint32_t height)
 
 SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                            const AccelOptions& accel) {
+  return compile_scene(scene, scene.camera, settings, accel);
+}
+
+SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                           const AccelOptions& accel) {
   SceneBuffers out;
   if (settings.textures) compile_textures(scene, out);
   for (const Material& m : scene.materials) out.materials.push_back(compile_material(m));
@@ -337,7 +342,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
       inst.motion = MOTION_NONE;
     } else {
       ShapeData data = shape_data(s);
-      auto [lo, hi] = cpu::shape_object_bounds(data);
+      auto [lo, hi] = bvh::shape_object_bounds(data);
       object.grow(lo);
       object.grow(hi);
       inst.type = INSTANCE_SHAPE;
@@ -380,7 +385,7 @@ SceneBuffers compile_scene(const Scene& scene, const RenderSettings& settings,
                        std::to_string(MAX_STACK_SIZE) + " available)");
 
   SceneGlobals& g = out.globals;
-  g.camera = compile_camera(scene.camera, settings.width, settings.height);
+  g.camera = compile_camera(camera, settings.width, settings.height);
   if (!settings.depth_of_field) g.camera.aperture_radius = g.camera.focus_distance = 0; // a pinhole, same projection
   const Background& bg = scene.background;
   bool gradient = bg.type == BackgroundType::gradient;

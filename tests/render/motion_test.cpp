@@ -10,11 +10,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "cpu/cpu_renderer.h"
-#include "cpu/fast_math.h"
-#include "cpu/motion.h"
+#include "core/fast_math.h"
+#include "core/motion.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/surface.h"
-#include "cpu/transform.h"
+#include "core/transform.h"
 #include "render/motion.h"
 #include "render/scene_buffers.h"
 
@@ -247,7 +247,7 @@ const InstanceData* find_sphere(const SceneBuffers& b) {
 }
 
 Image render_cpu(const Scene& s) {
-  cpu::CpuRenderer r(compile_scene(s, s.settings), Integrator::whitted, {}, 2);
+  cpu::CpuRenderer r(compile_scene(s, s.settings), scene_render_config(s), 2);
   r.render_samples(s.settings.spp);
   return r.film().resolve();
 }
