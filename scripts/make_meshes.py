@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Writes the meshes scenes/meshes.json uses: a (3, 2) torus knot as OBJ with
 vertex normals, uvs and an MTL file, and a bumpy sphere as binary
-little-endian PLY with normals. Run from the repository root."""
+little-endian PLY with normals; and the icosahedron the CS488 Lua tests read
+(tests/io/lua/every_call.lua), an OBJ of positions and faces only.
+Run from the repository root."""
 import math
 import struct
 
@@ -95,6 +97,24 @@ def write_blob(stacks=48, slices=96):
             f.write(struct.pack("<B4i", 4, *face))
 
 
+def write_icosahedron():
+    # the 12 vertices (0, +-1, +-g) and their cyclic permutations, g the golden
+    # ratio, on the unit sphere; 20 faces counter-clockwise seen from outside
+    g = (1 + math.sqrt(5)) / 2
+    verts = [norm(v) for v in [(-1, g, 0), (1, g, 0), (-1, -g, 0), (1, -g, 0),
+                               (0, -1, g), (0, 1, g), (0, -1, -g), (0, 1, -g),
+                               (g, 0, -1), (g, 0, 1), (-g, 0, -1), (-g, 0, 1)]]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11),
+             (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6), (7, 1, 8),
+             (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9),
+             (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    with open("scenes/meshes/icosahedron.obj", "w") as o:
+        o.write("# vkray: a regular icosahedron on the unit sphere, positions and faces only\n")
+        o.writelines(f"v {x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in verts)
+        o.writelines(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in faces)
+
+
 if __name__ == "__main__":
     write_knot()
     write_blob()
+    write_icosahedron()

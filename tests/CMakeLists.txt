@@ -20,7 +20,6 @@ function(vkray_test_binary name label)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VKRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    VKRAY_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     VKRAY_EXECUTABLE="$<TARGET_FILE:vkray>"
     RNG_TEST_GROUP_SIZE=${VKRAY_RNG_TEST_GROUP_SIZE})
   add_dependencies(${name} vkray)

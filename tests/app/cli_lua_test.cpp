@@ -92,7 +92,7 @@ TEST_F(CliLua, BoundingVolumeView) {
   {
     FILE* f = std::fopen(script.c_str(), "w");
     std::fprintf(f,
-                 "m = gr.mesh('ico', '%s../../../../shared/scenes/external/cs488-meshes/icosa.obj')\n"
+                 "m = gr.mesh('ico', '%s../../../scenes/meshes/icosahedron.obj')\n"
                  "m:set_material(gr.material({1, 1, 1}, {0, 0, 0}, 0))\n"
                  "gr.render(m, 'ico.exr', 32, 32, {0, 0, 4}, {0, 0, -1}, {0, 1, 0}, 40,\n"
                  "          {1, 1, 1}, {})\n",

@@ -16,6 +16,7 @@
 
 #include "app/run_vkray.h"
 #include "core/image_io.h"
+#include "external_scenes.h"
 
 namespace fs = std::filesystem;
 
@@ -361,11 +362,9 @@ TEST_F(Cli, BadAovsExitTwoListingTheValidNames) {
 
 // ---- glTF scenes ----------------------------------------------------------------
 
-const std::string gltf_samples = VKRAY_SHARED_DIR "/scenes/external/gltf/";
-
 TEST_F(Cli, GltfCameraSwitch) {
-  if (!fs::exists(gltf_samples)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf_samples;
-  const std::string scene = gltf_samples + "Cameras/glTF/Cameras.gltf";
+  const std::string scene = vkray::test::external_scene("gltf/Cameras/glTF/Cameras.gltf").string();
+  VKRAY_REQUIRE_EXTERNAL(scene);
   const fs::path out = dir_ / "cameras.png";
   const std::string args = " --device cpu --width 16 --height 16 --spp 1 -o " + out.string();
   CliRun first = run_vkray("render " + scene + args + " --camera 0");

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "app/run_vkray.h"
+#include "external_scenes.h"
 
 namespace fs = std::filesystem;
 
@@ -90,8 +91,8 @@ TEST_F(Convert, BadInputExitsTwoAndWritesNothing) {
 }
 
 TEST_F(Convert, OrthographicGltfCameraRendersTheSameImage) {
-  const std::string gltf = VKRAY_SHARED_DIR "/scenes/external/gltf/Cameras/glTF/Cameras.gltf";
-  if (!fs::exists(gltf)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf;
+  const std::string gltf = vkray::test::external_scene("gltf/Cameras/glTF/Cameras.gltf").string();
+  VKRAY_REQUIRE_EXTERNAL(gltf);
   const fs::path out = dir_ / "cameras.json";
   VkrayRun run = run_vkray_in("convert " + gltf + " --camera 1 -o " + out.string(), dir_);
   ASSERT_EQ(run.status, 0) << run.err;

@@ -1,4 +1,4 @@
-// ceng795_reference.h — the course scenes in ../shared/scenes/external/ceng795/
+// ceng795_reference.h — the course scenes in ../shared/scenes/external/ceng795/ (external_scenes.h)
 // (read in place, never copied) and the criterion their renders must meet
 // against the course's reference PNGs: PSNR >= 40 dB and >= 99% of pixels
 // within 2/255 in every channel, on the 8-bit images as written.
@@ -15,17 +15,14 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/image.h"
+#include "external_scenes.h"
 #include "render/tonemap.h"
 #include "scene/scene.h"
-
-#ifndef VKRAY_SHARED_DIR
-#error "VKRAY_SHARED_DIR must name ../shared"
-#endif
 
 namespace vkray::test {
 
 inline std::filesystem::path ceng795_dir() {
-  return std::filesystem::path(VKRAY_SHARED_DIR) / "scenes/external/ceng795";
+  return external_scene("ceng795");
 }
 
 /// 8-bit RGB, top row first.

@@ -13,18 +13,15 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "external_scenes.h"
 #include "io/gltf_scene.h"
-
-#ifndef VKRAY_SHARED_DIR
-#error "VKRAY_SHARED_DIR must name the shared directory beside the source tree"
-#endif
 
 namespace vkray::test_gltf {
 
 namespace fs = std::filesystem;
 
-/// The Khronos glTF sample models (../shared/scenes/external/gltf).
-inline const fs::path samples = fs::path(VKRAY_SHARED_DIR) / "scenes/external/gltf";
+/// The Khronos glTF sample models (external_scenes.h: ../shared/scenes/external/gltf).
+inline const fs::path samples = test::external_scene("gltf");
 
 /// SAMPLES/MODEL/VARIANT/FILE, e.g. sample("Box", "glTF", "Box.gltf").
 inline fs::path sample(const std::string& model, const std::string& variant,
@@ -33,9 +30,7 @@ inline fs::path sample(const std::string& model, const std::string& variant,
 }
 
 /// Skips the test, saying why, when the samples are not there.
-#define VKRAY_REQUIRE_GLTF_SAMPLES()                                                               \
-  if (!std::filesystem::exists(::vkray::test_gltf::samples))                                       \
-  GTEST_SKIP() << "the Khronos glTF samples are not at " << ::vkray::test_gltf::samples
+#define VKRAY_REQUIRE_GLTF_SAMPLES() VKRAY_REQUIRE_EXTERNAL(::vkray::test_gltf::samples)
 
 /// True when some note contains `part`.
 inline bool has_note(const GltfImport& import, const std::string& part) {

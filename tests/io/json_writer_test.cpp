@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "cpu/autofocus.h"
 #include "cpu/cpu_renderer.h"
+#include "external_scenes.h"
 #include "io/json_scene.h"
 #include "io/json_writer.h"
 #include "io/load_scene.h"
@@ -80,6 +81,7 @@ TEST(RoundTripList, NamesScenesThatExist) {
 }
 
 TEST_P(RoundTrip, SameSceneAndSameImage) {
+  VKRAY_REQUIRE_SCENE_FILES(GetParam());
   const Scene original = load_scene(VKRAY_SOURCE_DIR "/" + GetParam());
   TempDir dir(file_name_of(GetParam()));
   const fs::path out = dir.path / "converted.json";
@@ -294,8 +296,8 @@ TEST(JsonWriter, OrthographicCameraRoundTrips) {
 }
 
 TEST(JsonWriter, TheGltfOrthographicCameraRoundTrips) {
-  const fs::path gltf = fs::path(VKRAY_SHARED_DIR) / "scenes/external/gltf/Cameras/glTF/Cameras.gltf";
-  if (!fs::exists(gltf)) GTEST_SKIP() << "the Khronos glTF samples are not at " << gltf;
+  const fs::path gltf = test::external_scene("gltf/Cameras/glTF/Cameras.gltf");
+  VKRAY_REQUIRE_EXTERNAL(gltf);
   Scene original = load_scene(gltf);
   select_camera(original, "1");
   TempDir dir("gltf-ortho");

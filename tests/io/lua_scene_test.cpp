@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "external_scenes.h"
 #include "io/load_scene.h"
 #include "io/lua_scene.h"
 
@@ -195,6 +196,7 @@ TEST(LuaScene, AxisAnyCaseAndRotationSigns) {
 
 TEST(LuaScene, Cs488SampleSceneLoads) {
   // the shipped cow scene: three instances of one cow mesh, four meshes in all
+  VKRAY_REQUIRE_SCENE_FILES("scenes/lua/cows.lua");
   Scene s = load_scene(VKRAY_SOURCE_DIR "/scenes/lua/cows.lua");
   EXPECT_EQ(s.meshes.size(), 3u); // plane, cow, buckyball
   std::size_t cows = 0;

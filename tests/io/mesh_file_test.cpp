@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "external_scenes.h"
 #include "io/mesh_file.h"
 #include "io/mesh_test_dir.h"
 #include "scene/scene.h"
@@ -307,11 +308,8 @@ TEST_F(MeshFileTest, CacheByCanonicalPath) {
 // ---- The course meshes ----------------------------------------------------------------------
 
 TEST(CourseMeshes, LoadWithTheirTriangleCounts) {
-#ifndef VKRAY_SHARED_DIR
-  GTEST_SKIP() << "VKRAY_SHARED_DIR (the shared/ directory beside the repository) is not defined";
-#else
-  const fs::path dir = fs::path(VKRAY_SHARED_DIR) / "scenes/external/cs488-meshes";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << dir.string() << " is not there";
+  const fs::path dir = test::external_scene("cs488-meshes");
+  VKRAY_REQUIRE_EXTERNAL(dir);
   const std::vector<std::pair<std::string, std::size_t>> expected = {
       {"buckyball.obj", 116}, {"cow.obj", 5804},  {"cube.obj", 12},
       {"cylinder.obj", 36},   {"dodeca.obj", 36}, {"icosa.obj", 20},
@@ -332,7 +330,6 @@ TEST(CourseMeshes, LoadWithTheirTriangleCounts) {
   }
   EXPECT_EQ(load_mesh_file(dir / "cow.obj").meshes[0].positions.size(),
             2903u); // as many as the file's v lines
-#endif
 }
 
 } // namespace

@@ -19,9 +19,7 @@ class Ceng795Reference : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Ceng795Reference, CpuMatchesTheCoursePng) {
   std::filesystem::path dir = test::ceng795_dir();
-  if (!std::filesystem::exists(dir / (std::string(GetParam()) + ".xml")))
-    GTEST_SKIP() << "the course scenes are not here (" << dir.string()
-                 << " is absent): ../shared is needed for this test";
+  VKRAY_REQUIRE_EXTERNAL(dir / (std::string(GetParam()) + ".xml"));
   Scene scene = load_scene(dir / (std::string(GetParam()) + ".xml"));
   SceneBuffers buffers = compile_scene(scene, scene.settings);
   auto cpu = app::make_renderer(buffers, scene.settings.integrator, {}, {"cpu", false, false});

@@ -36,9 +36,7 @@ class Ceng795Gpu : public ::testing::TestWithParam<const char*> {};
 TEST_P(Ceng795Gpu, MatchesTheCoursePngAndTheCpu) {
   std::filesystem::path dir = test::ceng795_dir();
   std::string name = GetParam();
-  if (!std::filesystem::exists(dir / (name + ".xml")))
-    GTEST_SKIP() << "the course scenes are not here (" << dir.string()
-                 << " is absent): ../shared is needed for this test";
+  VKRAY_REQUIRE_EXTERNAL(dir / (name + ".xml"));
   Scene scene = load_scene(dir / (name + ".xml"));
   Renders r = render_both(scene, scene.settings);
   EXPECT_EQ(r.validation_messages, 0u);
@@ -62,8 +60,7 @@ INSTANTIATE_TEST_SUITE_P(CourseScenes, Ceng795Gpu, ::testing::Values("simple", "
 
 TEST(Ceng795Gpu, AsymmetricMirroredWindowMatchesTheCpu) {
   std::filesystem::path file = test::ceng795_dir() / "cornellbox.xml";
-  if (!std::filesystem::exists(file))
-    GTEST_SKIP() << file.string() << " is absent: ../shared is needed for this test";
+  VKRAY_REQUIRE_EXTERNAL(file);
   Scene scene = load_scene(file);
   scene.camera.window = {0.9f, -0.3f, -0.8f, 0.4f}; // off-centre, left > right: mirrored
   RenderSettings settings = scene.settings;

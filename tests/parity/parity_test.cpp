@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "external_scenes.h"
 #include "io/load_scene.h"
 #include "parity/image_compare.h"
 #include "render/scene_buffers.h"
@@ -84,6 +85,7 @@ class Parity : public ::testing::TestWithParam<ParityCase> {};
 
 TEST_P(Parity, SameSamples) {
   const ParityCase& c = GetParam();
+  VKRAY_REQUIRE_SCENE_FILES("scenes/" + c.scene);
   Scene scene = load_scene(std::string(VKRAY_SOURCE_DIR "/scenes/") + c.scene);
   RenderSettings settings = test_settings(scene, c);
   SceneBuffers buffers = compile_scene(scene, settings);

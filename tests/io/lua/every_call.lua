@@ -1,7 +1,7 @@
 -- every_call.lua: every gr function and node method, for
 -- tests/io/lua_scene_test.cpp, which asserts on the numbers written here.
--- The mesh is one of the course's, read in place.
-ico_file = '../../../../shared/scenes/external/cs488-meshes/icosa.obj'
+-- The mesh is the project's icosahedron (scripts/make_meshes.py).
+ico_file = '../../../scenes/meshes/icosahedron.obj'
 
 red = gr.material({0.8, 0.1, 0.1}, {0.5, 0.5, 0.5}, 25)
 blue = gr.material({0.1, 0.1, 0.8}, {0, 0, 0}, 0)
