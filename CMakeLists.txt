@@ -51,13 +51,27 @@ target_link_libraries(vkray PRIVATE vkray_lib)
 vkray_warnings(vkray)
 
 # ---- Tests ----------------------------------------------------------------------
+# They need GoogleTest (scripts/install-deps.sh --test); a render-only machine
+# (scripts/install-deps.sh) builds vkray without them.
 include(CTest)
 if(BUILD_TESTING)
-  add_subdirectory(tests)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    add_subdirectory(tests)
+  else()
+    message(STATUS "vkray: GoogleTest not found: the tests are not built "
+                   "(scripts/install-deps.sh --test installs it; `make test` does)")
+  endif()
 endif()
 
 # ---- Benchmarks (bench/README.md) ------------------------------------------------
 option(VKRAY_BUILD_BENCH "Build vkray_bench (needs Embree 3)" ON)
 if(VKRAY_BUILD_BENCH)
-  add_subdirectory(bench)
+  find_package(embree 3 QUIET)
+  if(embree_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "vkray: Embree 3 not found: vkray_bench is not built "
+                   "(scripts/install-deps.sh --test installs libembree-dev; `make test` does)")
+  endif()
 endif()

@@ -3,13 +3,8 @@
 # root CMakeLists.txt, before the shaders are embedded.
 #
 # Embree 3 is the baseline: Debian 12's libembree-dev (3.13) installs
-# embree-config.cmake with the imported target `embree`.
-find_package(embree 3 QUIET)
-if(NOT embree_FOUND)
-  message(FATAL_ERROR "vkray_bench needs Embree 3 (Debian: libembree-dev; "
-                      "scripts/install-deps.sh installs it), or configure with "
-                      "-DVKRAY_BUILD_BENCH=OFF")
-endif()
+# embree-config.cmake with the imported target `embree`; the root
+# CMakeLists.txt finds it and adds this folder only when it is there.
 
 add_executable(vkray_bench
   main.cpp

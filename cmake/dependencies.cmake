@@ -1,5 +1,7 @@
 # Every dependency is a Debian 12 package (scripts/install-deps.sh); no
-# network access at configure time.
+# network access at configure time. These are the render set, which building
+# vkray needs; the test set (GoogleTest, Embree: scripts/install-deps.sh --test)
+# is looked for by tests/ and bench/, which are left out without it.
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
@@ -7,7 +9,6 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
 find_package(assimp REQUIRED)
 # Lua 5.4 (CS488 scene scripts): Debian's liblua5.4-dev has no CMake config
 find_package(PkgConfig REQUIRED)

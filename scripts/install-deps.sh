@@ -1,17 +1,35 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages vkray needs to build, render and test.
+# Installs the Debian 12 packages vkray needs: by default only what building
+# and rendering need (`make render`), with --test also what the tests, the
+# reference comparisons, the fuzzers and the benchmark need (`make test`).
 # Idempotent: packages already present are left alone; bookworm-backports is
 # enabled once, reusing the mirror URI that the machine's Debian sources name.
 set -euo pipefail
-# Usage: scripts/install-deps.sh [--check]
-#   --check  only report: exit 0 when everything is installed, 1 otherwise.
-# Besides the Debian packages it installs Mitsuba 3 (pinned, from PyPI) into a
-# virtual environment of its own, $VKRAY_REFERENCE_VENV (default
-# ~/.local/share/vkray/reference-venv), for the reference test and the
-# benchmark; set VKRAY_NO_MITSUBA=1 to leave it out (the reference test is then
-# skipped). A failed pip install only warns.
+# Usage: scripts/install-deps.sh [--test] [--check]
+#   (none)   the render set: the compiler and build tools, the Vulkan loader,
+#            Mesa's lavapipe (bookworm-backports), glslang and the libraries
+#            vkray links.
+#   --test   the render set and the test set: GoogleTest, Google Benchmark,
+#            the validation layer, Embree (the benchmark's baseline), clang
+#            (the fuzzers), Xvfb, python3-jsonschema, and from PyPI Mitsuba 3
+#            (pinned) in a virtual environment of its own,
+#            $VKRAY_REFERENCE_VENV (default ~/.local/share/vkray/reference-venv),
+#            for the reference test and the benchmark (VKRAY_NO_MITSUBA=1
+#            leaves it out; the reference test is then skipped), and bpy for
+#            the blender tests. A failed pip install only warns.
+#   --check  only report, for the set chosen: exit 0 when everything is
+#            installed, 1 otherwise (naming what is missing).
 CHECK_ONLY=0
-[ "${1:-}" = "--check" ] && CHECK_ONLY=1
+WITH_TESTS=0
+for arg in "$@"; do
+  case "$arg" in
+    --check) CHECK_ONLY=1 ;;
+    --test) WITH_TESTS=1 ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) printf 'install-deps: error: unknown argument %s (usage: scripts/install-deps.sh [--test] [--check])\n' "$arg" >&2
+       exit 2 ;;
+  esac
+done
 
 say() { printf 'install-deps: %s\n' "$*" >&2; }
 die() { say "error: $*"; exit 1; }
@@ -22,20 +40,28 @@ if [ "$(id -u)" -ne 0 ]; then
   SUDO="sudo"
 fi
 
-# Packages from bookworm itself.
-PACKAGES=(
+# Packages from bookworm itself. Building and rendering: the compiler and
+# build tools, the Vulkan loader, glslang and the libraries vkray links.
+RENDER_PACKAGES=(
   cmake ninja-build g++ pkg-config make
-  libvulkan-dev vulkan-tools vulkan-validationlayers glslang-tools spirv-tools
-  libglm-dev libglfw3-dev libtinygltf-dev libopenimageio-dev openimageio-tools
+  libvulkan-dev glslang-tools
+  libglm-dev libtinygltf-dev libopenimageio-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  liblua5.4-dev libpugixml-dev libtinyobjloader-dev libassimp-dev
+  liblua5.4-dev libpugixml-dev libassimp-dev
+)
+# Testing, fuzzing and benchmarking (--test). libllvm19 is the LLVM that
+# Mitsuba's llvm_ad_rgb variant needs (Debian's LLVM 15 aborts in instruction
+# selection).
+TEST_PACKAGES=(
+  vulkan-tools vulkan-validationlayers spirv-tools openimageio-tools
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
   libembree-dev python3-venv libllvm19
   clang libclang-rt-14-dev
 )
+PACKAGES=("${RENDER_PACKAGES[@]}")
+[ "$WITH_TESTS" -eq 1 ] && PACKAGES+=("${TEST_PACKAGES[@]}")
 # Mitsuba 3 for tests/reference/ and bench/mitsuba_cornell.py; the versions are
-# those of scripts/mitsuba_env.py. libllvm19 (above) is the LLVM its
-# llvm_ad_rgb variant needs (Debian's LLVM 15 aborts in instruction selection).
+# those of scripts/mitsuba_env.py.
 MITSUBA_VERSION=3.9.1
 NUMPY_VERSION=2.4.6
 REFERENCE_VENV=${VKRAY_REFERENCE_VENV:-$HOME/.local/share/vkray/reference-venv}
@@ -86,6 +112,7 @@ mesa_ok() {
 PY_PACKAGES=(bpy==5.0.1)
 py_has() { python3 -c "import $1" >/dev/null 2>&1; }
 install_python_packages() {
+  [ "$WITH_TESTS" -eq 1 ] || return 0
   local spec module want=()
   for spec in "${PY_PACKAGES[@]}"; do
     module=${spec%%==*}
@@ -99,6 +126,7 @@ install_python_packages() {
 }
 
 mitsuba_ok() {
+  [ "$WITH_TESTS" -eq 1 ] || return 0
   [ "${VKRAY_NO_MITSUBA:-0}" = 1 ] && return 0
   compgen -G "$REFERENCE_VENV/lib/python3*/site-packages/mitsuba-$MITSUBA_VERSION.dist-info" >/dev/null &&
     compgen -G "$REFERENCE_VENV/lib/python3*/site-packages/numpy-$NUMPY_VERSION.dist-info" >/dev/null
@@ -135,7 +163,7 @@ mapfile -t missing < <(missing_now)
 if [ "${#missing[@]}" -eq 0 ] && mesa_ok; then
   install_mitsuba
   install_python_packages
-  say "all dependencies are installed"
+  say "all dependencies are installed ($( [ "$WITH_TESTS" -eq 1 ] && echo 'render and test sets' || echo 'render set; --test adds the test set'))"
   exit 0
 fi
 
