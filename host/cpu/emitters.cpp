@@ -101,8 +101,8 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       float d = std::sqrt(d2);
       float cos_max = std::sqrt(std::fmax(0.0f, 1.0f - r2 / d2));
       glm::vec3 dir = to_world(sample_uniform_cone(u, cos_max), to_centre / d);
-      float b = glm::dot(dir, to_centre);
-      float t = b - std::sqrt(std::fmax(b * b - (d2 - r2), 0.0f));
+      float along = glm::dot(dir, to_centre); // the ray's nearest approach to the centre
+      float t = along - std::sqrt(std::fmax(along * along - (d2 - r2), 0.0f));
       s.position = p + t * dir;
       s.normal = glm::normalize(s.position - glm::vec3(sphere));
       s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);

@@ -59,8 +59,11 @@ PrimitiveMesh MeshImporter::primitive(int index, size_t p) {
 
   Mesh mesh;
   const tinygltf::Mesh& gm = file_.model.meshes[size_t(index)];
-  mesh.name = (gm.name.empty() ? "meshes[" + std::to_string(index) + "]" : gm.name) +
-              (gm.primitives.size() > 1 ? "/" + std::to_string(p) : "");
+  // appended piece by piece: GCC 12's -Wrestrict misreads `"literal" + std::string&&`
+  // after inlining (a false positive)
+  mesh.name = gm.name;
+  if (mesh.name.empty()) mesh.name.append("meshes[").append(std::to_string(index)).append("]");
+  if (gm.primitives.size() > 1) mesh.name.append("/").append(std::to_string(p));
   for (const glm::vec4& v : read_floats(file_, position, 3, path + ".attributes.POSITION"))
     mesh.positions.emplace_back(v);
   const size_t vertices = mesh.positions.size();

@@ -248,8 +248,8 @@ Material read_material(const std::string& name, const JsonReader& reader,
                        format_number(material.glossiness));
   }
   if (auto bsdf = reader.optional("bsdf")) {
-    std::string name = bsdf->as_enum({"lambert", "glossy", "phong", "blinn_phong", "conductor",
-                                      "dielectric", "rough_dielectric", "metallic_roughness"});
+    std::string model_name = bsdf->as_enum({"lambert", "glossy", "phong", "blinn_phong", "conductor",
+                                            "dielectric", "rough_dielectric", "metallic_roughness"});
     static const std::pair<const char*, PathBsdf> models[] = {
         {"lambert", PathBsdf::lambert},       {"glossy", PathBsdf::glossy},
         {"phong", PathBsdf::phong},           {"blinn_phong", PathBsdf::blinn_phong},
@@ -257,7 +257,7 @@ Material read_material(const std::string& name, const JsonReader& reader,
         {"rough_dielectric", PathBsdf::rough_dielectric},
         {"metallic_roughness", PathBsdf::metallic_roughness}};
     for (const auto& [n, model] : models)
-      if (name == n) material.bsdf = model;
+      if (model_name == n) material.bsdf = model;
   }
   for (auto [key, field] : {std::pair{"metallic", &material.metallic}, std::pair{"sigma", &material.sigma}})
     if (auto value = reader.optional(key)) {

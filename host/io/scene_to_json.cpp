@@ -139,10 +139,9 @@ Json texture_json(const Texture& t, const std::string& file) {
   return j;
 }
 
-/// The Phong exponent that the reader derives from a "roughness" r.
-
-Json material_json(const Material& m, const std::string& name,
-                   const std::vector<std::string>& texture_names, std::vector<std::string>& warnings) {
+/// A material with every key; a glossiness that does not follow from the
+/// roughness is written beside it (the reader sets it after the roughness).
+Json material_json(const Material& m, const std::vector<std::string>& texture_names) {
   Json j = {{"type", name_of(m.type, material_types)},
             {"ambient", vec3(m.ambient)},
             {"diffuse", vec3(m.diffuse)},
@@ -359,7 +358,7 @@ Json scene_to_json(const Scene& scene, const JsonFileNames& files, std::vector<s
   Json materials = Json::object();
   for (std::size_t i = 0; i < scene.materials.size(); ++i)
     materials[material_names[i]] =
-        material_json(scene.materials[i], material_names[i], texture_names, warnings);
+        material_json(scene.materials[i], texture_names);
   j["materials"] = materials;
   Json lights = Json::array();
   for (const Light& l : scene.lights) lights.push_back(light_json(l));

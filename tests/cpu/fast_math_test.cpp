@@ -84,6 +84,8 @@ TEST(FastMath, ExactPointsAndSymmetries) {
   for (float x : {0.1f, 0.5f, 0.9f, 3.0f, 40.0f}) {
     EXPECT_EQ(fast_atan(-x), -fast_atan(x)) << x;
     EXPECT_EQ(fast_atan2(-x, 1), -fast_atan2(x, 1)) << x;
-    if (x <= 1) EXPECT_EQ(fast_asin(-x), -fast_asin(x)) << x;
+    if (x <= 1) {
+      EXPECT_EQ(fast_asin(-x), -fast_asin(x)) << x;
+    }
   }
 }
