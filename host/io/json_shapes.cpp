@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "io/json_transform.h"
 #include "io/mesh_file.h"
+#include "scene/smooth_normals.h"
 
 namespace vkray {
 
@@ -92,10 +93,10 @@ public:
     for (const auto& [name, mesh] : meshes.members()) {
       mesh.expect_object();
       if (mesh.has("file")) {
-        mesh.expect_keys({"file"});
-        named_[name] = load_file(mesh.required("file"));
+        mesh.expect_keys({"file", "smooth_normals"});
+        named_[name] = load_file(mesh.required("file"), read_smooth_normals(mesh));
       } else {
-        mesh.expect_keys({"vertices", "indices", "normals", "uvs", "colors"});
+        mesh.expect_keys({"vertices", "indices", "normals", "uvs", "colors", "smooth_normals"});
         named_[name] = add_mesh(read_inline_mesh(mesh, name));
       }
     }
@@ -128,12 +129,16 @@ private:
     return ref;
   }
 
-  MeshRef load_file(const JsonReader& file) {
+  /// The meshes of a file, smoothed when `crease` says so (smooth_normals.h),
+  /// each (file, crease) loaded once.
+  MeshRef load_file(const JsonReader& file, std::optional<float> crease) {
     std::filesystem::path path = base_dir_ / file.as_string();
     std::error_code error;
-    std::filesystem::path key = std::filesystem::weakly_canonical(path, error);
-    if (error) key = path;
-    if (auto it = files_.find(key.string()); it != files_.end()) return it->second;
+    std::filesystem::path key_path = std::filesystem::weakly_canonical(path, error);
+    if (error) key_path = path;
+    std::string key = key_path.string();
+    if (crease) key.append("\n").append(std::to_string(*crease));
+    if (auto it = files_.find(key); it != files_.end()) return it->second;
     if (!std::filesystem::exists(path))
       file.fail("mesh file " + path.string() + " does not exist");
     MeshFile loaded;
@@ -145,6 +150,7 @@ private:
     MeshRef ref;
     for (std::size_t i = 0; i < loaded.meshes.size(); ++i) {
       ref.meshes.push_back(int32_t(scene_.meshes.size()));
+      if (crease) smooth_normals(loaded.meshes[i], *crease); // the file's normals replaced
       scene_.meshes.push_back(std::move(loaded.meshes[i]));
       int32_t m = loaded.mesh_material[i];
       if (m == invalid_id) {
@@ -156,7 +162,24 @@ private:
       material.name = path.filename().string() + ":" + material.name;
       ref.materials.push_back(materials_.add(material));
     }
-    return files_[key.string()] = ref;
+    return files_[key] = ref;
+  }
+
+  /// "smooth_normals": true (no crease), false, or {"crease_angle": DEGREES}:
+  /// the crease angle to smooth with, if any.
+  static std::optional<float> read_smooth_normals(const JsonReader& reader) {
+    auto value = reader.optional("smooth_normals");
+    if (!value) return std::nullopt;
+    if (value->json().is_boolean())
+      return value->json().get<bool>() ? std::optional<float>(smooth_normals_no_crease) : std::nullopt;
+    if (!value->json().is_object())
+      value->fail(R"(expected true, false or {"crease_angle": DEGREES}, got )" + describe_json(value->json()));
+    value->expect_keys({"crease_angle"});
+    JsonReader angle = value->required("crease_angle");
+    const float degrees = angle.as_float();
+    if (!(degrees >= 0 && degrees <= 180))
+      angle.fail("expected degrees from 0 to 180, got " + format_number(degrees));
+    return degrees;
   }
 
   Mesh read_inline_mesh(const JsonReader& reader, const std::string& name) {
@@ -207,6 +230,12 @@ private:
                      std::to_string(mesh.positions.size()) + " vertices; indices are 0-based)");
       }
       mesh.triangles.push_back(t);
+    }
+    if (std::optional<float> crease = read_smooth_normals(reader)) {
+      if (!mesh.normals.empty())
+        reader.required("smooth_normals")
+            .fail(R"(the mesh has "normals" too: give normals or smooth_normals, not both)");
+      smooth_normals(mesh, *crease);
     }
     return mesh;
   }
@@ -331,11 +360,12 @@ private:
       }
       ref = it->second;
     } else if (auto file = reader.optional("file")) {
-      reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "file"});
-      ref = load_file(*file);
+      reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "file",
+                          "smooth_normals"});
+      ref = load_file(*file, read_smooth_normals(reader));
     } else {
       reader.expect_keys({"type", "material", "transform", "transform_end", "velocity", "vertices",
-                          "indices", "normals", "uvs", "colors"});
+                          "indices", "normals", "uvs", "colors", "smooth_normals"});
       ref = add_mesh(read_inline_mesh(reader, reader.path()));
     }
     auto material = reader.optional("material");

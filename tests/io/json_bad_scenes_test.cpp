@@ -53,6 +53,8 @@ const std::map<std::string, std::string> bad_scenes = {
     {"mesh-color-not-rgb.json",
      R"(: shapes[1].colors[2]: expected an array of 3 or 4 numbers [r, g, b] or [r, g, b, a], got string "blue")"},
     {"mesh-normals-count.json", ": shapes[1].normals: must have one entry per vertex (3), got 2"},
+    {"mesh-smooth-normals-crease.json",
+     ": shapes[1].smooth_normals.crease_angle: expected degrees from 0 to 180, got 200"},
     {"missing-format.json", ": format: missing required field"},
     {"missing-mesh-file.json", ": shapes[1].file: mesh file "},
     {"missing-required-field.json", ": camera.position: missing required field"},

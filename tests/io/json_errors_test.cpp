@@ -157,7 +157,7 @@ TEST(JsonSceneErrors, Inline) {
       {scene_text(R"(, "nodes": [{"name": 3}])"), "x.json: nodes[0].name: expected a string"},
       {scene_text(R"(, "nodes": {})"), "x.json: nodes: expected an array"},
       {scene_text(R"(, "meshes": {"m": {"file": "m.obj", "vertices": []}})"),
-       "x.json: meshes.m.vertices: unknown key (expected one of: file)"},
+       "x.json: meshes.m.vertices: unknown key (expected one of: file, smooth_normals)"},
       {scene_text(R"(, "shapes": [{"type": "mesh", "mesh": "m", "vertices": []}])"),
        "x.json: shapes[0].vertices: unknown key (expected one of: type, material, transform, transform_end, velocity, mesh)"},
       {scene_text(R"(, "shapes": [{"type": "mesh", "vertices": [[0, 0, 0]], "indices": [[0, 0, 0]], "normals": [[0, 0, 0]]}])"),
