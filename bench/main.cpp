@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
                "dispatch times a cold JIT compile)");
   app.add_option("--mitsuba-python", mitsuba_python,
                  "Interpreter of bench/mitsuba_cornell.py (it finds the Mitsuba environment "
-                 "of scripts/install-deps.sh by itself)")
+                 "of scripts/install-deps.sh --test by itself)")
       ->capture_default_str();
   app.add_flag("--no-mitsuba", no_mitsuba, "Leave Mitsuba 3 out of the Cornell box figures");
   CLI11_PARSE(app, argc, argv);

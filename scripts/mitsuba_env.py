@@ -1,6 +1,6 @@
 """Finding and loading Mitsuba 3 for vkray's reference test and benchmark.
 
-scripts/install-deps.sh installs a pinned Mitsuba 3 (and numpy) from PyPI into a
+scripts/install-deps.sh --test installs a pinned Mitsuba 3 (and numpy) from PyPI into a
 virtual environment of its own, REFERENCE_VENV, so that Debian's system Python
 stays untouched. The test (tests/reference/) and the benchmark
 (bench/mitsuba_cornell.py) may be started by any python3: import_mitsuba()
@@ -10,14 +10,14 @@ when it is in neither.
 
 Mitsuba's JIT variants (llvm_ad_rgb) need an LLVM that Dr.Jit can drive: with
 Debian 12's LLVM 15 it aborts in instruction selection, so DRJIT_LIBLLVM_PATH is
-pointed at Debian's libllvm19 (installed by scripts/install-deps.sh) unless the
+pointed at Debian's libllvm19 (installed by scripts/install-deps.sh --test) unless the
 caller set it.
 """
 import os
 import pathlib
 import sys
 
-# The pinned versions scripts/install-deps.sh installs (keep the two in step).
+# The pinned versions scripts/install-deps.sh --test installs (keep the two in step).
 MITSUBA_VERSION = "3.9.1"
 NUMPY_VERSION = "2.4.6"
 
@@ -41,7 +41,7 @@ def missing_reason():
         import numpy  # noqa: F401
     except ImportError as e:
         return (f"{e.name} is not importable by {sys.executable}, nor by the reference "
-                f"environment {venv_python()}; scripts/install-deps.sh installs mitsuba=="
+                f"environment {venv_python()}; scripts/install-deps.sh --test installs mitsuba=="
                 f"{MITSUBA_VERSION} there (pip install mitsuba)")
     return None
 
@@ -54,7 +54,7 @@ def import_mitsuba(variant):
         if not LIBLLVM_19.exists():
             # Dr.Jit would fall back on Debian 12's LLVM 15 and abort the process
             return None, (f"Mitsuba's {variant} needs {LIBLLVM_19} (Debian's libllvm19; "
-                          f"scripts/install-deps.sh installs it) or DRJIT_LIBLLVM_PATH")
+                          f"scripts/install-deps.sh --test installs it) or DRJIT_LIBLLVM_PATH")
         os.environ["DRJIT_LIBLLVM_PATH"] = str(LIBLLVM_19)
     reason = missing_reason()
     if reason is not None:

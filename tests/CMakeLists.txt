@@ -33,14 +33,14 @@ vkray_test_binary(vkray_unit_tests unit ${UNIT_TESTS})
 vkray_test_binary(vkray_gpu_tests gpu ${GPU_TESTS} parity/image_compare.cpp)
 
 # The JSON Schema agrees with the loader on the shipped scenes (Debian's
-# python3 with python3-jsonschema, installed by scripts/install-deps.sh).
+# python3 with python3-jsonschema, installed by scripts/install-deps.sh --test).
 add_test(NAME SceneSchema.ShippedScenesValidate
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_schema.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(SceneSchema.ShippedScenesValidate PROPERTIES LABELS unit)
 
 # The Blender exporter against Blender's own render (label "blender"): needs
 # Blender's Python module in the python3 on PATH (`pip install bpy`, which
-# scripts/install-deps.sh tries); without it the test prints why and is skipped.
+# scripts/install-deps.sh --test tries); without it the test prints why and is skipped.
 find_program(VKRAY_PYTHON3 python3 REQUIRED)
 add_test(NAME Blender.ExportMatchesBlenderMask
          COMMAND ${VKRAY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/blender/blender_mask_test.py
@@ -51,7 +51,7 @@ set_tests_properties(Blender.ExportMatchesBlenderMask PROPERTIES
 # vkray's Cornell box on lavapipe against Mitsuba 3's mi.cornell_box(), by the
 # statistical rule of DESIGN.md; also checks that a 5% brighter light is
 # rejected. Skipped, with the reason printed, when Mitsuba 3 is not installed
-# (scripts/install-deps.sh installs it into a virtual environment of its own,
+# (scripts/install-deps.sh --test installs it into a virtual environment of its own,
 # which the driver finds by itself).
 add_test(NAME Reference.MitsubaCornellBox
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/mitsuba_cornell_test.py
