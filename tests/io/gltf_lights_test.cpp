@@ -70,7 +70,7 @@ TEST_F(GltfModel, PunctualLights) {
 TEST_F(GltfModel, Materials) {
   json m = triangle();
   m["extensionsUsed"] = {"KHR_materials_emissive_strength"};
-  m["images"] = {{{"uri", (samples / "BoxTextured/glTF/CesiumLogoFlat.png").string()}}};
+  m["images"] = {{{"uri", VKRAY_SOURCE_DIR "/scenes/textures/tiles.png"}}}; // the project's own
   m["samplers"] = json::parse(R"([{"magFilter": 9728, "wrapS": 33071, "wrapT": 33071},
                                   {"wrapS": 33648, "wrapT": 10497}])");
   m["textures"] = json::parse(R"([{"source": 0, "sampler": 0}, {"source": 0, "sampler": 1},
