@@ -1,7 +1,8 @@
 # vkray — the two commands of the README, and a few more.
 #   make render   installs the render set of Debian packages (scripts/install-deps.sh), builds only
 #                 the vkray executable and renders scenes/cornell-box.json on lavapipe to
-#                 out/cornell-box.png
+#                 out/cornell-box.png; DENOISE=1: at 16 spp (or SPP), denoised with Intel Open
+#                 Image Denoise, the raw radiance beside it as out/cornell-box.noisy.exr
 #   make test     installs the rest (scripts/install-deps.sh --test: GoogleTest, Mitsuba, bpy,
 #                 clang, Embree, ...), builds everything, runs every test (ctest), then fuzzes
 #                 each importer (make fuzz). WERROR=ON builds with -Werror (CI: .ci/run)
@@ -10,6 +11,8 @@
 #   make bench    builds and runs the benchmarks: build/bench-results.json (bench/README.md)
 BUILD   ?= build
 DEVICE  ?= lavapipe
+DENOISE ?=
+SPP     ?= 16
 CMAKE   ?= cmake
 WERROR  ?=
 FUZZ_BUILD   ?= $(BUILD)-fuzz
@@ -43,7 +46,8 @@ build: test-deps
 render: configure
 	$(CMAKE) --build $(BUILD) --target vkray
 	@mkdir -p out
-	$(BUILD)/vkray render scenes/cornell-box.json -o out/cornell-box.png --device $(DEVICE)
+	$(BUILD)/vkray render scenes/cornell-box.json -o out/cornell-box.png --device $(DEVICE) \
+	  $(if $(DENOISE),--spp $(SPP) --denoise --aov albedo --aov normal)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure --timeout 600 -j $$(nproc)
