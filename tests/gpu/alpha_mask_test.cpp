@@ -393,6 +393,7 @@ INSTANTIATE_TEST_SUITE_P(Devices, AlphaMask,
                                            Case{"lavapipe", Integrator::whitted},
                                            Case{"cpu", Integrator::path},
                                            Case{"lavapipe", Integrator::path}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return info.param.device + "_" + integrator_name(info.param.integrator);
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           return param_info.param.device + "_" +
+                                  integrator_name(param_info.param.integrator);
                          });

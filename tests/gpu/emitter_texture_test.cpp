@@ -138,9 +138,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"cpu", EmitterShape::disk}, Case{"lavapipe", EmitterShape::disk},
                       Case{"cpu", EmitterShape::sphere}, Case{"lavapipe", EmitterShape::sphere},
                       Case{"cpu", EmitterShape::mesh}, Case{"lavapipe", EmitterShape::mesh}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      const char* shape = info.param.shape == EmitterShape::disk     ? "disk"
-                          : info.param.shape == EmitterShape::sphere ? "sphere"
+    [](const ::testing::TestParamInfo<Case>& param_info) {
+      const char* shape = param_info.param.shape == EmitterShape::disk     ? "disk"
+                          : param_info.param.shape == EmitterShape::sphere ? "sphere"
                                                                      : "mesh";
-      return info.param.device + "_" + shape;
+      return param_info.param.device + "_" + shape;
     });

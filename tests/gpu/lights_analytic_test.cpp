@@ -97,8 +97,12 @@ TEST_P(LightsAnalytic, SpotLightInsideTheBandAndOutsideItsCone) {
     float expected = brdf_factor(c.integrator) * intensity * falloff * cos_theta / (d * d);
     float got = centre_red(s, c.device);
     EXPECT_NEAR(got, expected, 2e-4f * intensity);
-    if (theta <= inner) EXPECT_GT(got, 0.1f) << "inside the inner cone: full intensity";
-    if (theta >= outer) EXPECT_EQ(got, 0.0f) << "outside the outer cone: dark";
+    if (theta <= inner) {
+      EXPECT_GT(got, 0.1f) << "inside the inner cone: full intensity";
+    }
+    if (theta >= outer) {
+      EXPECT_EQ(got, 0.0f) << "outside the outer cone: dark";
+    }
   }
 }
 
@@ -186,6 +190,6 @@ INSTANTIATE_TEST_SUITE_P(
     Devices, LightsAnalytic,
     ::testing::Values(LightCase{"lavapipe", Integrator::path}, LightCase{"cpu", Integrator::path},
                       LightCase{"lavapipe", Integrator::whitted}, LightCase{"cpu", Integrator::whitted}),
-    [](const ::testing::TestParamInfo<LightCase>& info) {
-      return info.param.device + "_" + integrator_name(info.param.integrator);
+    [](const ::testing::TestParamInfo<LightCase>& param_info) {
+      return param_info.param.device + "_" + integrator_name(param_info.param.integrator);
     });

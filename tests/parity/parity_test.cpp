@@ -89,7 +89,6 @@ TEST_P(Parity, SameSamples) {
   Scene scene = load_scene(std::string(VKRAY_SOURCE_DIR "/scenes/") + c.scene);
   RenderConfig config = scene_render_config(scene);
   config.settings = test_settings(scene, c);
-  const RenderSettings& settings = config.settings;
   SceneBuffers buffers = compile_scene(scene, config);
 
   RenderConfig brute = config;

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "app/make_renderer.h"
+#include "render/render_config.h"
 #include "core/image_io.h"
 #include "io/load_scene.h"
 #include "reference/image_quality.h"
@@ -58,17 +59,13 @@ TEST(DenoiseQuality, CornellBox16sppDenoisedBeats256sppRaw) {
   ASSERT_EQ(scene.settings.integrator, Integrator::path);
   // as `vkray render --spp N` renders: the pixel's strata are laid out for N
   auto render = [&](uint32_t spp, AovImages* aovs) {
-    RenderSettings settings = scene.settings;
-    settings.width = settings.height = 128;
-    settings.spp = spp;
-    settings.seed = 0;
-    SceneBuffers buffers = compile_scene(scene, settings);
-    KernelOptions kernel;
-    kernel.nee = settings.nee;
-    kernel.mis = settings.mis;
-    kernel.rr = settings.rr;
-    kernel.aovs = aovs != nullptr;
-    auto renderer = app::make_renderer(buffers, settings.integrator, kernel, {"cpu", false, false});
+    RenderConfig config = scene_render_config(scene);
+    config.settings.width = config.settings.height = 128;
+    config.settings.spp = spp;
+    config.settings.seed = 0;
+    config.denoise = aovs != nullptr; // the film keeps the albedo and normal AOVs
+    SceneBuffers buffers = compile_scene(scene, config);
+    auto renderer = app::make_renderer(buffers, config, {"cpu", false, false});
     renderer->render_samples(spp);
     if (aovs) *aovs = renderer->film().resolve_aovs();
     return renderer->film().resolve();

@@ -3,6 +3,15 @@
 // lands in the one field it names; every bad or contradictory value is one
 // InputError naming the switch; kernel_options() reads the result; and
 // compile_scene() renders the configuration's camera, the scene left alone.
+// (Before the includes: GCC applies the pragma to the inlined library code.)
+// GCC 12 reports std::optional<std::string>'s engaged string as maybe
+// uninitialized where a test copies a RenderOverrides it just emplaced into
+// (a known false positive of its -Wmaybe-uninitialized on optional; GCC bug
+// 105562): the values are set before every read.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <cstring>
 #include <string>
 
@@ -10,6 +19,7 @@
 
 #include "core/error.h"
 #include "render/render_config.h"
+
 
 using namespace vkray;
 
