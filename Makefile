@@ -20,6 +20,7 @@ WERROR  ?=
 FUZZ_BUILD   ?= $(BUILD)-fuzz
 FUZZ_SECONDS ?= 20
 export MESA_SHADER_CACHE_DIR ?= $(CURDIR)/$(BUILD)/mesa-shader-cache
+export VKRAY_KERNEL_CACHE_DIR ?= $(CURDIR)/$(BUILD)/kernel-cache
 # ccache when it is there
 LAUNCHER := $(if $(shell command -v ccache 2>/dev/null),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # Configures $(BUILD); CMake finds the test packages or leaves the tests and the

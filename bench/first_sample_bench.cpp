@@ -13,11 +13,14 @@ namespace vkray::bench {
 namespace {
 
 /// Wall seconds of one `vkray render ... --spp 1` with `cache` as Mesa's
-/// shader cache; throws when it fails.
+/// shader cache and `cache`/vkray as vkray's kernel cache (gpu/kernel_cache.h);
+/// throws when it fails.
 double time_first_sample(const FirstSampleOptions& o, const std::filesystem::path& cache,
                          const std::string& extra) {
   std::string command = "MESA_SHADER_CACHE_DISABLE=false MESA_SHADER_CACHE_DIR=" +
-                        shell_quote(cache.string()) + " " + shell_quote(o.vkray.string()) +
+                        shell_quote(cache.string()) + " VKRAY_KERNEL_CACHE_DIR=" +
+                        shell_quote((cache / "vkray").string()) + " " +
+                        shell_quote(o.vkray.string()) +
                         " render " + shell_quote(o.scene.string()) + " --spp 1 " + extra + " -o " +
                         shell_quote((o.work_dir / "first-sample.png").string()) + " 2>/dev/null";
   auto start = Clock::now();

@@ -31,6 +31,7 @@ list(FILTER WINDOW_TESTS INCLUDE REGEX "/tests/window/")
 
 set(TEST_ENV
   "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache"
+  "VKRAY_KERNEL_CACHE_DIR=${CMAKE_BINARY_DIR}/kernel-cache"
   "VKRAY_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
 
 function(vkray_test_binary name label)

@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <chrono>
 
+#include <spdlog/spdlog.h>
+
 #include "core/error.h"
+#include "gpu/kernel_cache.h"
 #include "gpu/vk_check.h"
 
 namespace vkray::gpu {
@@ -34,15 +37,6 @@ ComputePipeline::ComputePipeline(Context& ctx, const ComputePipelineDesc& desc)
     throw RuntimeError(what + ": push constants of " + std::to_string(push_constant_size_) +
                        " bytes; they must be a multiple of 4 and at most " +
                        std::to_string(max_push) + " on " + ctx.device_name());
-
-  // Shader module.
-  VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  module_info.codeSize = desc.spirv.size_bytes();
-  module_info.pCode = desc.spirv.data();
-  VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
-  module_ = Handle<VkShaderModule>(device, module);
-  ctx.set_debug_name(VK_OBJECT_TYPE_SHADER_MODULE, handle_bits(module), name_);
 
   // Set 0: buffer_count storage buffers, then texel_buffer_count uniform texel buffers.
   std::vector<VkDescriptorSetLayoutBinding> bindings(buffer_count_ + texel_buffer_count_);
@@ -82,24 +76,14 @@ ComputePipeline::ComputePipeline(Context& ctx, const ComputePipelineDesc& desc)
   const VkSpecializationInfo specialization{static_cast<uint32_t>(entries.size()), entries.data(),
                                             values.size() * sizeof(uint32_t), values.data()};
 
-  // The pipeline; on lavapipe this is where LLVM compiles the kernel.
-  VkComputePipelineCreateInfo pipeline_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  pipeline_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  pipeline_info.stage.module = module;
-  pipeline_info.stage.pName = desc.entry_point.c_str();
-  pipeline_info.stage.pSpecializationInfo = entries.empty() ? nullptr : &specialization;
-  pipeline_info.layout = layout;
   const auto start = std::chrono::steady_clock::now();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  if (const VkResult result =
-          vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline);
-      result != VK_SUCCESS)
-    throw RuntimeError(what + ": vkCreateComputePipelines failed with " + vk_result_name(result));
+  if (ctx.features().shader_object) {
+    create_shader_object(desc, specialization, push_range);
+  } else {
+    create_pipeline(desc, specialization);
+  }
   creation_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  pipeline_ = Handle<VkPipeline>(device, pipeline);
-  ctx.set_debug_name(VK_OBJECT_TYPE_PIPELINE, handle_bits(pipeline), name_);
 
   // One descriptor set, from a pool of its own.
   if (buffer_count_ == 0) return;
@@ -122,10 +106,114 @@ ComputePipeline::ComputePipeline(Context& ctx, const ComputePipelineDesc& desc)
   ctx.set_debug_name(VK_OBJECT_TYPE_DESCRIPTOR_SET, handle_bits(set_), name_);
 }
 
+void ComputePipeline::create_pipeline(const ComputePipelineDesc& desc,
+                                      const VkSpecializationInfo& specialization) {
+  const VkDevice device = ctx_->device();
+  const std::string what = "compute pipeline '" + name_ + "'";
+  VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  module_info.codeSize = desc.spirv.size_bytes();
+  module_info.pCode = desc.spirv.data();
+  VkShaderModule module = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
+  module_ = Handle<VkShaderModule>(device, module);
+  ctx_->set_debug_name(VK_OBJECT_TYPE_SHADER_MODULE, handle_bits(module), name_);
+
+  // The pipeline; on lavapipe this is where LLVM compiles the kernel.
+  VkComputePipelineCreateInfo pipeline_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  pipeline_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  pipeline_info.stage.module = module_.get();
+  pipeline_info.stage.pName = desc.entry_point.c_str();
+  pipeline_info.stage.pSpecializationInfo =
+      specialization.mapEntryCount == 0 ? nullptr : &specialization;
+  pipeline_info.layout = layout_.get();
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  if (const VkResult result =
+          vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline);
+      result != VK_SUCCESS)
+    throw RuntimeError(what + ": vkCreateComputePipelines failed with " + vk_result_name(result));
+  pipeline_ = Handle<VkPipeline>(device, pipeline);
+  ctx_->set_debug_name(VK_OBJECT_TYPE_PIPELINE, handle_bits(pipeline), name_);
+}
+
+void ComputePipeline::create_shader_object(const ComputePipelineDesc& desc,
+                                           const VkSpecializationInfo& specialization,
+                                           const VkPushConstantRange& push_range) {
+  const VkDevice device = ctx_->device();
+  const ShaderObjectApi& api = ctx_->shader_object_api();
+  const std::string what = "compute kernel '" + name_ + "'";
+  const VkDescriptorSetLayout set_layout = set_layout_.get();
+  VkShaderCreateInfoEXT info{VK_STRUCTURE_TYPE_SHADER_CREATE_INFO_EXT};
+  info.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.pName = desc.entry_point.c_str();
+  info.setLayoutCount = 1;
+  info.pSetLayouts = &set_layout;
+  info.pushConstantRangeCount = push_constant_size_ > 0 ? 1 : 0;
+  info.pPushConstantRanges = &push_range;
+  info.pSpecializationInfo = specialization.mapEntryCount == 0 ? nullptr : &specialization;
+
+  // The key: the code, the specialization, the interface and the driver's binary identity.
+  KernelKey key;
+  key.add(std::as_bytes(desc.spirv));
+  key.add(std::as_bytes(std::span(static_cast<const uint32_t*>(specialization.pData),
+                                  specialization.dataSize / sizeof(uint32_t))));
+  for (uint32_t i = 0; i < specialization.mapEntryCount; ++i)
+    key.add_value(specialization.pMapEntries[i].constantID);
+  key.add_value(buffer_count_);
+  key.add_value(texel_buffer_count_);
+  key.add_value(texel_buffer_first_);
+  key.add_value(push_constant_size_);
+  key.add(std::as_bytes(std::span(api.binary_uuid)));
+  // the device's name too: lavapipe's names its vector width, which its NIR
+  // lowering assumes (the subgroup size) but its binary UUID does not record
+  const VkPhysicalDeviceProperties& device_properties = ctx_->properties();
+  key.add(std::as_bytes(std::span(device_properties.deviceName)));
+  key.add_value(device_properties.driverVersion);
+  key.add_value(api.binary_version);
+  key.add(std::as_bytes(std::span(desc.entry_point.data(), desc.entry_point.size())));
+  const std::optional<std::filesystem::path> dir = kernel_cache_dir();
+  const std::filesystem::path file = dir ? kernel_cache_file(*dir, name_, key) : "";
+
+  VkShaderEXT shader = VK_NULL_HANDLE;
+  if (dir) {
+    if (const std::optional<std::string> binary = read_cached_kernel(file)) {
+      info.codeType = VK_SHADER_CODE_TYPE_BINARY_EXT;
+      info.codeSize = binary->size();
+      info.pCode = binary->data();
+      if (const VkResult result = api.create_shaders(device, 1, &info, nullptr, &shader);
+          result != VK_SUCCESS) {
+        spdlog::debug("kernel cache: {} refused by the driver ({}); compiling", file.string(),
+                      result == VK_ERROR_INCOMPATIBLE_SHADER_BINARY_EXT
+                          ? "VK_ERROR_INCOMPATIBLE_SHADER_BINARY_EXT"
+                          : vk_result_name(result));
+        shader = VK_NULL_HANDLE;
+      } else {
+        from_cache_ = true;
+      }
+    }
+  }
+  if (shader == VK_NULL_HANDLE) {
+    info.codeType = VK_SHADER_CODE_TYPE_SPIRV_EXT;
+    info.codeSize = desc.spirv.size_bytes();
+    info.pCode = desc.spirv.data();
+    if (const VkResult result = api.create_shaders(device, 1, &info, nullptr, &shader);
+        result != VK_SUCCESS)
+      throw RuntimeError(what + ": vkCreateShadersEXT failed with " + vk_result_name(result));
+  }
+  shader_ = Handle<VkShaderEXT>(device, shader);
+  if (!dir || from_cache_) return;
+  size_t size = 0;
+  if (api.get_binary(device, shader, &size, nullptr) != VK_SUCCESS || size == 0) return;
+  std::string binary(size, '\0');
+  if (api.get_binary(device, shader, &size, binary.data()) != VK_SUCCESS) return;
+  binary.resize(size);
+  store_cached_kernel(file, binary);
+}
+
 // ---- Use ------------------------------------------------------------------------------
 
 void ComputePipeline::bind_buffers(std::span<const Buffer* const> buffers) {
-  if (!pipeline_) throw RuntimeError("bind_buffers on an empty (moved-from) compute pipeline");
+  if (!pipeline_ && !shader_) throw RuntimeError("bind_buffers on an empty (moved-from) compute pipeline");
   if (buffers.size() != buffer_count_)
     throw RuntimeError("compute pipeline '" + name_ + "' has " + std::to_string(buffer_count_) +
                        " buffer bindings but " + std::to_string(buffers.size()) +
@@ -151,7 +239,7 @@ void ComputePipeline::bind_buffers(std::span<const Buffer* const> buffers) {
 }
 
 void ComputePipeline::bind_texel_buffers(std::span<const VkBufferView> views) {
-  if (!pipeline_) throw RuntimeError("bind_texel_buffers on an empty (moved-from) compute pipeline");
+  if (!pipeline_ && !shader_) throw RuntimeError("bind_texel_buffers on an empty (moved-from) compute pipeline");
   if (views.size() != texel_buffer_count_)
     throw RuntimeError("compute pipeline '" + name_ + "' has " + std::to_string(texel_buffer_count_) +
                        " texel buffer bindings but " + std::to_string(views.size()) +
@@ -177,7 +265,7 @@ void ComputePipeline::record_dispatch(VkCommandBuffer cmd, const void* push_cons
                                       uint32_t push_size, uint32_t groups_x, uint32_t groups_y,
                                       uint32_t groups_z) const {
   const std::string what = "dispatch of compute pipeline '" + name_ + "'";
-  if (!pipeline_) throw RuntimeError(what + ": the pipeline is empty (moved from)");
+  if (!pipeline_ && !shader_) throw RuntimeError(what + ": the pipeline is empty (moved from)");
   if (buffer_count_ > 0 && !buffers_bound_)
     throw RuntimeError(what + ": bind_buffers was not called");
   if (texel_buffer_count_ > 0 && !texel_buffers_bound_)
@@ -193,7 +281,13 @@ void ComputePipeline::record_dispatch(VkCommandBuffer cmd, const void* push_cons
                        " workgroups exceed maxComputeWorkGroupCount (" + std::to_string(max[0]) +
                        " x " + std::to_string(max[1]) + " x " + std::to_string(max[2]) + ")");
 
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+  if (shader_) {
+    const VkShaderStageFlagBits stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkShaderEXT shader = shader_.get();
+    ctx_->shader_object_api().bind_shaders(cmd, 1, &stage, &shader);
+  } else {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+  }
   if (set_ != VK_NULL_HANDLE)
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, 1, &set_, 0,
                             nullptr);

@@ -110,8 +110,11 @@ public:
   double creation_ms() const { return creation_ms_; }
   /// The name given in the description.
   const std::string& name() const { return name_; }
-  /// The VkPipeline.
+  /// The VkPipeline; VK_NULL_HANDLE when the kernel is a shader object
+  /// (VK_EXT_shader_object, the kernel cache's way: gpu/kernel_cache.h).
   VkPipeline pipeline() const { return pipeline_.get(); }
+  /// True when the kernel came from the kernel cache (a driver binary).
+  bool from_cache() const { return from_cache_; }
   /// The VkPipelineLayout (set 0 + push constants).
   VkPipelineLayout layout() const { return layout_.get(); }
   /// The descriptor set; VK_NULL_HANDLE when buffer_count is 0.
@@ -135,6 +138,12 @@ private:
   Handle<VkDescriptorSetLayout> set_layout_;
   Handle<VkPipelineLayout> layout_;
   Handle<VkPipeline> pipeline_;
+  Handle<VkShaderEXT> shader_; ///< instead of pipeline_ where shader objects are on
+  bool from_cache_ = false;
+  void create_pipeline(const ComputePipelineDesc& desc, const VkSpecializationInfo& specialization);
+  void create_shader_object(const ComputePipelineDesc& desc,
+                            const VkSpecializationInfo& specialization,
+                            const VkPushConstantRange& push_range);
   Handle<VkDescriptorPool> pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE; ///< freed with pool_
 };

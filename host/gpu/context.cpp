@@ -224,11 +224,18 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
                                                 available.data()));
   available.resize(extension_count);
   const bool has_clock = contains_extension(available, VK_KHR_SHADER_CLOCK_EXTENSION_NAME);
+  const bool has_shader_object =
+      !validating_ && contains_extension(available, VK_EXT_SHADER_OBJECT_EXTENSION_NAME);
 
+  VkPhysicalDeviceShaderObjectFeaturesEXT shader_object{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_OBJECT_FEATURES_EXT};
   VkPhysicalDeviceShaderClockFeaturesKHR clock{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_CLOCK_FEATURES_KHR};
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_CLOCK_FEATURES_KHR,
+      has_shader_object ? &shader_object : nullptr};
+  void* query_chain = has_clock ? static_cast<void*>(&clock)
+                                : (has_shader_object ? &shader_object : nullptr);
   VkPhysicalDeviceVulkan12Features vk12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                        has_clock ? &clock : nullptr};
+                                        query_chain};
   VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &vk12};
   vkGetPhysicalDeviceFeatures2(physical_device_, &supported);
 
@@ -239,13 +246,22 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
   features_.buffer_device_address = vk12.bufferDeviceAddress == VK_TRUE;
   features_.shader_clock =
       has_clock && clock.shaderSubgroupClock == VK_TRUE && clock.shaderDeviceClock == VK_TRUE;
+  features_.shader_object = has_shader_object && shader_object.shaderObject == VK_TRUE;
 
+  VkPhysicalDeviceShaderObjectFeaturesEXT enable_shader_object{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_OBJECT_FEATURES_EXT};
+  enable_shader_object.shaderObject = VK_TRUE;
   VkPhysicalDeviceShaderClockFeaturesKHR enable_clock{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_CLOCK_FEATURES_KHR};
   enable_clock.shaderSubgroupClock = VK_TRUE;
   enable_clock.shaderDeviceClock = VK_TRUE;
+  void* enable_chain = features_.shader_object ? &enable_shader_object : nullptr;
+  if (features_.shader_clock) {
+    enable_clock.pNext = enable_chain;
+    enable_chain = &enable_clock;
+  }
   VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                            features_.shader_clock ? &enable_clock : nullptr};
+                                            enable_chain};
   enable12.scalarBlockLayout = features_.scalar_block_layout ? VK_TRUE : VK_FALSE;
   enable12.bufferDeviceAddress = features_.buffer_device_address ? VK_TRUE : VK_FALSE;
   VkPhysicalDeviceFeatures2 enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &enable12};
@@ -255,6 +271,7 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
 
   std::vector<const char*> extensions;
   if (features_.shader_clock) extensions.push_back(VK_KHR_SHADER_CLOCK_EXTENSION_NAME);
+  if (features_.shader_object) extensions.push_back(VK_EXT_SHADER_OBJECT_EXTENSION_NAME);
   // The spec requires enabling VK_KHR_portability_subset wherever it is offered.
   if (contains_extension(available, "VK_KHR_portability_subset"))
     extensions.push_back("VK_KHR_portability_subset");
@@ -279,6 +296,7 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
   VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device));
   device_ = Handle<VkDevice>(device);
   vkGetDeviceQueue(device, queue_family_, 0, &queue_);
+  if (features_.shader_object) load_shader_object_api();
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
@@ -291,6 +309,29 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
   VkFence fence = VK_NULL_HANDLE;
   VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &fence));
   fence_ = Handle<VkFence>(device, fence);
+}
+
+void Context::load_shader_object_api() {
+  VkPhysicalDeviceShaderObjectPropertiesEXT properties{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_OBJECT_PROPERTIES_EXT};
+  VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                          &properties};
+  vkGetPhysicalDeviceProperties2(physical_device_, &properties2);
+  ShaderObjectApi& api = shader_object_api_;
+  std::copy(std::begin(properties.shaderBinaryUUID), std::end(properties.shaderBinaryUUID),
+            api.binary_uuid);
+  api.binary_version = properties.shaderBinaryVersion;
+  const VkDevice device = device_.get();
+  api.create_shaders =
+      reinterpret_cast<PFN_vkCreateShadersEXT>(vkGetDeviceProcAddr(device, "vkCreateShadersEXT"));
+  api.get_binary = reinterpret_cast<PFN_vkGetShaderBinaryDataEXT>(
+      vkGetDeviceProcAddr(device, "vkGetShaderBinaryDataEXT"));
+  api.bind_shaders =
+      reinterpret_cast<PFN_vkCmdBindShadersEXT>(vkGetDeviceProcAddr(device, "vkCmdBindShadersEXT"));
+  if (!api.create_shaders || !api.get_binary || !api.bind_shaders) {
+    features_.shader_object = false; // a loader or layer that hides them: use pipelines
+    api = {};
+  }
 }
 
 // ---- Queries ------------------------------------------------------------------------

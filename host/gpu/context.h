@@ -24,6 +24,7 @@
 
 #include "gpu/device_select.h"
 #include "gpu/handle.h"
+#include "gpu/shader_object_ext.h"
 
 namespace vkray::gpu {
 
@@ -61,6 +62,20 @@ struct DeviceFeatures {
   bool shader_clock = false;
   /// GL_EXT_buffer_reference: the renderer reaches its large arrays by address
   bool buffer_device_address = false;
+  /// VK_EXT_shader_object, for the kernel cache (gpu/kernel_cache.h); enabled
+  /// only without the validation layer, whose Debian 12 release (1.3.239)
+  /// predates the extension and would not see a shader bound by it
+  bool shader_object = false;
+};
+
+/// The VK_EXT_shader_object entry points and the driver's binary identity
+/// (valid when DeviceFeatures::shader_object).
+struct ShaderObjectApi {
+  PFN_vkCreateShadersEXT create_shaders = nullptr;
+  PFN_vkGetShaderBinaryDataEXT get_binary = nullptr;
+  PFN_vkCmdBindShadersEXT bind_shaders = nullptr;
+  uint8_t binary_uuid[VK_UUID_SIZE] = {}; ///< shaderBinaryUUID
+  uint32_t binary_version = 0;            ///< shaderBinaryVersion
 };
 
 // ---- Context ---------------------------------------------------------------------
@@ -97,6 +112,8 @@ public:
   const std::vector<DeviceReport>& device_reports() const { return reports_; }
   /// The optional features that were enabled.
   const DeviceFeatures& features() const { return features_; }
+  /// VK_EXT_shader_object's functions (null unless features().shader_object).
+  const ShaderObjectApi& shader_object_api() const { return shader_object_api_; }
   /// Subgroup size of compute shaders (8 on lavapipe).
   uint32_t subgroup_size() const { return subgroup_size_; }
   /// ContextOptions::force_staging.
@@ -141,6 +158,7 @@ private:
   void create_instance(const ContextOptions& options);
   void choose_device(const ContextOptions& options);
   void create_device(const std::vector<std::string>& extra_extensions);
+  void load_shader_object_api();
 
   /// Validation messages seen; the debug callback holds its address (a
   /// Context never moves). Declared first, so that it outlives the instance.
@@ -152,6 +170,7 @@ private:
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::vector<DeviceReport> reports_;
   DeviceFeatures features_;
+  ShaderObjectApi shader_object_api_;
   uint32_t subgroup_size_ = 0;
   uint32_t timestamp_valid_bits_ = 0;
   uint32_t queue_family_ = 0;

@@ -15,6 +15,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "gpu/shader_object_ext.h"
+
 // Non-dispatchable handles are distinct pointer types only on 64-bit targets;
 // on 32-bit they are all uint64_t and the traits below would collide.
 #if !VK_USE_64_BIT_PTR_DEFINES
@@ -82,6 +84,16 @@ template <> struct HandleTraits<VkDebugUtilsMessengerEXT> {
     const auto fn = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
     if (fn != nullptr) fn(instance, handle, nullptr);
+  }
+};
+
+/// VkShaderEXT (VK_EXT_shader_object): an extension function, looked up from the device.
+template <> struct HandleTraits<VkShaderEXT> {
+  using Owner = VkDevice;
+  static void destroy(VkDevice device, VkShaderEXT handle) {
+    const auto fn = reinterpret_cast<PFN_vkDestroyShaderEXT>(
+        vkGetDeviceProcAddr(device, "vkDestroyShaderEXT"));
+    if (fn != nullptr) fn(device, handle, nullptr);
   }
 };
 

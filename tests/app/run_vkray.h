@@ -23,13 +23,16 @@ struct VkrayRun {
 };
 
 /// Runs `vkray ARGS` (ARGS as shell words), in the folder `cwd` when one is
-/// given, capturing stdout and stderr.
-inline VkrayRun run_vkray(const std::string& args, const std::filesystem::path& cwd = {}) {
+/// given, with `env` ("NAME=value ...") before the command, capturing stdout
+/// and stderr.
+inline VkrayRun run_vkray(const std::string& args, const std::filesystem::path& cwd = {},
+                          const std::string& env = {}) {
   namespace fs = std::filesystem;
   static int count = 0;
   const fs::path err_file = fs::temp_directory_path() / ("vkray-run-" + std::to_string(::getpid()) + "-" +
                                                          std::to_string(count++) + ".err");
-  std::string command = std::string(VKRAY_EXECUTABLE) + " " + args + " 2>'" + err_file.string() + "'";
+  std::string command = (env.empty() ? "" : env + " ") + std::string(VKRAY_EXECUTABLE) + " " + args +
+                        " 2>'" + err_file.string() + "'";
   if (!cwd.empty()) command = "cd '" + cwd.string() + "' && " + command;
   VkrayRun run;
   std::array<char, 4096> buffer;
