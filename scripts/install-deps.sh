@@ -44,10 +44,13 @@ fi
 
 # Packages from bookworm itself. Building and rendering: the compiler and
 # build tools, the Vulkan loader, glslang and the libraries vkray links.
+# openimageio-tools too: bookworm's OpenImageIOConfig.cmake lists its
+# executables (/usr/bin/iconvert ...) as imported targets, and configuring
+# fails on a fresh machine without them.
 RENDER_PACKAGES=(
   cmake ninja-build g++ pkg-config make
   libvulkan-dev glslang-tools
-  libglm-dev libtinygltf-dev libopenimageio-dev
+  libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   liblua5.4-dev libpugixml-dev libassimp-dev libglfw3-dev
 )
@@ -55,7 +58,7 @@ RENDER_PACKAGES=(
 # Mitsuba's llvm_ad_rgb variant needs (Debian's LLVM 15 aborts in instruction
 # selection); python3-matplotlib draws bench/plot_results.py's chart.
 TEST_PACKAGES=(
-  vulkan-tools vulkan-validationlayers spirv-tools openimageio-tools
+  vulkan-tools vulkan-validationlayers spirv-tools
   libgtest-dev libgmock-dev libbenchmark-dev xvfb python3-jsonschema
   libembree-dev python3-venv libllvm19 python3-matplotlib
   clang libclang-rt-14-dev
