@@ -252,7 +252,7 @@ int render_image(const RenderCommandOptions& o, const Scene& scene, const Render
   {
     // lavapipe compiles the kernel with LLVM once; Mesa's shader cache
     // keeps it for later runs (MESA_SHADER_CACHE_DIR, ~/.cache/mesa_shader_cache)
-    SlowStepNotice notice("compiling the kernels (a first run only: Mesa's shader cache keeps them)",
+    SlowStepNotice notice("compiling the kernels (a first run only: vkray's kernel cache and Mesa's shader cache keep them)",
                           "kernels ready", std::chrono::milliseconds(700));
     renderer = make_renderer(buffers, config, {o.device, o.validate, o.verbose});
   }
