@@ -44,12 +44,13 @@ fi
 
 # Packages from bookworm itself. Building and rendering: the compiler and
 # build tools, the Vulkan loader, glslang and the libraries vkray links.
-# openimageio-tools too: bookworm's OpenImageIOConfig.cmake lists its
-# executables (/usr/bin/iconvert ...) as imported targets, and configuring
-# fails on a fresh machine without them.
+# openimageio-tools and zlib1g-dev too: bookworm's OpenImageIOConfig.cmake
+# lists its executables (/usr/bin/iconvert ...) as imported targets, and
+# assimp's config links /usr/lib/x86_64-linux-gnu/libz.so; without them a
+# fresh machine fails to configure, then to link.
 RENDER_PACKAGES=(
   cmake ninja-build g++ pkg-config make
-  libvulkan-dev glslang-tools
+  libvulkan-dev glslang-tools zlib1g-dev
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   liblua5.4-dev libpugixml-dev libassimp-dev libglfw3-dev
