@@ -14,7 +14,7 @@ namespace {
 
 const char* shape_type_name(ShapeType type) {
   static constexpr const char* names[] = {"sphere", "box",  "quad",  "disk",
-                                          "cylinder", "cone", "torus", "mesh"};
+                                          "cylinder", "cone", "torus", "mesh", "plane"};
   return names[size_t(type)];
 }
 

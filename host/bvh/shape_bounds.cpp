@@ -44,6 +44,8 @@ std::pair<glm::vec3, glm::vec3> shape_object_bounds(const ShapeData& shape) {
     float outer = p0.x + p0.y;
     return {{-outer, -p0.y, -outer}, {outer, p0.y, outer}};
   }
+  case SHAPE_PLANE:
+    throw std::invalid_argument("shape_object_bounds: a plane is unbounded (it is kept out of the TLAS)");
   default:
     throw std::invalid_argument("shape_object_bounds: unknown shape type tag " +
                                 std::to_string(shape.type));

@@ -14,7 +14,8 @@ namespace vkray::bvh {
 
 /// (min, max) of the shape in object space, tight: every face of the box
 /// touches the surface. Flat shapes (quad, disk) give a box of zero thickness
-/// along their normal. Throws std::invalid_argument on an unknown type tag.
+/// along their normal. Throws std::invalid_argument on an unknown type tag
+/// and on a plane (SHAPE_PLANE), which no box holds.
 ///   sphere    centre -+ radius
 ///   box       min, max (componentwise, whichever order they were given in)
 ///   quad      the box of its four corners

@@ -58,6 +58,17 @@ bool intersect_quad(const Ray& ray, glm::vec3 corner, glm::vec3 edge_u, glm::vec
   return true;
 }
 
+bool intersect_plane(const Ray& ray, glm::vec3 point, glm::vec3 normal, float t_min, float t_max,
+                     float& t) {
+  t = 0;
+  float denom = glm::dot(normal, ray.direction);
+  if (std::abs(denom) < 1e-12f) return false;
+  float t_plane = glm::dot(normal, point - ray.origin) / denom;
+  if (!(t_plane > t_min && t_plane < t_max)) return false;
+  t = t_plane;
+  return true;
+}
+
 bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, float t_min,
                         float t_max, float& t, glm::vec2& barycentrics) {
   t = 0;

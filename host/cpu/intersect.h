@@ -15,6 +15,10 @@ bool intersect_box(const Ray& ray, glm::vec3 box_min, glm::vec3 box_max, float t
 /// Parallelogram corner + a edge_u + b edge_v, a, b in [0, 1].
 bool intersect_quad(const Ray& ray, glm::vec3 corner, glm::vec3 edge_u, glm::vec3 edge_v,
                     float t_min, float t_max, float& t);
+/// Infinite plane through `point` with normal `normal` (any length): t = n . (point - o) / n . d
+/// (Glassner, "An Introduction to Ray Tracing", 1989, ch. 2); a parallel ray misses.
+bool intersect_plane(const Ray& ray, glm::vec3 point, glm::vec3 normal, float t_min, float t_max,
+                     float& t);
 /// Möller and Trumbore (1997); `barycentrics` are the hit's weights of v1 and v2.
 bool intersect_triangle(const Ray& ray, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, float t_min,
                         float t_max, float& t, glm::vec2& barycentrics);

@@ -1,5 +1,7 @@
 // scene_intersect.cpp — see scene_intersect.h; follows
-// shaders/lib/scene_intersect.glsl step by step.
+// shaders/lib/scene_intersect.glsl step by step. Infinite planes are not in
+// the TLAS but after its instances (SceneGlobals.unbounded_count); every query
+// tests them first (intersect_unbounded), then the BVH or brute force.
 #include "cpu/scene_intersect.h"
 
 #include <bit>
@@ -25,6 +27,7 @@ bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, 
   case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
   case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
   case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
+  case SHAPE_PLANE: return intersect_plane(ray, s.p0, s.p1, t_min, t_max, t);
   }
   t = 0;
   return false;
@@ -231,6 +234,33 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
   return found;
 }
 
+/// The unbounded instances, instances[instance_count, instance_count +
+/// unbounded_count): planes, which no box holds, so the TLAS leaves them out.
+/// Tested before the BVH; they come after every TLAS instance, so that a
+/// surface there at the very same t still wins (hit_limit), in the BVH as in
+/// brute force.
+bool intersect_unbounded(const SceneBuffers& scene, const Ray& world, float t_min, bool any_hit,
+                         Hit& hit) {
+  bool found = false;
+  uint32_t first = scene.globals.instance_count;
+  uint32_t end = first + scene.globals.unbounded_count;
+  for (uint32_t i = first; i < end; ++i) {
+    vec4 rows[3];
+    instance_world_to_object(scene, i, world.time, rows);
+    float scale;
+    Ray local = transform_ray(rows, world, scale);
+    const ShapeData& s = scene.shapes[scene.instances[i].index];
+    float t;
+    if (!intersect_plane(local, s.p0, s.p1, t_min * scale, hit_limit(i, hit) * scale, t)) continue;
+    hit.t = t / scale;
+    hit.instance = i;
+    hit.primitive = 0;
+    found = true;
+    if (any_hit) return true;
+  }
+  return found;
+}
+
 } // namespace
 
 bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& options,
@@ -238,8 +268,11 @@ bool intersect_scene_counted(const SceneBuffers& scene, const TraversalOptions& 
                              Hit& hit, uint32_t& visited) {
   hit = Hit{t_max, 0, 0};
   visited = 0;
-  if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, false, alpha_key, camera_ray, hit, visited);
-  return traverse_brute_force(scene, options, ray, t_min, false, alpha_key, camera_ray, hit);
+  bool found = intersect_unbounded(scene, ray, t_min, false, hit);
+  bool traversed = options.use_bvh
+                       ? traverse_bvh(scene, options, ray, t_min, false, alpha_key, camera_ray, hit, visited)
+                       : traverse_brute_force(scene, options, ray, t_min, false, alpha_key, camera_ray, hit);
+  return traversed || found;
 }
 
 bool intersect_scene(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
@@ -252,15 +285,19 @@ bool trace_scene(const SceneBuffers& scene, const TraversalOptions& options, con
                  float t_min, float t_max, bool any_hit, uint32_t alpha_key, bool camera_ray, Hit& hit) {
   hit = Hit{t_max, 0, 0};
   uint32_t visited = 0;
-  if (options.use_bvh)
-    return traverse_bvh(scene, options, ray, t_min, any_hit, alpha_key, camera_ray, hit, visited);
-  return traverse_brute_force(scene, options, ray, t_min, any_hit, alpha_key, camera_ray, hit);
+  bool found = intersect_unbounded(scene, ray, t_min, any_hit, hit);
+  if (found && any_hit) return true;
+  bool traversed = options.use_bvh
+                       ? traverse_bvh(scene, options, ray, t_min, any_hit, alpha_key, camera_ray, hit, visited)
+                       : traverse_brute_force(scene, options, ray, t_min, any_hit, alpha_key, camera_ray, hit);
+  return traversed || found;
 }
 
 bool occluded(const SceneBuffers& scene, const TraversalOptions& options, const Ray& ray,
               float t_min, float t_max, uint32_t alpha_key) {
   Hit hit{t_max, 0, 0};
   uint32_t visited = 0;
+  if (intersect_unbounded(scene, ray, t_min, true, hit)) return true;
   if (options.use_bvh) return traverse_bvh(scene, options, ray, t_min, true, alpha_key, false, hit, visited);
   return traverse_brute_force(scene, options, ray, t_min, true, alpha_key, false, hit);
 }

@@ -129,6 +129,13 @@ void shape_surface(uint32_t type, glm::vec4 p0, glm::vec4 p1, glm::vec4 p2, glm:
     uv = glm::vec2(shape_angle_y(p) / two_pi, theta / two_pi);
     dpdu = two_pi * glm::vec3(p.z, 0, -p.x);
     dpdv = two_pi * glm::vec3(-p.y * radial.x, tube.x, -p.y * radial.y);
+  } else if (type == SHAPE_PLANE) {
+    normal = glm::vec3(p1);
+    glm::vec3 bitangent = glm::cross(glm::vec3(p1), glm::vec3(p2));
+    glm::vec3 q = p - glm::vec3(p0);
+    uv = glm::vec2(glm::dot(q, glm::vec3(p2)), glm::dot(q, bitangent));
+    dpdu = glm::vec3(p2);
+    dpdv = bitangent;
   }
 }
 

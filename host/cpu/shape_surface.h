@@ -9,7 +9,9 @@
 //   (phi / 2pi, (r - inner) / (radius - inner)); cylinder and cone side
 //   (phi / 2pi, y / height), caps as the disk, the nearest part wins (ties:
 //   the side); torus (phi / 2pi, theta / 2pi around the tube from the outer
-//   equator toward +y).
+//   equator toward +y); plane (p - point in its tangent frame, object-space
+//   units: u along the tangent, v along normal x tangent; for normal +y,
+//   (x, -z)).
 // The overloads with dpdu and dpdv also give the object-space derivatives of
 // the point along u and v (zero where the parameterisation degenerates).
 #pragma once

@@ -290,7 +290,7 @@ private:
   void read_shape(const JsonReader& reader, const Placement& parent) {
     reader.expect_object();
     std::string type = reader.required("type").as_enum(
-        {"sphere", "box", "quad", "disk", "cylinder", "cone", "torus", "mesh"});
+        {"sphere", "box", "quad", "disk", "cylinder", "cone", "torus", "mesh", "plane"});
     Shape shape;
     Placement placement = parent.then(reader, scene_);
     shape.transform = placement.start;
@@ -365,11 +365,21 @@ private:
       shape.minor_radius = positive_float(minor);
       if (!(shape.minor_radius < shape.major_radius))
         minor.fail("must be less than major_radius (" + format_number(shape.major_radius) + ")");
+    } else if (type == "plane") {
+      keys({"point", "normal"});
+      shape.type = ShapeType::plane;
+      shape.point = reader.optional_vec3("point", glm::vec3(0));
+      JsonReader normal = reader.required("normal");
+      shape.normal = normal.as_vec3();
+      float length = glm::length(shape.normal);
+      if (!(length > 0) || !std::isfinite(length))
+        normal.fail("must be nonzero (the plane would face no way)");
     } else {
       read_mesh_shape(reader, shape);
       return;
     }
     shape.material = materials_.resolve(reader.optional("material"));
+    if (shape.type == ShapeType::plane) refuse_emissive_plane(reader, shape);
     scene_.shapes.push_back(shape);
   }
 
@@ -407,6 +417,15 @@ private:
                                                         : materials_.resolve(std::nullopt);
       scene_.shapes.push_back(shape);
     }
+  }
+
+  /// An infinite plane has no area for the path tracer to sample, nor a
+  /// finite power: its material may not emit (exit 2 at its "material").
+  void refuse_emissive_plane(const JsonReader& reader, const Shape& shape) const {
+    const Material& m = scene_.materials.at(std::size_t(shape.material));
+    if (m.emission == glm::vec3(0)) return;
+    reader.required("material").fail("material \"" + m.name + "\" has an emission, and a plane cannot " +
+                                      "emit (it is infinite: it has no area to sample); use a quad or a disk");
   }
 
   static bool read_bool(const JsonReader& reader, std::string_view key, bool fallback) {

@@ -67,7 +67,7 @@ constexpr const char* noise_modes[] = {"perlin", "turbulence", "vein"};
 constexpr const char* background_types[] = {"constant", "gradient", "image"};
 constexpr const char* background_mappings[] = {"screen", "latlong"};
 constexpr const char* shape_types[] = {"sphere", "box",   "quad",  "disk",
-                                       "cylinder", "cone", "torus", "mesh"};
+                                       "cylinder", "cone", "torus", "mesh", "plane"};
 constexpr const char* aa_modes[] = {"jitter", "grid", "none"};
 constexpr const char* pixel_filters[] = {"box", "tent", "gaussian"};
 
@@ -260,6 +260,10 @@ Json shape_json(const Shape& s, const std::vector<std::string>& material_names) 
     j["minor_radius"] = number(s.minor_radius);
     break;
   case ShapeType::mesh: j["mesh"] = "mesh" + std::to_string(s.mesh); break;
+  case ShapeType::plane:
+    j["point"] = vec3(s.point);
+    j["normal"] = vec3(s.normal);
+    break;
   }
   return j;
 }

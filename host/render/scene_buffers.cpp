@@ -45,6 +45,15 @@ glm::vec2 tan_half_fov(const Camera& camera, float aspect) {
   return horizontal ? glm::vec2(t, t / aspect) : glm::vec2(t * aspect, t);
 }
 
+/// The u axis of a plane's uv (SHAPE_PLANE p2), for unit normal n: +y x n,
+/// so that a plane facing +-x or +-z is textured as the box's face of that
+/// side is (u across, v up); near +-y, +x projected into the plane, so that a
+/// floor has (u, v) = (x, -z) and its underside (x, z), as the box's faces.
+glm::vec3 plane_tangent(glm::vec3 n) {
+  if (std::fabs(n.y) < 0.999f) return glm::normalize(glm::cross(glm::vec3(0, 1, 0), n));
+  return glm::normalize(glm::vec3(1, 0, 0) - n.x * n);
+}
+
 /// An analytic shape's parameters in the GPU layout.
 ShapeData shape_data(const Shape& s) {
   switch (s.type) {
@@ -61,6 +70,10 @@ ShapeData shape_data(const Shape& s) {
             vec4(s.radius, s.height, s.top_radius, s.capped ? 1 : 0), {}, {}};
   case ShapeType::torus:
     return {SHAPE_TORUS, 0, 0, 0, vec4(s.major_radius, s.minor_radius, 0, 0), {}, {}};
+  case ShapeType::plane: {
+    glm::vec3 n = glm::normalize(s.normal);
+    return {SHAPE_PLANE, 0, 0, 0, v4(s.point), v4(n), v4(plane_tangent(n))};
+  }
   case ShapeType::mesh: break;
   }
   throw RuntimeError("shape_data: not an analytic shape");
@@ -318,13 +331,16 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   out.blas_stats.build_ms = ms_since(start);
 
   // one instance per shape, with its world bounds (a moving one's over the
-  // shutter interval; with motion blur off every ray is at shutter open)
-  std::vector<InstanceData> instances;
+  // shutter interval; with motion blur off every ray is at shutter open);
+  // planes have none: they go after the TLAS's instances (unbounded_count)
+  std::vector<InstanceData> instances, unbounded;
+  std::vector<uint32_t> bounded_shapes, unbounded_shapes; // their Scene::shapes indices
   std::vector<bvh::Bounds3> world_bounds;
   float time_open = std::clamp(settings.shutter_open, 0.0f, 1.0f);
   float time_close =
       settings.motion_blur ? std::clamp(settings.shutter_close, 0.0f, 1.0f) : time_open;
   for (const Shape& s : scene.shapes) {
+    auto shape_index = uint32_t(&s - scene.shapes.data());
     InstanceData inst{};
     std::optional<MotionData> motion = shape_motion(s);
     if (motion) {
@@ -343,6 +359,12 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
       inst.index = uint32_t(s.mesh);
       inst.material = uint32_t(s.material);
       inst.motion = MOTION_NONE;
+    } else if (s.type == ShapeType::plane) {
+      inst.type = INSTANCE_SHAPE;
+      inst.index = uint32_t(out.shapes.size());
+      inst.material = uint32_t(s.material);
+      inst.motion = MOTION_NONE;
+      out.shapes.push_back(shape_data(s));
     } else {
       ShapeData data = shape_data(s);
       auto [lo, hi] = bvh::shape_object_bounds(data);
@@ -358,7 +380,18 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
       inst.motion = uint32_t(out.motions.size());
       out.motions.push_back(*motion);
     }
+    if (s.type == ShapeType::plane) {
+      // an infinite plane has no area to sample: it may not emit (the JSON
+      // reader refuses it with the path; this guards every other road in)
+      if (s.material != invalid_id && scene.materials.at(size_t(s.material)).emission != glm::vec3(0))
+        throw InputError("shape " + std::to_string(shape_index) + " is a plane with the emissive material " +
+                         std::to_string(s.material) + ": an infinite plane cannot be an emitter");
+      unbounded.push_back(inst);
+      unbounded_shapes.push_back(shape_index);
+      continue;
+    }
     instances.push_back(inst);
+    bounded_shapes.push_back(shape_index);
     // the corners' transform rounds; the shaders transform the ray instead,
     // so widen the box by a few ulps of its size lest a touching ray be culled
     bvh::Bounds3 world = motion ? motion_bounds(*motion, object, time_open, time_close)
@@ -374,8 +407,10 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   bvh::Bvh tlas = bvh::build_bvh(world_bounds, {.max_leaf_size = 1, .threads = accel.threads});
   for (uint32_t i : tlas.order) {
     out.instances.push_back(instances[i]);
-    out.instance_shapes.push_back(i);
+    out.instance_shapes.push_back(bounded_shapes[i]);
   }
+  out.instances.insert(out.instances.end(), unbounded.begin(), unbounded.end());
+  out.instance_shapes.insert(out.instance_shapes.end(), unbounded_shapes.begin(), unbounded_shapes.end());
   out.tlas = bvh::to_gpu_layout(tlas);
   out.tlas_stats.build_ms = ms_since(start);
   add_stats(out.tlas_stats, tlas, out.tlas.size());
@@ -402,7 +437,8 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.height = settings.height;
   g.background_type = background_type(bg);
   g.seed = settings.seed;
-  g.instance_count = uint32_t(out.instances.size());
+  g.instance_count = uint32_t(instances.size());
+  g.unbounded_count = uint32_t(unbounded.size());
   g.light_count = uint32_t(out.lights.size());
   g.material_count = uint32_t(out.materials.size());
   g.triangle_count = uint32_t(out.triangles.size());
@@ -441,7 +477,8 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.sample_environment = 0;
   g.radiance_clamp = settings.clamp;
   if (settings.integrator == Integrator::path) {
-    // the radius of a sphere about the scene's bounds (directional lights' power)
+    // the radius of a sphere about the scene's bounds (directional lights'
+    // power; planes, unbounded, do not count)
     bvh::Bounds3 all;
     for (const bvh::Bounds3& b : world_bounds) all.grow(b);
     float radius = world_bounds.empty() ? 0.0f : 0.5f * glm::length(all.extent());

@@ -227,7 +227,7 @@ struct Background {
 
 // ---- Geometry ----------------------------------------------------------------
 
-enum class ShapeType { sphere, box, quad, disk, cylinder, cone, torus, mesh };
+enum class ShapeType { sphere, box, quad, disk, cylinder, cone, torus, mesh, plane };
 
 /// One shape placed in the world: an instance of an analytic shape, or of a
 /// mesh (many shapes may share one mesh). Parameters are in object space;
@@ -252,6 +252,9 @@ struct Shape {
   bool capped = true;
   // torus (around the y axis)
   float major_radius = 1, minor_radius = 0.25f;
+  // plane: the infinite plane through `point` with normal `normal` (nonzero;
+  // its length does not count); it bounds nothing and emits nothing
+  glm::vec3 point{0, 0, 0}, normal{0, 1, 0};
   // mesh
   int32_t mesh = invalid_id;        ///< index into Scene::meshes
   // motion over time [0, 1]: the object-to-world transform at time 1 (at

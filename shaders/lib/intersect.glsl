@@ -66,6 +66,19 @@ bool intersect_quad(Ray ray, vec3 corner, vec3 edge_u, vec3 edge_v, float t_min,
   return true;
 }
 
+/// Infinite plane through `point` with normal `normal` (any length): the
+/// ray-plane solution t = n . (point - o) / n . d (Glassner, "An Introduction
+/// to Ray Tracing", 1989, ch. 2); a ray parallel to it misses.
+bool intersect_plane(Ray ray, vec3 point, vec3 normal, float t_min, float t_max, out float t) {
+  t = 0.0;
+  float denom = dot(normal, ray.direction);
+  if (abs(denom) < 1e-12) return false;
+  float t_plane = dot(normal, point - ray.origin) / denom;
+  if (!(t_plane > t_min && t_plane < t_max)) return false;
+  t = t_plane;
+  return true;
+}
+
 /// Triangle, Möller and Trumbore, "Fast, Minimum Storage Ray/Triangle
 /// Intersection", JGT 2(1), 1997. A hit at t <= t_min (behind) is no hit.
 /// `barycentrics` are the hit's (u, v): its weights of v1 and v2.

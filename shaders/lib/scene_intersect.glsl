@@ -6,7 +6,11 @@
 // rays skip the back faces of single-sided materials (glTF doubleSided false,
 // as a rasterizer culls them); secondary and shadow rays see both sides, so
 // that light still passes in and out of a closed single-sided mesh (glass)
-// and a single-sided plane still casts its shadow. C++ twin: host/cpu/scene_intersect.cpp.
+// and a single-sided plane still casts its shadow. Infinite planes (SHAPE_PLANE)
+// have no bounds: they are not in the TLAS but after its instances
+// (SceneGlobals.unbounded_count), and every query tests them first
+// (intersect_unbounded), then the BVH or brute force, whose search the
+// nearest plane hit already shortens. C++ twin: host/cpu/scene_intersect.cpp.
 #ifndef VKRAY_LIB_SCENE_INTERSECT_GLSL
 #define VKRAY_LIB_SCENE_INTERSECT_GLSL
 
@@ -39,6 +43,7 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
     case SHAPE_CYLINDER: return intersect_cylinder(ray, s.p0, t_min, t_max, t);
     case SHAPE_CONE: return intersect_cone(ray, s.p0, t_min, t_max, t);
     case SHAPE_TORUS: return intersect_torus(ray, s.p0, t_min, t_max, t);
+    case SHAPE_PLANE: return intersect_plane(ray, s.p0.xyz, s.p1.xyz, t_min, t_max, t);
   }
   return false;
 }
@@ -256,6 +261,34 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, 
   return found;
 }
 
+/// The unbounded instances, instances[instance_count, instance_count +
+/// unbounded_count): planes, which no box holds, so the TLAS leaves them out.
+/// Tested before the BVH; they come after every TLAS instance, so that a
+/// surface there at the very same t still wins (hit_limit), in the BVH as in
+/// brute force. Compiled out when the scene has no plane (SPEC_SHAPE_TYPES).
+bool intersect_unbounded(Ray world, float t_min, bool any_hit, inout Hit hit) {
+  if (!type_present(shape_types, SHAPE_PLANE)) return false;
+  bool found = false;
+  uint first = globals.instance_count;
+  uint end = first + globals.unbounded_count;
+  for (uint i = first; i < end; ++i) {
+    vec4 r0, r1, r2;
+    instance_world_to_object(i, world.time, r0, r1, r2);
+    float scale;
+    Ray local = transform_ray(r0, r1, r2, world, scale);
+    ShapeData s = shapes[instances[i].index];
+    float t;
+    if (!intersect_plane(local, s.p0.xyz, s.p1.xyz, t_min * scale, hit_limit(i, hit) * scale, t))
+      continue;
+    hit.t = t / scale;
+    hit.instance = i;
+    hit.primitive = 0u;
+    found = true;
+    if (any_hit) return true;
+  }
+  return found;
+}
+
 /// The nearest hit with t_min < t < t_max, counting BVH nodes visited;
 /// `alpha_key` is the ray's coverage key (lib/alpha_mask.glsl, blend).
 bool intersect_scene_counted(Ray ray, float t_min, float t_max, uint alpha_key, bool camera_ray, out Hit hit,
@@ -264,8 +297,10 @@ bool intersect_scene_counted(Ray ray, float t_min, float t_max, uint alpha_key, 
   hit.instance = 0u;
   hit.primitive = 0u;
   visited = 0u;
-  if (use_bvh != 0u) return traverse_bvh(ray, t_min, false, alpha_key, camera_ray, hit, visited);
-  return traverse_brute_force(ray, t_min, false, alpha_key, camera_ray, hit);
+  bool found = intersect_unbounded(ray, t_min, false, hit);
+  bool traversed = use_bvh != 0u ? traverse_bvh(ray, t_min, false, alpha_key, camera_ray, hit, visited)
+                                 : traverse_brute_force(ray, t_min, false, alpha_key, camera_ray, hit);
+  return traversed || found;
 }
 
 /// The nearest hit with t_min < t < t_max.
@@ -282,8 +317,11 @@ bool trace_scene(Ray ray, float t_min, float t_max, bool any_hit, uint alpha_key
   hit.instance = 0u;
   hit.primitive = 0u;
   uint visited = 0u;
-  if (use_bvh != 0u) return traverse_bvh(ray, t_min, any_hit, alpha_key, camera_ray, hit, visited);
-  return traverse_brute_force(ray, t_min, any_hit, alpha_key, camera_ray, hit);
+  bool found = intersect_unbounded(ray, t_min, any_hit, hit);
+  if (found && any_hit) return true;
+  bool traversed = use_bvh != 0u ? traverse_bvh(ray, t_min, any_hit, alpha_key, camera_ray, hit, visited)
+                                 : traverse_brute_force(ray, t_min, any_hit, alpha_key, camera_ray, hit);
+  return traversed || found;
 }
 
 /// Any hit with t_min < t < t_max (shadow rays): stops at the first.
@@ -293,6 +331,7 @@ bool occluded(Ray ray, float t_min, float t_max, uint alpha_key) {
   hit.instance = 0u;
   hit.primitive = 0u;
   uint visited = 0u;
+  if (intersect_unbounded(ray, t_min, true, hit)) return true;
   if (use_bvh != 0u) return traverse_bvh(ray, t_min, true, alpha_key, false, hit, visited);
   return traverse_brute_force(ray, t_min, true, alpha_key, false, hit);
 }

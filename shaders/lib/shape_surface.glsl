@@ -21,6 +21,10 @@
 //   torus     u = phi / 2 pi around the major circle; v = theta / 2 pi around
 //             the tube, theta = atan(y, |p.xz| - R) wrapped to [0, 2 pi): 0 on
 //             the outer equator, 1/4 on top, 1/2 on the inner equator.
+//   plane     not in [0, 1]: the coordinates of p - point in the plane's frame,
+//             in object-space units, u along the tangent p2 and v along
+//             normal x tangent (textures repeat once a unit); for normal +y
+//             the tangent is +x and (u, v) = (x, -z), as the box's +y face.
 // Derivatives dp/du and dp/dv (object space, the lengths of one unit of u and
 // v) come with the uv where a shape has a parameterisation; they are zero
 // where it degenerates (the poles of a sphere, the centre of a disk), which
@@ -166,6 +170,13 @@ void shape_surface(uint type, vec4 p0, vec4 p1, vec4 p2, vec3 p, out vec3 normal
     uv = vec2(shape_angle_y(p) / TWO_PI, theta / TWO_PI);
     dpdu = TWO_PI * vec3(p.z, 0.0, -p.x);
     dpdv = TWO_PI * vec3(-p.y * radial.x, tube.x, -p.y * radial.y);
+  } else if (type == SHAPE_PLANE) {
+    normal = p1.xyz;
+    vec3 bitangent = cross(p1.xyz, p2.xyz);
+    vec3 q = p - p0.xyz;
+    uv = vec2(dot(q, p2.xyz), dot(q, bitangent));
+    dpdu = p2.xyz;
+    dpdv = bitangent;
   }
 }
 

@@ -66,6 +66,10 @@ VKRAY_CONST uint SHAPE_DISK = 3u;     ///< plane y = 0, normal +y, centre 0: p0 
 VKRAY_CONST uint SHAPE_CYLINDER = 4u; ///< axis +y, y in [0, height]: p0 = (radius, height, capped)
 VKRAY_CONST uint SHAPE_CONE = 5u;     ///< axis +y: p0 = (base radius at y = 0, height, top radius, capped)
 VKRAY_CONST uint SHAPE_TORUS = 6u;    ///< around the y axis in the xz plane: p0 = (major radius, minor radius)
+/// The infinite plane through p0 = point with p1 = unit normal; p2 = a unit
+/// tangent in it (the u axis of its uv; v along normal x tangent). Unbounded:
+/// its instances are kept out of the TLAS (SceneGlobals.unbounded_count).
+VKRAY_CONST uint SHAPE_PLANE = 7u;
 
 /// What an instance places.
 VKRAY_CONST uint INSTANCE_SHAPE = 0u; ///< InstanceData.index indexes shapes[]
@@ -589,6 +593,7 @@ struct SceneGlobals {
   uint height;
   uint background_type; ///< BACKGROUND_*
   uint seed;
+  /// the instances in the TLAS, instances[0, instance_count), in its leaf order
   uint instance_count;
   uint light_count;
   uint material_count;
@@ -607,7 +612,9 @@ struct SceneGlobals {
   float filter_sigma;  ///< Gaussian filter
   float shutter_open;
   float shutter_close; ///< equal to shutter_open: no motion blur
-  uint unused0;
+  /// unbounded instances (planes), after the TLAS's: instances[instance_count,
+  /// instance_count + unbounded_count), tested by every query beside the BVH
+  uint unbounded_count;
   uint unused1;
   uint emitter_count;
   uint rr_depth;           ///< Russian roulette from this depth
@@ -663,7 +670,7 @@ static_assert(offsetof(SceneGlobals, filter_radius) == 200);
 static_assert(offsetof(SceneGlobals, filter_sigma) == 204);
 static_assert(offsetof(SceneGlobals, shutter_open) == 208);
 static_assert(offsetof(SceneGlobals, shutter_close) == 212);
-static_assert(offsetof(SceneGlobals, unused0) == 216);
+static_assert(offsetof(SceneGlobals, unbounded_count) == 216);
 static_assert(offsetof(SceneGlobals, unused1) == 220);
 static_assert(offsetof(SceneGlobals, emitter_count) == 224);
 static_assert(offsetof(SceneGlobals, rr_depth) == 228);

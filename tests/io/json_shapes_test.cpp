@@ -82,5 +82,40 @@ TEST(JsonSceneDefaults, NewShapeTypesParameters) {
   EXPECT_EQ(scene.materials.size(), 1u);
 }
 
+TEST(JsonSceneDefaults, PlanePointAndNormal) {
+  Scene scene = scene_with_shapes(
+      R"([{"type": "plane", "point": [1, 2, 3], "normal": [0, 0, -2]},)"
+      R"( {"type": "plane", "normal": [0, 1, 0], "transform": [{"translate": [0, -1, 0]}]}])");
+  ASSERT_EQ(scene.shapes.size(), 2u);
+  const std::vector<Shape>& s = scene.shapes;
+  EXPECT_EQ(s[0].type, ShapeType::plane);
+  expect_vec3(s[0].point, {1, 2, 3});
+  expect_vec3(s[0].normal, {0, 0, -2}); // kept as written; compile_scene normalizes it
+  expect_vec3(s[1].point, {0, 0, 0});   // default: through the origin
+  EXPECT_EQ(s[1].transform[3], glm::vec4(0, -1, 0, 1));
+  EXPECT_EQ(s[1].material, 0) << "the built-in default";
+}
+
+TEST(JsonSceneErrors, PlaneNormalAndEmission) {
+  auto shapes = [](const std::string& list, const std::string& materials = "") {
+    return parse_error(scene_text(materials + R"(, "shapes": )" + list));
+  };
+  EXPECT_EQ(shapes(R"([{"type": "sphere", "radius": 1}, {"type": "plane", "normal": [0, 0, 0]}])"),
+            "x.json: shapes[1].normal: must be nonzero (the plane would face no way)");
+  EXPECT_EQ(shapes(R"([{"type": "plane", "point": [0, 0, 0]}])"), "x.json: shapes[0].normal: missing required field");
+  EXPECT_EQ(shapes(R"([{"type": "plane", "normal": [0, 1, 0], "radius": 1}])"),
+            "x.json: shapes[0].radius: unknown key (expected one of: type, material, transform, transform_end, "
+            "velocity, keyframes, point, normal)");
+  const std::string lamp = R"(, "materials": {"lamp": {"emission": [1, 0, 0]}, "grey": {"diffuse": [0.5, 0.5, 0.5]}})";
+  EXPECT_EQ(shapes(R"([{"type": "plane", "normal": [0, 1, 0], "material": "lamp"}])", lamp),
+            R"(x.json: shapes[0].material: material "lamp" has an emission, and a plane cannot emit (it is )"
+            "infinite: it has no area to sample); use a quad or a disk");
+  EXPECT_EQ(shapes(R"([{"type": "plane", "normal": [0, 1, 0], "material": "grey"},)"
+                   R"( {"type": "quad", "corner": [0, 0, 0], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1], "material": "lamp"}])",
+                   lamp),
+            "")
+      << "a quad may emit";
+}
+
 } // namespace
 } // namespace vkray

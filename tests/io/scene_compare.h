@@ -237,6 +237,10 @@ private:
       exact(p + ".minor_radius", a.minor_radius, b.minor_radius);
       break;
     case ShapeType::mesh: exact(p + ".mesh", a.mesh, b.mesh); break;
+    case ShapeType::plane:
+      exact(p + ".point", a.point, b.point);
+      exact(p + ".normal", a.normal, b.normal);
+      break;
     }
   }
 
