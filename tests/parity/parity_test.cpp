@@ -65,7 +65,8 @@ std::vector<ParityCase> parity_cases() {
   }
   // Whitted scenes under the path tracer, their mirrors, glass and lobes
   // mapped onto its BSDFs when the scene is compiled (render/path_bsdf_mapping.h)
-  for (const char* s : {"features/reflection-refraction.json", "features/glossy.json", "spheres.json"})
+  for (const char* s : {"features/reflection-refraction.json", "features/glossy.json", "spheres.json",
+                        "features/plane.json"})
     cases.push_back({s, 4, Integrator::path});
   return cases;
 }
