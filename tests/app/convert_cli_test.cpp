@@ -90,6 +90,25 @@ TEST_F(Convert, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(entries(), 0u) << "nothing is written for bad input";
 }
 
+TEST_F(Convert, PlaneRoundTripsAndItsErrorsExitTwo) {
+  // the infinite plane is written back as a plane (point, normal) and renders the same image
+  const fs::path out = dir_ / "plane.json";
+  ASSERT_EQ(run_vkray_in("convert " + scenes + "features/plane.json -o " + out.string(), dir_).status, 0);
+  const std::string text = bytes_of(out);
+  EXPECT_NE(text.find(R"("type": "plane")"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"("normal": [)"), std::string::npos) << text;
+  const std::string render = " --device cpu --width 48 --height 36 --spp 2 -o ";
+  ASSERT_EQ(run_vkray_in("render " + scenes + "features/plane.json" + render + (dir_ / "a.ppm").string(), dir_).status, 0);
+  ASSERT_EQ(run_vkray_in("render " + out.string() + render + (dir_ / "b.ppm").string(), dir_).status, 0);
+  EXPECT_EQ(bytes_of(dir_ / "a.ppm"), bytes_of(dir_ / "b.ppm"));
+  for (const char* bad : {"plane-zero-normal.json", "plane-emissive.json"}) {
+    VkrayRun run = run_vkray_in("render " + scenes + "bad/" + bad + render + (dir_ / "c.ppm").string(), dir_);
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_NE(run.err.find(std::string("bad/") + bad + ": shapes[1]."), std::string::npos) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "c.ppm"));
+}
+
 TEST_F(Convert, OrthographicGltfCameraRendersTheSameImage) {
   const std::string gltf = vkray::test::external_scene("gltf/Cameras/glTF/Cameras.gltf").string();
   VKRAY_REQUIRE_EXTERNAL(gltf);

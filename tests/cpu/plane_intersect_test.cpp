@@ -5,12 +5,16 @@
 // what brute force finds on random rays through a scene of shapes and planes,
 // a plane hit far beyond the TLAS's bounds, occlusion, a transformed plane,
 // and a quad lying in a plane winning the tie in both traversals.
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "bvh/shape_bounds.h"
+#include "cpu/autofocus.h"
 #include "cpu/intersect.h"
 #include "cpu/scene_intersect.h"
 #include "cpu/shape_surface.h"
@@ -50,7 +54,7 @@ SceneBuffers compile(std::vector<Shape> shapes) {
   return compile_scene(s, s.settings);
 }
 
-const cpu::TraversalOptions bvh{true, false}, brute{false, false};
+const cpu::TraversalOptions with_bvh{true, false}, brute{false, false};
 
 } // namespace
 
@@ -161,7 +165,7 @@ TEST(PlaneScene, FarHitsAndOcclusionBeyondTheTlas) {
     if (!only_planes) shapes.push_back(sphere_shape({0, 1, -3}, 0.5f));
     SceneBuffers b = compile(shapes);
     vec3 d = glm::normalize(vec3(0.3f, -1e-4f, -1));
-    for (const cpu::TraversalOptions& options : {bvh, brute}) {
+    for (const cpu::TraversalOptions& options : {with_bvh, brute}) {
       cpu::Hit hit;
       ASSERT_TRUE(cpu::intersect_scene(b, options, ray({0, 1, 0}, d), 0, inf, 0, false, hit));
       EXPECT_NEAR(hit.t, 1.0f / -d.y, 2.0f);
@@ -181,9 +185,9 @@ TEST(PlaneScene, ATransformPlacesThePlane) {
   s.transform = glm::rotate(glm::translate(glm::mat4(1), vec3(0, 2, 0)), glm::radians(-90.0f), vec3(1, 0, 0));
   SceneBuffers b = compile({s});
   cpu::Hit hit;
-  ASSERT_TRUE(cpu::intersect_scene(b, bvh, ray({5, 7, -4}, {0, -1, 0}), 0, inf, 0, false, hit));
+  ASSERT_TRUE(cpu::intersect_scene(b, with_bvh, ray({5, 7, -4}, {0, -1, 0}), 0, inf, 0, false, hit));
   EXPECT_NEAR(hit.t, 5, 1e-5f);
-  EXPECT_FALSE(cpu::intersect_scene(b, bvh, ray({5, 7, -4}, {1, 0, 0}), 0, inf, 0, false, hit));
+  EXPECT_FALSE(cpu::intersect_scene(b, with_bvh, ray({5, 7, -4}, {1, 0, 0}), 0, inf, 0, false, hit));
 }
 
 TEST(PlaneScene, AQuadInThePlaneWinsTheTie) {
@@ -195,7 +199,7 @@ TEST(PlaneScene, AQuadInThePlaneWinsTheTie) {
   quad.edge_v = {0, 0, -2};
   quad.material = 0;
   SceneBuffers b = compile({plane_shape({0, 0, 0}, {0, 1, 0}), quad});
-  for (const cpu::TraversalOptions& options : {bvh, brute}) {
+  for (const cpu::TraversalOptions& options : {with_bvh, brute}) {
     cpu::Hit hit;
     ASSERT_TRUE(cpu::intersect_scene(b, options, ray({0.25f, 3, 0.5f}, {0, -1, 0}), 0, inf, 0, false, hit));
     EXPECT_EQ(hit.instance, 0u) << "the quad, the TLAS's one instance";
@@ -217,14 +221,14 @@ TEST(PlaneScene, BvhFindsWhatBruteForceFinds) {
   for (int i = 0; i < 4000; ++i) {
     cpu::Ray r = ray(6.0f * vec3(u(rng), u(rng), u(rng)), glm::normalize(vec3(u(rng), u(rng), u(rng))));
     cpu::Hit a, c;
-    bool found_a = cpu::intersect_scene(b, bvh, r, 0, inf, 0, false, a);
+    bool found_a = cpu::intersect_scene(b, with_bvh, r, 0, inf, 0, false, a);
     bool found_c = cpu::intersect_scene(b, brute, r, 0, inf, 0, false, c);
     ASSERT_EQ(found_a, found_c) << i;
     if (!found_a) continue;
     EXPECT_EQ(a.t, c.t) << i;
     EXPECT_EQ(a.instance, c.instance) << i;
     (a.instance >= b.globals.instance_count ? plane_hits : sphere_hits) += 1;
-    EXPECT_EQ(cpu::occluded(b, bvh, r, 0, inf, 0), cpu::occluded(b, brute, r, 0, inf, 0)) << i;
+    EXPECT_EQ(cpu::occluded(b, with_bvh, r, 0, inf, 0), cpu::occluded(b, brute, r, 0, inf, 0)) << i;
   }
   EXPECT_GT(plane_hits, 1000u);
   EXPECT_GT(sphere_hits, 100u);
@@ -243,4 +247,31 @@ TEST(PlaneScene, CompileRefusesAnEmissivePlane) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "shape 0 is a plane with the emissive material 0: an infinite plane cannot be an emitter");
   }
+}
+
+TEST(PlaneScene, AutofocusFindsThePlaneAndTheHorizonStaysFinite) {
+  Scene s;
+  s.materials.push_back({});
+  s.shapes = {plane_shape({0, 0, 0}, {0, 1, 0})};
+  s.camera.position = {0, 2, 0};
+  s.camera.forward = {0, -1, 0};
+  s.camera.up = {0, 0, -1};
+  SceneBuffers down = compile_scene(s, s.settings);
+  EXPECT_FLOAT_EQ(cpu::autofocus_distance(down), 2) << "the plane below the lens";
+  s.camera.forward = glm::normalize(vec3(0, -1e-4f, -1));
+  s.camera.up = {0, 1, 0};
+  float far = cpu::autofocus_distance(compile_scene(s, s.settings));
+  EXPECT_TRUE(std::isfinite(far));
+  EXPECT_NEAR(far, 2e4f, 4.0f) << "the plane near the horizon, 20 km away";
+  s.camera.forward = {0, 0, -1};
+  EXPECT_FLOAT_EQ(cpu::autofocus_distance(compile_scene(s, s.settings)), 1e3f)
+      << "parallel to the plane: nothing hit, the default distance";
+}
+
+TEST(PlaneScene, HasNoObjectBounds) {
+  SceneBuffers b = compile({plane_shape({0, 0, 0}, {0, 1, 0})});
+  EXPECT_THROW(bvh::shape_object_bounds(b.shapes.at(0)), std::invalid_argument);
+  EXPECT_TRUE(b.tlas.empty()) << "no TLAS for a scene of planes alone";
+  EXPECT_EQ(b.globals.instance_count, 0u);
+  EXPECT_EQ(b.globals.unbounded_count, 1u);
 }
