@@ -49,6 +49,7 @@ bool cpu_intersect(const Query& q, float& t) {
   case SHAPE_CYLINDER: return cpu::intersect_cylinder(r, q.p0, t_min, t_max, t);
   case SHAPE_CONE: return cpu::intersect_cone(r, q.p0, t_min, t_max, t);
   case SHAPE_TORUS: return cpu::intersect_torus(r, q.p0, t_min, t_max, t);
+  case SHAPE_PLANE: return cpu::intersect_plane(r, vec3(q.p0), vec3(q.p1), t_min, t_max, t);
   }
   t = 0;
   return false;
@@ -72,6 +73,8 @@ TEST(GpuPrimitives, MatchCppTwins) {
       {SHAPE_CONE, {0, 1, 1, 0}, {}, {}},
       {SHAPE_TORUS, {1, 0.3f, 0, 0}, {}, {}},
       {SHAPE_TORUS, {1, 0.05f, 0, 0}, {}, {}},
+      // through (0.2, -0.3, 0.1), unit normal (2, 6, 3) / 7, a unit tangent (3, 0, -2) / sqrt 13
+      {SHAPE_PLANE, {0.2f, -0.3f, 0.1f, 0}, {2 / 7.0f, 6 / 7.0f, 3 / 7.0f, 0}, {0.83205029f, 0, -0.5547002f, 0}},
   };
   std::vector<Query> queries;
   std::mt19937 rng(11);
@@ -122,6 +125,13 @@ TEST(GpuPrimitives, MatchCppTwins) {
                        cpu::ray_at({vec3(q.origin), vec3(q.direction)}, t), n, uv);
     ASSERT_LT(glm::length(n - vec3(a.normal)), 1e-4f) << "query " << i << " type " << q.info.x;
     float du = std::abs(uv.x - a.normal.w);
+    if (q.info.x == SHAPE_PLANE) {
+      // uv are distances on the plane, not in [0, 1]: relative to their size, and no wrap
+      float tol = 1e-5f * std::max(1.0f, glm::length(uv));
+      EXPECT_LT(du, tol) << "query " << i << " type " << q.info.x;
+      EXPECT_LT(std::abs(uv.y - a.uv.x), tol) << "query " << i << " type " << q.info.x;
+      continue;
+    }
     EXPECT_LT(std::min(du, 1 - du), 1e-4f) << "query " << i << " type " << q.info.x; // u wraps
     EXPECT_LT(std::abs(uv.y - a.uv.x), 1e-4f) << "query " << i << " type " << q.info.x;
   }

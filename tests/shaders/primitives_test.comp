@@ -44,6 +44,7 @@ void main() {
   else if (type == SHAPE_SPHERE) hit = intersect_sphere(ray, q.p0, t_min, t_max, t);
   else if (type == SHAPE_BOX) hit = intersect_box(ray, q.p0.xyz, q.p1.xyz, t_min, t_max, t);
   else if (type == SHAPE_QUAD) hit = intersect_quad(ray, q.p0.xyz, q.p1.xyz, q.p2.xyz, t_min, t_max, t);
+  else if (type == SHAPE_PLANE) hit = intersect_plane(ray, q.p0.xyz, q.p1.xyz, t_min, t_max, t);
   vec3 normal = vec3(0.0);
   vec2 uv = vec2(0.0);
   if (hit) shape_surface(type, q.p0, q.p1, q.p2, ray_at(ray, t), normal, uv);
