@@ -478,10 +478,11 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.radiance_clamp = settings.clamp;
   if (settings.integrator == Integrator::path) {
     // the radius of a sphere about the scene's bounds (directional lights'
-    // power; planes, unbounded, do not count)
+    // power; planes, unbounded, do not count: a scene of planes alone takes
+    // radius 1, lest a directional light get no power and no samples)
     bvh::Bounds3 all;
     for (const bvh::Bounds3& b : world_bounds) all.grow(b);
-    float radius = world_bounds.empty() ? 0.0f : 0.5f * glm::length(all.extent());
+    float radius = !world_bounds.empty() ? 0.5f * glm::length(all.extent()) : unbounded.empty() ? 0.0f : 1.0f;
     compile_emitters(scene, out, radius);
     // the background as a light for NEE, unless it is black
     bool black = g.background_type <= BACKGROUND_GRADIENT && g.background_a == vec4(0) &&

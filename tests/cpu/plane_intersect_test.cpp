@@ -275,3 +275,19 @@ TEST(PlaneScene, HasNoObjectBounds) {
   EXPECT_EQ(b.globals.instance_count, 0u);
   EXPECT_EQ(b.globals.unbounded_count, 1u);
 }
+
+TEST(PlaneScene, ADirectionalLightOverPlanesAloneIsSampled) {
+  // the directional light's power is its irradiance over the scene's disk;
+  // planes have no extent, so a scene of planes alone takes radius 1
+  Scene s;
+  s.materials.push_back({});
+  s.shapes = {plane_shape({0, 0, 0}, {0, 1, 0})};
+  Light sun;
+  sun.type = LightType::directional;
+  sun.direction = {0, -1, 0};
+  s.lights = {sun};
+  s.settings.integrator = Integrator::path;
+  SceneBuffers b = compile_scene(s, s.settings);
+  ASSERT_EQ(b.emitters.size(), 1u);
+  EXPECT_EQ(b.emitters[0].probability, 1.0f);
+}
