@@ -2,7 +2,8 @@
 """Writes scenes/cornell-box.json: the geometry, reflectances, area light and
 camera of Mitsuba 3's mi.cornell_box(), path traced; and
 scenes/cornell-box-whitted.json: the same box for the Whitted integrator, lit
-by a point light under the ceiling (the area light shows, but lights nothing).
+by the same area light, which the Whitted integrator samples as an emitter
+(shaders/lib/whitted_emitters.glsl), with soft shadows.
 
 Mitsuba's shapes are unit primitives with to_world transforms; here they are
 expanded into vkray's quads and triangle meshes. Run from the repository root.
@@ -83,7 +84,6 @@ def main():
                    "filter": "gaussian", "filter_radius": 2, "gaussian_sigma": 0.5},
     }
     write(scene, "scenes/cornell-box.json")
-    scene["lights"] = [{"type": "point", "position": [0, 0.9, 0.01], "intensity": [2.6, 2.4, 2.1]}]
     scene["render"] = {"spp": 16, "max_depth": 5, "integrator": "whitted", "seed": 0}
     write(scene, "scenes/cornell-box-whitted.json")
 

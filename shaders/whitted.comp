@@ -7,7 +7,8 @@
 // material's colours (phong), by the Fresnel equations (dielectric) or by
 // conductor Fresnel. GLSL has no recursion: the ray tree is walked with an
 // explicit stack, its rays numbered as a binary heap (root 1, reflection 2i,
-// refraction 2i + 1) for the RNG. Beer's law attenuates rays travelling
+// refraction 2i + 1) for the RNG. Emissive surfaces light the others as area
+// lights, as the course's ray tracer's light objects (lib/whitted_emitters.glsl). Beer's law attenuates rays travelling
 // inside a material; points inside a medium get no direct shading. With
 // SPEC_AOVS the camera hit gives the normal and depth AOVs, and the rays
 // that descend from the camera ray by mirror reflections and refractions
@@ -37,6 +38,7 @@ layout(constant_id = SPEC_SHADOWS) const uint shadows_enabled = 1u;
 #include "lib/sampling.glsl"
 #include "lib/scene_intersect.glsl"
 #include "lib/surface.glsl"
+#include "lib/whitted_emitters.glsl"
 
 /// One ray of the tree still to trace.
 struct RayTask {
@@ -53,7 +55,9 @@ struct RayTask {
 uint ray_key(uint heap, uint branch) { return branch * 65536u + heap; }
 
 /// Ambient + Blinn–Phong from each light at a surface facing `view`, each
-/// light's shadow samples stratified over its extent.
+/// light's shadow samples stratified over its extent, and from the emissive
+/// surfaces, sampled as area lights (lib/whitted_emitters.glsl) with as many
+/// samples as a light with an extent (at least one).
 vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, uint key,
                    uint pixel_index, uint sample_index) {
   vec3 p = surface.position;
@@ -84,6 +88,9 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, ui
     }
     radiance += sum / float(count);
   }
+  if (whitted_emitters_present())
+    radiance += emitter_shading(m, p, n, surface.normal, view, time, key, max(samples, 1u),
+                                shadows_enabled != 0u, pixel_index, sample_index);
   return radiance;
 }
 

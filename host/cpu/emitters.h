@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "cpu/scene_intersect.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
@@ -35,5 +36,11 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
 /// The pdf per steradian at p of sample_emitter picking point q (normal nq) of emitter `index`.
 float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec3 q,
                   glm::vec3 nq);
+
+/// Is the segment from p (offset along n by the shadow epsilon) to point q
+/// of an emitter blocked at `time`? As light_occluded, stopping short of the
+/// emitter's own surface by a relative margin.
+bool emitter_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
+                      glm::vec3 n, glm::vec3 q, float time, uint32_t alpha_key);
 
 } // namespace vkray::cpu

@@ -1,7 +1,9 @@
 // whitted.cpp — C++ twin of shaders/whitted.comp (Whitted 1980, Blinn 1977,
 // Cook, Porter and Carpenter 1984): local shading with soft shadows plus
 // reflected (glossy) and refracted rays, walked with an explicit stack in
-// the same order as the kernel.
+// the same order as the kernel; emissive surfaces sampled as area lights
+// (cpu/whitted_emitters.h).
+#include <algorithm>
 #include <cmath>
 
 #include "cpu/aov_albedo.h"
@@ -13,6 +15,7 @@
 #include "cpu/rng.h"
 #include "cpu/sampling.h"
 #include "cpu/surface.h"
+#include "cpu/whitted_emitters.h"
 
 namespace vkray::cpu {
 
@@ -63,6 +66,9 @@ glm::vec3 local_shading(const Kernel& kernel, const TraversalOptions& traversal,
     }
     radiance += sum / float(count);
   }
+  radiance += emitter_shading(scene, traversal, m, p, n, surface.normal, view, time, key,
+                              std::max(samples, 1u), kernel.options.shadows, pixel_index,
+                              sample_index);
   return radiance;
 }
 

@@ -456,6 +456,10 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
       g.sample_environment = 1;
     }
   }
+  // the Whitted integrator samples the emissive surfaces as area lights
+  // (lights.glsl's sample_light serves `lights`); none: the code is compiled out
+  else if (settings.integrator == Integrator::whitted)
+    compile_emitters(scene, out, 0.0f, EmitterTable::whitted);
   else out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   return out;
 }

@@ -39,10 +39,12 @@ float light_power(const Light& l, float scene_radius) {
   return 0;
 }
 
-void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius) {
+void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius,
+                      EmitterTable table) {
   std::vector<EmitterData> emitters;
   std::vector<float> power;
-  for (size_t i = 0; i < scene.lights.size(); ++i) {
+  const bool with_lights = table == EmitterTable::path;
+  for (size_t i = 0; with_lights && i < scene.lights.size(); ++i) {
     emitters.push_back({EMITTER_LIGHT, uint32_t(i), 0, 0, 0, 0, 0, 0});
     power.push_back(light_power(scene.lights[i], scene_radius));
   }
@@ -86,7 +88,9 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius)
       float sx = glm::length(linear_part(inst.object_to_world, {1, 0, 0}));
       float sy = glm::length(linear_part(inst.object_to_world, {0, 1, 0}));
       float sz = glm::length(linear_part(inst.object_to_world, {0, 0, 1}));
-      if (std::fabs(sx - sy) > 1e-4f * sx || std::fabs(sx - sz) > 1e-4f * sx)
+      bool uniform = std::fabs(sx - sy) <= 1e-4f * sx && std::fabs(sx - sz) <= 1e-4f * sx;
+      if (!uniform && table == EmitterTable::whitted) continue;
+      if (!uniform)
         throw InputError("an emissive sphere must be scaled uniformly for the path tracer to "
                          "sample it (scale " + std::to_string(sx) + ", " + std::to_string(sy) +
                          ", " + std::to_string(sz) + ")");

@@ -1,7 +1,8 @@
-// scene_emitters.h — the emitters table of the path tracer: every light of
+// scene_emitters.h — the emitters table: for the path tracer every light of
 // the scene's `lights` and every emissive quad, disk, sphere and mesh
-// triangle, with the CDF that picks one in proportion to its power
-// (shaders/lib/emitters.glsl).
+// triangle, for the Whitted integrator the emissive surfaces alone (it
+// shades with `lights` itself), with the CDF that picks one in proportion to
+// its power (shaders/lib/emitters.glsl).
 #pragma once
 
 #include "render/scene_buffers.h"
@@ -16,14 +17,22 @@ namespace vkray {
 /// the two-sided quad and disk lights.
 float light_power(const Light& light, float scene_radius);
 
+/// Which integrator the table is for.
+enum class EmitterTable {
+  path,    ///< the lights of `lights` and the emissive surfaces
+  whitted, ///< the emissive surfaces only; a non-uniformly scaled sphere is left out
+};
+
 /// Fills out.emitters, out.instance_emitters and out.globals.emitter_count from the
 /// scene's lights and the instances (already in TLAS order) whose material
 /// emits. Power: pi x luminance(emission) x world area for surfaces,
 /// light_power() for lights. Emissive boxes, cylinders, cones, tori and
 /// moving instances still emit where rays hit them, but are not sampled.
-/// `scene_radius` bounds the scene (directional lights' power). Throws
-/// InputError for an emissive sphere scaled non-uniformly, which the cone
-/// sampling cannot take.
-void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius);
+/// `scene_radius` bounds the scene (directional lights' power). For the path
+/// tracer, throws InputError for an emissive sphere scaled non-uniformly,
+/// which the cone sampling cannot take; the Whitted table leaves it out (it
+/// glows where rays see it, as it did before Whitted sampled emitters).
+void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius,
+                      EmitterTable table = EmitterTable::path);
 
 } // namespace vkray

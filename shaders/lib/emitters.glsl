@@ -189,4 +189,19 @@ float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
   return e.probability * area_to_solid_angle(1.0 / e.area, p, q, nq);
 }
 
+/// Is the segment from p (offset along n by the shadow epsilon) to point q
+/// of an emitter blocked at `time`? As light_occluded (occluders nearer than
+/// the epsilon ignored), stopping short of the emitter's own surface by a
+/// relative margin, as the path tracer's shadow rays. `alpha_key`: the shadow
+/// ray's coverage key.
+bool emitter_occluded(vec3 p, vec3 n, vec3 q, float time, uint alpha_key) {
+  Ray shadow;
+  shadow.origin = p + globals.shadow_epsilon * n;
+  vec3 to_q = q - shadow.origin;
+  float distance = length(to_q);
+  shadow.direction = to_q / distance;
+  shadow.time = time;
+  return occluded(shadow, globals.shadow_epsilon, distance * (1.0 - 1e-4), alpha_key);
+}
+
 #endif

@@ -10,7 +10,8 @@
 //    formula (Arvo 1995, "Applications of Irradiance Tensors", eq. 1:
 //    E = L/2 Σ Θ_i n·Γ_i), averaged over each pixel; Lo = kd/π E under the
 //    path tracer and kd E under the course's ray tracer (whose diffuse
-//    term is kd I cos θ / d², with no 1/π).
+//    term is kd I cos θ / d², with no 1/π), which samples the LightSphere
+//    and LightMesh as area lights.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -249,3 +250,27 @@ TEST(XmlCourseLighting, AreaLightOverAPlaneUnderTheRayTracer) {
 }
 
 } // namespace
+
+// ---- Light objects under the ray tracer ---------------------------------------------
+// The course's ray tracer lights with its LightSphere and LightMesh objects
+// as with area lights (shaders/lib/whitted_emitters.glsl): kd E, no 1/π.
+
+TEST(XmlCourseLighting, LightSphereOverAPlaneUnderTheRayTracer) {
+  Scene scene = parse(plane_xml("", "",
+                                "<LightSphere id=\"2\"><Material>2</Material><Center>5</Center>"
+                                "<Radius>0.5</Radius><Radiance>10 10 10</Radiance></LightSphere>\n"));
+  ASSERT_EQ(scene.settings.integrator, Integrator::whitted);
+  const Image image = render_cpu(scene);
+  for (const glm::vec4& p : image.pixels) ASSERT_GT(p.x, 0.05f) << "every pixel of the plane is lit (the dimmest, far corner: 0.077)";
+  const double expected = image_mean([](dvec3 p) { return 0.5 * sphere_irradiance(p, {0, 2, 0}, 0.5, 10); });
+  expect_mean("LightSphere, ray tracer", image, expected, 1e-3);
+}
+
+TEST(XmlCourseLighting, LightMeshOverAPlaneUnderTheRayTracer) {
+  Scene scene = parse(plane_xml("", "",
+                                "<LightMesh id=\"2\"><Material>2</Material><Radiance>10 10 10</Radiance>"
+                                "<Faces>6 7 8 6 8 9</Faces></LightMesh>\n"));
+  ASSERT_EQ(scene.settings.integrator, Integrator::whitted);
+  const double expected = image_mean([](dvec3 p) { return 0.5 * polygon_irradiance(p, square_light, 10); });
+  expect_mean("LightMesh, ray tracer", render_cpu(scene), expected, 1e-3);
+}

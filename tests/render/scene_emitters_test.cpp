@@ -2,13 +2,16 @@
 // light in `lights` gets an entry, picked in proportion to its power; a spot
 // light's power is its falloff integrated over the sphere, a directional
 // light's its irradiance over the disk of the scene's bounding sphere
-// (pbrt-v4 DistantLight::Phi).
+// (pbrt-v4 DistantLight::Phi). The Whitted integrator's table holds the
+// emissive surfaces alone.
 #include <cmath>
 #include <tuple>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "render/scene_buffers.h"
 #include "render/scene_emitters.h"
 
@@ -94,4 +97,43 @@ TEST(SceneEmitters, EveryLightTypeGetsAnEntryByPower) {
   }
   EXPECT_EQ(b.emitters.back().cdf, 1.0f);
   EXPECT_EQ(b.globals.emitter_count, uint32_t(s.lights.size()));
+}
+
+TEST(SceneEmitters, WhittedTableHoldsTheEmissiveSurfacesAlone) {
+  // the Whitted integrator shades with `lights` itself: its table has no
+  // EMITTER_LIGHT, and a scene without emissive surfaces has no table at all
+  Scene s;
+  s.settings.integrator = Integrator::whitted;
+  Material plain, lamp;
+  lamp.emission = glm::vec3(2);
+  s.materials = {plain, lamp};
+  Shape ball;
+  ball.material = 0;
+  s.shapes = {ball};
+  Light point;
+  point.intensity = glm::vec3(1);
+  s.lights = {point, point};
+  SceneBuffers none = compile_scene(s, s.settings);
+  EXPECT_TRUE(none.emitters.empty());
+  EXPECT_EQ(none.globals.emitter_count, 0u);
+  for (uint32_t e : none.instance_emitters) EXPECT_EQ(e, EMITTER_NONE);
+
+  Shape glowing = ball;
+  glowing.material = 1;
+  glowing.center = {3, 0, 0};
+  glowing.radius = 0.5f;
+  Shape ellipsoid = glowing; // scaled non-uniformly: left out of the Whitted table, not refused
+  ellipsoid.center = {0, 0, 0};
+  ellipsoid.transform = glm::scale(glm::translate(glm::mat4(1), {-3, 0, 0}), {1, 2, 1});
+  s.shapes = {ball, glowing, ellipsoid};
+  SceneBuffers b = compile_scene(s, s.settings);
+  ASSERT_EQ(b.emitters.size(), 1u);
+  EXPECT_EQ(b.emitters[0].type, EMITTER_SHAPE);
+  EXPECT_EQ(b.emitters[0].probability, 1.0f);
+  EXPECT_NEAR(b.emitters[0].area, 4 * M_PI * 0.25, 1e-5);
+  EXPECT_EQ(b.globals.emitter_count, 1u);
+
+  // the path tracer's table of the same scene refuses the ellipsoid
+  s.settings.integrator = Integrator::path;
+  EXPECT_THROW(compile_scene(s, s.settings), InputError);
 }
