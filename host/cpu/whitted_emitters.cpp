@@ -32,9 +32,13 @@ glm::vec3 emitter_shading(const SceneBuffers& scene, const TraversalOptions& tra
     float u_pick = rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), s);
     EmitterSample es = sample_emitter(scene, pick_emitter(scene, u_pick), p, u);
     if (!(es.pdf > 0) || !(es.radiance.x > 0 || es.radiance.y > 0 || es.radiance.z > 0)) continue;
+    // a point of the surface's own emitter at p itself (a sphere sampled from
+    // its surface): no direction; NaN fails the test too
     glm::vec3 to_light = es.position - p;
-    glm::vec3 l = to_light / glm::length(to_light);
-    if (glm::dot(n, l) <= 0) continue;
+    float distance = glm::length(to_light);
+    if (!(distance > 0)) continue;
+    glm::vec3 l = to_light / distance;
+    if (!(glm::dot(n, l) > 0)) continue;
     if (shadows &&
         emitter_occluded(scene, traversal, p, ng, es.position, time,
                          rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))

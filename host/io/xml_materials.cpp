@@ -108,10 +108,23 @@ void read_materials(Builder& b, pugi::xml_node materials) {
                "a conductor reflects its Fresnel reflectance alone: MirrorReflectance is not multiplied in yet");
     } else {
       m.reflectivity = mirror; // type="mirror", or the 2019 untyped material
-      if (auto t = n.child("Transparency")) { // 2019 homework 1 glass
-        m.transparency = colour(f, t, false);
+      pugi::xml_node t = n.child("Transparency");
+      glm::vec3 transparency = t ? colour(f, t, false) : glm::vec3(0);
+      if (glm::any(glm::greaterThan(transparency, glm::vec3(0)))) {
+        // 2019 homework 1 glass, "dielectrics (transparency)": a Fresnel
+        // dielectric of RefractionIndex, whose Transparency is what a unit
+        // length of it transmits, T^d = exp(-(-ln T) d) (Beer's law)
+        if (glm::any(glm::greaterThan(transparency, glm::vec3(1))))
+          f.fail(t, "is what a unit length of the glass transmits: 0 to 1 in each channel");
+        m.type = MaterialType::dielectric;
         if (ior) m.ior = non_negative(f, ior);
-      } else if (ior) {
+        if (!(m.ior > 0)) f.fail(ior, "must be > 0");
+        m.absorption = -glm::log(glm::max(transparency, glm::vec3(1e-30f)));
+        if (glm::any(glm::greaterThan(mirror, glm::vec3(0))))
+          f.warn(n.child("MirrorReflectance"),
+                 "glass reflects its Fresnel reflectance alone: MirrorReflectance is not added");
+        m.reflectivity = glm::vec3(0);
+      } else if (ior && !t) {
         f.warn(ior, "used by dielectric and conductor materials and with <Transparency> only: ignored");
       }
     }

@@ -52,9 +52,13 @@ vec3 emitter_shading(MaterialData m, vec3 p, vec3 n, vec3 ng, vec3 view, float t
     float u_pick = rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), s);
     EmitterSample es = sample_emitter(pick_emitter(u_pick), p, u);
     if (!(es.pdf > 0.0) || !any(greaterThan(es.radiance, vec3(0.0)))) continue;
+    // a point of the surface's own emitter at p itself (a sphere sampled from
+    // its surface): no direction; NaN fails the test too
     vec3 to_light = es.position - p;
-    vec3 l = to_light / length(to_light);
-    if (dot(n, l) <= 0.0) continue;
+    float distance = length(to_light);
+    if (!(distance > 0.0)) continue;
+    vec3 l = to_light / distance;
+    if (!(dot(n, l) > 0.0)) continue;
     if (shadows &&
         emitter_occluded(p, ng, es.position, time,
                          rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))

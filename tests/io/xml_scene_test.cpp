@@ -236,8 +236,12 @@ TEST(XmlScene2019, CameraWindowIndicesGlassAndTextures) {
   EXPECT_EQ(s.background.mapping, BackgroundMapping::screen);
   EXPECT_EQ(s.background.texture, 2);
 
+  // the 2019 glass: a Fresnel dielectric whose Transparency is what a unit
+  // length transmits (absorption -ln 0.8)
   const Material& glass = material_named(s, "1");
-  expect_vec3(glass.transparency, glm::vec3(0.8f));
+  EXPECT_EQ(glass.type, MaterialType::dielectric);
+  expect_vec3(glass.transparency, glm::vec3(0));
+  expect_vec3(glass.absorption, glm::vec3(-std::log(0.8f)));
   EXPECT_FLOAT_EQ(glass.ior, 1.33f);
   EXPECT_FLOAT_EQ(glass.shininess, 1);
   ASSERT_EQ(s.shapes.size(), 2u);
