@@ -9,7 +9,8 @@
 // explicit stack, its rays numbered as a binary heap (root 1, reflection 2i,
 // refraction 2i + 1) for the RNG. Emissive surfaces light the others as area
 // lights, as the course's ray tracer's light objects (lib/whitted_emitters.glsl). Beer's law attenuates rays travelling
-// inside a material; points inside a medium get no direct shading. With
+// inside a material; points inside a medium get no direct shading (unless
+// globals.shade_exits). With
 // SPEC_AOVS the camera hit gives the normal and depth AOVs, and the rays
 // that descend from the camera ray by mirror reflections and refractions
 // only (RayTask.aov) add the albedo of the surfaces or background they
@@ -148,7 +149,9 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
       aov.albedo += throughput * whitted_albedo(m, glossy);
       aov_chain = !glossy;
     }
-    if (entering || !transmissive) {
+    // points inside a medium get no direct shading, unless the scene asks
+    // for it (globals.shade_exits: the CENG795 ray tracer shades every hit)
+    if (entering || !transmissive || globals.shade_exits != 0u) {
       uint key = ray_key(task.heap, task.branch);
       radiance += throughput * (m.emission.rgb + local_shading(surface, m, -d, time, key,
                                                                pixel_index, sample_index));

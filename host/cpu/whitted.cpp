@@ -132,7 +132,9 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
       aov.albedo += throughput * whitted_albedo(m, glossy);
       aov_chain = !glossy;
     }
-    if (entering || !transmissive) {
+    // points inside a medium get no direct shading, unless the scene asks
+    // for it (globals.shade_exits: the CENG795 ray tracer shades every hit)
+    if (entering || !transmissive || scene.globals.shade_exits != 0) {
       uint32_t key = ray_key(task.heap, task.branch);
       radiance += throughput * (glm::vec3(m.emission) +
                                 local_shading(kernel, traversal, surface, m, -d, time, key,

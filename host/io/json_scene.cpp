@@ -448,7 +448,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
   reader.expect_keys({"width", "height", "spp", "max_depth", "integrator", "seed",
                       "shadow_epsilon", "aa", "filter", "filter_radius", "gaussian_sigma",
                       "soft_shadows", "glossy_samples", "shutter", "motion_blur", "rr_depth",
-                      "clamp", "aovs", "tonemap", "nee", "mis", "rr", "fps"});
+                      "clamp", "aovs", "tonemap", "nee", "mis", "rr", "fps", "shade_exits"});
   if (auto fps = reader.optional("fps")) settings.fps = positive_float(*fps);
   if (auto tone = reader.optional("tonemap")) {
     tone->expect_object();
@@ -494,6 +494,7 @@ void read_render(const JsonReader& reader, RenderSettings& settings) {
                     ", " + format_number(settings.shutter_close) + "]");
   }
   if (auto motion = reader.optional("motion_blur")) settings.motion_blur = motion->as_bool();
+  if (auto exits = reader.optional("shade_exits")) settings.shade_exits = exits->as_bool();
   // the path tracer's estimators; vkray render --nee/--no-nee, --mis/--no-mis, --rr/--no-rr override
   if (auto nee = reader.optional("nee")) settings.nee = nee->as_bool();
   if (auto mis = reader.optional("mis")) settings.mis = mis->as_bool();

@@ -280,6 +280,7 @@ Json render_json(const RenderSettings& r, std::vector<std::string>& warnings) {
   j["glossy_samples"] = r.glossy_samples;
   j["shutter"] = Json::array({number(r.shutter_open), number(r.shutter_close)});
   j["motion_blur"] = r.motion_blur;
+  if (r.shade_exits) j["shade_exits"] = true;
   j["fps"] = number(r.fps);
   j["rr_depth"] = r.rr_depth;
   if (r.clamp > 0) j["clamp"] = number(r.clamp);

@@ -125,6 +125,8 @@ void read_scene(Builder& b, pugi::xml_node root) {
   s.background = {};
   s.ambient_light = glm::vec3(0);
   r.tone_map = ceng795_clamp_tone_map();
+  // the course's ray tracer shades every hit, those inside glass too
+  r.shade_exits = true;
 
   if (auto n = root.child("BackgroundColor")) s.background.color = f.vec3(n);
   if (auto n = root.child("ShadowRayEpsilon")) {

@@ -70,6 +70,7 @@ nlohmann::json settings_json(const RenderConfig& config) {
       {"filter_radius", pixel_filter_radius(s)},
       {"light_samples", s.light_samples},
       {"glossy_samples", s.glossy_samples},
+      {"shade_exits", s.shade_exits},
       {"depth_of_field", s.depth_of_field},
       {"shutter", {s.shutter_open, s.shutter_close}},
       {"motion_blur", s.motion_blur},

@@ -439,6 +439,7 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.emitter_count = 0;
   g.rr_depth = settings.rr_depth;
   g.sample_environment = 0;
+  g.shade_exits = settings.shade_exits ? 1u : 0u;
   g.radiance_clamp = settings.clamp;
   if (settings.integrator == Integrator::path) {
     // the radius of a sphere about the scene's bounds (directional lights' power)

@@ -297,6 +297,10 @@ struct RenderSettings {
   Integrator integrator = Integrator::whitted;
   uint32_t seed = 0;
   float shadow_epsilon = 1e-4f; ///< shadow rays start this far along the normal
+  /// Whitted: shade (ambient and lights) the hits of rays leaving a
+  /// transmissive material from inside, as the CENG795 ray tracer shades
+  /// every hit; by default such points, inside the medium, get no direct shading.
+  bool shade_exits = false;
   // distribution ray tracing (Cook, Porter and Carpenter 1984)
   AaMode aa = AaMode::jitter;
   PixelFilter filter = PixelFilter::box;

@@ -612,7 +612,10 @@ struct SceneGlobals {
   uint emitter_count;
   uint rr_depth;           ///< Russian roulette from this depth
   uint sample_environment; ///< 1 when an image environment is sampled
-  uint unused2;
+  /// Whitted: 1 shades hits from inside a transmissive material too (ambient
+  /// and lights, as the CENG795 ray tracer shades every hit); 0 leaves them
+  /// unshaded (RenderSettings::shade_exits)
+  uint shade_exits;
   float radiance_clamp;    ///< 0: none
   uint unused3;
   uint unused4;
@@ -668,7 +671,7 @@ static_assert(offsetof(SceneGlobals, unused1) == 220);
 static_assert(offsetof(SceneGlobals, emitter_count) == 224);
 static_assert(offsetof(SceneGlobals, rr_depth) == 228);
 static_assert(offsetof(SceneGlobals, sample_environment) == 232);
-static_assert(offsetof(SceneGlobals, unused2) == 236);
+static_assert(offsetof(SceneGlobals, shade_exits) == 236);
 static_assert(offsetof(SceneGlobals, radiance_clamp) == 240);
 static_assert(offsetof(SceneGlobals, unused3) == 244);
 static_assert(offsetof(SceneGlobals, unused4) == 248);

@@ -5,8 +5,10 @@
 //  - a Fresnel dielectric (the exact equations for unpolarized light) at
 //    entry and at exit, total internal reflection included;
 //  - <Transparency> T is what a unit length of glass transmits: T^d;
-//  - the entry hits are shaded (ambient here), the hits of rays leaving the
-//    glass are not (vkray's rule for points inside a medium).
+//  - every hit is shaded, those of rays leaving the glass too (the course's
+//    ray tracer shades every hit; RenderSettings::shade_exits, which the
+//    importer sets): ambient here. Without it (vkray's own rule for points
+//    inside a medium) the exits are unshaded; both are held to the reference.
 // The scene: a slab of thickness d, tilted by θ about y, before a camera
 // whose single pixel's ray runs along its gaze, a constant background B, an
 // ambient light Ia and glass of ambient ka. All rays that leave the slab
@@ -44,11 +46,12 @@ double fresnel(double cos_i, double eta) {
 /// the camera's) at the entry face gets A = ka Ia, and below the depth cap
 /// F B (its reflection escapes) + (1 - F) inside(k + 1); a ray inside reaches
 /// the far face attenuated by a = T^(d / cos θt) and gets, below the cap,
-/// a ((1 - F) B + F inside(k + 1)). F is the same at both faces (cos θi
+/// a (A' + (1 - F) B + F inside(k + 1)), A' = A when exits are shaded (and
+/// a A' alone at the cap). F is the same at both faces (cos θi
 /// outside, cos θt inside). Each ray inside starts ε along the normal from the
 /// point it leaves (ShadowRayEpsilon), and Beer's law runs from that point to
 /// its hit: |ε m + s t| with s = (d - ε) / cos θt, m the inward normal.
-double slab_radiance(double degrees) {
+double slab_radiance(double degrees, bool shade_exits) {
   const double cos_i = std::cos(degrees * M_PI / 180);
   const double f = fresnel(cos_i, ior);
   const double sin_t = std::sqrt(1 - cos_i * cos_i) / ior, cos_t = std::sqrt(1 - sin_t * sin_t);
@@ -58,8 +61,9 @@ double slab_radiance(double degrees) {
   const double shade = ka * ambient_light; // the entry hit's ambient
   const int rays = max_recursion + 1;
   // inside(k) from the deepest ray up
-  double inside = 0; // k = rays: unshaded, no children
-  for (int k = rays - 1; k >= 2; --k) inside = a * ((1 - f) * background + f * inside);
+  const double exit_shade = shade_exits ? shade : 0;
+  double inside = a * exit_shade; // k = rays: no children
+  for (int k = rays - 1; k >= 2; --k) inside = a * (exit_shade + (1 - f) * background + f * inside);
   return shade + f * background + (1 - f) * inside;
 }
 
@@ -103,12 +107,17 @@ TEST_P(CourseGlass, SlabMatchesTheDoublePrecisionRayTree) {
     SCOPED_TRACE(degrees);
     XmlSceneImport r = parse_xml_scene(glass_xml(degrees), "glass.xml", ".");
     for (const std::string& w : r.warnings) ADD_FAILURE() << "unexpected warning: " << w;
-    ASSERT_EQ(r.scene.materials.size(), 1u);
-    ASSERT_EQ(r.scene.materials[0].type, MaterialType::dielectric);
-    const double expected = slab_radiance(degrees), got = render_pixel(r.scene, GetParam());
-    std::printf("glass slab at %2.0f degrees: %.5f, reference %.5f (%+.4f%%)\n", degrees, got, expected,
-                100 * (got / expected - 1));
-    EXPECT_NEAR(got, expected, 2e-6 * background);
+    Scene scene = std::move(r.scene);
+    ASSERT_EQ(scene.materials.size(), 1u);
+    ASSERT_EQ(scene.materials[0].type, MaterialType::dielectric);
+    ASSERT_TRUE(scene.settings.shade_exits) << "the course shades every hit";
+    for (bool exits : {true, false}) {
+      scene.settings.shade_exits = exits;
+      const double expected = slab_radiance(degrees, exits), got = render_pixel(scene, GetParam());
+      std::printf("glass slab at %2.0f degrees, exits %s: %.5f, reference %.5f (%+.4f%%)\n", degrees,
+                  exits ? "shaded  " : "unshaded", got, expected, 100 * (got / expected - 1));
+      EXPECT_NEAR(got, expected, 2e-6 * background) << (exits ? "exits shaded" : "exits unshaded");
+    }
   }
 }
 

@@ -121,7 +121,7 @@ TEST(JsonSceneErrors, Inline) {
       {scene_text(R"(, "render": {"aov": ["albedo"]})"),
        "x.json: render.aov: unknown key (expected one of: width, height, spp, max_depth, integrator, "
        "seed, shadow_epsilon, aa, filter, filter_radius, gaussian_sigma, soft_shadows, glossy_samples, "
-       "shutter, motion_blur, rr_depth, clamp, aovs, tonemap, nee, mis, rr, fps)"},
+       "shutter, motion_blur, rr_depth, clamp, aovs, tonemap, nee, mis, rr, fps, shade_exits)"},
       {scene_text(R"(, "render": {"tonemap": "reinhard"})"),
        R"(x.json: render.tonemap: expected an object, got string "reinhard")"},
       {scene_text(R"(, "render": {"tonemap": {"operator": "filmic"}})"),

@@ -281,6 +281,7 @@ private:
     exact(p + ".shutter_open", a.shutter_open, b.shutter_open);
     exact(p + ".shutter_close", a.shutter_close, b.shutter_close);
     exact(p + ".motion_blur", a.motion_blur, b.motion_blur);
+    exact(p + ".shade_exits", a.shade_exits, b.shade_exits);
     exact(p + ".fps", a.fps, b.fps);
     exact(p + ".textures", a.textures, b.textures);
     exact(p + ".rr_depth", a.rr_depth, b.rr_depth);

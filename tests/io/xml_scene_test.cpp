@@ -243,6 +243,7 @@ TEST(XmlScene2019, CameraWindowIndicesGlassAndTextures) {
   expect_vec3(glass.transparency, glm::vec3(0));
   expect_vec3(glass.absorption, glm::vec3(-std::log(0.8f)));
   EXPECT_FLOAT_EQ(glass.ior, 1.33f);
+  EXPECT_TRUE(s.settings.shade_exits); // the course shades every hit
   EXPECT_FLOAT_EQ(glass.shininess, 1);
   ASSERT_EQ(s.shapes.size(), 2u);
   // the Mesh first; ZeroBasedIndexing, vertexOffset 1
