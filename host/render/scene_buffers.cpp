@@ -475,6 +475,7 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.emitter_count = 0;
   g.rr_depth = settings.rr_depth;
   g.sample_environment = 0;
+  g.shade_exits = settings.shade_exits ? 1u : 0u;
   g.radiance_clamp = settings.clamp;
   if (settings.integrator == Integrator::path) {
     // the radius of a sphere about the scene's bounds (directional lights'
@@ -494,6 +495,10 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
       g.sample_environment = 1;
     }
   }
+  // the Whitted integrator samples the emissive surfaces as area lights
+  // (lights.glsl's sample_light serves `lights`); none: the code is compiled out
+  else if (settings.integrator == Integrator::whitted)
+    compile_emitters(scene, out, 0.0f, EmitterTable::whitted);
   else out.instance_emitters.assign(out.instances.size(), EMITTER_NONE);
   return out;
 }
