@@ -52,9 +52,10 @@ glm::vec3 face_normal(const SceneBuffers& scene, const BenchResult& hit, glm::ve
   const InstanceData& inst = scene.instances[hit.hit.y];
   if (inst.type != INSTANCE_MESH) return -direction;
   const TriangleData& tri = scene.triangles[hit.hit.z];
-  glm::vec3 v0 = cpu::transform_point(inst.object_to_world, glm::vec3(tri.v0));
-  glm::vec3 v1 = cpu::transform_point(inst.object_to_world, glm::vec3(tri.v1));
-  glm::vec3 v2 = cpu::transform_point(inst.object_to_world, glm::vec3(tri.v2));
+  const vec4* w = inst.object_to_world;
+  glm::vec3 v0 = cpu::transform_point(w[0], w[1], w[2], glm::vec3(tri.v0));
+  glm::vec3 v1 = cpu::transform_point(w[0], w[1], w[2], glm::vec3(tri.v1));
+  glm::vec3 v2 = cpu::transform_point(w[0], w[1], w[2], glm::vec3(tri.v2));
   glm::vec3 n = glm::cross(v1 - v0, v2 - v0);
   float length = glm::length(n);
   return length > 0 ? n / length : -direction;

@@ -72,7 +72,8 @@ float environment_probability() {
   return globals.emitter_count > 0u ? 0.5 : 1.0;
 }
 
-vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, inout AovSample aov) {
+vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_index,
+               inout AovSample aov) {
   uint seed = globals.seed;
   float p_env = environment_probability();
   uint max_depth = globals.max_depth;
@@ -81,7 +82,8 @@ vec3 integrate(Ray ray, vec2 film_point, uint pixel_index, uint sample_index, in
   vec3 beta = vec3(1.0);
   bool specular = true; // the camera ray counts as specular: emission seen directly is not MIS-weighted
   float previous_pdf = 0.0;
-  vec3 previous_point = ray.origin;
+  vec3 previous_point = camera_ray.origin;
+  Ray ray = camera_ray;
   bool aov_albedo_pending = aovs_enabled != 0u; // only delta bounces so far
   // One traversal per turn of the loop, of the shadow ray that next-event
   // estimation left pending or else of the path's next ray: lavapipe inlines

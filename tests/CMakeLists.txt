@@ -74,6 +74,12 @@ add_test(NAME Layers.IncludesRunDownward
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_includes.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(Layers.IncludesRunDownward PROPERTIES LABELS unit)
 
+# Each GLSL module and its C++ twin define the same functions in the same
+# order with the same parameters (issue 12); fails naming each difference.
+add_test(NAME Twins.ReadAlike
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_twins.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Twins.ReadAlike PROPERTIES LABELS unit)
+
 # The Blender exporter against Blender's own render (label "blender"): needs
 # Blender's Python module in the python3 on PATH (`pip install bpy`, which
 # scripts/install-deps.sh --test tries); without it the test prints why and is skipped.

@@ -39,25 +39,25 @@ glm::mat3 motion_inverse(const glm::mat3& a) {
   return glm::transpose(glm::mat3(c0 * inv_det, c1 * inv_det, c2 * inv_det));
 }
 
-void motion_store_rows(const glm::mat3& a, glm::vec3 t, vec4 rows[3]) {
-  rows[0] = vec4(a[0].x, a[1].x, a[2].x, t.x);
-  rows[1] = vec4(a[0].y, a[1].y, a[2].y, t.y);
-  rows[2] = vec4(a[0].z, a[1].z, a[2].z, t.z);
+void motion_store_rows(const glm::mat3& a, glm::vec3 t, vec4& r0, vec4& r1, vec4& r2) {
+  r0 = vec4(a[0].x, a[1].x, a[2].x, t.x);
+  r1 = vec4(a[0].y, a[1].y, a[2].y, t.y);
+  r2 = vec4(a[0].z, a[1].z, a[2].z, t.z);
 }
 
-void motion_object_to_world(const MotionData& m, float time, vec4 rows[3]) {
+void motion_object_to_world(const MotionData& m, float time, vec4& r0, vec4& r1, vec4& r2) {
   float t = std::clamp(time, 0.0f, 1.0f);
   glm::vec3 translation = glm::vec3((1.0f - t) * m.translation[0] + t * m.translation[1]);
   glm::mat3 r = motion_rotation_matrix(motion_slerp(m.rotation[0], m.rotation[1], t));
-  motion_store_rows(r * motion_stretch(m, t), translation, rows);
+  motion_store_rows(r * motion_stretch(m, t), translation, r0, r1, r2);
 }
 
-void motion_world_to_object(const MotionData& m, float time, vec4 rows[3]) {
+void motion_world_to_object(const MotionData& m, float time, vec4& r0, vec4& r1, vec4& r2) {
   float t = std::clamp(time, 0.0f, 1.0f);
   glm::vec3 translation = glm::vec3((1.0f - t) * m.translation[0] + t * m.translation[1]);
   glm::mat3 r = motion_rotation_matrix(motion_slerp(m.rotation[0], m.rotation[1], t));
   glm::mat3 a = motion_inverse(motion_stretch(m, t)) * glm::transpose(r);
-  motion_store_rows(a, -(a * translation), rows);
+  motion_store_rows(a, -(a * translation), r0, r1, r2);
 }
 
 } // namespace vkray::cpu

@@ -31,10 +31,10 @@ glm::mat3 motion_stretch(const MotionData& m, float t);
 /// The inverse of a 3x3 matrix by its cofactors.
 glm::mat3 motion_inverse(const glm::mat3& a);
 /// 3x4 rows of linear part `a` and translation `t`.
-void motion_store_rows(const glm::mat3& a, glm::vec3 t, vec4 rows[3]);
+void motion_store_rows(const glm::mat3& a, glm::vec3 t, vec4& r0, vec4& r1, vec4& r2);
 /// Object to world at `time` (clamped to [0, 1]): M = T R S.
-void motion_object_to_world(const MotionData& m, float time, vec4 rows[3]);
+void motion_object_to_world(const MotionData& m, float time, vec4& r0, vec4& r1, vec4& r2);
 /// World to object at `time` (clamped to [0, 1]): S^-1 R^T (p - T).
-void motion_world_to_object(const MotionData& m, float time, vec4 rows[3]);
+void motion_world_to_object(const MotionData& m, float time, vec4& r0, vec4& r1, vec4& r2);
 
 } // namespace vkray::cpu

@@ -60,7 +60,7 @@ glm::vec4 unpack_unorm_4x8(uint32_t word) {
          255.0f;
 }
 
-glm::vec4 load_texel(const TextureData& t, uint32_t i, std::span<const uint32_t> words) {
+glm::vec4 load_texel(std::span<const uint32_t> words, const TextureData& t, uint32_t i) {
   uint32_t format = texture_format(t);
   if (format == TEXEL_FORMAT_RGBA32F) {
     size_t first = (size_t(t.first_word) / 4 + size_t(i)) * 4;
@@ -82,22 +82,22 @@ glm::vec4 load_texel(const TextureData& t, uint32_t i, std::span<const uint32_t>
   return c;
 }
 
-glm::vec4 texel_fetch(const TextureData& t, glm::ivec2 xy, std::span<const uint32_t> words) {
+glm::vec4 texel_fetch(std::span<const uint32_t> words, const TextureData& t, glm::ivec2 xy) {
   int w = int(t.width), h = int(t.height);
   if (w <= 0 || h <= 0) return glm::vec4(0);
   int x = wrap_texel_index(xy.x, w, texture_wrap(t));   // u: glTF wrapS
   int y = wrap_texel_index(xy.y, h, texture_wrap_v(t)); // v: glTF wrapT
   uint32_t i = uint32_t(y) * uint32_t(w) + uint32_t(x);
-  return load_texel(t, i, words);
+  return load_texel(words, t, i);
 }
 
-glm::vec4 sample_image(const TextureData& t, glm::vec2 uv, std::span<const uint32_t> words) {
+glm::vec4 sample_image(std::span<const uint32_t> words, const TextureData& t, glm::vec2 uv) {
   glm::vec2 size = glm::vec2(float(t.width), float(t.height));
   if (texture_filter(t) == FILTER_NEAREST) {
     glm::vec2 p = uv * size;
     glm::vec2 cell =
         glm::floor(glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
-    return texel_fetch(t, glm::ivec2(cell), words);
+    return texel_fetch(words, t, glm::ivec2(cell));
   }
   // bilinear between the four texel centres around uv
   glm::vec2 p = uv * size - 0.5f;
@@ -105,10 +105,10 @@ glm::vec4 sample_image(const TextureData& t, glm::vec2 uv, std::span<const uint3
   glm::vec2 cell = glm::floor(p);
   glm::vec2 f = p - cell;
   glm::ivec2 i = glm::ivec2(cell);
-  glm::vec4 c00 = texel_fetch(t, i, words);
-  glm::vec4 c10 = texel_fetch(t, i + glm::ivec2(1, 0), words);
-  glm::vec4 c01 = texel_fetch(t, i + glm::ivec2(0, 1), words);
-  glm::vec4 c11 = texel_fetch(t, i + glm::ivec2(1, 1), words);
+  glm::vec4 c00 = texel_fetch(words, t, i);
+  glm::vec4 c10 = texel_fetch(words, t, i + glm::ivec2(1, 0));
+  glm::vec4 c01 = texel_fetch(words, t, i + glm::ivec2(0, 1));
+  glm::vec4 c11 = texel_fetch(words, t, i + glm::ivec2(1, 1));
   glm::vec4 bottom = c00 * (1.0f - f.x) + c10 * f.x;
   glm::vec4 top = c01 * (1.0f - f.x) + c11 * f.x;
   return bottom * (1.0f - f.y) + top * f.y;
@@ -204,13 +204,12 @@ glm::vec4 noise_texture(const TextureData& t, glm::vec2 uv, glm::vec3 object_poi
 
 // ---- Dispatch --------------------------------------------------------------------
 
-glm::vec4 evaluate_texture(uint32_t index, glm::vec2 uv, glm::vec3 object_point,
-                           std::span<const TextureData> textures,
-                           std::span<const uint32_t> words) {
+glm::vec4 evaluate_texture(std::span<const TextureData> textures, std::span<const uint32_t> words,
+                           uint32_t index, glm::vec2 uv, glm::vec3 object_point) {
   if (index >= textures.size()) return glm::vec4(0);
   const TextureData& t = textures[index];
   uint32_t kind = texture_kind(t);
-  if (kind == TEXTURE_IMAGE) return sample_image(t, uv, words);
+  if (kind == TEXTURE_IMAGE) return sample_image(words, t, uv);
   if (kind == TEXTURE_CHECKER) return checkerboard(t, uv, object_point);
   if (kind == TEXTURE_NOISE) return noise_texture(t, uv, object_point);
   return glm::vec4(0);

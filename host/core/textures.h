@@ -9,7 +9,8 @@
 //
 // Where GLSL reads the textures[] buffer and the texel words (by device
 // address), these functions take the TextureTable's arrays
-// (host/render/texture_table.h) as spans; texels are stored as
+// (host/render/texture_table.h) as spans, in front of the GLSL parameters
+// (scripts/check_twins.py); texels are stored as
 // texture_layout.h says (8-bit images one word a texel, float images four).
 // It lives in core/ rather than cpu/ because the host build (render/'s
 // compile_scene and environment tables) needs it as well as the CPU
@@ -64,15 +65,15 @@ glm::vec4 unpack_unorm_4x8(uint32_t word);
 /// Texel i (row-major from the bottom row) of image texture t, as linear
 /// RGBA, by its format from the texel words. Zero for a texel (or a decode
 /// table) that runs past `words`.
-glm::vec4 load_texel(const TextureData& t, uint32_t i, std::span<const uint32_t> words);
+glm::vec4 load_texel(std::span<const uint32_t> words, const TextureData& t, uint32_t i);
 
 /// Texel xy of image texture t (row 0 at the bottom), x wrapped by t's u
 /// mode, y by its v mode.
 /// Zero for an image without texels or one that runs past `words`.
-glm::vec4 texel_fetch(const TextureData& t, glm::ivec2 xy, std::span<const uint32_t> words);
+glm::vec4 texel_fetch(std::span<const uint32_t> words, const TextureData& t, glm::ivec2 xy);
 
 /// Image texture t at uv, filtered nearest or bilinear.
-glm::vec4 sample_image(const TextureData& t, glm::vec2 uv, std::span<const uint32_t> words);
+glm::vec4 sample_image(std::span<const uint32_t> words, const TextureData& t, glm::vec2 uv);
 
 // ---- Procedural textures ---------------------------------------------------------
 
@@ -121,8 +122,7 @@ glm::vec4 noise_texture(const TextureData& t, glm::vec2 uv, glm::vec3 object_poi
 
 /// Texture `index` of `textures` at uv or the object-space point, by kind.
 /// Zero for an unknown kind or an index past the table.
-glm::vec4 evaluate_texture(uint32_t index, glm::vec2 uv, glm::vec3 object_point,
-                           std::span<const TextureData> textures,
-                           std::span<const uint32_t> words);
+glm::vec4 evaluate_texture(std::span<const TextureData> textures, std::span<const uint32_t> words,
+                           uint32_t index, glm::vec2 uv, glm::vec3 object_point);
 
 } // namespace vkray::cpu

@@ -19,7 +19,7 @@ float surface_alpha(const SceneBuffers& scene, uint32_t material, uint32_t mesh,
   if (scene.globals.textures_on != 0 && index != TEXTURE_NONE) {
     const TextureData& t = scene.textures[index];
     if (texture_kind(t) == TEXTURE_IMAGE)
-      alpha *= sample_image(t, triangle_uv(scene.attributes[triangle], b), scene.texels).w;
+      alpha *= sample_image(scene.texels, t, triangle_uv(scene.attributes[triangle], b)).w;
   }
   return alpha;
 }

@@ -25,7 +25,7 @@ glm::vec3 background(const SceneBuffers& scene, glm::vec3 direction, glm::vec2 f
   if (image && g.textures_on != 0 && g.background_texture != TEXTURE_NONE) {
     glm::vec2 uv = type == BACKGROUND_SCREEN ? glm::vec2(film.x, 1.0f - film.y) : latlong_uv(direction);
     return glm::vec3(
-        evaluate_texture(g.background_texture, uv, direction, scene.textures, scene.texels));
+        evaluate_texture(scene.textures, scene.texels, g.background_texture, uv, direction));
   }
   return glm::vec3(g.background_a);
 }

@@ -14,17 +14,6 @@
 
 namespace vkray::cpu {
 
-namespace {
-
-glm::vec4 emitter_sphere(const InstanceData& inst, const ShapeData& s) {
-  glm::vec3 centre = transform_point(inst.object_to_world, glm::vec3(s.p0));
-  float scale = glm::length(glm::vec3(inst.object_to_world[0].x, inst.object_to_world[1].x,
-                                      inst.object_to_world[2].x));
-  return {centre, s.p0.w * scale};
-}
-
-} // namespace
-
 uint32_t pick_emitter(const SceneBuffers& scene, float u) {
   uint32_t lo = 0, hi = scene.globals.emitter_count - 1;
   for (uint32_t step = 0; step < 32 && lo < hi; ++step) {
@@ -46,6 +35,19 @@ float area_to_solid_angle(float pdf_area, glm::vec3 p, glm::vec3 q, glm::vec3 nq
   return cos_q > 0 ? pdf_area * d2 / cos_q : 0.0f;
 }
 
+namespace {
+
+/// Sphere emitter i in world space: centre, radius (uniformly scaled only).
+glm::vec4 emitter_sphere(const InstanceData& inst, const ShapeData& s) {
+  glm::vec3 centre = transform_point(inst.object_to_world[0], inst.object_to_world[1],
+                                     inst.object_to_world[2], glm::vec3(s.p0));
+  float scale = glm::length(glm::vec3(inst.object_to_world[0].x, inst.object_to_world[1].x,
+                                      inst.object_to_world[2].x));
+  return {centre, s.p0.w * scale};
+}
+
+} // namespace
+
 glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
                           const MaterialData& m, glm::vec3 q, glm::vec2 b) {
   if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE) return glm::vec3(1);
@@ -57,7 +59,7 @@ glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const
     glm::vec3 n;
     shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
-  return glm::vec3(evaluate_texture(m.emission_texture, uv, q, scene.textures, scene.texels));
+  return glm::vec3(evaluate_texture(scene.textures, scene.texels, m.emission_texture, uv, q));
 }
 
 EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
@@ -106,8 +108,9 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       s.position = p + t * dir;
       s.normal = glm::normalize(s.position - glm::vec3(sphere));
       s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);
-      s.radiance *= emitter_texture(scene, e, inst, m, transform_point(inst.world_to_object, s.position),
-                                    glm::vec2(0));
+      glm::vec3 q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
+                                    inst.world_to_object[2], s.position);
+      s.radiance *= emitter_texture(scene, e, inst, m, q, glm::vec2(0));
       s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
     }
@@ -122,8 +125,10 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       local_n = {0, 1, 0};
     }
   }
-  s.position = transform_point(inst.object_to_world, local_p);
-  s.normal = glm::normalize(transform_normal(inst.world_to_object, local_n));
+  s.position = transform_point(inst.object_to_world[0], inst.object_to_world[1],
+                               inst.object_to_world[2], local_p);
+  s.normal = glm::normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
+                                             inst.world_to_object[2], local_n));
   s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
                emitter_texture(scene, e, inst, m, local_p, b) * coverage;
   s.pdf = e.probability * area_to_solid_angle(1.0f / e.area, p, s.position, s.normal);

@@ -14,7 +14,7 @@ glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const Surfa
                           glm::vec2 duv) {
   glm::vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
   glm::vec2 uv = s.uv + duv;
-  return evaluate_texture(index, uv, p, scene.textures, scene.texels);
+  return evaluate_texture(scene.textures, scene.texels, index, uv, p);
 }
 
 void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b) {

@@ -18,8 +18,15 @@
 
 namespace vkray::cpu {
 
+/// Veach's power heuristic (beta = 2) for the strategy with pdf a against b.
+float power_heuristic(float a, float b) {
+  float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0f;
+}
+
 namespace {
 
+/// Dimension `offset` of path vertex `depth`'s block.
 uint32_t path_dimension(uint32_t depth, uint32_t offset) {
   return DIM_CAMERA_COUNT + depth * DIM_PATH_BLOCK + offset;
 }
@@ -28,6 +35,7 @@ bool positive(glm::vec3 c) { return c.x > 0 || c.y > 0 || c.z > 0; }
 
 } // namespace
 
+/// The emitter entry of the surface a ray hit, EMITTER_NONE if it is not one.
 uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   uint32_t first = scene.instance_emitters[hit.instance];
   if (first == EMITTER_NONE) return first;
@@ -36,14 +44,10 @@ uint32_t hit_emitter(const SceneBuffers& scene, const Hit& hit) {
   return first;
 }
 
-float environment_probability(const SceneGlobals& g) {
-  if (g.sample_environment == 0) return 0;
-  return g.emitter_count > 0 ? 0.5f : 1.0f;
-}
-
-float power_heuristic(float a, float b) {
-  float a2 = a * a, b2 = b * b;
-  return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0f;
+/// The probability that NEE samples the environment rather than an emitter.
+float environment_probability(const SceneGlobals& globals) {
+  if (globals.sample_environment == 0) return 0;
+  return globals.emitter_count > 0 ? 0.5f : 1.0f;
 }
 
 glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point,

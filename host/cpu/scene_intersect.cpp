@@ -31,21 +31,27 @@ bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, 
 }
 
 
-void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4& r0, vec4& r1,
+                              vec4& r2) {
   uint32_t motion = scene.instances[i].motion;
   if (motion == MOTION_NONE) {
-    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].world_to_object[r];
+    r0 = scene.instances[i].world_to_object[0];
+    r1 = scene.instances[i].world_to_object[1];
+    r2 = scene.instances[i].world_to_object[2];
   } else {
-    motion_world_to_object(scene.motions[motion], time, rows);
+    motion_world_to_object(scene.motions[motion], time, r0, r1, r2);
   }
 }
 
-void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]) {
+void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4& r0, vec4& r1,
+                              vec4& r2) {
   uint32_t motion = scene.instances[i].motion;
   if (motion == MOTION_NONE) {
-    for (int r = 0; r < 3; ++r) rows[r] = scene.instances[i].object_to_world[r];
+    r0 = scene.instances[i].object_to_world[0];
+    r1 = scene.instances[i].object_to_world[1];
+    r2 = scene.instances[i].object_to_world[2];
   } else {
-    motion_object_to_world(scene.motions[motion], time, rows);
+    motion_object_to_world(scene.motions[motion], time, r0, r1, r2);
   }
 }
 
@@ -62,10 +68,10 @@ float hit_limit(uint32_t i, const Hit& hit) {
 bool intersect_instance_shape(const SceneBuffers& scene, uint32_t i, const Ray& world,
                               float t_min, Hit& hit) {
   const InstanceData& inst = scene.instances[i];
-  vec4 rows[3];
-  instance_world_to_object(scene, i, world.time, rows);
+  vec4 r0, r1, r2;
+  instance_world_to_object(scene, i, world.time, r0, r1, r2);
   float scale;
-  Ray local = transform_ray(rows, world, scale);
+  Ray local = transform_ray(r0, r1, r2, world, scale);
   float t;
   bool found;
   float t_max = hit_limit(i, hit) * scale;
@@ -191,9 +197,9 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
     uint32_t entry = stack[--sp];
     if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0) {
       instance = entry & ~STACK_INSTANCE_BIT;
-      vec4 rows[3];
-      instance_world_to_object(scene, instance, world.time, rows);
-      ray = transform_ray(rows, world, scale);
+      vec4 r0, r1, r2;
+      instance_world_to_object(scene, instance, world.time, r0, r1, r2);
+      ray = transform_ray(r0, r1, r2, world, scale);
       inv_d = 1.0f / ray.direction;
       in_blas = true;
       blas_base = sp;
@@ -215,10 +221,10 @@ bool traverse_brute_force(const SceneBuffers& scene, const TraversalOptions& opt
     if (inst.type == INSTANCE_SHAPE || options.mesh_bounds) {
       hit_now = intersect_instance_shape(scene, i, world, t_min, hit);
     } else {
-      vec4 rows[3];
-      instance_world_to_object(scene, i, world.time, rows);
+      vec4 r0, r1, r2;
+      instance_world_to_object(scene, i, world.time, r0, r1, r2);
       float scale;
-      Ray local = transform_ray(rows, world, scale);
+      Ray local = transform_ray(r0, r1, r2, world, scale);
       const MeshData& m = scene.meshes[inst.index];
       hit_now = intersect_triangles(scene, m.first_triangle, m.triangle_count, i, local, scale, t_min, any_hit,
                                     alpha_key, camera_ray, hit);

@@ -18,9 +18,11 @@ bool intersect_shape(const SceneBuffers& scene, uint32_t index, const Ray& ray, 
                      float t_max, float& t);
 /// The world-to-object rows of instance i at `time`: the stored rows, or for
 /// a moving instance its motion at that time (core/motion.h).
-void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
+void instance_world_to_object(const SceneBuffers& scene, uint32_t i, float time, vec4& r0, vec4& r1,
+                              vec4& r2);
 /// The object-to-world rows of instance i at `time` (for tangents).
-void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4 rows[3]);
+void instance_object_to_world(const SceneBuffers& scene, uint32_t i, float time, vec4& r0, vec4& r1,
+                              vec4& r2);
 /// The nearest hit with t_min < t < t_max, counting BVH nodes visited;
 /// `alpha_key` is the ray's coverage key (cpu/alpha_mask.h, blend); a
 /// `camera_ray` does not see the back faces of single-sided materials.

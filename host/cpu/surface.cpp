@@ -39,9 +39,9 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.material;
-  vec4 rows[3];
-  instance_world_to_object(scene, hit.instance, ray.time, rows);
-  glm::vec3 p = transform_point(rows, s.position);
+  vec4 r0, r1, r2;
+  instance_world_to_object(scene, hit.instance, ray.time, r0, r1, r2);
+  glm::vec3 p = transform_point(r0, r1, r2, s.position);
   s.object_point = p;
   glm::vec3 n, shading;
   glm::vec3 dpdu(0), dpdv(0);
@@ -74,14 +74,14 @@ SurfaceHit surface_at(const SceneBuffers& scene, bool mesh_bounds, const Ray& ra
     triangle_derivatives(tri.v0, tri.v1, tri.v2, uv0, uv1, uv2, dpdu, dpdv);
     s.color = mesh_color(scene, mesh, hit.primitive, b);
   }
-  vec4 to_world[3];
-  instance_object_to_world(scene, hit.instance, ray.time, to_world);
+  vec4 w0, w1, w2;
+  instance_object_to_world(scene, hit.instance, ray.time, w0, w1, w2);
   s.object_dpdu = dpdu;
   s.object_dpdv = dpdv;
-  s.dpdu = transform_vector(to_world, dpdu);
-  s.dpdv = transform_vector(to_world, dpdv);
-  s.normal = glm::normalize(transform_normal(rows, n));
-  s.shading_normal = glm::normalize(transform_normal(rows, shading));
+  s.dpdu = transform_vector(w0, w1, w2, dpdu);
+  s.dpdv = transform_vector(w0, w1, w2, dpdv);
+  s.normal = glm::normalize(transform_normal(r0, r1, r2, n));
+  s.shading_normal = glm::normalize(transform_normal(r0, r1, r2, shading));
   return s;
 }
 

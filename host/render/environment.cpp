@@ -123,12 +123,12 @@ EnvironmentDistribution build_image_environment(const TextureData& t,
   for (uint32_t j = 0; j < h; ++j)
     for (uint32_t i = 0; i < w; ++i) {
       const glm::ivec2 xy{int(i), int(j)};
-      double y = environment_luminance(glm::vec3(cpu::texel_fetch(t, xy, texels)));
+      double y = environment_luminance(glm::vec3(cpu::texel_fetch(texels, t, xy)));
       if (bilinear)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx)
             y = std::max(y, environment_luminance(glm::vec3(
-                                cpu::texel_fetch(t, xy + glm::ivec2(dx, dy), texels))));
+                                cpu::texel_fetch(texels, t, xy + glm::ivec2(dx, dy)))));
       lum[size_t(j) * w + i] = y;
     }
   return build_environment(w, h, lum);

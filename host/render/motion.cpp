@@ -102,14 +102,14 @@ bvh::Bounds3 motion_bounds(const MotionData& motion, const bvh::Bounds3& object,
     float t = steps == 0 ? t0 : t0 + (t1 - t0) * float(k) / float(steps);
     if (k == steps) t = t1;
     vec4 rows[3];
-    cpu::motion_object_to_world(motion, t, rows);
+    cpu::motion_object_to_world(motion, t, rows[0], rows[1], rows[2]);
     glm::mat3 stretch = cpu::motion_stretch(motion, t);
     glm::vec4 rotation = cpu::motion_slerp(motion.rotation[0], motion.rotation[1], t);
     glm::vec3 translation(rows[0].w, rows[1].w, rows[2].w);
     double stretch_change = 0;
     for (int i = 0; i < 8; ++i) {
       glm::vec3 c = corner(object, i);
-      out.grow(cpu::transform_point(rows, c));
+      out.grow(cpu::transform_point(rows[0], rows[1], rows[2], c));
       glm::vec3 stretched = stretch * c;
       radius = std::max(radius, double(glm::length(stretched)));
       if (k > 0)

@@ -328,8 +328,10 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
     InstanceData inst{};
     std::optional<MotionData> motion = shape_motion(s);
     if (motion) {
-      cpu::motion_object_to_world(*motion, time_open, inst.object_to_world);
-      cpu::motion_world_to_object(*motion, time_open, inst.world_to_object);
+      vec4* to_world = inst.object_to_world;
+      vec4* to_object = inst.world_to_object;
+      cpu::motion_object_to_world(*motion, time_open, to_world[0], to_world[1], to_world[2]);
+      cpu::motion_world_to_object(*motion, time_open, to_object[0], to_object[1], to_object[2]);
     } else {
       store_rows(s.transform, inst.object_to_world);
       store_rows(glm::inverse(s.transform), inst.world_to_object);

@@ -1,5 +1,5 @@
 // constants.glsl — mathematical constants shared by the GLSL modules.
-// C++ twin: host/cpu/constants.h (same values, lower-case names).
+// C++ twin: host/core/constants.h (same values, lower-case names).
 #ifndef VKRAY_LIB_CONSTANTS_GLSL
 #define VKRAY_LIB_CONSTANTS_GLSL
 

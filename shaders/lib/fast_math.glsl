@@ -1,7 +1,7 @@
 // fast_math.glsl — inverse trigonometric functions as polynomials, for the
 // kernels that need them to about 1e-7: lavapipe's atan, asin and acos are
 // good to only about 1e-4, which moves a lat-long texel or a slerped
-// rotation visibly against the CPU reference. C++ twin: host/cpu/fast_math.h
+// rotation visibly against the CPU reference. C++ twin: host/core/fast_math.h
 // (same names, same order of operations); tests/cpu/fast_math_test.cpp bounds
 // the error against the C library, tests/gpu/fast_math_test.cpp compares the
 // two sides.

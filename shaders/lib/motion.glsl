@@ -1,7 +1,7 @@
 // motion.glsl — a moving instance's transform at a ray's time: translation
 // lerped, rotation slerped, stretch lerped (MotionData, scene_layout.h),
 // rebuilt as the 3x4 rows that InstanceData stores. The host decomposes the
-// two keyframes (host/render/motion.cpp). C++ twin: host/cpu/motion.cpp.
+// two keyframes (host/render/motion.cpp). C++ twin: host/core/motion.cpp.
 #ifndef VKRAY_LIB_MOTION_GLSL
 #define VKRAY_LIB_MOTION_GLSL
 

@@ -1,4 +1,4 @@
-// ray.glsl — the ray and hit records. C++ twin: host/cpu/ray.h.
+// ray.glsl — the ray and hit records. C++ twin: host/core/ray.h.
 #ifndef VKRAY_LIB_RAY_GLSL
 #define VKRAY_LIB_RAY_GLSL
 

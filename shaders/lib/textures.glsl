@@ -2,7 +2,7 @@
 // repeat / clamp / mirror), checkerboards, and Perlin noise, turbulence and
 // marble veins. Layout and flags: shaders/shared/texture_layout.h; the
 // buffers: shaders/lib/texture_bindings.glsl (a kernel #defines
-// TEXEL_ADDRESS, and may #define TEXTURE_TABLE_BINDING, first). C++ twin: host/cpu/textures.cpp
+// TEXEL_ADDRESS, and may #define TEXTURE_TABLE_BINDING, first). C++ twin: host/core/textures.cpp
 // (same names, same order of operations).
 //
 // Texel storage (texture_layout.h): 8-bit images one word a texel, unpacked

@@ -1,5 +1,5 @@
 // transform.glsl — 3x4 affine transforms stored as rows (InstanceData).
-// C++ twin: host/cpu/transform.h.
+// C++ twin: host/core/transform.h.
 #ifndef VKRAY_LIB_TRANSFORM_GLSL
 #define VKRAY_LIB_TRANSFORM_GLSL
 

@@ -52,7 +52,7 @@ vec2 centre(float i, float j) { return {(i + 0.5f) / float(W), (j + 0.5f) / floa
 const std::vector<uint32_t> texels = test_texels();
 
 vec4 sample(uint32_t wrap, uint32_t filter, vec2 uv) {
-  return sample_image(image(wrap, filter), uv, texels);
+  return sample_image(texels, image(wrap, filter), uv);
 }
 
 TextureData noise(uint32_t mode, float octaves = 4, float strength = 10, float scale = 1) {
@@ -169,7 +169,7 @@ TEST(TextureSampling, HugeAndNonFiniteUvStayInside) {
       EXPECT_TRUE(std::isfinite(c.x) && c.w == 1.0f) << x;
     }
   }
-  EXPECT_EQ(texel_fetch(image(WRAP_REPEAT, FILTER_NEAREST), {0, 0}, std::vector<uint32_t>(8)),
+  EXPECT_EQ(texel_fetch(std::vector<uint32_t>(8), image(WRAP_REPEAT, FILTER_NEAREST), {0, 0}),
             vec4(0)); // runs past the buffer
 }
 
@@ -191,7 +191,7 @@ TEST(TextureChecker, UvAndObjectSpace) {
   EXPECT_EQ(checkerboard(obj, vec2(0), {0.1f, 0.1f, 0.6f}), b);   // (0, 0, 1)
   EXPECT_EQ(checkerboard(obj, vec2(0), {0.6f, -0.1f, 0.6f}), b);  // (1, -1, 1): odd
   EXPECT_EQ(checkerboard(obj, vec2(0), {-0.6f, -0.1f, 0.6f}), a); // (-2, -1, 1): even
-  EXPECT_EQ(evaluate_texture(0, {0.6f, 0.1f}, vec3(0), std::vector<TextureData>{uv}, {}), b);
+  EXPECT_EQ(evaluate_texture(std::vector<TextureData>{uv}, {}, 0, {0.6f, 0.1f}, vec3(0)), b);
 }
 
 // ---- Perlin noise ------------------------------------------------------------------
@@ -302,10 +302,10 @@ TEST(TextureNoise, EvaluateDispatchesOnTheKind) {
                                     {0, 0, 0, 15, 1, 1, 1, 0, vec4(1), vec4(1)}};
   const vec2 uv(0.3f, 0.8f);
   const vec3 p(1.5f, -0.25f, 0.6f);
-  EXPECT_EQ(evaluate_texture(0, uv, p, table, texels), sample_image(table[0], uv, texels));
-  EXPECT_EQ(evaluate_texture(1, uv, p, table, texels), noise_texture(table[1], uv, p));
-  EXPECT_EQ(evaluate_texture(2, uv, p, table, texels), vec4(0)); // unknown kind
-  EXPECT_EQ(evaluate_texture(3, uv, p, table, texels), vec4(0)); // past the table
+  EXPECT_EQ(evaluate_texture(table, texels, 0, uv, p), sample_image(texels, table[0], uv));
+  EXPECT_EQ(evaluate_texture(table, texels, 1, uv, p), noise_texture(table[1], uv, p));
+  EXPECT_EQ(evaluate_texture(table, texels, 2, uv, p), vec4(0)); // unknown kind
+  EXPECT_EQ(evaluate_texture(table, texels, 3, uv, p), vec4(0)); // past the table
   // uv space: the point is (u, v, 0)
   TextureData in_uv = table[1];
   in_uv.flags &= ~(TEXTURE_SPACE_MASK << TEXTURE_SPACE_SHIFT);
@@ -318,11 +318,11 @@ TEST(TextureSampling, WrapOfUAndVApart) {
   t.flags = (t.flags & ~(TEXTURE_WRAP_MASK << TEXTURE_WRAP_V_SHIFT)) | WRAP_CLAMP << TEXTURE_WRAP_V_SHIFT;
   EXPECT_EQ(texture_wrap(t), WRAP_REPEAT);
   EXPECT_EQ(texture_wrap_v(t), WRAP_CLAMP);
-  EXPECT_EQ(texel_fetch(t, {5, 7}, texels), texel(1, 1));   // x 5 -> 1, y 7 -> 1
-  EXPECT_EQ(texel_fetch(t, {-1, -3}, texels), texel(3, 0)); // x -1 -> 3, y -3 -> 0
+  EXPECT_EQ(texel_fetch(texels, t, {5, 7}), texel(1, 1));   // x 5 -> 1, y 7 -> 1
+  EXPECT_EQ(texel_fetch(texels, t, {-1, -3}), texel(3, 0)); // x -1 -> 3, y -3 -> 0
   // and the other way round: u clamps, v mirrors
   t.flags = TEXTURE_IMAGE << TEXTURE_KIND_SHIFT | WRAP_CLAMP << TEXTURE_WRAP_SHIFT |
             WRAP_MIRROR << TEXTURE_WRAP_V_SHIFT | FILTER_NEAREST << TEXTURE_FILTER_SHIFT;
-  EXPECT_EQ(texel_fetch(t, {9, 2}, texels), texel(3, 1));  // x 9 -> 3, y 2 -> 1 (mirrored)
-  EXPECT_EQ(texel_fetch(t, {-4, 3}, texels), texel(0, 0)); // x -4 -> 0, y 3 -> 0
+  EXPECT_EQ(texel_fetch(texels, t, {9, 2}), texel(3, 1));  // x 9 -> 3, y 2 -> 1 (mirrored)
+  EXPECT_EQ(texel_fetch(texels, t, {-4, 3}), texel(0, 0)); // x -4 -> 0, y 3 -> 0
 }

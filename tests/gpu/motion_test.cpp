@@ -38,8 +38,10 @@ static_assert(sizeof(Query) == 176 && sizeof(Answer) == 112);
 
 Answer cpu_answer(const Query& q) {
   Answer a;
-  cpu::motion_world_to_object(q.motion, q.time.x, a.world_to_object);
-  cpu::motion_object_to_world(q.motion, q.time.x, a.object_to_world);
+  vec4* to_object = a.world_to_object;
+  vec4* to_world = a.object_to_world;
+  cpu::motion_world_to_object(q.motion, q.time.x, to_object[0], to_object[1], to_object[2]);
+  cpu::motion_object_to_world(q.motion, q.time.x, to_world[0], to_world[1], to_world[2]);
   a.rotation = cpu::motion_slerp(q.motion.rotation[0], q.motion.rotation[1],
                                  std::clamp(q.time.x, 0.0f, 1.0f));
   return a;

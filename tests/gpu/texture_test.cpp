@@ -51,13 +51,13 @@ vec4 cpu_answer(const TextureQuery& q, const TextureTable& table) {
   const auto& textures = table.textures();
   switch (q.info.y) {
   case QUERY_EVALUATE:
-    return cpu::evaluate_texture(q.info.x, vec2(q.uv), vec3(q.point), textures, table.texels());
+    return cpu::evaluate_texture(textures, table.texels(), q.info.x, vec2(q.uv), vec3(q.point));
   case QUERY_NOISE: return vec4(cpu::perlin_noise(vec3(q.point)), 0, 0, 0);
   case QUERY_TURBULENCE: return vec4(cpu::turbulence(vec3(q.point), int(q.info.z)), 0, 0, 0);
   case QUERY_FADE: return vec4(cpu::noise_fade(q.uv.x), 0, 0, 0);
   case QUERY_FETCH:
-    return cpu::texel_fetch(textures[q.info.x], glm::ivec2(int(q.info.z), int(q.info.w)),
-                            table.texels());
+    return cpu::texel_fetch(table.texels(), textures[q.info.x],
+                            glm::ivec2(int(q.info.z), int(q.info.w)));
   }
   return vec4(0);
 }

@@ -48,7 +48,7 @@ TEST(GltfAlpha, MaskBecomesAnAlphaMaskedMaterial) {
   int zero = 0, one = 0, texels = 0;
   for (const TextureData& t : b.textures)
     for (uint32_t i = 0; i < t.width * t.height; ++i, ++texels) {
-      const float a = cpu::load_texel(t, i, b.texels).w;
+      const float a = cpu::load_texel(b.texels, t, i).w;
       zero += a == 0.0f;
       one += a == 1.0f;
     }

@@ -63,8 +63,9 @@ TEST(GltfTextures, BoxTexturedTexelsThroughTheUvs) {
       const int row = std::clamp(int(gv * float(height)), 0, height - 1);
       const glm::vec2 centre((float(col) + 0.5f) / float(width),
                              1 - (float(row) + 0.5f) / float(height));
-      const glm::vec4 got = cpu::evaluate_texture(0, centre + glm::vec2(std::floor(uv.x), 0),
-                                                  glm::vec3(0), buffers.textures, buffers.texels);
+      const glm::vec2 at = centre + glm::vec2(std::floor(uv.x), 0);
+      const glm::vec4 got =
+          cpu::evaluate_texture(buffers.textures, buffers.texels, 0, at, glm::vec3(0));
       const unsigned char* p = &png[size_t((row * width + col) * 4)];
       EXPECT_FLOAT_EQ(got.x, srgb_decode(float(p[0]) / 255.0f));
       EXPECT_FLOAT_EQ(got.y, srgb_decode(float(p[1]) / 255.0f));
@@ -74,8 +75,8 @@ TEST(GltfTextures, BoxTexturedTexelsThroughTheUvs) {
     EXPECT_EQ(checked, 24);
     // u reaches 6 on the box: the repeat wrap reads u = 5.5 as u = 0.5
     const glm::vec2 a(0.5f, 0.5f), b(5.5f, 0.5f);
-    EXPECT_EQ(cpu::evaluate_texture(0, a, {}, buffers.textures, buffers.texels),
-              cpu::evaluate_texture(0, b, {}, buffers.textures, buffers.texels));
+    EXPECT_EQ(cpu::evaluate_texture(buffers.textures, buffers.texels, 0, a, {}),
+              cpu::evaluate_texture(buffers.textures, buffers.texels, 0, b, {}));
   }
 }
 

@@ -132,20 +132,20 @@ TEST(MotionTransform, QuarterTurnAndTranslationAtTheMidpoint) {
                   glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(0, 1, 0));
   MotionData m = make_motion(start, end);
   vec4 rows[3];
-  cpu::motion_object_to_world(m, 0.5f, rows);
+  cpu::motion_object_to_world(m, 0.5f, rows[0], rows[1], rows[2]);
   glm::mat4 expected = glm::translate(glm::mat4(1), glm::vec3(1, 0, 0)) *
                        glm::rotate(glm::mat4(1), glm::radians(45.0f), glm::vec3(0, 1, 0));
   EXPECT_LT(max_abs(from_rows(rows), expected), 1e-6f);
   // the ends, and times outside [0, 1] clamp to them
-  cpu::motion_object_to_world(m, -3.0f, rows);
+  cpu::motion_object_to_world(m, -3.0f, rows[0], rows[1], rows[2]);
   EXPECT_LT(max_abs(from_rows(rows), start), 1e-6f);
-  cpu::motion_object_to_world(m, 1.5f, rows);
+  cpu::motion_object_to_world(m, 1.5f, rows[0], rows[1], rows[2]);
   EXPECT_LT(max_abs(from_rows(rows), end), 1e-6f);
   // world to object is the inverse at every time
   for (float t : {0.0f, 0.3f, 0.5f, 1.0f}) {
     vec4 fwd[3], inv[3];
-    cpu::motion_object_to_world(m, t, fwd);
-    cpu::motion_world_to_object(m, t, inv);
+    cpu::motion_object_to_world(m, t, fwd[0], fwd[1], fwd[2]);
+    cpu::motion_world_to_object(m, t, inv[0], inv[1], inv[2]);
     EXPECT_LT(max_abs(from_rows(inv) * from_rows(fwd), glm::mat4(1)), 1e-6f) << t;
   }
 }
@@ -157,7 +157,7 @@ TEST(MotionTransform, EndQuaternionTakesTheShorterArc) {
   MotionData m = make_motion(a, b);
   EXPECT_GE(glm::dot(m.rotation[0], m.rotation[1]), 0.0f);
   vec4 rows[3];
-  cpu::motion_object_to_world(m, 0.5f, rows);
+  cpu::motion_object_to_world(m, 0.5f, rows[0], rows[1], rows[2]);
   glm::mat4 half = glm::rotate(glm::mat4(1), glm::radians(180.0f), glm::vec3(0, 1, 0));
   EXPECT_LT(max_abs(from_rows(rows), half), 1e-5f);
 }
@@ -182,13 +182,13 @@ TEST(MotionBounds, ContainTheMovingBoxAtEveryTime) {
     for (int i = 0; i < 1000; ++i) {
       float t = glm::mix(std::clamp(t0, 0.0f, 1.0f), std::clamp(t1, 0.0f, 1.0f), u(rng));
       vec4 rows[3];
-      cpu::motion_object_to_world(m, t, rows);
+      cpu::motion_object_to_world(m, t, rows[0], rows[1], rows[2]);
       // the corners, and random points of the box
       for (int k = 0; k < 16; ++k) {
         glm::vec3 p = k < 8 ? glm::vec3((k & 1) ? box.max.x : box.min.x, (k & 2) ? box.max.y : box.min.y,
                                         (k & 4) ? box.max.z : box.min.z)
                             : glm::mix(box.min, box.max, glm::vec3(u(rng), u(rng), u(rng)));
-        outside += !inside(b, cpu::transform_point(rows, p));
+        outside += !inside(b, cpu::transform_point(rows[0], rows[1], rows[2], p));
       }
     }
     EXPECT_EQ(outside, 0u) << "interval [" << t0 << ", " << t1 << "]";

@@ -77,7 +77,7 @@ protected:
 
   /// Texel i of image t, decoded as the kernels decode it.
   static glm::vec4 texel(const TextureTable& table, const TextureData& t, uint32_t i) {
-    return cpu::load_texel(t, i, table.texels());
+    return cpu::load_texel(table.texels(), t, i);
   }
 
   /// The four texels of the 2 x 2 texture `index`, checked against the file.
@@ -92,11 +92,11 @@ protected:
             << "texel " << i << "," << j;
       }
     // uv (0, 0) side: the bottom-left texel of the file, at its centre
-    const glm::vec4 bottom_left = cpu::evaluate_texture(index, {0.25f, 0.25f}, glm::vec3(0),
-                                                        table.textures(), table.texels());
+    const glm::vec4 bottom_left = cpu::evaluate_texture(table.textures(), table.texels(),
+                                                        index, {0.25f, 0.25f}, glm::vec3(0));
     EXPECT_EQ(bottom_left, decoded(0, 1, srgb));
-    const glm::vec4 top_right = cpu::evaluate_texture(index, {0.75f, 0.75f}, glm::vec3(0),
-                                                      table.textures(), table.texels());
+    const glm::vec4 top_right = cpu::evaluate_texture(table.textures(), table.texels(),
+                                                      index, {0.75f, 0.75f}, glm::vec3(0));
     EXPECT_EQ(top_right, decoded(1, 0, srgb));
   }
 
@@ -246,7 +246,7 @@ TEST_F(TextureTableTest, ProceduralEntries) {
   EXPECT_TRUE(table.texels().empty());
   // (0.3, 0.1, 0.1) * 4 is cell (1, 0, 0): odd
   EXPECT_EQ(
-      cpu::evaluate_texture(c, glm::vec2(0), {0.3f, 0.1f, 0.1f}, table.textures(), table.texels()),
+      cpu::evaluate_texture(table.textures(), table.texels(), c, glm::vec2(0), {0.3f, 0.1f, 0.1f}),
       blue);
 }
 
