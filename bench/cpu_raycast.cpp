@@ -1,7 +1,6 @@
 // cpu_raycast.cpp — see cpu_raycast.h.
 #include "cpu_raycast.h"
 
-#include <bit>
 
 #include "bench_common.h"
 #include "cpu/scene_intersect.h"
@@ -15,17 +14,16 @@ std::vector<BenchResult> trace_cpu(const SceneBuffers& scene, const std::vector<
   parallel_chunks(threads, rays.size(), 256, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const BenchRay& r = rays[i];
-      cpu::Ray ray{glm::vec3(r.origin_tmax), glm::vec3(r.direction_tmin)};
-      float t_min = r.direction_tmin.w, t_max = r.origin_tmax.w;
-      glm::uvec4 out(0);
+      cpu::Ray ray{r.origin, r.direction};
+      BenchResult& out = results[i];
+      out = BenchResult{0, 0, 0, 0};
       if (any_hit) {
-        if (cpu::occluded(scene, options, ray, t_min, t_max, 0)) out.w = 1;
+        if (cpu::occluded(scene, options, ray, r.t_min, r.t_max, 0)) out.hit = 1;
       } else {
         cpu::Hit hit;
-        if (cpu::intersect_scene(scene, options, ray, t_min, t_max, 0, false, hit))
-          out = glm::uvec4(std::bit_cast<uint32_t>(hit.t), hit.instance, hit.primitive, 1);
+        if (cpu::intersect_scene(scene, options, ray, r.t_min, r.t_max, 0, false, hit))
+          out = BenchResult{hit.t, hit.instance, hit.primitive, 1};
       }
-      results[i].hit = out;
     }
   });
   return results;

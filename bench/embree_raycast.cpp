@@ -1,7 +1,6 @@
 // embree_raycast.cpp — see embree_raycast.h.
 #include "embree_raycast.h"
 
-#include <bit>
 #include <cstdio>
 #include <cmath>
 #include <limits>
@@ -97,27 +96,27 @@ std::vector<BenchResult> EmbreeTracer::trace(const std::vector<BenchRay>& rays, 
     for (size_t i = begin; i < end; ++i) {
       const BenchRay& r = rays[i];
       RTCRayHit rh{};
-      rh.ray.org_x = r.origin_tmax.x;
-      rh.ray.org_y = r.origin_tmax.y;
-      rh.ray.org_z = r.origin_tmax.z;
-      rh.ray.dir_x = r.direction_tmin.x;
-      rh.ray.dir_y = r.direction_tmin.y;
-      rh.ray.dir_z = r.direction_tmin.z;
-      rh.ray.tnear = r.direction_tmin.w;
-      rh.ray.tfar = r.origin_tmax.w;
+      rh.ray.org_x = r.origin.x;
+      rh.ray.org_y = r.origin.y;
+      rh.ray.org_z = r.origin.z;
+      rh.ray.dir_x = r.direction.x;
+      rh.ray.dir_y = r.direction.y;
+      rh.ray.dir_z = r.direction.z;
+      rh.ray.tnear = r.t_min;
+      rh.ray.tfar = r.t_max;
       rh.ray.mask = ~0u;
-      glm::uvec4 out(0);
+      BenchResult& out = results[i];
+      out = BenchResult{0, 0, 0, 0};
       if (any_hit) {
         rtcOccluded1(scene_, &context, &rh.ray);
-        if (rh.ray.tfar == -std::numeric_limits<float>::infinity()) out.w = 1;
+        if (rh.ray.tfar == -std::numeric_limits<float>::infinity()) out.hit = 1;
       } else {
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(scene_, &context, &rh);
         if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID)
-          out = glm::uvec4(std::bit_cast<uint32_t>(rh.ray.tfar), rh.hit.geomID, rh.hit.primID, 1);
+          out = BenchResult{rh.ray.tfar, rh.hit.geomID, rh.hit.primID, 1};
       }
-      results[i].hit = out;
     }
     _mm_setcsr(csr);
   });

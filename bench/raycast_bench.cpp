@@ -66,10 +66,10 @@ json accel_stats(const AccelStats& s) {
 double nodes_visited_per_ray(const SceneBuffers& scene, const std::vector<BenchRay>& rays) {
   uint64_t visited = 0;
   for (const BenchRay& r : rays) {
-    cpu::Ray ray{glm::vec3(r.origin_tmax), glm::vec3(r.direction_tmin)};
+    cpu::Ray ray{r.origin, r.direction};
     cpu::Hit hit;
     uint32_t v = 0;
-    cpu::intersect_scene_counted(scene, {}, ray, r.direction_tmin.w, r.origin_tmax.w, 0, false, hit, v);
+    cpu::intersect_scene_counted(scene, {}, ray, r.t_min, r.t_max, 0, false, hit, v);
     visited += v;
   }
   return rays.empty() ? 0 : double(visited) / double(rays.size());

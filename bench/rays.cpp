@@ -1,7 +1,6 @@
 // rays.cpp — see rays.h.
 #include "rays.h"
 
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -15,7 +14,7 @@ namespace vkray::bench {
 namespace {
 
 BenchRay make_ray(glm::vec3 origin, glm::vec3 direction, float t_min, float t_max) {
-  return {glm::vec4(origin, t_max), glm::vec4(direction, t_min)};
+  return {origin, t_min, direction, t_max};
 }
 
 /// Shirley and Chiu's concentric map of [0, 1)^2 to the unit disk.
@@ -49,9 +48,9 @@ glm::vec3 cosine_direction(glm::vec3 n, glm::vec2 u) {
 /// The world-space unit face normal of a hit (of an analytic shape: none,
 /// since the benchmark meshes are all triangles; then the reversed ray).
 glm::vec3 face_normal(const SceneBuffers& scene, const BenchResult& hit, glm::vec3 direction) {
-  const InstanceData& inst = scene.instances[hit.hit.y];
+  const InstanceData& inst = scene.instances[hit.instance];
   if (inst.type != INSTANCE_MESH) return -direction;
-  const TriangleData& tri = scene.triangles[hit.hit.z];
+  const TriangleData& tri = scene.triangles[hit.primitive];
   const vec4* w = inst.object_to_world;
   glm::vec3 v0 = cpu::transform_point(w[0], w[1], w[2], glm::vec3(tri.v0));
   glm::vec3 v1 = cpu::transform_point(w[0], w[1], w[2], glm::vec3(tri.v1));
@@ -88,9 +87,9 @@ SecondaryRays secondary_rays(const SceneBuffers& scene, const RaySet& primary,
   glm::vec3 light = scene.lights.empty() ? glm::vec3(0, 1e3f, 0)
                                          : glm::vec3(scene.lights[0].position);
   for (size_t i = 0; i < hits.size(); ++i) {
-    if (hits[i].hit.w == 0) continue;
-    glm::vec3 origin(primary.rays[i].origin_tmax), direction(primary.rays[i].direction_tmin);
-    float t = std::bit_cast<float>(hits[i].hit.x);
+    if (hits[i].hit == 0) continue;
+    glm::vec3 origin = primary.rays[i].origin, direction = primary.rays[i].direction;
+    float t = hits[i].t;
     glm::vec3 n = face_normal(scene, hits[i], direction);
     if (glm::dot(n, direction) > 0) n = -n;
     glm::vec3 p = origin + t * direction + epsilon * n;
@@ -122,7 +121,7 @@ float scene_radius(const SceneBuffers& scene) {
 double hit_fraction(const std::vector<BenchResult>& results) {
   if (results.empty()) return 0;
   size_t hits = 0;
-  for (const BenchResult& r : results) hits += r.hit.w != 0;
+  for (const BenchResult& r : results) hits += r.hit != 0;
   return double(hits) / double(results.size());
 }
 
@@ -131,12 +130,12 @@ double agreement(const std::vector<BenchResult>& a, const std::vector<BenchResul
   if (a.size() != b.size() || a.empty()) return 0;
   size_t same = 0;
   for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i].hit.w != b[i].hit.w) continue;
-    if (any_hit || a[i].hit.w == 0) {
+    if (a[i].hit != b[i].hit) continue;
+    if (any_hit || a[i].hit == 0) {
       ++same;
       continue;
     }
-    float ta = std::bit_cast<float>(a[i].hit.x), tb = std::bit_cast<float>(b[i].hit.x);
+    float ta = a[i].t, tb = b[i].t;
     same += std::abs(ta - tb) <= 1e-3f * std::max(1.0f, std::abs(tb));
   }
   return double(same) / double(a.size());

@@ -16,8 +16,11 @@ Checks, printing one line per finding and exiting 1 if there is any:
      members (InstanceData.info.x, SceneGlobals.settings.y, ...) by
      component, nor hides an integer in a float component
      (floatBitsToUint(x.w), bit_cast<float>(x.y)).
-Test-local query structs (tests/shaders/*.comp and the C++ mirrors in
-TEST_LOCAL) are not shared structs and are not checked by 3.
+  4. the structs local to a test or benchmark kernel (tests/shaders/*.comp
+     and *.h, bench/shaders/*.comp and *.h) follow rule 1 too (no uvec4 or
+     ivec4 member, no component named in a comment, no vec4 array), and each
+     struct of tests/shaders/NAME.comp has a C++ mirror in tests/gpu/NAME.cpp
+     with the same members, of the same types, in the same order.
 """
 import pathlib
 import re
@@ -33,10 +36,6 @@ OLD_MEMBERS = re.compile(
     r"|globals\.(image|params|path)\.[xyzw]"
     r"|(floatBitsToUint|uintBitsToFloat)\([\w.\[\]]*\.[xyzw]\)"
     r"|bit_cast<float>\([\w.\[\]]*\.[xyzw]\)")
-# C++ mirrors of the query structs of tests/shaders/*.comp, which are local to
-# their test (not in shaders/shared/), and the ray-casting benchmark's own
-# BenchResult (bench/shaders/raycast_layout.h), still a packed uvec4
-TEST_LOCAL = {"tests/gpu/primitives_test.cpp", "tests/gpu/texture_test.cpp", "bench/rays.cpp"}
 PACKED_COMMENT = re.compile(r"\b[xyzw]{1,4}\s*=")
 MEMBER = re.compile(r"^\s*(\w+)\s+(\w+)(\[\d+\])?;(.*)$")
 
@@ -83,8 +82,7 @@ def check_sources(findings):
             if path.suffix not in (".cpp", ".h", ".glsl", ".comp") or not path.is_file():
                 continue
             rel = path.relative_to(ROOT)
-            if rel.parts[:2] in (("tests", "shaders"), ("shaders", "shared")) or \
-               rel.as_posix() in TEST_LOCAL:
+            if rel.parts[:2] == ("shaders", "shared"):
                 continue
             for number, line in enumerate(path.read_text(errors="replace").splitlines(), 1):
                 code = line.split("//")[0]
@@ -93,10 +91,79 @@ def check_sources(findings):
                     findings.append(f"{rel}:{number}: packed component access '{m.group(0)}'")
 
 
+CPP_TYPES = {"uint32_t": "uint", "int32_t": "int", "float": "float"}
+
+
+def struct_members(body):
+    """(type, name) of each member of a struct body, comments dropped; the
+    type as GLSL spells it (glm:: and the fixed-width C++ names mapped)."""
+    body = re.sub(r"//[^\n]*", "", body)
+    out = []
+    for statement in body.split(";"):
+        statement = " ".join(statement.split())
+        m = re.match(r"^((?:glm::)?\w+) (.+)$", statement)
+        if not m:
+            continue
+        type_ = m.group(1).replace("glm::", "")
+        type_ = CPP_TYPES.get(type_, type_)
+        for name in m.group(2).split(","):
+            name = name.strip()
+            array = re.search(r"\[(\d+)\]$", name)
+            name = re.sub(r"\[\d+\]$", "", name)
+            out.append((type_ + (f"[{array.group(1)}]" if array else ""), name))
+    return out
+
+
+def structs(text):
+    return {m.group(1): struct_members(m.group(2))
+            for m in re.finditer(r"^struct (\w+) \{\n(.*?)^\};", text, re.S | re.M)}
+
+
+def check_local_structs(findings):
+    kernels = sorted((ROOT / "tests" / "shaders").glob("*")) + sorted((ROOT / "bench" / "shaders").glob("*"))
+    for path in kernels:
+        if path.suffix not in (".comp", ".h"):
+            continue
+        rel = path.relative_to(ROOT)
+        text = path.read_text()
+        for m in re.finditer(r"^struct (\w+) \{\n(.*?)^\};", text, re.S | re.M):
+            name = m.group(1)
+            for line in m.group(2).splitlines():
+                mm = re.match(r"^\s*(\w+)\s+(\w+)(\[\d+\])?;(.*)$", line)
+                if not mm:
+                    continue
+                type_, field, array, comment = mm.groups()
+                where = f"{rel}: {name}.{field}"
+                if type_ in ("uvec4", "ivec4"):
+                    findings.append(f"{where}: a {type_} packs four words; give each its own name")
+                elif type_ == "vec4" and array and field not in ("world_to_object", "object_to_world"):
+                    findings.append(f"{where}: a vec4 array holds results by position; name them")
+                elif PACKED_COMMENT.search(comment):
+                    findings.append(f"{where}: its comment says a component holds a meaning "
+                                    f"({comment.strip()}); give it its own field")
+        if path.parent.name != "shaders" or path.parent.parent.name != "tests" or path.suffix != ".comp":
+            continue
+        mirror = ROOT / "tests" / "gpu" / f"{path.stem}.cpp"
+        if not mirror.exists():
+            continue
+        glsl, cpp = structs(text), structs(mirror.read_text())
+        for name, members in glsl.items():
+            if name not in cpp:
+                findings.append(f"{rel}: struct {name} has no mirror in {mirror.relative_to(ROOT)}")
+            elif cpp[name] != members:
+                k = next((i for i, (a, b) in enumerate(zip(members, cpp[name])) if a != b),
+                         min(len(members), len(cpp[name])))
+                show = lambda ms: " ".join(ms[k]) if k < len(ms) else "(none)"
+                findings.append(f"{rel}: struct {name} differs from its mirror in "
+                                f"{mirror.relative_to(ROOT)} at member {k}: GLSL {show(members)}, "
+                                f"C++ {show(cpp[name])}")
+
+
 def main():
     findings = []
     check_headers(findings)
     check_sources(findings)
+    check_local_structs(findings)
     for f in findings:
         print(f)
     print(f"check_layout_access: {len(findings)} finding(s)")

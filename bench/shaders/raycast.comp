@@ -33,17 +33,24 @@ void main() {
   uint index = push.first_sample + local;
   BenchRay r = bench_rays[index];
   Ray ray;
-  ray.origin = r.origin_tmax.xyz;
-  ray.direction = r.direction_tmin.xyz;
-  float t_min = r.direction_tmin.w, t_max = r.origin_tmax.w;
+  ray.origin = r.origin;
+  ray.direction = r.direction;
 
-  uvec4 result = uvec4(0u);
+  BenchResult result;
+  result.t = 0.0;
+  result.instance = 0u;
+  result.primitive = 0u;
+  result.hit = 0u;
   if (any_hit != 0u) {
-    if (occluded(ray, t_min, t_max, 0u)) result.w = 1u;
+    if (occluded(ray, r.t_min, r.t_max, 0u)) result.hit = 1u;
   } else {
     Hit hit;
-    if (intersect_scene(ray, t_min, t_max, 0u, false, hit))
-      result = uvec4(floatBitsToUint(hit.t), hit.instance, hit.primitive, 1u);
+    if (intersect_scene(ray, r.t_min, r.t_max, 0u, false, hit)) {
+      result.t = hit.t;
+      result.instance = hit.instance;
+      result.primitive = hit.primitive;
+      result.hit = 1u;
+    }
   }
-  bench_results[index].hit = result;
+  bench_results[index] = result;
 }

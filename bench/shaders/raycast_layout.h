@@ -30,17 +30,37 @@ VKRAY_CONST uint SPEC_BENCH_ANY_HIT = 31u;
 
 /// A ray: it is traced for t_min < t < t_max.
 struct BenchRay {
-  vec4 origin_tmax;    ///< xyz = origin, w = t_max
-  vec4 direction_tmin; ///< xyz = unit direction, w = t_min
+  vec3 origin;
+  float t_min;
+  vec3 direction; ///< unit
+  float t_max;
 };
 
-/// What the kernel found for one ray.
-/// Closest hit: x = floatBitsToUint(t), y = instance, z = primitive (in
-/// SceneBuffers::triangles order), w = 1 on a hit, 0 on a miss (x, y, z 0).
-/// Any hit: w = 1 when occluded, 0 otherwise; x, y, z are 0.
+#ifdef __cplusplus
+static_assert(sizeof(BenchRay) == 32 && alignof(BenchRay) == 4);
+static_assert(offsetof(BenchRay, origin) == 0);
+static_assert(offsetof(BenchRay, t_min) == 12);
+static_assert(offsetof(BenchRay, direction) == 16);
+static_assert(offsetof(BenchRay, t_max) == 28);
+#endif
+
+/// What the kernel found for one ray. Closest hit: t, instance and primitive
+/// (in SceneBuffers::triangles order) of the hit, and hit = 1; a miss is all
+/// 0. Any hit: hit = 1 when occluded, 0 otherwise; the rest are 0.
 struct BenchResult {
-  uvec4 hit;
+  float t;
+  uint instance;
+  uint primitive;
+  uint hit;
 };
+
+#ifdef __cplusplus
+static_assert(sizeof(BenchResult) == 16 && alignof(BenchResult) == 4);
+static_assert(offsetof(BenchResult, t) == 0);
+static_assert(offsetof(BenchResult, instance) == 4);
+static_assert(offsetof(BenchResult, primitive) == 8);
+static_assert(offsetof(BenchResult, hit) == 12);
+#endif
 
 VKRAY_END_NAMESPACE
 

@@ -6,6 +6,7 @@
 // differences are printed.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -27,47 +28,65 @@ using glm::vec4;
 namespace {
 /// The kernel's std430 records (tests/shaders/bsdf_test.comp).
 struct Query {
-  vec4 albedo;   // w = exponent
-  vec4 specular; // w = alpha
-  vec4 eta;      // w = ior
-  vec4 k;        // w = metallic
-  vec4 wo;       // w = sigma
-  vec4 wi;       // w = u_lobe
-  vec4 u;        // xy = u
-  glm::uvec4 type;
+  vec3 albedo;
+  float exponent;
+  vec3 specular;
+  float alpha;
+  vec3 eta;
+  float ior;
+  vec3 k;
+  float metallic;
+  vec3 wo;
+  float sigma;
+  vec3 wi;
+  float u_lobe;
+  vec2 u;
+  uint32_t type; // BSDF_*
+  uint32_t unused0;
 };
 struct Answer {
-  vec4 eval_pdf;      // xyz = bsdf_eval, w = bsdf_pdf
-  vec4 sample_wi;     // xyz = wi, w = pdf
-  vec4 sample_weight; // xyz = weight, w = delta
-  vec4 flags;         // x = bsdf_is_delta, y = bsdf_has_transmission
+  vec3 eval; // bsdf_eval
+  float pdf; // bsdf_pdf
+  vec3 sample_wi; // bsdf_sample
+  float sample_pdf;
+  vec3 sample_weight;
+  float sample_delta; // 1 for a delta sample
+  float is_delta;     // bsdf_is_delta
+  float has_transmission; // bsdf_has_transmission
+  float unused0;
+  float unused1;
 };
-static_assert(sizeof(Query) == 128 && sizeof(Answer) == 64);
+static_assert(sizeof(Query) == 112 && sizeof(Answer) == 64);
 
 cpu::Bsdf to_bsdf(const Query& q) {
   cpu::Bsdf b;
-  b.type = q.type.x;
-  b.albedo = vec3(q.albedo);
-  b.specular = vec3(q.specular);
-  b.exponent = q.albedo.w;
-  b.alpha = q.specular.w;
-  b.ior = q.eta.w;
-  b.eta = vec3(q.eta);
-  b.k = vec3(q.k);
-  b.metallic = q.k.w;
-  b.sigma = q.wo.w;
+  b.type = q.type;
+  b.albedo = q.albedo;
+  b.specular = q.specular;
+  b.exponent = q.exponent;
+  b.alpha = q.alpha;
+  b.ior = q.ior;
+  b.eta = q.eta;
+  b.k = q.k;
+  b.metallic = q.metallic;
+  b.sigma = q.sigma;
   return b;
 }
 
 /// The C++ twin of the kernel's main().
 Answer cpu_answer(const Query& q) {
   cpu::Bsdf b = to_bsdf(q);
-  vec3 wo(q.wo), wi(q.wi);
-  cpu::BsdfSample s = cpu::bsdf_sample(b, wo, q.wi.w, vec2(q.u));
-  return {vec4(cpu::bsdf_eval(b, wo, wi), cpu::bsdf_pdf(b, wo, wi)), vec4(s.wi, s.pdf),
-          vec4(s.weight, s.delta ? 1.0f : 0.0f),
-          vec4(cpu::bsdf_is_delta(b) ? 1.0f : 0.0f, cpu::bsdf_has_transmission(b) ? 1.0f : 0.0f,
-               0, 0)};
+  cpu::BsdfSample s = cpu::bsdf_sample(b, q.wo, q.u_lobe, q.u);
+  Answer a{};
+  a.eval = cpu::bsdf_eval(b, q.wo, q.wi);
+  a.pdf = cpu::bsdf_pdf(b, q.wo, q.wi);
+  a.sample_wi = s.wi;
+  a.sample_pdf = s.pdf;
+  a.sample_weight = s.weight;
+  a.sample_delta = s.delta ? 1.0f : 0.0f;
+  a.is_delta = cpu::bsdf_is_delta(b) ? 1.0f : 0.0f;
+  a.has_transmission = cpu::bsdf_has_transmission(b) ? 1.0f : 0.0f;
+  return a;
 }
 
 /// Random configurations of every type, smooth ones among them.
@@ -91,17 +110,19 @@ std::vector<Query> make_queries() {
     if (std::abs(wo.z) < 1e-2f) wo = glm::normalize(vec3(wo.x, wo.y, wo.z < 0 ? -1e-2f : 1e-2f));
     float u_lobe = uni();
     vec2 u(uni(), uni());
-    queries.push_back({vec4(kd, exponent), vec4(ks, alpha), vec4(eta, ior), vec4(k, metallic),
-                       vec4(wo, sigma), vec4(wi, u_lobe), vec4(u, 0, 0),
-                       glm::uvec4(type, 0, 0, 0)});
+    queries.push_back({kd, exponent, ks, alpha, eta, ior, k, metallic, wo, sigma, wi, u_lobe, u,
+                       type, 0});
   }
   return queries;
 }
 
-/// max |a - b| over the first n components, relative to max(|b|, scale).
-double relative(const vec4& a, const vec4& b, int first, int n, double scale) {
+/// The floats of an answer, in the order of its fields.
+const float* floats(const Answer& a) { return &a.eval.x; }
+
+/// max |a - b| over n floats of two answers from `first`, relative to max(|b|, scale).
+double relative(const float* a, const float* b, size_t first, int n, double scale) {
   double diff = 0, ref = scale;
-  for (int i = first; i < first + n; ++i) {
+  for (size_t i = first; i < first + size_t(n); ++i) {
     diff = std::max(diff, std::abs(double(a[i]) - double(b[i])));
     ref = std::max(ref, std::abs(double(b[i])));
   }
@@ -117,14 +138,19 @@ TEST(GpuBsdf, MatchesCppTwin) {
 
   struct Field {
     const char* name;
-    int slot, first, size;
+    size_t first; // index of the field's first float in the Answer
+    int size;
     double scale; // absolute floor of the reference: 1 for unit directions
   };
+  constexpr size_t F = sizeof(float);
   const Field fields[] = {
-      {"bsdf_eval", 0, 0, 3, 0},      {"bsdf_pdf", 0, 3, 1, 0},
-      {"bsdf_sample wi", 1, 0, 3, 1}, {"bsdf_sample pdf", 1, 3, 1, 0},
-      {"bsdf_sample weight", 2, 0, 3, 0}, {"bsdf_sample delta", 2, 3, 1, 1},
-      {"bsdf_is_delta etc.", 3, 0, 2, 1},
+      {"bsdf_eval", offsetof(Answer, eval) / F, 3, 0},
+      {"bsdf_pdf", offsetof(Answer, pdf) / F, 1, 0},
+      {"bsdf_sample wi", offsetof(Answer, sample_wi) / F, 3, 1},
+      {"bsdf_sample pdf", offsetof(Answer, sample_pdf) / F, 1, 0},
+      {"bsdf_sample weight", offsetof(Answer, sample_weight) / F, 3, 0},
+      {"bsdf_sample delta", offsetof(Answer, sample_delta) / F, 1, 1},
+      {"bsdf_is_delta etc.", offsetof(Answer, is_delta) / F, 2, 1},
   };
   std::printf("[ gpu bsdf ] %zu queries; per field: max relative difference (query, type)\n",
               queries.size());
@@ -133,30 +159,30 @@ TEST(GpuBsdf, MatchesCppTwin) {
     size_t worst_i = 0, failed = 0;
     for (size_t i = 0; i < queries.size(); ++i) {
       Answer c = cpu_answer(queries[i]);
-      const vec4* g = &answers[i].eval_pdf;
-      const vec4* e = &c.eval_pdf;
-      for (int k = f.first; k < f.first + f.size; ++k)
-        ASSERT_TRUE(std::isfinite(g[f.slot][k])) << f.name << " query " << i;
-      double rel = relative(g[f.slot], e[f.slot], f.first, f.size, f.scale);
+      const float* g = floats(answers[i]);
+      const float* e = floats(c);
+      for (size_t k = f.first; k < f.first + size_t(f.size); ++k)
+        ASSERT_TRUE(std::isfinite(g[k])) << f.name << " query " << i;
+      double rel = relative(g, e, f.first, f.size, f.scale);
       if (rel > worst) worst = rel, worst_i = i;
       if (rel > 1e-4 && ++failed <= 3)
-        ADD_FAILURE() << f.name << " query " << i << " type " << queries[i].type.x << ": gpu "
-                      << g[f.slot][f.first] << " cpu " << e[f.slot][f.first] << " (relative "
+        ADD_FAILURE() << f.name << " query " << i << " type " << queries[i].type << ": gpu "
+                      << g[f.first] << " cpu " << e[f.first] << " (relative "
                       << rel << ")";
     }
     std::printf("[ gpu bsdf ] %-20s %10.3g (query %zu, type %u)\n", f.name, worst, worst_i,
-                queries[worst_i].type.x);
+                queries[worst_i].type);
     EXPECT_EQ(failed, 0u) << f.name;
   }
   // the queries reach every lobe: nonzero values, valid samples, delta samples per type
   for (uint32_t type = 0; type < BSDF_TYPE_COUNT; ++type) {
     size_t evals = 0, samples = 0, deltas = 0;
     for (size_t i = 0; i < queries.size(); ++i) {
-      if (queries[i].type.x != type) continue;
+      if (queries[i].type != type) continue;
       Answer c = cpu_answer(queries[i]);
-      evals += c.eval_pdf.w > 0;
-      samples += c.sample_wi.w > 0 && c.sample_weight.w == 0;
-      deltas += c.sample_weight.w != 0;
+      evals += c.pdf > 0;
+      samples += c.sample_pdf > 0 && c.sample_delta == 0;
+      deltas += c.sample_delta != 0;
     }
     std::printf("[ gpu bsdf ] type %u: %zu nonzero pdfs, %zu non-delta and %zu delta samples\n",
                 type, evals, samples, deltas);

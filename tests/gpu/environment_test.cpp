@@ -34,25 +34,41 @@ using glm::vec4;
 namespace {
 /// The kernel's std430 records (tests/shaders/environment_test.comp).
 struct Query {
-  vec4 u;         // xy = the sample's u
-  vec4 direction; // xyz = a unit direction for environment_cell and environment_pdf
+  vec2 u;         // the sample's u
+  uint unused0;
+  uint unused1;
+  vec3 direction; // a unit direction for environment_cell and environment_pdf
+  uint unused2;
 };
 struct Answer {
-  vec4 sample_direction; // xyz = direction, w = pdf
-  vec4 sample_uv;        // xy = uv, zw = environment_u and fast_asin of the direction
-  uvec4 cells;           // xy = the sample's cell, zw = environment_cell of the query direction
-  vec4 pdf;              // x = environment_pdf of the query direction
+  vec3 sample_direction;
+  float sample_pdf;
+  vec2 sample_uv;
+  float direction_u;    // environment_u of the query direction
+  float direction_asin; // fast_asin of its y
+  glm::uvec2 sample_cell;
+  glm::uvec2 direction_cell; // environment_cell of the query direction
+  float direction_pdf;  // environment_pdf of the query direction
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
 static_assert(sizeof(Query) == 32 && sizeof(Answer) == 64);
 
 /// The C++ twin of the kernel's main().
 Answer cpu_answer(const EnvironmentDistribution& env, const Query& q) {
-  cpu::EnvironmentSample s = cpu::sample_environment(env.data, env.cdf, vec2(q.u));
-  vec3 d(q.direction);
-  glm::uvec2 c = cpu::environment_cell(env.data, env.cdf, d);
-  return {vec4(s.direction, s.pdf),
-          vec4(s.uv, cpu::environment_u(d), cpu::fast_asin(d.y)),
-          uvec4(s.cell, c), vec4(cpu::environment_pdf(env.data, env.cdf, d), 0, 0, 0)};
+  cpu::EnvironmentSample s = cpu::sample_environment(env.data, env.cdf, q.u);
+  vec3 d = q.direction;
+  Answer a{};
+  a.sample_direction = s.direction;
+  a.sample_pdf = s.pdf;
+  a.sample_uv = s.uv;
+  a.direction_u = cpu::environment_u(d);
+  a.direction_asin = cpu::fast_asin(d.y);
+  a.sample_cell = s.cell;
+  a.direction_cell = cpu::environment_cell(env.data, env.cdf, d);
+  a.direction_pdf = cpu::environment_pdf(env.data, env.cdf, d);
+  return a;
 }
 
 /// The maps: name and distribution.
@@ -91,7 +107,7 @@ std::vector<Query> make_queries(const EnvironmentDistribution& env) {
     vec3 d = k % 2 ? cpu::sample_uniform_sphere(vec2(uni(), uni()))
                    : cpu::sample_environment(env.data, env.cdf, u).direction;
     if (k % 256 < 6) d = poles[k % 256];
-    queries.push_back({vec4(u, 0, 0), vec4(d, 0)});
+    queries.push_back({u, 0, 0, d, 0});
   }
   return queries;
 }
@@ -123,42 +139,43 @@ TEST(GpuEnvironment, MatchesCppTwin) {
       auto rel = [](float a, float b) {
         return b == 0 ? double(std::abs(a)) : std::abs(double(a) - b) / std::abs(double(b));
       };
-      double dir = glm::length(glm::dvec3(vec3(g.sample_direction)) -
-                               glm::dvec3(vec3(c.sample_direction)));
-      double pdf = rel(g.sample_direction.w, c.sample_direction.w);
+      double dir = glm::length(glm::dvec3(g.sample_direction) -
+                               glm::dvec3(c.sample_direction));
+      double pdf = rel(g.sample_pdf, c.sample_pdf);
       double uv = std::max(std::abs(g.sample_uv.x - c.sample_uv.x),
                            std::abs(g.sample_uv.y - c.sample_uv.y));
       max_dir = std::max(max_dir, dir);
       max_pdf = std::max(max_pdf, pdf);
       max_uv = std::max(max_uv, uv);
-      max_u = std::max(max_u, double(std::abs(g.sample_uv.z - c.sample_uv.z)));
-      max_asin = std::max(max_asin, double(std::abs(g.sample_uv.w - c.sample_uv.w)));
-      bool same_cell = g.cells.x == c.cells.x && g.cells.y == c.cells.y;
+      max_u = std::max(max_u, double(std::abs(g.direction_u - c.direction_u)));
+      max_asin = std::max(max_asin, double(std::abs(g.direction_asin - c.direction_asin)));
+      bool same_cell = g.sample_cell.x == c.sample_cell.x && g.sample_cell.y == c.sample_cell.y;
       cell_diff += !same_cell;
       bool bad = !same_cell || !(dir <= 1e-5) || !(pdf <= 1e-4) || !(uv <= 1e-5) ||
-                 !(std::abs(g.sample_uv.z - c.sample_uv.z) <= 1e-6f) ||
-                 !(std::abs(g.sample_uv.w - c.sample_uv.w) <= 1e-6f);
+                 !(std::abs(g.direction_u - c.direction_u) <= 1e-6f) ||
+                 !(std::abs(g.direction_asin - c.direction_asin) <= 1e-6f);
       // the query direction's cell and pdf
-      bool same_query_cell = g.cells.z == c.cells.z && g.cells.w == c.cells.w;
+      bool same_query_cell = g.direction_cell.x == c.direction_cell.x && g.direction_cell.y == c.direction_cell.y;
       if (same_query_cell) {
-        double q = rel(g.pdf.x, c.pdf.x);
+        double q = rel(g.direction_pdf, c.direction_pdf);
         max_query_pdf = std::max(max_query_pdf, q);
         bad |= !(q <= 1e-4);
-      } else if (near_cell_edge(env, vec3(queries[i].direction), 1e-5)) {
+      } else if (near_cell_edge(env, queries[i].direction, 1e-5)) {
         ++near_edge;
       } else {
         ++query_cell_diff;
         bad = true;
       }
       if (bad && ++failed <= 3)
-        ADD_FAILURE() << map.name << " query " << i << ": gpu cell " << g.cells.x << ", "
-                      << g.cells.y << " dir " << g.sample_direction.x << ", "
+        ADD_FAILURE() << map.name << " query " << i << ": gpu cell " << g.sample_cell.x << ", "
+                      << g.sample_cell.y << " dir " << g.sample_direction.x << ", "
                       << g.sample_direction.y << ", " << g.sample_direction.z << " pdf "
-                      << g.sample_direction.w << "; cpu cell " << c.cells.x << ", " << c.cells.y
+                      << g.sample_pdf << "; cpu cell " << c.sample_cell.x << ", " << c.sample_cell.y
                       << " dir " << c.sample_direction.x << ", " << c.sample_direction.y << ", "
-                      << c.sample_direction.z << " pdf " << c.sample_direction.w
-                      << "; query cells gpu " << g.cells.z << ", " << g.cells.w << " cpu "
-                      << c.cells.z << ", " << c.cells.w;
+                      << c.sample_direction.z << " pdf " << c.sample_pdf
+                      << "; query cells gpu " << g.direction_cell.x << ", "
+                      << g.direction_cell.y << " cpu "
+                      << c.direction_cell.x << ", " << c.direction_cell.y;
     }
     std::printf("[ gpu env  ] %-26s %zu queries: |dir| %.3g, pdf rel %.3g, uv %.3g, "
                 "environment_u %.3g, asin %.3g, query pdf rel %.3g; sample cells differ %zu, "

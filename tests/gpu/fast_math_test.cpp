@@ -22,10 +22,16 @@ using test::FastMathBounds;
 namespace {
 /// The kernel's std430 records (tests/shaders/fast_math_test.comp).
 struct Query {
-  vec4 args; // (y, x) for atan2, x for atan, x for asin and acos
+  float atan2_y; // atan2's (y, x)
+  float atan2_x;
+  float atan_x;
+  float asin_x; // asin's and acos's x
 };
 struct Answer {
-  vec4 values; // fast_atan2, fast_atan, fast_asin, fast_acos
+  float atan2;
+  float atan;
+  float asin;
+  float acos;
 };
 static_assert(sizeof(Query) == 16 && sizeof(Answer) == 16);
 
@@ -38,7 +44,7 @@ std::vector<Query> make_queries() {
   std::vector<Query> queries;
   for (size_t i = 0; i < n; ++i) {
     auto [y, x] = pairs[i % pairs.size()];
-    queries.push_back({vec4(y, x, atan_x[i % atan_x.size()], asin_x[i % asin_x.size()])});
+    queries.push_back({y, x, atan_x[i % atan_x.size()], asin_x[i % asin_x.size()]});
   }
   return queries;
 }
@@ -51,11 +57,13 @@ TEST(GpuFastMath, WithinTheBoundsAndMatchesCppTwin) {
   ASSERT_EQ(answers.size(), queries.size());
   double to_std[4] = {0, 0, 0, 0}, to_cpu[4] = {0, 0, 0, 0};
   for (size_t i = 0; i < queries.size(); ++i) {
-    vec4 a = queries[i].args, g = answers[i].values;
-    double exact[4] = {std::atan2(double(a.x), double(a.y)), std::atan(double(a.z)),
-                       std::asin(double(a.w)), std::acos(double(a.w))};
-    float cpu[4] = {cpu::fast_atan2(a.x, a.y), cpu::fast_atan(a.z), cpu::fast_asin(a.w),
-                    cpu::fast_acos(a.w)};
+    const Query& q = queries[i];
+    const Answer& a = answers[i];
+    double exact[4] = {std::atan2(double(q.atan2_y), double(q.atan2_x)), std::atan(double(q.atan_x)),
+                       std::asin(double(q.asin_x)), std::acos(double(q.asin_x))};
+    float cpu[4] = {cpu::fast_atan2(q.atan2_y, q.atan2_x), cpu::fast_atan(q.atan_x),
+                    cpu::fast_asin(q.asin_x), cpu::fast_acos(q.asin_x)};
+    float g[4] = {a.atan2, a.atan, a.asin, a.acos};
     for (int k = 0; k < 4; ++k) {
       to_std[k] = std::max(to_std[k], std::abs(double(g[k]) - exact[k]));
       to_cpu[k] = std::max(to_cpu[k], std::abs(double(g[k]) - double(cpu[k])));

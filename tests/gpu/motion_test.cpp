@@ -27,7 +27,10 @@ namespace {
 /// The kernel's std430 records (tests/shaders/motion_test.comp).
 struct Query {
   MotionData motion;
-  vec4 time; // x
+  float time;
+  uint32_t unused0;
+  uint32_t unused1;
+  uint32_t unused2;
 };
 struct Answer {
   vec4 world_to_object[3];
@@ -40,10 +43,10 @@ Answer cpu_answer(const Query& q) {
   Answer a;
   vec4* to_object = a.world_to_object;
   vec4* to_world = a.object_to_world;
-  cpu::motion_world_to_object(q.motion, q.time.x, to_object[0], to_object[1], to_object[2]);
-  cpu::motion_object_to_world(q.motion, q.time.x, to_world[0], to_world[1], to_world[2]);
+  cpu::motion_world_to_object(q.motion, q.time, to_object[0], to_object[1], to_object[2]);
+  cpu::motion_object_to_world(q.motion, q.time, to_world[0], to_world[1], to_world[2]);
   a.rotation = cpu::motion_slerp(q.motion.rotation[0], q.motion.rotation[1],
-                                 std::clamp(q.time.x, 0.0f, 1.0f));
+                                 std::clamp(q.time, 0.0f, 1.0f));
   return a;
 }
 
@@ -68,7 +71,7 @@ std::vector<Query> make_queries() {
     default: end = start * glm::rotate(glm::mat4(1), 1.0f, vec3(1, 0, 0)); break;
     }
     float t = k < 16 ? float(k % 4) / 3.0f : time(rng);
-    queries.push_back({make_motion(start, end), vec4(t, 0, 0, 0)});
+    queries.push_back({make_motion(start, end), t, 0, 0, 0});
   }
   return queries;
 }
@@ -102,7 +105,7 @@ TEST(GpuMotion, MatchesCppTwin) {
     e[2] = row_error(g.rotation, c.rotation);
     for (int k = 0; k < 3; ++k) worst[k] = std::max(worst[k], e[k]);
     if (std::max({e[0], e[1], e[2]}) > 1e-5 && ++failed <= 3)
-      ADD_FAILURE() << "query " << i << " (time " << queries[i].time.x << "): relative errors "
+      ADD_FAILURE() << "query " << i << " (time " << queries[i].time << "): relative errors "
                     << e[0] << ", " << e[1] << ", " << e[2];
   }
   std::printf("[ gpu motion ] %zu queries; max relative |gpu - cpu|: world_to_object %.3g, "

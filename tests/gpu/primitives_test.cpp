@@ -26,21 +26,27 @@ using glm::vec4;
 namespace {
 /// The kernel's std430 records (tests/shaders/primitives_test.comp).
 struct Query {
-  vec4 origin;     // xyz, w = t_min
-  vec4 direction;  // xyz unit, w = t_max
-  glm::uvec4 info; // x = SHAPE_*
-  vec4 p0, p1, p2;
+  vec3 origin;
+  float t_min;
+  vec3 direction; // unit
+  float t_max;
+  uint32_t type;  // SHAPE_*
+  uint32_t unused0, unused1, unused2;
+  vec4 p0, p1, p2; // the shape's parameters, as ShapeData's
 };
 struct Answer {
-  vec4 hit;    // x = 1 when hit, y = t
-  vec4 normal; // xyz, w = u
-  vec4 uv;     // x = v
+  float hit; // 1 when hit
+  float t;
+  vec2 uv;
+  vec3 normal;
+  float unused0;
 };
+static_assert(sizeof(Query) == 96 && sizeof(Answer) == 32);
 
 bool cpu_intersect(const Query& q, float& t) {
-  cpu::Ray r{vec3(q.origin), vec3(q.direction)};
-  float t_min = q.origin.w, t_max = q.direction.w;
-  switch (q.info.x) {
+  cpu::Ray r{q.origin, q.direction};
+  float t_min = q.t_min, t_max = q.t_max;
+  switch (q.type) {
   case SHAPE_SPHERE: return cpu::intersect_sphere(r, q.p0, t_min, t_max, t);
   case SHAPE_BOX: return cpu::intersect_box(r, vec3(q.p0), vec3(q.p1), t_min, t_max, t);
   case SHAPE_QUAD:
@@ -80,7 +86,7 @@ TEST(GpuPrimitives, MatchCppTwins) {
     for (int i = 0; i < 20000; ++i) {
       vec3 o = (i % 4 == 0 ? 0.8f : 4.0f) * vec3(uni(rng), uni(rng), uni(rng));
       vec3 d = glm::normalize(1.3f * vec3(uni(rng), uni(rng) + 0.5f, uni(rng)) - o);
-      queries.push_back({vec4(o, 0), vec4(d, 1e30f), {s.type, 0, 0, 0}, s.p0, s.p1, s.p2});
+      queries.push_back({o, 0, d, 1e30f, s.type, 0, 0, 0, s.p0, s.p1, s.p2});
     }
   // a dense grid at the torus (1, 0.25) from four directions
   for (vec3 dir :
@@ -92,7 +98,7 @@ TEST(GpuPrimitives, MatchCppTwins) {
       for (int j = 0; j < 128; ++j) {
         float a = 1.3125f * (2 * (i + 0.5f) / 128 - 1), b = 1.3125f * (2 * (j + 0.5f) / 128 - 1);
         vec3 o = -5.0f * d + a * u + b * v;
-        queries.push_back({vec4(o, 0), vec4(d, 1e30f), {SHAPE_TORUS, 0, 0, 0}, {1, 0.25f, 0, 0}});
+        queries.push_back({o, 0, d, 1e30f, SHAPE_TORUS, 0, 0, 0, {1, 0.25f, 0, 0}, {}, {}});
       }
   }
 
@@ -105,25 +111,25 @@ TEST(GpuPrimitives, MatchCppTwins) {
     const Answer& a = answers[i];
     float t = 0;
     bool hit = cpu_intersect(q, t);
-    if (hit != (a.hit.x != 0)) {
+    if (hit != (a.hit != 0)) {
       ++hit_differs;
       continue;
     }
     if (!hit) continue;
     ++hits;
-    if (t == a.hit.y) ++bit_equal;
-    if (std::abs(t - a.hit.y) > 1e-5f * std::max(t, 1e-3f)) {
+    if (t == a.t) ++bit_equal;
+    if (std::abs(t - a.t) > 1e-5f * std::max(t, 1e-3f)) {
       ++t_differs;
       continue;
     }
     vec3 n;
     vec2 uv;
-    cpu::shape_surface(q.info.x, q.p0, q.p1, q.p2,
-                       cpu::ray_at({vec3(q.origin), vec3(q.direction)}, t), n, uv);
-    ASSERT_LT(glm::length(n - vec3(a.normal)), 1e-4f) << "query " << i << " type " << q.info.x;
-    float du = std::abs(uv.x - a.normal.w);
-    EXPECT_LT(std::min(du, 1 - du), 1e-4f) << "query " << i << " type " << q.info.x; // u wraps
-    EXPECT_LT(std::abs(uv.y - a.uv.x), 1e-4f) << "query " << i << " type " << q.info.x;
+    cpu::shape_surface(q.type, q.p0, q.p1, q.p2,
+                       cpu::ray_at({q.origin, q.direction}, t), n, uv);
+    ASSERT_LT(glm::length(n - a.normal), 1e-4f) << "query " << i << " type " << q.type;
+    float du = std::abs(uv.x - a.uv.x);
+    EXPECT_LT(std::min(du, 1 - du), 1e-4f) << "query " << i << " type " << q.type; // u wraps
+    EXPECT_LT(std::abs(uv.y - a.uv.y), 1e-4f) << "query " << i << " type " << q.type;
   }
   std::printf(
       "[ gpu prim ] %zu queries, %zu hits, %zu bit-equal t, %zu hit/miss and %zu t differ\n",

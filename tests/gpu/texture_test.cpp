@@ -37,9 +37,13 @@ namespace {
 
 /// The kernel's std430 query (tests/shaders/texture_test.comp).
 struct TextureQuery {
-  vec4 uv;         // xy
-  vec4 point;      // xyz
-  glm::uvec4 info; // x = texture, y = QUERY_*, z, w = per query
+  vec2 uv;
+  uint32_t texture; // index in the texture table
+  uint32_t query;   // QUERY_*
+  vec3 point;       // the object-space point
+  int32_t octaves;  // of turbulence
+  glm::ivec2 texel; // of texel_fetch
+  uint32_t unused0, unused1;
 };
 static_assert(sizeof(TextureQuery) == 48);
 
@@ -49,15 +53,12 @@ constexpr uint32_t QUERY_EVALUATE = 0, QUERY_NOISE = 1, QUERY_TURBULENCE = 2, QU
 /// What the C++ twin gives for query q.
 vec4 cpu_answer(const TextureQuery& q, const TextureTable& table) {
   const auto& textures = table.textures();
-  switch (q.info.y) {
-  case QUERY_EVALUATE:
-    return cpu::evaluate_texture(textures, table.texels(), q.info.x, vec2(q.uv), vec3(q.point));
-  case QUERY_NOISE: return vec4(cpu::perlin_noise(vec3(q.point)), 0, 0, 0);
-  case QUERY_TURBULENCE: return vec4(cpu::turbulence(vec3(q.point), int(q.info.z)), 0, 0, 0);
+  switch (q.query) {
+  case QUERY_EVALUATE: return cpu::evaluate_texture(textures, table.texels(), q.texture, q.uv, q.point);
+  case QUERY_NOISE: return vec4(cpu::perlin_noise(q.point), 0, 0, 0);
+  case QUERY_TURBULENCE: return vec4(cpu::turbulence(q.point, q.octaves), 0, 0, 0);
   case QUERY_FADE: return vec4(cpu::noise_fade(q.uv.x), 0, 0, 0);
-  case QUERY_FETCH:
-    return cpu::texel_fetch(table.texels(), textures[q.info.x],
-                            glm::ivec2(int(q.info.z), int(q.info.w)));
+  case QUERY_FETCH: return cpu::texel_fetch(table.texels(), textures[q.texture], q.texel);
   }
   return vec4(0);
 }
@@ -142,19 +143,19 @@ TEST(GpuTexture, MatchesCppTwin) {
     for (int i = 0; i < 4000; ++i) {
       vec2 uv(coordinate(-2.5f, 3.5f), coordinate(-2.5f, 3.5f));
       vec3 p(coordinate(-20, 20), coordinate(-20, 20), coordinate(-20, 20));
-      add({vec4(uv, 0, 0), vec4(p, 0), {t, QUERY_EVALUATE, 0, 0}}, group_of[t]);
+      add({uv, t, QUERY_EVALUATE, p}, group_of[t]);
     }
   for (int i = 0; i < 20000; ++i) {
     vec3 p(coordinate(-300, 300), coordinate(-300, 300), coordinate(-300, 300));
-    add({vec4(0), vec4(p, 0), {0, QUERY_NOISE, 0, 0}}, "perlin_noise");
-    add({vec4(0), vec4(p / 30.0f, 0), {0, QUERY_TURBULENCE, uint32_t(1 + i % 8), 0}}, "turbulence");
+    add({vec2(0), 0, QUERY_NOISE, p}, "perlin_noise");
+    add({vec2(0), 0, QUERY_TURBULENCE, p / 30.0f, 1 + i % 8}, "turbulence");
   }
   for (int i = 0; i <= 4096; ++i)
-    add({vec4(float(i) / 4096, 0, 0, 0), vec4(0), {0, QUERY_FADE, 0, 0}}, "noise_fade");
+    add({vec2(float(i) / 4096, 0), 0, QUERY_FADE}, "noise_fade");
   for (uint32_t t = 0; t < table.size(); ++t) // the image textures
     for (int i = 0; i < 200 && cpu::texture_kind(table.textures()[t]) == TEXTURE_IMAGE; ++i) {
       int x = int(coordinate(-70, 70)), y = int(coordinate(-70, 70));
-      add({vec4(0), vec4(0), {t, QUERY_FETCH, uint32_t(x), uint32_t(y)}}, "texel_fetch");
+      add({vec2(0), t, QUERY_FETCH, vec3(0), 0, {x, y}}, "texel_fetch");
     }
 
   gpu::Context ctx({.device = "lavapipe", .validate = true});
@@ -163,7 +164,7 @@ TEST(GpuTexture, MatchesCppTwin) {
   const VkDeviceAddress address = texels.device_address();
   const std::vector<vec4> answers = test::run_query_kernel<vec4>(
       ctx, "texture_test", queries, {&textures},
-      glm::uvec3(0, uint32_t(address), uint32_t(address >> 32)));
+      glm::uvec2(uint32_t(address), uint32_t(address >> 32)));
   ASSERT_EQ(answers.size(), queries.size());
 
   std::map<std::string, float> max_difference;

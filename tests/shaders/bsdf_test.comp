@@ -5,53 +5,71 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "query_push.h"
 #include "lib/bsdf.glsl"
 
 layout(local_size_x = 64) in;
 
 struct Query {
-  vec4 albedo;   // w = exponent
-  vec4 specular; // w = alpha
-  vec4 eta;      // w = ior
-  vec4 k;        // w = metallic
-  vec4 wo;       // w = sigma
-  vec4 wi;       // w = u_lobe
-  vec4 u;        // xy = u
-  uvec4 type;    // x = BSDF_*
+  vec3 albedo;
+  float exponent;
+  vec3 specular;
+  float alpha;
+  vec3 eta;
+  float ior;
+  vec3 k;
+  float metallic;
+  vec3 wo;
+  float sigma;
+  vec3 wi;
+  float u_lobe;
+  vec2 u;
+  uint type;     // BSDF_*
+  uint unused0;
 };
 struct Answer {
-  vec4 eval_pdf;     // xyz = bsdf_eval, w = bsdf_pdf
-  vec4 sample_wi;    // xyz = wi, w = pdf
-  vec4 sample_weight; // xyz = weight, w = delta
-  vec4 flags;        // x = bsdf_is_delta, y = bsdf_has_transmission
+  vec3 eval;            // bsdf_eval
+  float pdf;            // bsdf_pdf
+  vec3 sample_wi;       // bsdf_sample
+  float sample_pdf;
+  vec3 sample_weight;
+  float sample_delta;   // 1 for a delta sample
+  float is_delta;       // bsdf_is_delta
+  float has_transmission; // bsdf_has_transmission
+  float unused0;
+  float unused1;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Queries { Query queries[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer Answers { Answer answers[]; };
-layout(push_constant) uniform Push { uvec4 count; };
+layout(push_constant) uniform Push { QueryPush push; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i >= count.x) return;
+  if (i >= push.query_count) return;
   Query q = queries[i];
   Bsdf b;
-  b.type = q.type.x;
-  b.albedo = q.albedo.xyz;
-  b.specular = q.specular.xyz;
-  b.exponent = q.albedo.w;
-  b.alpha = q.specular.w;
-  b.ior = q.eta.w;
-  b.eta = q.eta.xyz;
-  b.k = q.k.xyz;
-  b.metallic = q.k.w;
-  b.sigma = q.wo.w;
-  vec3 wo = q.wo.xyz;
-  vec3 wi = q.wi.xyz;
-  BsdfSample s = bsdf_sample(b, wo, q.wi.w, q.u.xy);
+  b.type = q.type;
+  b.albedo = q.albedo;
+  b.specular = q.specular;
+  b.exponent = q.exponent;
+  b.alpha = q.alpha;
+  b.ior = q.ior;
+  b.eta = q.eta;
+  b.k = q.k;
+  b.metallic = q.metallic;
+  b.sigma = q.sigma;
+  BsdfSample s = bsdf_sample(b, q.wo, q.u_lobe, q.u);
   Answer a;
-  a.eval_pdf = vec4(bsdf_eval(b, wo, wi), bsdf_pdf(b, wo, wi));
-  a.sample_wi = vec4(s.wi, s.pdf);
-  a.sample_weight = vec4(s.weight, s.delta ? 1.0 : 0.0);
-  a.flags = vec4(bsdf_is_delta(b) ? 1.0 : 0.0, bsdf_has_transmission(b) ? 1.0 : 0.0, 0.0, 0.0);
+  a.eval = bsdf_eval(b, q.wo, q.wi);
+  a.pdf = bsdf_pdf(b, q.wo, q.wi);
+  a.sample_wi = s.wi;
+  a.sample_pdf = s.pdf;
+  a.sample_weight = s.weight;
+  a.sample_delta = s.delta ? 1.0 : 0.0;
+  a.is_delta = bsdf_is_delta(b) ? 1.0 : 0.0;
+  a.has_transmission = bsdf_has_transmission(b) ? 1.0 : 0.0;
+  a.unused0 = 0.0;
+  a.unused1 = 0.0;
   answers[i] = a;
 }

@@ -7,35 +7,53 @@
 #extension GL_GOOGLE_include_directive : require
 
 #define ENV_DISTRIBUTION_BINDING 0
+#include "query_push.h"
 #include "lib/environment.glsl"
 
 layout(local_size_x = 64) in;
 
 struct Query {
-  vec4 u;         // xy = the sample's u
-  vec4 direction; // xyz = a unit direction for environment_cell and environment_pdf
+  vec2 u;         // the sample's u
+  uint unused0;
+  uint unused1;
+  vec3 direction; // a unit direction for environment_cell and environment_pdf
+  uint unused2;
 };
 struct Answer {
-  vec4 sample_direction; // xyz = direction, w = pdf
-  vec4 sample_uv;        // xy = uv, zw = environment_u and fast_asin of the direction
-  uvec4 cells;           // xy = the sample's cell, zw = environment_cell of the query direction
-  vec4 pdf;              // x = environment_pdf of the query direction
+  vec3 sample_direction;
+  float sample_pdf;
+  vec2 sample_uv;
+  float direction_u;    // environment_u of the query direction
+  float direction_asin; // fast_asin of its y
+  uvec2 sample_cell;
+  uvec2 direction_cell; // environment_cell of the query direction
+  float direction_pdf;  // environment_pdf of the query direction
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
 
 layout(std430, set = 0, binding = 1) readonly buffer Queries { Query queries[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Answers { Answer answers[]; };
-layout(push_constant) uniform Push { uvec4 count; };
+layout(push_constant) uniform Push { QueryPush push; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i >= count.x) return;
+  if (i >= push.query_count) return;
   Query q = queries[i];
-  EnvironmentSample s = sample_environment(q.u.xy);
-  vec3 d = q.direction.xyz;
+  EnvironmentSample s = sample_environment(q.u);
+  vec3 d = q.direction;
   Answer a;
-  a.sample_direction = vec4(s.direction, s.pdf);
-  a.sample_uv = vec4(s.uv, environment_u(d), fast_asin(d.y));
-  a.cells = uvec4(s.cell, environment_cell(d));
-  a.pdf = vec4(environment_pdf(d), 0.0, 0.0, 0.0);
+  a.sample_direction = s.direction;
+  a.sample_pdf = s.pdf;
+  a.sample_uv = s.uv;
+  a.direction_u = environment_u(d);
+  a.direction_asin = fast_asin(d.y);
+  a.sample_cell = s.cell;
+  a.direction_cell = environment_cell(d);
+  a.direction_pdf = environment_pdf(d);
+  a.unused0 = 0u;
+  a.unused1 = 0u;
+  a.unused2 = 0u;
   answers[i] = a;
 }

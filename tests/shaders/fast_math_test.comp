@@ -5,24 +5,36 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "query_push.h"
 #include "lib/fast_math.glsl"
 
 layout(local_size_x = 64) in;
 
 struct Query {
-  vec4 args;  // x, y = atan2's (y, x); z = atan's x; w = asin's and acos's x
+  float atan2_y; // atan2's (y, x)
+  float atan2_x;
+  float atan_x;
+  float asin_x;  // asin's and acos's x
 };
 struct Answer {
-  vec4 values;  // fast_atan2, fast_atan, fast_asin, fast_acos
+  float atan2;
+  float atan;
+  float asin;
+  float acos;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Queries { Query queries[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer Answers { Answer answers[]; };
-layout(push_constant) uniform Push { uvec4 count; };
+layout(push_constant) uniform Push { QueryPush push; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i >= count.x) return;
-  vec4 a = queries[i].args;
-  answers[i].values = vec4(fast_atan2(a.x, a.y), fast_atan(a.z), fast_asin(a.w), fast_acos(a.w));
+  if (i >= push.query_count) return;
+  Query q = queries[i];
+  Answer a;
+  a.atan2 = fast_atan2(q.atan2_y, q.atan2_x);
+  a.atan = fast_atan(q.atan_x);
+  a.asin = fast_asin(q.asin_x);
+  a.acos = fast_acos(q.asin_x);
+  answers[i] = a;
 }

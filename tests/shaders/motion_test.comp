@@ -4,13 +4,17 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "query_push.h"
 #include "lib/motion.glsl"
 
 layout(local_size_x = 64) in;
 
 struct Query {
   MotionData motion;
-  vec4 time;  // x = time
+  float time;
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
 struct Answer {
   vec4 world_to_object[3];
@@ -20,18 +24,18 @@ struct Answer {
 
 layout(std430, set = 0, binding = 0) readonly buffer Queries { Query queries[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer Answers { Answer answers[]; };
-layout(push_constant) uniform Push { uvec4 count; };
+layout(push_constant) uniform Push { QueryPush push; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i >= count.x) return;
+  if (i >= push.query_count) return;
   Query q = queries[i];
   Answer a;
-  motion_world_to_object(q.motion, q.time.x, a.world_to_object[0], a.world_to_object[1],
+  motion_world_to_object(q.motion, q.time, a.world_to_object[0], a.world_to_object[1],
                          a.world_to_object[2]);
-  motion_object_to_world(q.motion, q.time.x, a.object_to_world[0], a.object_to_world[1],
+  motion_object_to_world(q.motion, q.time, a.object_to_world[0], a.object_to_world[1],
                          a.object_to_world[2]);
   a.rotation = motion_slerp(q.motion.rotation[0], q.motion.rotation[1],
-                            clamp(q.time.x, 0.0, 1.0));
+                            clamp(q.time, 0.0, 1.0));
   answers[i] = a;
 }

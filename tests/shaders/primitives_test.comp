@@ -4,6 +4,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 
+#include "query_push.h"
 #include "lib/intersect_quadrics.glsl"
 #include "lib/intersect_torus.glsl"
 #include "lib/shape_surface.glsl"
@@ -11,32 +12,39 @@
 layout(local_size_x = 64) in;
 
 struct Query {
-  vec4 origin;     // xyz, w = t_min
-  vec4 direction;  // xyz unit, w = t_max
-  uvec4 info;      // x = SHAPE_*
-  vec4 p0;
+  vec3 origin;
+  float t_min;
+  vec3 direction; // unit
+  float t_max;
+  uint type;      // SHAPE_*
+  uint unused0;
+  uint unused1;
+  uint unused2;
+  vec4 p0;        // the shape's parameters, as ShapeData's
   vec4 p1;
   vec4 p2;
 };
 struct Answer {
-  vec4 hit;     // x = 1 when hit, y = t
-  vec4 normal;  // xyz, w = u
-  vec4 uv;      // x = v
+  float hit;      // 1 when hit
+  float t;
+  vec2 uv;
+  vec3 normal;
+  float unused0;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Queries { Query queries[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer Answers { Answer answers[]; };
-layout(push_constant) uniform Push { uvec4 count; };
+layout(push_constant) uniform Push { QueryPush push; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
-  if (i >= count.x) return;
+  if (i >= push.query_count) return;
   Query q = queries[i];
-  Ray ray = Ray(q.origin.xyz, q.direction.xyz, 0.0);
-  float t_min = q.origin.w, t_max = q.direction.w;
+  Ray ray = Ray(q.origin, q.direction, 0.0);
+  float t_min = q.t_min, t_max = q.t_max;
   float t = 0.0;
   bool hit = false;
-  uint type = q.info.x;
+  uint type = q.type;
   if (type == SHAPE_DISK) hit = intersect_disk(ray, q.p0, t_min, t_max, t);
   else if (type == SHAPE_CYLINDER) hit = intersect_cylinder(ray, q.p0, t_min, t_max, t);
   else if (type == SHAPE_CONE) hit = intersect_cone(ray, q.p0, t_min, t_max, t);
@@ -47,7 +55,11 @@ void main() {
   vec3 normal = vec3(0.0);
   vec2 uv = vec2(0.0);
   if (hit) shape_surface(type, q.p0, q.p1, q.p2, ray_at(ray, t), normal, uv);
-  answers[i].hit = vec4(hit ? 1.0 : 0.0, t, 0.0, 0.0);
-  answers[i].normal = vec4(normal, uv.x);
-  answers[i].uv = vec4(uv.y, 0.0, 0.0, 0.0);
+  Answer a;
+  a.hit = hit ? 1.0 : 0.0;
+  a.t = t;
+  a.uv = uv;
+  a.normal = normal;
+  a.unused0 = 0.0;
+  answers[i] = a;
 }

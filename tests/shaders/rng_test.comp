@@ -1,6 +1,7 @@
 // rng_test.comp — writes rng() and rng_bits() for a grid of counters, so
 // tests/gpu/rng_test.cpp can compare them value for value with the C++ twin.
-// Invocation i covers pixel = i, sample = push.x, dimension = push.y + k.
+// Invocation i covers pixel = i, sample = push.sample_index, dimension =
+// push.first_dimension + k.
 // The workgroup size comes from the build (-DRNG_TEST_GROUP_SIZE=N, see
 // CMakeLists.txt), so the test also covers glslang -D variants.
 #version 460
@@ -13,22 +14,40 @@
 #endif
 layout(local_size_x = RNG_TEST_GROUP_SIZE) in;
 
-layout(std430, set = 0, binding = 0) buffer Out {
-  uvec4 values[];  // x = bits, y = floatBitsToUint(rng), z = pixel, w = dimension
+struct RngValue {
+  uint bits;       // rng_bits
+  float value;     // rng
+  uint pixel;
+  uint dimension;
 };
 
-layout(push_constant) uniform Push {
-  uvec4 params;  // x = sample, y = first dimension, z = dimensions per pixel, w = seed
-  uvec4 count;   // x = pixels
+layout(std430, set = 0, binding = 0) buffer Out {
+  RngValue values[];
 };
+
+struct RngPush {
+  uint sample_index;
+  uint first_dimension;
+  uint dimensions;  // per pixel
+  uint seed;
+  uint pixels;
+  uint unused0;
+  uint unused1;
+  uint unused2;
+};
+
+layout(push_constant) uniform Push { RngPush push; };
 
 void main() {
   uint pixel = gl_GlobalInvocationID.x;
-  if (pixel >= count.x) return;
-  for (uint k = 0u; k < params.z; ++k) {
-    uint dimension = params.y + k;
-    values[pixel * params.z + k] =
-        uvec4(rng_bits(pixel, params.x, dimension, params.w),
-              floatBitsToUint(rng(pixel, params.x, dimension, params.w)), pixel, dimension);
+  if (pixel >= push.pixels) return;
+  for (uint k = 0u; k < push.dimensions; ++k) {
+    uint dimension = push.first_dimension + k;
+    RngValue v;
+    v.bits = rng_bits(pixel, push.sample_index, dimension, push.seed);
+    v.value = rng(pixel, push.sample_index, dimension, push.seed);
+    v.pixel = pixel;
+    v.dimension = dimension;
+    values[pixel * push.dimensions + k] = v;
   }
 }
