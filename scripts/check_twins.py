@@ -55,6 +55,10 @@ EXCEPTIONS = {
     "shaders/lib/shape_surface.glsl": {"xz": "C++ helper for GLSL's p.xz swizzle"},
     # GLSL has unpackUnorm4x8 built in
     "shaders/lib/textures.glsl": {"unpack_unorm_4x8": "C++ helper for GLSL's unpackUnorm4x8"},
+    # a specialization-constant gate that compiles the sampling out of scenes
+    # without emissive surfaces; C++ has no specialization and tests the count
+    "shaders/lib/whitted_emitters.glsl": {
+        "whitted_emitters_present": "GLSL's SPEC_EMITTER_TYPES gate; C++ tests emitter_count"},
 }
 
 # Functions whose parameters differ on purpose, by pair, with the reason.

@@ -251,10 +251,10 @@ bool intersect_unbounded(const SceneBuffers& scene, const Ray& world, float t_mi
   uint32_t first = scene.globals.instance_count;
   uint32_t end = first + scene.globals.unbounded_count;
   for (uint32_t i = first; i < end; ++i) {
-    vec4 rows[3];
-    instance_world_to_object(scene, i, world.time, rows);
+    vec4 r0, r1, r2;
+    instance_world_to_object(scene, i, world.time, r0, r1, r2);
     float scale;
-    Ray local = transform_ray(rows, world, scale);
+    Ray local = transform_ray(r0, r1, r2, world, scale);
     const ShapeData& s = scene.shapes[scene.instances[i].index];
     float t;
     if (!intersect_plane(local, s.p0, s.p1, t_min * scale, hit_limit(i, hit) * scale, t)) continue;
