@@ -22,9 +22,11 @@
 #include <atomic>
 #include <bit>
 #include <future>
+#include <memory>
 #include <thread>
 
 #include "bvh/prim_ref.h"
+#include "core/huge_pages.h"
 
 namespace vkray::bvh {
 
@@ -57,19 +59,37 @@ struct Bins {
     right_box.resize(n);
     right_count.resize(n);
   }
-  void add(const PrimRef* refs, uint32_t begin, uint32_t end, const BinMapper& map) {
-    for (uint32_t i = begin; i < end; ++i) {
-      const PrimRef& p = refs[i];
-      Float4 lo = p.box_lo();
-      Int4 b = map.bins_of(p.centroid());
-      for (uint32_t axis = 0; axis < 3; ++axis) {
-        uint32_t k = axis * n + uint32_t(b[axis]);
-        boxes[k].grow(lo, p.hi);
-        ++counts[k];
-        occupied_mask[axis] |= uint64_t(1) << (uint32_t(b[axis]) & 63);
-      }
+  /// Grows p's bin on each axis by its box and its count by 1.
+  void add(const PrimRef& p, const BinMapper& map) {
+    Float4 lo = p.box_lo();
+    Int4 b = map.bins_of(p.centroid());
+    for (uint32_t axis = 0; axis < 3; ++axis) {
+      uint32_t k = axis * n + uint32_t(b[axis]);
+      boxes[k].grow(lo, p.hi);
+      ++counts[k];
+      occupied_mask[axis] |= uint64_t(1) << (uint32_t(b[axis]) & 63);
     }
   }
+  /// Bins refs[begin, end). Neighbouring primitives mostly share their bins,
+  /// so each update waits on the one before it (through memory); from 64
+  /// primitives on, the two halves are binned side by side, the second into
+  /// `spare` (empty, with n bins), which is merged in and emptied after.
+  void add(const PrimRef* refs, uint32_t begin, uint32_t end, const BinMapper& map, Bins& spare) {
+    if (end - begin < 64) {
+      for (uint32_t i = begin; i < end; ++i) add(refs[i], map);
+      return;
+    }
+    const uint32_t half = (end - begin) / 2, mid = begin + half;
+    for (uint32_t i = 0; i < half; ++i) {
+      add(refs[begin + i], map);
+      spare.add(refs[mid + i], map);
+    }
+    if (mid + half < end) spare.add(refs[end - 1], map);
+    merge_and_empty(spare);
+  }
+  /// Adds `other` (primitives after this one's) to these bins. A box grows
+  /// by min and max, which keep the later of equal values (a -0 after a +0),
+  /// so that merging in order gives the bits of one pass in order.
   void merge(const Bins& other) {
     for (size_t k = 0; k < boxes.size(); ++k) {
       boxes[k].grow(other.boxes[k]);
@@ -77,13 +97,40 @@ struct Bins {
     }
     for (int axis = 0; axis < 3; ++axis) occupied_mask[axis] |= other.occupied_mask[axis];
   }
+  /// merge(other), then `other` emptied (both with at most 64 bins: only the
+  /// occupied ones are visited).
+  void merge_and_empty(Bins& other) {
+    if (n > 64) {
+      merge(other);
+      other.reset(n);
+      return;
+    }
+    for (uint32_t axis = 0; axis < 3; ++axis) {
+      for (uint64_t bits = other.occupied_mask[axis]; bits; bits &= bits - 1) {
+        uint32_t k = axis * n + uint32_t(std::countr_zero(bits));
+        boxes[k].grow(other.boxes[k]);
+        counts[k] += other.counts[k];
+        other.boxes[k] = Box4{};
+        other.counts[k] = 0;
+      }
+      occupied_mask[axis] |= other.occupied_mask[axis];
+      other.occupied_mask[axis] = 0;
+    }
+  }
 };
 
-/// Scratch bins per thread, so that no node allocates.
-Bins& thread_bins(uint32_t n) {
-  thread_local Bins bins;
-  if (bins.n != n) bins.reset(n);
-  return bins;
+/// Scratch bins per thread, so that no node allocates: the node's and a
+/// spare set for binning two runs side by side.
+struct ThreadBins {
+  Bins bins, spare;
+};
+ThreadBins& thread_bins(uint32_t n) {
+  thread_local ThreadBins b;
+  if (b.bins.n != n) {
+    b.bins.reset(n);
+    b.spare.reset(n);
+  }
+  return b;
 }
 
 /// A subtree in flattened order: nodes[0] is its root.
@@ -107,17 +154,22 @@ uint32_t chunk_start(uint32_t begin, uint32_t end, uint32_t chunks, uint32_t c) 
 
 class Builder {
 public:
-  Builder(const std::vector<Bounds3>& bounds, const BuildOptions& options)
-      : options_(options), refs_(bounds.size()) {
+  /// Over `count` primitives whose boxes are bounds_of(0 .. count - 1).
+  template <class BoundsOf>
+  Builder(uint32_t count, const BoundsOf& bounds_of, const BuildOptions& options)
+      : options_(options), count_(count) {
     threads_ = options.threads ? options.threads : std::thread::hardware_concurrency();
     threads_ = std::max(1u, threads_);
     spare_threads_ = int(threads_) - 1;
-    root_ = make_refs(bounds);
+    // left uninitialised: make_refs writes every element, on every thread
+    refs_.reset(new PrimRef[count]);
+    advise_huge_pages(refs_.get(), count * sizeof(PrimRef));
+    root_ = make_refs(bounds_of);
   }
 
   Subtree build() {
     Subtree tree;
-    tree.nodes.reserve(2 * size_t(root_.count()));
+    reserve_huge(tree.nodes, 2 * size_t(root_.count()));
     tree.nodes.resize(1);
     build(tree, 0, root_, 1);
     return tree;
@@ -125,8 +177,8 @@ public:
 
   /// Primitive indices in leaf order.
   std::vector<uint32_t> order() const {
-    std::vector<uint32_t> out(refs_.size());
-    auto n = uint32_t(refs_.size());
+    std::vector<uint32_t> out(count_);
+    const uint32_t n = count_;
     uint32_t chunks = n > (1u << 16) ? threads_ : 1;
     run_chunks(chunks, [&](uint32_t c) {
       for (uint32_t i = chunk_start(0, n, chunks, c); i < chunk_start(0, n, chunks, c + 1); ++i)
@@ -157,14 +209,14 @@ private:
   }
   void give_threads(int count) { spare_threads_.fetch_add(count); }
 
-  Range make_refs(const std::vector<Bounds3>& bounds) {
-    auto n = uint32_t(bounds.size());
+  template <class BoundsOf> Range make_refs(const BoundsOf& bounds_of) {
+    const uint32_t n = count_;
     uint32_t chunks = n > parallel_binning ? threads_ : 1;
     std::vector<Range> parts(chunks);
     run_chunks(chunks, [&](uint32_t c) {
       Range& part = parts[c];
       for (uint32_t i = chunk_start(0, n, chunks, c); i < chunk_start(0, n, chunks, c + 1); ++i) {
-        refs_[i] = PrimRef::make(bounds[i], i);
+        refs_[i] = PrimRef::make(bounds_of(i), i);
         part.bounds.grow(refs_[i].box_lo(), refs_[i].hi);
         Float4 c4 = refs_[i].centroid();
         part.centroids.grow(c4, c4);
@@ -193,10 +245,11 @@ private:
   }
 
   /// Bins the range's centroids, in parallel over idle threads if it is large.
-  void bin(const Range& r, const BinMapper& map, Bins& bins) {
+  void bin(const Range& r, const BinMapper& map, ThreadBins& scratch) {
+    Bins& bins = scratch.bins;
     int extra = r.count() >= parallel_binning ? take_threads(int(threads_) - 1) : 0;
     if (extra == 0) {
-      bins.add(refs_.data(), r.begin, r.end, map);
+      bins.add(refs_.get(), r.begin, r.end, map, scratch.spare);
       return;
     }
     auto chunks = uint32_t(extra + 1);
@@ -204,8 +257,9 @@ private:
     run_chunks(chunks, [&](uint32_t c) {
       Bins& into = c == 0 ? bins : parts[c - 1];
       if (c > 0) into.reset(bins.n);
-      into.add(refs_.data(), chunk_start(r.begin, r.end, chunks, c),
-               chunk_start(r.begin, r.end, chunks, c + 1), map);
+      ThreadBins& mine = thread_bins(bins.n); // this thread's spare set
+      into.add(refs_.get(), chunk_start(r.begin, r.end, chunks, c),
+               chunk_start(r.begin, r.end, chunks, c + 1), map, mine.spare);
     });
     give_threads(extra);
     for (const Bins& part : parts) bins.merge(part);
@@ -277,25 +331,34 @@ private:
   /// each side's centroid box on the way: every primitive is tested once.
   uint32_t partition(const Range& r, const Split& split, const BinMapper& map, Box4& left,
                      Box4& right) {
-    PrimRef* first = refs_.data() + r.begin;
-    PrimRef* last = refs_.data() + r.end;
+    PrimRef* first = refs_.get() + r.begin;
+    PrimRef* last = refs_.get() + r.end;
     const int axis = split.axis;
     const auto bin = int32_t(split.bin);
+    // the two centroid boxes in registers, not through a reference picked
+    // per primitive
+    Box4 lbox = left, rbox = right;
     auto goes_left = [&](const PrimRef& p) {
       Float4 c = p.centroid();
-      bool l = map.bins_of(c)[axis] <= bin;
-      (l ? left : right).grow(c, c);
-      return l;
+      bool to_left = map.bins_of(c)[axis] <= bin;
+      if (to_left) lbox.grow(c, c);
+      else rbox.grow(c, c);
+      return to_left;
+    };
+    auto done = [&] {
+      left = lbox;
+      right = rbox;
+      return uint32_t(first - refs_.get());
     };
     for (;;) {
       for (;;) {
-        if (first == last) return uint32_t(first - refs_.data());
+        if (first == last) return done();
         if (!goes_left(*first)) break;
         ++first;
       }
       --last;
       for (;;) {
-        if (first == last) return uint32_t(first - refs_.data());
+        if (first == last) return done();
         if (goes_left(*last)) break;
         --last;
       }
@@ -313,9 +376,10 @@ private:
     if (count == 1) return;
 
     // find the cheapest binned split
-    Bins& bins = thread_bins(options_.bins);
+    ThreadBins& scratch = thread_bins(options_.bins);
+    Bins& bins = scratch.bins;
     BinMapper map(r.centroids, options_.bins);
-    bin(r, map, bins);
+    bin(r, map, scratch);
     float leaf_cost = float(count);
     Split split = find_split(bins, r.centroids, bounds.area());
     Range left, right;
@@ -350,7 +414,7 @@ private:
       // threads still building can hand work to it
       auto right_tree = std::async(std::launch::async, [&] {
         Subtree s;
-        s.nodes.reserve(2 * size_t(right.count()));
+        reserve_huge(s.nodes, 2 * size_t(right.count()));
         s.nodes.resize(1);
         build(s, 0, right, level + 1);
         give_threads(1);
@@ -384,25 +448,45 @@ private:
 
   BuildOptions options_;
   uint32_t threads_ = 1;
-  std::vector<PrimRef> refs_;
+  uint32_t count_ = 0;
+  std::unique_ptr<PrimRef[]> refs_;
   Range root_;
   std::atomic<int> spare_threads_{0};
 };
 
-} // namespace
-
-Bvh build_bvh(const std::vector<Bounds3>& primitive_bounds, const BuildOptions& options) {
+/// The tree over `count` primitives whose boxes are bounds_of(i).
+template <class BoundsOf>
+Bvh build_over(uint32_t count, const BoundsOf& bounds_of, const BuildOptions& options) {
   Bvh bvh;
-  if (primitive_bounds.empty()) return bvh;
+  if (count == 0) return bvh;
   BuildOptions o = options;
   o.max_leaf_size = std::max(1u, o.max_leaf_size);
   o.bins = std::max(2u, o.bins);
-  Builder builder(primitive_bounds, o);
+  Builder builder(count, bounds_of, o);
   Subtree tree = builder.build();
   bvh.nodes = std::move(tree.nodes);
   bvh.depth = tree.depth;
   bvh.order = builder.order();
   return bvh;
+}
+
+} // namespace
+
+Bvh build_bvh(const std::vector<Bounds3>& primitive_bounds, const BuildOptions& options) {
+  return build_over(uint32_t(primitive_bounds.size()),
+                    [&](uint32_t i) -> const Bounds3& { return primitive_bounds[i]; }, options);
+}
+
+Bvh build_triangle_bvh(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                       const BuildOptions& options) {
+  return build_over(
+      uint32_t(triangles.size()),
+      [&](uint32_t i) {
+        Bounds3 b;
+        for (int k = 0; k < 3; ++k) b.grow(positions[triangles[i][k]]);
+        return b;
+      },
+      options);
 }
 
 double sah_cost(const Bvh& bvh, float traversal_cost) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bvh/bounds.h"
@@ -41,6 +42,13 @@ struct Bvh {
 /// Builds a BVH over primitives with the given bounds. An empty input gives an
 /// empty tree (no nodes).
 Bvh build_bvh(const std::vector<Bounds3>& primitive_bounds, const BuildOptions& options = {});
+
+/// The same tree as build_bvh over the triangles' boxes (each the Bounds3
+/// grown by its three positions), which it computes on the builder's threads
+/// straight into its working copy instead of taking them in a list. Every
+/// index must be below positions.size().
+Bvh build_triangle_bvh(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                       const BuildOptions& options = {});
 
 /// The tree's SAH cost: sum over nodes of area / root area times
 /// traversal_cost (inner) or primitive count (leaves).

@@ -3,6 +3,8 @@
 
 #include <limits>
 
+#include "core/huge_pages.h"
+
 namespace vkray::bvh {
 
 namespace {
@@ -39,6 +41,7 @@ std::vector<BvhNode> to_gpu_layout(const Bvh& bvh) {
   uint32_t next = 0;
   for (size_t i = 0; i < bvh.nodes.size(); ++i)
     if (!bvh.nodes[i].leaf()) gpu_index[i] = next++;
+  reserve_huge(out, next); // a large tree's nodes in huge pages (core/huge_pages.h)
   out.resize(next);
   for (size_t i = 0; i < bvh.nodes.size(); ++i) {
     const BuildNode& n = bvh.nodes[i];

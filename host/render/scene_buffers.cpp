@@ -2,13 +2,17 @@
 #include "render/scene_buffers.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <future>
+#include <thread>
 
 #include "bvh/build.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
+#include "core/huge_pages.h"
 #include "core/motion.h"
 #include "bvh/shape_bounds.h"
 #include "render/motion.h"
@@ -185,58 +189,137 @@ void add_stats(AccelStats& into, const bvh::Bvh& tree, size_t gpu_nodes) {
   for (size_t i = 0; i < h.size(); ++i) into.leaf_sizes[i] += h[i];
 }
 
-/// Appends mesh m's BLAS, its triangles in leaf order and, if it has them,
-/// their vertex colours in the same order.
-MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, SceneBuffers& out) {
-  std::vector<bvh::Bounds3> bounds(mesh.triangles.size());
-  bvh::Bounds3 all;
-  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) bounds[i].grow(mesh.positions[mesh.triangles[i][k]]);
-    all.grow(bounds[i]);
-  }
-  bvh::Bvh tree = bvh::build_bvh(bounds, {.max_leaf_size = accel.blas_leaf_size,
-                                          .threads = accel.threads});
-  auto first_node = uint32_t(out.blas.size());
-  auto first_triangle = uint32_t(out.triangles.size());
-  bool has_normals = !mesh.normals.empty();
-  bool has_uvs = !mesh.uvs.empty();
-  bool has_colors = !mesh.colors.empty();
-  if (has_colors && mesh.colors.size() != mesh.positions.size())
-    throw InputError("mesh '" + mesh.name + "' has " + std::to_string(mesh.colors.size()) +
-                     " vertex colours for " + std::to_string(mesh.positions.size()) + " vertices");
-  auto first_color = uint32_t(out.colors.size());
-  for (uint32_t t : tree.order) {
-    glm::uvec3 tri = mesh.triangles[t];
-    out.triangles.push_back({v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
-                             v4(mesh.positions[tri.z])});
-    glm::vec3 n[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
-    glm::vec2 uv[3] = {glm::vec2(0), glm::vec2(0), glm::vec2(0)};
-    for (int k = 0; k < 3; ++k) {
-      if (has_normals) n[k] = mesh.normals[tri[k]];
-      if (has_uvs) uv[k] = mesh.uvs[tri[k]];
-    }
-    out.attributes.push_back({n[0], uv[0].x, n[1], uv[0].y, n[2], uv[1].x, uv[1].y, uv[2].x,
-                              uv[2].y, 0});
-    if (has_colors)
-      out.colors.push_back({mesh.colors[tri.x], mesh.colors[tri.y], mesh.colors[tri.z]});
-  }
-  std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
-  add_stats(out.blas_stats, tree, nodes.size());
-  // make the tree's indices global: inner nodes by first_node, leaves by first_triangle
-  for (BvhNode& node : nodes) {
+/// Runs task(0) .. task(count - 1) on up to `threads` threads (the calling
+/// one among them), each task taken from a shared counter by the next thread
+/// free. The tasks write disjoint outputs, so the result never depends on
+/// which thread ran which.
+template <class F> void run_tasks(uint32_t threads, uint32_t count, const F& task) {
+  std::atomic<uint32_t> next{0};
+  auto worker = [&] {
+    for (uint32_t i = next++; i < count; i = next++) task(i);
+  };
+  std::vector<std::future<void>> others;
+  for (uint32_t t = 1; t < std::min(threads, count); ++t)
+    others.push_back(std::async(std::launch::async, worker));
+  worker();
+  for (std::future<void>& o : others) o.get();
+}
+
+/// [0, n) cut into `chunks` near-equal pieces: the c-th piece's start.
+size_t chunk_start(size_t n, uint32_t chunks, uint32_t c) { return n * c / chunks; }
+
+/// Makes a BLAS's node indices global: inner nodes by first_node, leaves by
+/// first_triangle.
+void offset_blas_nodes(BvhNode* nodes, size_t count, uint32_t first_node, uint32_t first_triangle) {
+  if (first_node == 0 && first_triangle == 0) return;
+  for (size_t i = 0; i < count; ++i) {
+    BvhNode& node = nodes[i];
     node.left_index += node.left_count > 0 ? first_triangle : first_node;
     node.right_index += node.right_count > 0 ? first_triangle : first_node;
   }
-  out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
+}
+
+/// Appends mesh m's BLAS, its triangles in leaf order and, if it has them,
+/// their vertex colours in the same order.
+///
+/// Time goes to the builder and to writing ~110 bytes per triangle into
+/// fresh memory, so: the builder takes the triangles themselves (no list of
+/// boxes), every array is written once, in place (`out`'s are reserved for
+/// every mesh in huge pages by compile_scene), the first BLAS is moved in,
+/// and the GPU layout with the statistics runs on one thread while the others
+/// copy the triangles in leaf order (Wald 2007's builder is the rest).
+MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t threads,
+                      SceneBuffers& out) {
+  const bool has_normals = !mesh.normals.empty();
+  const bool has_uvs = !mesh.uvs.empty();
+  const bool has_colors = !mesh.colors.empty();
+  if (has_colors && mesh.colors.size() != mesh.positions.size())
+    throw InputError("mesh '" + mesh.name + "' has " + std::to_string(mesh.colors.size()) +
+                     " vertex colours for " + std::to_string(mesh.positions.size()) + " vertices");
+  bvh::Bvh tree = bvh::build_triangle_bvh(mesh.positions, mesh.triangles,
+                                          {.max_leaf_size = accel.blas_leaf_size, .threads = threads});
+  const size_t n = mesh.triangles.size();
+  const auto first_node = uint32_t(out.blas.size());
+  const auto first_triangle = uint32_t(out.triangles.size());
+  const auto first_color = uint32_t(out.colors.size());
+  out.triangles.resize(first_triangle + n);
+  out.attributes.resize(first_triangle + n);
+  if (has_colors) out.colors.resize(first_color + n);
+
+  // triangles and attributes in leaf order, a chunk of the order per task
+  auto copy = [&](size_t begin, size_t end) {
+    TriangleData* triangles = out.triangles.data() + first_triangle;
+    TriangleAttributes* attributes = out.attributes.data() + first_triangle;
+    TriangleColors* colors = has_colors ? out.colors.data() + first_color : nullptr;
+    for (size_t i = begin; i < end; ++i) {
+      const glm::uvec3 tri = mesh.triangles[tree.order[i]];
+      triangles[i] = {v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
+                      v4(mesh.positions[tri.z])};
+      glm::vec3 nv[3] = {glm::vec3(0), glm::vec3(0), glm::vec3(0)};
+      glm::vec2 uv[3] = {glm::vec2(0), glm::vec2(0), glm::vec2(0)};
+      for (int k = 0; k < 3; ++k) {
+        if (has_normals) nv[k] = mesh.normals[tri[k]];
+        if (has_uvs) uv[k] = mesh.uvs[tri[k]];
+      }
+      attributes[i] = {nv[0], uv[0].x, nv[1], uv[0].y, nv[2], uv[1].x, uv[1].y, uv[2].x, uv[2].y, 0};
+      if (colors) colors[i] = {mesh.colors[tri.x], mesh.colors[tri.y], mesh.colors[tri.z]};
+    }
+  };
+  // the mesh's box, grown triangle by triangle in index order as ever (a
+  // chunk per task, merged in order: min and max keep the first of equals)
+  auto box = [&](size_t begin, size_t end) {
+    bvh::Bounds3 b;
+    for (size_t i = begin; i < end; ++i)
+      for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.triangles[i][k]]);
+    return b;
+  };
+  // the GPU layout, moved in when it is the first BLAS, and the statistics
+  auto layout = [&] {
+    std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
+    add_stats(out.blas_stats, tree, nodes.size());
+    if (out.blas.empty()) out.blas = std::move(nodes);
+    else out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
+    offset_blas_nodes(out.blas.data() + first_node, out.blas.size() - first_node, first_node,
+                      first_triangle);
+  };
+
+  const uint32_t chunks = n >= (1u << 16) ? 4 * threads : 1;
+  std::vector<bvh::Bounds3> boxes(chunks);
+  run_tasks(chunks > 1 ? threads : 1, 1 + 2 * chunks, [&](uint32_t task) {
+    if (task == 0) layout();
+    else if (task <= chunks) copy(chunk_start(n, chunks, task - 1), chunk_start(n, chunks, task));
+    else boxes[task - chunks - 1] = box(chunk_start(n, chunks, task - chunks - 1),
+                                        chunk_start(n, chunks, task - chunks));
+  });
+  bvh::Bounds3 all;
+  for (const bvh::Bounds3& b : boxes) all.grow(b);
+
   MeshData data{};
   data.first_node = first_node;
   data.first_triangle = first_triangle;
-  data.triangle_count = uint32_t(mesh.triangles.size());
+  data.triangle_count = uint32_t(n);
   data.has_normals = has_normals ? 1 : 0;
   data.bounds_min = v4(all.min);
   data.bounds_max = v4(all.max);
   data.first_color = has_colors ? first_color : VERTEX_COLORS_NONE;
   return data;
+}
+
+/// Every mesh's BLAS (compile_mesh), with the arrays that hold every mesh's
+/// triangles reserved once, in huge pages (core/huge_pages.h), so that
+/// nothing is copied while they grow.
+void compile_meshes(const Scene& scene, const AccelOptions& accel, SceneBuffers& out) {
+  size_t triangles = 0, colored = 0;
+  for (const Mesh& mesh : scene.meshes) {
+    triangles += mesh.triangles.size();
+    if (!mesh.colors.empty()) colored += mesh.triangles.size();
+  }
+  reserve_huge(out.triangles, out.triangles.size() + triangles);
+  reserve_huge(out.attributes, out.attributes.size() + triangles);
+  reserve_huge(out.colors, out.colors.size() + colored);
+  const uint32_t threads =
+      accel.threads ? accel.threads : std::max(1u, std::thread::hardware_concurrency());
+  for (const Mesh& mesh : scene.meshes) out.meshes.push_back(compile_mesh(mesh, accel, threads, out));
 }
 
 } // namespace
@@ -314,7 +397,7 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
 
   // one BLAS per mesh
   auto start = Clock::now();
-  for (const Mesh& mesh : scene.meshes) out.meshes.push_back(compile_mesh(mesh, accel, out));
+  compile_meshes(scene, accel, out);
   out.blas_stats.build_ms = ms_since(start);
 
   // one instance per shape, with its world bounds (a moving one's over the
