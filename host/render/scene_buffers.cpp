@@ -180,11 +180,20 @@ void store_rows(const glm::mat4& m, vec4 rows[3]) {
   for (int r = 0; r < 3; ++r) rows[r] = vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
 }
 
-void add_stats(AccelStats& into, const bvh::Bvh& tree, size_t gpu_nodes) {
+/// One tree's share of an AccelStats (two passes over its nodes).
+struct TreeStats {
+  double sah_cost = 0;
+  std::vector<uint32_t> leaf_sizes;
+};
+TreeStats tree_stats(const bvh::Bvh& tree) {
+  return {bvh::sah_cost(tree), bvh::leaf_size_histogram(tree)};
+}
+
+void add_stats(AccelStats& into, const bvh::Bvh& tree, const TreeStats& stats, size_t gpu_nodes) {
   into.nodes += uint32_t(gpu_nodes);
   into.depth = std::max(into.depth, tree.depth);
-  into.sah_cost += bvh::sah_cost(tree);
-  std::vector<uint32_t> h = bvh::leaf_size_histogram(tree);
+  into.sah_cost += stats.sah_cost;
+  const std::vector<uint32_t>& h = stats.leaf_sizes;
   if (into.leaf_sizes.size() < h.size()) into.leaf_sizes.resize(h.size(), 0);
   for (size_t i = 0; i < h.size(); ++i) into.leaf_sizes[i] += h[i];
 }
@@ -225,9 +234,10 @@ void offset_blas_nodes(BvhNode* nodes, size_t count, uint32_t first_node, uint32
 /// Time goes to the builder and to writing ~110 bytes per triangle into
 /// fresh memory, so: the builder takes the triangles themselves (no list of
 /// boxes), every array is written once, in place (`out`'s are reserved for
-/// every mesh in huge pages by compile_scene), the first BLAS is moved in,
-/// and the GPU layout with the statistics runs on one thread while the others
-/// copy the triangles in leaf order (Wald 2007's builder is the rest).
+/// every mesh in huge pages by compile_meshes), the first BLAS is moved in,
+/// and the GPU layout, the statistics and chunks of the leaf-order copy are
+/// tasks that the threads take in turn (bench/README.md, "The BLAS builder
+/// against Embree's medium build"; Wald 2007's builder is the rest).
 MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t threads,
                       SceneBuffers& out) {
   const bool has_normals = !mesh.normals.empty();
@@ -273,24 +283,27 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
       for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.triangles[i][k]]);
     return b;
   };
-  // the GPU layout, moved in when it is the first BLAS, and the statistics
+  // the GPU layout, moved in when it is the first BLAS
   auto layout = [&] {
     std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
-    add_stats(out.blas_stats, tree, nodes.size());
     if (out.blas.empty()) out.blas = std::move(nodes);
     else out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
     offset_blas_nodes(out.blas.data() + first_node, out.blas.size() - first_node, first_node,
                       first_triangle);
   };
 
+  // tasks: the layout, the statistics, then the chunks of the copy and of the box
   const uint32_t chunks = n >= (1u << 16) ? 4 * threads : 1;
   std::vector<bvh::Bounds3> boxes(chunks);
-  run_tasks(chunks > 1 ? threads : 1, 1 + 2 * chunks, [&](uint32_t task) {
+  TreeStats stats;
+  run_tasks(chunks > 1 ? threads : 1, 2 + 2 * chunks, [&](uint32_t task) {
     if (task == 0) layout();
-    else if (task <= chunks) copy(chunk_start(n, chunks, task - 1), chunk_start(n, chunks, task));
-    else boxes[task - chunks - 1] = box(chunk_start(n, chunks, task - chunks - 1),
-                                        chunk_start(n, chunks, task - chunks));
+    else if (task == 1) stats = tree_stats(tree);
+    else if (task < 2 + chunks) copy(chunk_start(n, chunks, task - 2), chunk_start(n, chunks, task - 1));
+    else boxes[task - 2 - chunks] = box(chunk_start(n, chunks, task - 2 - chunks),
+                                        chunk_start(n, chunks, task - 1 - chunks));
   });
+  add_stats(out.blas_stats, tree, stats, out.blas.size() - first_node);
   bvh::Bounds3 all;
   for (const bvh::Bounds3& b : boxes) all.grow(b);
 
@@ -461,7 +474,7 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   }
   out.tlas = bvh::to_gpu_layout(tlas);
   out.tlas_stats.build_ms = ms_since(start);
-  add_stats(out.tlas_stats, tlas, out.tlas.size());
+  add_stats(out.tlas_stats, tlas, tree_stats(tlas), out.tlas.size());
 
   // a stack entry per level of the TLAS for the farther child and up to two
   // pending instances, then one per BLAS level
