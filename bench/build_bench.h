@@ -17,8 +17,9 @@ struct BuildBenchOptions {
   uint32_t repetitions = 5; ///< timed rounds, after one untimed warm-up round
 };
 
-/// Per round: compile_scene's BLAS build time (AccelStats::build_ms: triangle
-/// bounds, bvh::build_bvh, the triangles put in leaf order, the GPU layout),
+/// Per round: compile_scene's BLAS build time (AccelStats::build_ms:
+/// bvh::build_triangle_bvh, the triangles put in leaf order, the GPU layout,
+/// the statistics),
 /// bvh::build_bvh alone over the triangles' bounds, and Embree's
 /// rtcCommitScene; the fastest and the median of each, their ratios to
 /// Embree's, the SAH cost of the tree and the load average around the run.

@@ -65,9 +65,13 @@ json issue13_targets(const json& doc) {
     row(table, "terrain diffuse rays, lavapipe vs Embree",
         at(scene, {"rays", "diffuse", "lavapipe", "ratio_to_embree"}), "x", true, 0.35);
   }
-  if (doc.contains("blas_build"))
+  if (doc.contains("blas_build")) {
     row(table, "terrain BLAS build (compile_scene) vs Embree medium, time ratio",
         at(doc["blas_build"], {"compile_scene_blas", "ratio_to_embree"}), "x", false, 1.0);
+    row(table, "same, median of the same-round ratios",
+        at(doc["blas_build"], {"compile_scene_blas", "median_ratio_to_embree_same_round"}), "x",
+        false, 1.0);
+  }
   if (doc.contains("first_sample")) {
     row(table, "vkray render, cold shader cache: time to the first sample",
         at(doc["first_sample"], {"scene_integrator", "cold_s"}), "s", false, 5.0);

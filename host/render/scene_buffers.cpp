@@ -252,8 +252,12 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
   const auto first_node = uint32_t(out.blas.size());
   const auto first_triangle = uint32_t(out.triangles.size());
   const auto first_color = uint32_t(out.colors.size());
-  out.triangles.resize(first_triangle + n);
-  out.attributes.resize(first_triangle + n);
+  const bool parallel = n >= (1u << 16) && threads > 1;
+  // the arrays grown (zeroed, in their reserved room) two at a time
+  run_tasks(parallel ? 2 : 1, 2, [&](uint32_t task) {
+    if (task == 0) out.triangles.resize(first_triangle + n);
+    else out.attributes.resize(first_triangle + n);
+  });
   if (has_colors) out.colors.resize(first_color + n);
 
   // triangles and attributes in leaf order, a chunk of the order per task
@@ -275,8 +279,14 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
       if (colors) colors[i] = {mesh.colors[tri.x], mesh.colors[tri.y], mesh.colors[tri.z]};
     }
   };
-  // the mesh's box, grown triangle by triangle in index order as ever (a
-  // chunk per task, merged in order: min and max keep the first of equals)
+  // the mesh's box, as grown triangle by triangle in index order, which keeps
+  // the first of equal values: the root's box (grown keeping the last)
+  // unless a bound is a zero, whose sign may differ, or NaN; then a pass, a
+  // chunk per task merged in order
+  const bvh::Bounds3 root = tree.nodes.empty() ? bvh::Bounds3{} : tree.nodes[0].bounds;
+  bool exact_root = true;
+  for (int a = 0; a < 3; ++a)
+    for (float v : {root.min[a], root.max[a]}) exact_root = exact_root && v != 0 && v == v;
   auto box = [&](size_t begin, size_t end) {
     bvh::Bounds3 b;
     for (size_t i = begin; i < end; ++i)
@@ -293,10 +303,10 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
   };
 
   // tasks: the layout, the statistics, then the chunks of the copy and of the box
-  const uint32_t chunks = n >= (1u << 16) ? 4 * threads : 1;
-  std::vector<bvh::Bounds3> boxes(chunks);
+  const uint32_t chunks = parallel ? 4 * threads : 1;
+  std::vector<bvh::Bounds3> boxes(exact_root ? 0 : chunks);
   TreeStats stats;
-  run_tasks(chunks > 1 ? threads : 1, 2 + 2 * chunks, [&](uint32_t task) {
+  run_tasks(parallel ? threads : 1, 2 + chunks + uint32_t(boxes.size()), [&](uint32_t task) {
     if (task == 0) layout();
     else if (task == 1) stats = tree_stats(tree);
     else if (task < 2 + chunks) copy(chunk_start(n, chunks, task - 2), chunk_start(n, chunks, task - 1));
@@ -304,7 +314,7 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
                                         chunk_start(n, chunks, task - 1 - chunks));
   });
   add_stats(out.blas_stats, tree, stats, out.blas.size() - first_node);
-  bvh::Bounds3 all;
+  bvh::Bounds3 all = exact_root ? root : bvh::Bounds3{};
   for (const bvh::Bounds3& b : boxes) all.grow(b);
 
   MeshData data{};
