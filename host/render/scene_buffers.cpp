@@ -217,25 +217,15 @@ template <class F> void run_tasks(uint32_t threads, uint32_t count, const F& tas
 /// [0, n) cut into `chunks` near-equal pieces: the c-th piece's start.
 size_t chunk_start(size_t n, uint32_t chunks, uint32_t c) { return n * c / chunks; }
 
-/// Makes a BLAS's node indices global: inner nodes by first_node, leaves by
-/// first_triangle.
-void offset_blas_nodes(BvhNode* nodes, size_t count, uint32_t first_node, uint32_t first_triangle) {
-  if (first_node == 0 && first_triangle == 0) return;
-  for (size_t i = 0; i < count; ++i) {
-    BvhNode& node = nodes[i];
-    node.left_index += node.left_count > 0 ? first_triangle : first_node;
-    node.right_index += node.right_count > 0 ? first_triangle : first_node;
-  }
-}
-
 /// Appends mesh m's BLAS, its triangles in leaf order and, if it has them,
 /// their vertex colours in the same order.
 ///
 /// Time goes to the builder and to writing ~110 bytes per triangle into
 /// fresh memory, so: the builder takes the triangles themselves (no list of
 /// boxes), every array is written once, in place (`out`'s are reserved for
-/// every mesh in huge pages by compile_meshes), the first BLAS is moved in,
-/// and the GPU layout, the statistics and chunks of the leaf-order copy are
+/// every mesh in huge pages by compile_meshes; the BLAS array grows beside them),
+/// and the GPU layout (numbered in one pass that also sums the statistics,
+/// then written in blocks, in place) and chunks of the leaf-order copy are
 /// tasks that the threads take in turn (bench/README.md, "The BLAS builder
 /// against Embree's medium build"; Wald 2007's builder is the rest).
 MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t threads,
@@ -253,10 +243,14 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
   const auto first_triangle = uint32_t(out.triangles.size());
   const auto first_color = uint32_t(out.colors.size());
   const bool parallel = n >= (1u << 16) && threads > 1;
-  // the arrays grown (zeroed, in their reserved room) two at a time
-  run_tasks(parallel ? 2 : 1, 2, [&](uint32_t task) {
+  // the GPU layout's size is known before it is made (a full binary tree)
+  bvh::GpuLayoutWriter layout(tree);
+  if (out.blas.empty()) reserve_huge(out.blas, layout.size()); // core/huge_pages.h
+  // the three arrays grown (zeroed, in their reserved room) two at a time
+  run_tasks(parallel ? 2 : 1, 3, [&](uint32_t task) {
     if (task == 0) out.triangles.resize(first_triangle + n);
-    else out.attributes.resize(first_triangle + n);
+    else if (task == 1) out.attributes.resize(first_triangle + n);
+    else out.blas.resize(first_node + layout.size());
   });
   if (has_colors) out.colors.resize(first_color + n);
 
@@ -266,6 +260,18 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
     TriangleAttributes* attributes = out.attributes.data() + first_triangle;
     TriangleColors* colors = has_colors ? out.colors.data() + first_color : nullptr;
     for (size_t i = begin; i < end; ++i) {
+      // the reads are scattered over the mesh: prefetch the triangle 64 ahead
+      // and the vertices of the one 16 ahead (bench/README.md: the copy's CPU
+      // time 51-60 ms without, 31-40 ms with, on the 2M terrain)
+      if (i + 64 < end) __builtin_prefetch(&mesh.triangles[tree.order[i + 64]]);
+      if (i + 16 < end) {
+        const glm::uvec3 ahead = mesh.triangles[tree.order[i + 16]];
+        for (int k = 0; k < 3; ++k) {
+          __builtin_prefetch(&mesh.positions[ahead[k]]);
+          if (has_normals) __builtin_prefetch(&mesh.normals[ahead[k]]);
+          if (has_uvs) __builtin_prefetch(&mesh.uvs[ahead[k]]);
+        }
+      }
       const glm::uvec3 tri = mesh.triangles[tree.order[i]];
       triangles[i] = {v4(mesh.positions[tri.x]), v4(mesh.positions[tri.y]),
                       v4(mesh.positions[tri.z])};
@@ -293,27 +299,31 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
       for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.triangles[i][k]]);
     return b;
   };
-  // the GPU layout, moved in when it is the first BLAS
-  auto layout = [&] {
-    std::vector<BvhNode> nodes = bvh::to_gpu_layout(tree);
-    if (out.blas.empty()) out.blas = std::move(nodes);
-    else out.blas.insert(out.blas.end(), nodes.begin(), nodes.end());
-    offset_blas_nodes(out.blas.data() + first_node, out.blas.size() - first_node, first_node,
-                      first_triangle);
-  };
-
-  // tasks: the layout, the statistics, then the chunks of the copy and of the box
+  // tasks: the numbering of the GPU layout with the statistics (one pass in
+  // order), the chunks of the copy and of the box, then the layout's blocks,
+  // written in place with the scene's offsets (each waits for the numbering,
+  // which the first task taken does)
   const uint32_t chunks = parallel ? 4 * threads : 1;
   std::vector<bvh::Bounds3> boxes(exact_root ? 0 : chunks);
-  TreeStats stats;
-  run_tasks(parallel ? threads : 1, 2 + chunks + uint32_t(boxes.size()), [&](uint32_t task) {
-    if (task == 0) layout();
-    else if (task == 1) stats = tree_stats(tree);
-    else if (task < 2 + chunks) copy(chunk_start(n, chunks, task - 2), chunk_start(n, chunks, task - 1));
-    else boxes[task - 2 - chunks] = box(chunk_start(n, chunks, task - 2 - chunks),
-                                        chunk_start(n, chunks, task - 1 - chunks));
+  const uint32_t blocks = layout.blocks();
+  const uint32_t first_block = 1 + chunks + uint32_t(boxes.size());
+  std::atomic<bool> numbered{false};
+  run_tasks(parallel ? threads : 1, first_block + blocks, [&](uint32_t task) {
+    if (task == 0) {
+      layout.number();
+      numbered = true;
+      numbered.notify_all();
+    } else if (task < 1 + chunks) {
+      copy(chunk_start(n, chunks, task - 1), chunk_start(n, chunks, task));
+    } else if (task < first_block) {
+      const uint32_t c = task - 1 - chunks;
+      boxes[c] = box(chunk_start(n, chunks, c), chunk_start(n, chunks, c + 1));
+    } else {
+      numbered.wait(false);
+      layout.write(task - first_block, out.blas.data() + first_node, first_node, first_triangle);
+    }
   });
-  add_stats(out.blas_stats, tree, stats, out.blas.size() - first_node);
+  add_stats(out.blas_stats, tree, {layout.sah_cost(), layout.leaf_sizes()}, layout.size());
   bvh::Bounds3 all = exact_root ? root : bvh::Bounds3{};
   for (const bvh::Bounds3& b : boxes) all.grow(b);
 

@@ -2,6 +2,7 @@
 // primitive in exactly one leaf, children inside their parents, leaf sizes
 // bounded, SAH better than a median split's on clustered input.
 #include <algorithm>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -147,4 +148,40 @@ TEST(BvhGpuLayout, LoneLeafRootBecomesOneNode) {
   EXPECT_EQ(right.count, 1u);
   EXPECT_EQ(right.min, right.max);
   EXPECT_GT(right.min.x, 1e38f);
+}
+
+// GpuLayoutWriter (compile_scene's BLAS): blocks written in any order give
+// to_gpu_layout's nodes byte for byte, offset as asked, and its numbering
+// pass's statistics are sah_cost's and leaf_size_histogram's to the bit
+TEST(BvhGpuLayout, WriterInBlocksIsToGpuLayoutOffset) {
+  auto offset = [](std::vector<vkray::BvhNode> nodes, uint32_t node_offset, uint32_t leaf_offset) {
+    for (vkray::BvhNode& g : nodes) {
+      g.left_index += g.left_count > 0 ? leaf_offset : node_offset;
+      g.right_index += g.right_count > 0 ? leaf_offset : node_offset;
+    }
+    return nodes;
+  };
+  std::vector<Bounds3> lone(3);
+  for (auto& b : lone) {
+    b.grow(glm::vec3(0));
+    b.grow(glm::vec3(1));
+  }
+  std::vector<Bounds3> flat(40); // zero area everywhere: sah_cost's other branch
+  for (size_t i = 0; i < flat.size(); ++i) flat[i].grow(glm::vec3(float(i), 0, 0));
+  for (const auto& boxes : {random_boxes(3000, 7, false), random_boxes(2000, 8, true), lone, flat}) {
+    Bvh bvh = build_bvh(boxes, {.max_leaf_size = 4});
+    for (uint32_t shift : {2u, 5u, 15u}) {
+      GpuLayoutWriter writer(bvh, 1.0f, shift);
+      writer.number();
+      std::vector<vkray::BvhNode> out(writer.size());
+      for (uint32_t b = writer.blocks(); b-- > 0;) writer.write(b, out.data(), 100, 7);
+      std::vector<vkray::BvhNode> expected = offset(to_gpu_layout(bvh), 100, 7);
+      ASSERT_EQ(out.size(), expected.size());
+      EXPECT_EQ(std::memcmp(out.data(), expected.data(), out.size() * sizeof(vkray::BvhNode)), 0)
+          << boxes.size() << " boxes, blocks of 2^" << shift;
+      const double sah = sah_cost(bvh), got = writer.sah_cost();
+      EXPECT_EQ(std::memcmp(&sah, &got, sizeof sah), 0) << sah << " " << got;
+      EXPECT_EQ(writer.leaf_sizes(), leaf_size_histogram(bvh));
+    }
+  }
 }
