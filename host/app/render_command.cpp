@@ -304,7 +304,7 @@ int render_image(const RenderCommandOptions& o, const Scene& scene, const Render
   if (stopped)
     spdlog::info("{} after {} of {} spp{}; writing the image so far",
                  result.signal ? "interrupted" : "time limit reached", spp_reached, spp_asked,
-                 result.partial_rows ? fmt::format(" (and {} rows of the next)", result.partial_rows) : "");
+                 result.partial_pixels ? fmt::format(" (and {} pixels of the next)", result.partial_pixels) : "");
 
   // the film file first: an interrupted render is resumable from it (from
   // the last whole spp when a pass was cut short)
@@ -325,7 +325,7 @@ int render_image(const RenderCommandOptions& o, const Scene& scene, const Render
                  {"vkray:spp_requested", std::to_string(spp_asked)},
                  {"vkray:first_sample", std::to_string(job.first_sample)},
                  {"vkray:interrupted", stopped ? "1" : "0"},
-                 {"vkray:partial_rows", std::to_string(result.partial_rows)},
+                 {"vkray:partial_pixels", std::to_string(result.partial_pixels)},
                  {"vkray:scene_hash", job.scene_hash}});
   }
   const std::filesystem::path display_path = linear_output ? frame.tone_mapped_output : output;
@@ -382,7 +382,9 @@ int render_image(const RenderCommandOptions& o, const Scene& scene, const Render
         {"signal", result.signal},
         {"time_limit_reached", result.time_limit},
         {"batches", result.batches},
-        {"partial_rows", result.partial_rows},
+        {"partial_pixels", result.partial_pixels},
+        {"pieces", result.pieces},
+        {"longest_piece_seconds", result.longest_piece_s},
         {"first_batch_seconds", result.first_batch_s},
         {"film", film_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(film_path.string())},
         {"render_seconds", render_s},

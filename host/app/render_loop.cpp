@@ -1,6 +1,8 @@
 // render_loop.cpp — see render_loop.h.
 #include "app/render_loop.h"
 
+#include "app/pass_pieces.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,16 +31,6 @@ uint32_t BatchSizer::next(uint32_t remaining, double time_left_s) const {
   return uint32_t(std::clamp(std::floor(std::min(fit, most)), 1.0, double(remaining)));
 }
 
-uint32_t BatchSizer::bands(const PixelRegion& region) const {
-  const double rows = std::max(region.height(), 1u);
-  if (per_spp_ <= 0) {
-    const double pixels = double(region.width()) * region.height();
-    return uint32_t(std::clamp(std::ceil(pixels / double(first_band_pixels)), 1.0, rows));
-  }
-  if (per_spp_ <= target_s_) return 1;
-  return uint32_t(std::clamp(std::ceil(per_spp_ / target_s_), 1.0, rows));
-}
-
 void BatchSizer::record(uint32_t spp, double seconds) {
   if (spp == 0) return;
   const double per = seconds / spp;
@@ -48,25 +40,25 @@ void BatchSizer::record(uint32_t spp, double seconds) {
 
 namespace {
 
-/// One spp over `region` in bands of rows: the first of rows / bands rows,
-/// each next one as many rows as the last band's time per row says fit in
-/// `target_s`; stops before a band when `stop()` says so (a signal, the time
-/// limit). Returns the rows done (region.height() when the pass is complete).
-uint32_t banded_pass(Renderer& renderer, const PixelRegion& region, uint32_t bands, double target_s,
-                     Progress& progress, uint32_t reached, const std::function<bool()>& stop) {
-  const uint32_t rows = region.height();
-  uint32_t band_rows = std::max(1u, (rows + bands - 1) / bands);
-  for (uint32_t y = region.y0; y < region.y1;) {
-    if (stop()) return y - region.y0;
-    const uint32_t y1 = std::min(region.y1, y + band_rows);
+/// One spp over `region` in pieces sized by `sizer`; stops before a piece
+/// when `stop()` says so (a signal, the time limit). Returns the pixels done
+/// (all of the region's when the pass is complete).
+uint64_t pieced_pass(Renderer& renderer, const PixelRegion& region, PieceSizer& sizer, Progress& progress,
+                     uint32_t reached, RenderLoopResult& result, const std::function<bool()>& stop) {
+  PassCursor cursor(region);
+  while (!cursor.done()) {
+    if (stop()) break;
+    const uint64_t before = cursor.pixels_done();
+    const std::vector<PixelRegion> piece = cursor.next(sizer.next());
     const auto start = Clock::now();
-    renderer.render_band(1, {region.x0, y, region.x1, y1});
-    const double per_row = seconds_since(start) / (y1 - y);
-    band_rows = uint32_t(std::clamp(std::floor(target_s / std::max(per_row, 1e-9)), 1.0, double(rows)));
-    y = y1;
-    progress.update(reached + double(y - region.y0) / rows);
+    renderer.render_bands(1, piece);
+    const double took = seconds_since(start);
+    sizer.record(cursor.pixels_done() - before, took);
+    ++result.pieces;
+    result.longest_piece_s = std::max(result.longest_piece_s, took);
+    progress.update(reached + double(cursor.pixels_done()) / double(cursor.pixels()));
   }
-  return rows;
+  return cursor.pixels_done();
 }
 
 } // namespace
@@ -76,6 +68,7 @@ RenderLoopResult run_render_loop(Renderer& renderer, const RenderLoopOptions& o,
   result.reached = o.first_sample;
   Progress progress(o.first_sample, o.end_sample, pixels, o.progress);
   BatchSizer sizer;
+  PieceSizer piece_sizer(sizer.target_s());
   const auto start = Clock::now();
   auto last_checkpoint = start;
   auto past_limit = [&] { return o.time_limit_s > 0 && seconds_since(start) >= o.time_limit_s; };
@@ -84,20 +77,20 @@ RenderLoopResult run_render_loop(Renderer& renderer, const RenderLoopOptions& o,
     // the limit is met within 5%: a batch may end up to limit * 1.05
     double time_left = std::numeric_limits<double>::infinity();
     if (o.time_limit_s > 0) time_left = past_limit() ? 0 : o.time_limit_s * 1.05 - seconds_since(start);
-    const uint32_t bands = sizer.bands(o.region);
-    uint32_t n = bands > 1 ? 1 : sizer.next(o.end_sample - result.reached, time_left);
-    if (n == 0 || (bands > 1 && past_limit())) {
+    const bool pieces = sizer.pieces();
+    uint32_t n = pieces ? 1 : sizer.next(o.end_sample - result.reached, time_left);
+    if (n == 0 || (pieces && past_limit())) {
       result.time_limit = true;
       break;
     }
     const auto batch_start = Clock::now();
-    if (bands > 1) {
+    if (pieces) {
       if (o.keep_pass_film) result.pass_start_film = renderer.film();
-      const uint32_t rows = banded_pass(renderer, o.region, bands, sizer.target_s(), progress, result.reached, [&] {
+      const uint64_t done = pieced_pass(renderer, o.region, piece_sizer, progress, result.reached, result, [&] {
         return interrupt_signal() != 0 || past_limit();
       });
-      if (rows < o.region.height()) {
-        result.partial_rows = rows;
+      if (done < uint64_t(o.region.width()) * o.region.height()) {
+        result.partial_pixels = done;
         result.signal = interrupt_signal();
         result.time_limit = result.signal == 0;
         break;
@@ -109,6 +102,7 @@ RenderLoopResult run_render_loop(Renderer& renderer, const RenderLoopOptions& o,
     }
     const double took = seconds_since(batch_start);
     sizer.record(n, took);
+    if (!pieces) result.longest_piece_s = std::max(result.longest_piece_s, took);
     if (result.batches++ == 0) result.first_batch_s = took;
     result.reached += n;
     progress.update(result.reached);

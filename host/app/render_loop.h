@@ -11,24 +11,21 @@
 
 namespace vkray::app {
 
-/// Batch sizes from measured time: the first batch is one spp (or less, in
-/// bands, for a large image), each next one
-/// as many spp as the smoothed time per spp says fit in `target_s` (at most
-/// four times the last, so that a misjudged first batch cannot make a long
-/// one), and never more than a time limit leaves.
+/// Batch sizes from measured time: the first batch is one spp, in pieces
+/// (app/pass_pieces.h), each next one as many spp as the smoothed time per
+/// spp says fit in `target_s` (at most four times the last, so that a
+/// misjudged first batch cannot make a long one), and never more than a time
+/// limit leaves; while one spp takes longer than `target_s`, every pass is
+/// cut into pieces.
 class BatchSizer {
 public:
   explicit BatchSizer(double target_s = 0.35) : target_s_(target_s) {}
   /// The next batch's spp, at most `remaining` and, when `time_left_s` is
   /// finite, what fits in it (0: stop now, the next spp would pass it).
   uint32_t next(uint32_t remaining, double time_left_s) const;
-  /// How many bands of rows a pass of one spp over `region` is split into:
-  /// 1 while a spp fits in the target time, else as many as make each band
-  /// fit, at most its rows. Before anything is measured, one band per
-  /// first_band_pixels pixels, so that the first progress update of a large
-  /// image comes soon too.
-  uint32_t bands(const PixelRegion& region) const;
-  static constexpr uint64_t first_band_pixels = uint64_t(1) << 18;
+  /// Whether the next pass of one spp is cut into pieces: before anything
+  /// is measured, and while one spp takes longer than the target.
+  bool pieces() const { return per_spp_ <= 0 || per_spp_ > target_s_; }
   /// Records that `spp` samples per pixel took `seconds`.
   void record(uint32_t spp, double seconds);
   double target_s() const { return target_s_; }
@@ -41,10 +38,11 @@ private:
   uint32_t last_ = 0;
 };
 
-/// How the loop runs. When one spp of the region takes longer than a batch
-/// should (a large image on a slow device), each spp is a pass split into
-/// bands of rows, so that a stop (a signal, the time limit) takes effect
-/// within a band; a stop mid-pass leaves the bands done with one sample more.
+/// How the loop runs. The first spp, and each spp while one takes longer
+/// than a batch should (a large image on a slow device, a costly object),
+/// is a pass cut into pieces of about a batch's time (app/pass_pieces.h), so
+/// that a stop (a signal, the time limit) takes effect within a piece; a
+/// stop mid-pass leaves the pieces done with one sample more.
 struct RenderLoopOptions {
   uint32_t first_sample = 0; ///< the film holds samples up to this one (a resume, --samples FIRST)
   uint32_t end_sample = 1;   ///< render up to this sample index
@@ -53,10 +51,10 @@ struct RenderLoopOptions {
   /// Called every checkpoint_s seconds with the samples reached (writes the film file).
   std::function<void(uint32_t reached)> checkpoint;
   ProgressStyle progress = ProgressStyle::lines;
-  /// Keep a copy of the film at the start of each banded pass, so that a
-  /// stop mid-pass still has a film of whole spp (for a film file).
+  /// Keep a copy of the film at the start of each pass cut into pieces, so
+  /// that a stop mid-pass still has a film of whole spp (for a film file).
   bool keep_pass_film = false;
-  PixelRegion region;        ///< the render's region (the rows bands split)
+  PixelRegion region;        ///< the render's region (what the pieces cover)
 };
 
 /// What the loop reached.
@@ -67,15 +65,18 @@ struct RenderLoopResult {
   double seconds = 0;       ///< time in the loop
   uint32_t batches = 0;
   double first_batch_s = 0; ///< how long the first batch took (the first progress update)
-  /// A stop mid-pass: the region's first `partial_rows` rows hold sample
-  /// `reached` too; `pass_start_film` (with keep_pass_film) the film before it.
-  uint32_t partial_rows = 0;
+  /// A stop mid-pass: `partial_pixels` pixels of the region (whole rows and
+  /// a segment of one, in PassCursor's order) hold sample `reached` too;
+  /// `pass_start_film` (with keep_pass_film) is the film before it.
+  uint64_t partial_pixels = 0;
+  uint32_t pieces = 0;      ///< pieces of passes rendered (each a renderer call)
+  double longest_piece_s = 0; ///< the longest a piece (or a batch) took: how long a stop may wait
   std::optional<Film> pass_start_film;
 };
 
 /// Renders batches onto `renderer`'s film (which holds options.first_sample
 /// samples already) until options.end_sample is reached, a signal arrives or
-/// the time limit passes; the batch in flight is always finished.
+/// the time limit passes; the batch or piece in flight is always finished.
 RenderLoopResult run_render_loop(Renderer& renderer, const RenderLoopOptions& options,
                                  uint64_t pixels);
 

@@ -1,6 +1,7 @@
 // cpu_renderer.cpp — see cpu_renderer.h.
 #include "cpu/cpu_renderer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <string_view>
@@ -32,35 +33,53 @@ CpuRenderer::CpuRenderer(SceneBuffers scene, const RenderConfig& config, uint32_
 }
 
 void CpuRenderer::render_samples(uint32_t count) {
-  render_band(count, region_);
+  render_bands(count, std::span<const PixelRegion>(&region_, 1));
   finish_pass(count);
 }
 
-void CpuRenderer::render_band(uint32_t count, const PixelRegion& band) {
+void CpuRenderer::render_bands(uint32_t count, std::span<const PixelRegion> bands) {
   auto start = std::chrono::steady_clock::now();
   std::atomic<uint32_t> nonfinite{0};
   Kernel kernel{scene_, options_, kernel_spec(integrator_), &nonfinite};
   IntegrateFn integrate = integrate_for(kernel.spec);
   uint32_t first = next_sample_;
 
-  // rows handed out through an atomic counter
-  std::atomic<uint32_t> next_row{0};
+  // the work: row segments, handed out through an atomic counter; a row
+  // each, or shorter segments when there are too few rows to keep every
+  // thread busy (a piece of a pass may be a few dozen pixels of one row)
+  uint64_t pixels = 0, rows = 0;
+  for (const PixelRegion& band : bands) {
+    pixels += uint64_t(band.width()) * band.height();
+    rows += band.height();
+  }
+  const uint32_t wanted = 4 * threads_;
+  const uint32_t segment =
+      rows >= wanted ? UINT32_MAX : uint32_t(std::max<uint64_t>(1, (pixels + wanted - 1) / wanted));
+  std::vector<PixelRegion> work_items;
+  for (const PixelRegion& band : bands)
+    for (uint32_t y = band.y0; y < band.y1; ++y)
+      for (uint32_t x = band.x0; x < band.x1; x += std::min(segment, band.x1 - x))
+        work_items.push_back({x, y, x + std::min(segment, band.x1 - x), y + 1});
+
+  std::atomic<size_t> next_item{0};
   auto work = [&] {
-    for (uint32_t y; (y = band.y0 + next_row.fetch_add(1)) < band.y1;) {
-      for (uint32_t x = band.x0; x < band.x1; ++x) {
-        size_t i = size_t(y) * film_.width + x;
+    for (size_t k; (k = next_item.fetch_add(1)) < work_items.size();) {
+      const PixelRegion& item = work_items[k];
+      for (uint32_t x = item.x0; x < item.x1; ++x) {
+        size_t i = size_t(item.y0) * film_.width + x;
         glm::vec4* aov_sums = film_.has_aovs() ? &film_.aov_sums[AOV_FILM_STRIDE * i] : nullptr;
-        film_.sums[i] = sample_pixel(kernel, integrate, {x, y}, first, count, film_.sums[i], aov_sums);
+        film_.sums[i] = sample_pixel(kernel, integrate, {x, item.y0}, first, count, film_.sums[i], aov_sums);
       }
     }
   };
+  const uint32_t helpers = uint32_t(std::min<size_t>(threads_, work_items.size()));
   std::vector<std::jthread> pool;
-  for (uint32_t i = 1; i < threads_; ++i) pool.emplace_back(work);
+  for (uint32_t i = 1; i < helpers; ++i) pool.emplace_back(work);
   work();
   pool.clear();
 
   stats_.nonfinite_samples += nonfinite.load();
-  stats_.samples += uint64_t(count) * band.width() * band.height();
+  stats_.samples += uint64_t(count) * pixels;
   stats_.wall_ms +=
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

@@ -19,7 +19,7 @@ public:
   CpuRenderer(SceneBuffers scene, const RenderConfig& config, uint32_t threads = 0);
 
   void render_samples(uint32_t count) override;
-  void render_band(uint32_t count, const PixelRegion& band) override;
+  void render_bands(uint32_t count, std::span<const PixelRegion> bands) override;
   void finish_pass(uint32_t count) override { next_sample_ += count; }
   const Film& film() override { return film_; }
   void reset() override;

@@ -93,31 +93,40 @@ GpuRenderer::GpuRenderer(const SceneBuffers& scene, const RenderConfig& config,
 }
 
 void GpuRenderer::render_samples(uint32_t count) {
-  render_band(count, region_);
+  render_bands(count, std::span<const PixelRegion>(&region_, 1));
   finish_pass(count);
 }
 
-void GpuRenderer::render_band(uint32_t count, const PixelRegion& band) {
+void GpuRenderer::render_bands(uint32_t count, std::span<const PixelRegion> bands) {
   auto start = Clock::now();
 
-  // dispatches: for each run of samples, every tile of the image; a run is
-  // as many samples as keep one tile's dispatch within a submit's budget
+  // dispatches: for each run of samples, every tile of every band; a run is
+  // as many samples as keep one tile's dispatch within a submit's budget.
+  // A tile is TILE_SIZE² pixels, as wide as that allows in a band fewer
+  // rows high (the one-row pieces of a pass: a dispatch per row, not per 64
+  // pixels of it)
   const uint32_t tile_pixels = TILE_SIZE * TILE_SIZE;
   const uint32_t run = uint32_t(std::clamp<uint64_t>(max_samples_per_submit / tile_pixels, 1, count));
   std::vector<WorkItem> items;
-  for (uint32_t first = 0; first < count; first += run) {
-    uint32_t n = std::min(run, count - first);
-    for (uint32_t y = band.y0; y < band.y1; y += TILE_SIZE) {
-      for (uint32_t x = band.x0; x < band.x1; x += TILE_SIZE) {
-        uint32_t w = std::min(TILE_SIZE, band.x1 - x), h = std::min(TILE_SIZE, band.y1 - y);
-        WorkItem item{};
-        item.push.tile_origin = uvec2(x, y);
-        item.push.tile_size = uvec2(w, h);
-        item.push.first_sample = next_sample_ + first;
-        item.push.sample_count = n;
-        item.groups_x = (w + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
-        item.groups_y = (h + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
-        items.push_back(item);
+  uint64_t pixels = 0;
+  for (const PixelRegion& band : bands) {
+    pixels += uint64_t(band.width()) * band.height();
+    const uint32_t tile_h = std::min(TILE_SIZE, band.height());
+    const uint32_t tile_w = std::max(TILE_SIZE, tile_pixels / std::max(tile_h, 1u) / WORKGROUP_SIZE * WORKGROUP_SIZE);
+    for (uint32_t first = 0; first < count; first += run) {
+      uint32_t n = std::min(run, count - first);
+      for (uint32_t y = band.y0; y < band.y1; y += tile_h) {
+        for (uint32_t x = band.x0; x < band.x1; x += tile_w) {
+          uint32_t w = std::min(tile_w, band.x1 - x), h = std::min(tile_h, band.y1 - y);
+          WorkItem item{};
+          item.push.tile_origin = uvec2(x, y);
+          item.push.tile_size = uvec2(w, h);
+          item.push.first_sample = next_sample_ + first;
+          item.push.sample_count = n;
+          item.groups_x = (w + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
+          item.groups_y = (h + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
+          items.push_back(item);
+        }
       }
     }
   }
@@ -153,7 +162,7 @@ void GpuRenderer::render_band(uint32_t count, const PixelRegion& band) {
   uint32_t nonfinite = 0;
   scene_.counters().download(&nonfinite, sizeof(nonfinite), COUNTER_NONFINITE * sizeof(uint32_t));
   stats_.nonfinite_samples = nonfinite;
-  stats_.samples += uint64_t(count) * band.width() * band.height();
+  stats_.samples += uint64_t(count) * pixels;
   stats_.wall_ms += ms_since(start);
   if (timed) stats_.kernel_ms = stats_.kernel_ms.value_or(0) + kernel_ms;
 }

@@ -27,7 +27,7 @@ public:
               std::shared_ptr<Context> context);
 
   void render_samples(uint32_t count) override;
-  void render_band(uint32_t count, const PixelRegion& band) override;
+  void render_bands(uint32_t count, std::span<const PixelRegion> bands) override;
   void finish_pass(uint32_t count) override { next_sample_ += count; }
   const Film& film() override;
   void reset() override;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "render/film.h"
@@ -30,12 +31,13 @@ public:
   /// Adds `count` samples to every pixel; samples are numbered on from the
   /// last call, so N now and M later equal N + M at once.
   virtual void render_samples(uint32_t count) = 0;
-  /// A pass split into bands (a sample per pixel of a large image takes too
-  /// long for one batch): adds the samples next .. next + count - 1 to the
-  /// pixels of `band` (inside the render's region) only, the sample counter
-  /// left as it is; finish_pass(count) moves it on once every band is done.
-  /// The bands of a pass give the same film as render_samples(count).
-  virtual void render_band(uint32_t count, const PixelRegion& band) = 0;
+  /// A pass cut into pieces (a sample per pixel takes too long for one
+  /// batch: app/pass_pieces.h): adds the samples next .. next + count - 1 to
+  /// the pixels of `bands` (disjoint rectangles inside the render's region)
+  /// only, the sample counter left as it is; finish_pass(count) moves it on
+  /// once every piece is done. The pieces of a pass give the same film as
+  /// render_samples(count), bit for bit.
+  virtual void render_bands(uint32_t count, std::span<const PixelRegion> bands) = 0;
   virtual void finish_pass(uint32_t count) = 0;
   /// The accumulated film (the GPU renderer reads it back).
   virtual const Film& film() = 0;

@@ -2,7 +2,10 @@
 // and the loop's stops, on a renderer that only counts.
 #include "app/render_loop.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <thread>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -43,8 +46,13 @@ public:
     ++calls;
   }
   const Film& film() override { return film_; }
-  void render_band(uint32_t count, const PixelRegion& band) override {
-    band_rows += count * band.height();
+  void render_bands(uint32_t count, std::span<const PixelRegion> bands) override {
+    for (const PixelRegion& band : bands) {
+      band_pixels += uint64_t(count) * band.width() * band.height();
+      if (!hits.empty())
+        for (uint32_t y = band.y0; y < band.y1; ++y)
+          for (uint32_t x = band.x0; x < band.x1; ++x) ++hits[size_t(y) * hits_width + x];
+    }
     ++calls;
   }
   void finish_pass(uint32_t count) override { spp += count; }
@@ -53,7 +61,10 @@ public:
   void restore(const Film&, uint32_t next) override { spp = next; }
   std::string device_description() const override { return "counting"; }
   RenderStats stats() const override { return {}; }
-  uint32_t spp = 0, calls = 0, band_rows = 0;
+  uint32_t spp = 0, calls = 0;
+  uint64_t band_pixels = 0;
+  std::vector<int> hits; ///< how often each pixel was in a band (when sized)
+  uint32_t hits_width = 0;
 
 private:
   Film film_{1, 1};
@@ -73,28 +84,78 @@ TEST(RenderLoop, RendersFromTheFirstSampleToTheEndInGrowingBatches) {
   EXPECT_LT(r.batches, 20u); // 1, 4, 16, 64, ... not 995 batches of one
 }
 
-TEST(BatchSizer, ALargeImagesFirstPassIsSplitIntoBands) {
+TEST(BatchSizer, PassesAreCutIntoPiecesFirstAndWhileOneSppTakesLongerThanABatch) {
   BatchSizer sizer(0.4);
-  EXPECT_EQ(sizer.bands({0, 0, 512, 512}), 1u);   // 2^18 pixels: one band
-  EXPECT_EQ(sizer.bands({0, 0, 2000, 2000}), 16u); // 4M pixels: 16 bands of 2^18
-  EXPECT_EQ(sizer.bands({0, 0, 1000000, 3}), 3u);  // never more bands than rows
-  sizer.record(1, 2.0);                            // then by time: 2 s per spp, 0.4 s a band
-  EXPECT_EQ(sizer.bands({0, 0, 2000, 2000}), 5u);
+  EXPECT_TRUE(sizer.pieces()); // nothing measured
+  sizer.record(1, 2.0);
+  EXPECT_TRUE(sizer.pieces());
   for (int i = 0; i < 3; ++i) sizer.record(1, 0.1); // smoothed: 1.05, 0.575, 0.3375 s per spp
-  EXPECT_EQ(sizer.bands({0, 0, 2000, 2000}), 1u);
+  EXPECT_FALSE(sizer.pieces());
 }
 
-TEST(RenderLoop, ALargeImageRendersItsFirstSppInBandsCoveringEveryRowOnce) {
+TEST(RenderLoop, TheFirstSppIsRenderedInPiecesCoveringEveryPixelOnce) {
   CountingRenderer renderer;
+  renderer.hits.assign(size_t(2000) * 2000, 0);
+  renderer.hits_width = 2000;
   RenderLoopOptions o{.first_sample = 0, .end_sample = 1, .progress = ProgressStyle::none,
                       .region = {0, 0, 2000, 2000}};
   RenderLoopResult r = run_render_loop(renderer, o, 2000 * 2000);
   EXPECT_EQ(r.reached, 1u);
   EXPECT_EQ(renderer.spp, 1u);
-  // a first band of 2000 / 16 rows; the next ones as many rows as its time says fit
-  EXPECT_GE(renderer.calls, 2u);
-  EXPECT_EQ(renderer.band_rows, 2000u);
-  EXPECT_EQ(r.partial_rows, 0u);
+  // a first piece of PieceSizer::first_pixels, then at most twice the last
+  EXPECT_GE(renderer.calls, 10u);
+  EXPECT_EQ(r.pieces, renderer.calls);
+  EXPECT_EQ(renderer.band_pixels, 2000u * 2000u);
+  for (int h : renderer.hits) ASSERT_EQ(h, 1);
+  EXPECT_EQ(r.partial_pixels, 0u);
+}
+
+/// Pixels inside `costly` take `seconds_per_pixel` each (slept), the others
+/// nothing: a blob of overlapping spheres in an empty image.
+class UnevenRenderer final : public Renderer {
+public:
+  UnevenRenderer(PixelRegion costly, double seconds_per_pixel) : costly_(costly), per_pixel_(seconds_per_pixel) {}
+  void render_samples(uint32_t count) override { spp += count; }
+  void render_bands(uint32_t, std::span<const PixelRegion> bands) override {
+    uint64_t costly = 0;
+    for (const PixelRegion& b : bands) {
+      const uint32_t x0 = std::max(b.x0, costly_.x0), x1 = std::min(b.x1, costly_.x1);
+      const uint32_t y0 = std::max(b.y0, costly_.y0), y1 = std::min(b.y1, costly_.y1);
+      if (x1 > x0 && y1 > y0) costly += uint64_t(x1 - x0) * (y1 - y0);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(double(costly) * per_pixel_));
+  }
+  void finish_pass(uint32_t count) override { spp += count; }
+  const Film& film() override { return film_; }
+  void reset() override { spp = 0; }
+  void set_camera(const CameraData&) override {}
+  void restore(const Film&, uint32_t next) override { spp = next; }
+  std::string device_description() const override { return "uneven"; }
+  RenderStats stats() const override { return {}; }
+  uint32_t spp = 0;
+
+private:
+  PixelRegion costly_;
+  double per_pixel_;
+  Film film_{1, 1};
+};
+
+// issue 16: the cost of a pass sits in a blob in the middle of the image
+// (rows above it are free): no piece runs much longer than the target, so a
+// stop (here the time limit) waits for one piece, not for the pass
+TEST(RenderLoop, APassWhoseCostSitsInABlobIsCutSoThatNoPieceRunsLong) {
+  // 256 x 256, the middle 64 x 64 at 2 ms a pixel: 8 s a pass
+  UnevenRenderer renderer({96, 96, 160, 160}, 0.002);
+  RenderLoopOptions o{.first_sample = 0, .end_sample = 4, .time_limit_s = 1.5, .progress = ProgressStyle::none,
+                      .region = {0, 0, 256, 256}};
+  RenderLoopResult r = run_render_loop(renderer, o, 256 * 256);
+  EXPECT_TRUE(r.time_limit);
+  EXPECT_EQ(r.reached, 0u);
+  EXPECT_GT(r.partial_pixels, 0u);
+  EXPECT_LT(r.partial_pixels, 256u * 256u);
+  EXPECT_LT(r.longest_piece_s, 0.8) << r.pieces << " pieces";
+  EXPECT_LT(r.seconds, 1.5 + 0.8);
+  std::printf("%u pieces in %.2f s, the longest %.3f s\n", r.pieces, r.seconds, r.longest_piece_s);
 }
 
 } // namespace

@@ -53,7 +53,7 @@ TEST_P(Signals, ASecondSigintExitsAtOnceWritingNothing) {
 }
 
 // 768 x 768 at two spp of the path tracer: its first pass runs in
-// bands of rows, and a signal stops between two bands; the film file keeps
+// pieces (app/pass_pieces.h), and a signal stops between two; the film file keeps
 // the last whole spp, and resumed it gives the uninterrupted render
 class SignalsMidPass : public JobsTest {};
 
@@ -73,12 +73,12 @@ TEST_F(SignalsMidPass, AStopBetweenBandsWritesAFilmOfWholeSppThatResumesExactly)
   Outcome whole = vkray(render + std::vector<std::string>{"-o", "w.exr", "--film", "w.film.exr"});
   ASSERT_EQ(whole.status, 0) << whole.describe();
   EXPECT_TRUE(same_bits(read_film_part(dir / "r.film.exr").film, read_film_part(dir / "w.film.exr").film));
-  std::printf("stopped after %u spp and %u rows of the next\n", film.sample_count,
-              summary.at("partial_rows").get<uint32_t>());
+  std::printf("stopped after %u spp and %llu pixels of the next\n", film.sample_count,
+              static_cast<unsigned long long>(summary.at("partial_pixels").get<uint64_t>()));
 }
 
 // issue 16's case: a 2000 x 2000 path render took 8 s to stop, its batches
-// counted in samples; now a pass of that size runs in bands of rows sized by
+// counted in samples; now a pass of that size runs in pieces sized by
 // time (about a third of a second each), so a stop lands within about a
 // second: the bound here (3 s from the signal to the exit, the image written
 // in between) leaves room for a loaded machine
