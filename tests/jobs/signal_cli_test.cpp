@@ -57,7 +57,7 @@ TEST_P(Signals, ASecondSigintExitsAtOnceWritingNothing) {
 // the last whole spp, and resumed it gives the uninterrupted render
 class SignalsMidPass : public JobsTest {};
 
-TEST_F(SignalsMidPass, AStopBetweenBandsWritesAFilmOfWholeSppThatResumesExactly) {
+TEST_F(SignalsMidPass, AStopBetweenPiecesWritesAFilmOfWholeSppThatResumesExactly) {
   const std::vector<std::string> render = box_args("cpu", 768, 2);
   SignalledRun run = run_and_signal(render + std::vector<std::string>{"--log-level", "info", "-o", "out.exr",
                                                                       "--film", "out.film.exr", "--json"},
