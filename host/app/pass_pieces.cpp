@@ -37,7 +37,8 @@ void PieceSizer::record(uint64_t pixels, double seconds) {
 PassCursor::PassCursor(const PixelRegion& region)
     : region_(region), rows_(interleaved_rows(region.empty() ? 0 : region.height())),
       cells_per_row_((region.width() + cell_pixels - 1) / cell_pixels) {
-  for (uint32_t j : interleaved_rows(group_rows)) offsets_.push_back(uint32_t(uint64_t(j) * cells_per_row_ / group_rows));
+  for (uint32_t j : interleaved_rows(group_rows))
+    offsets_.push_back(uint32_t(uint64_t(j) * cells_per_row_ / group_rows));
 }
 
 std::vector<PixelRegion> PassCursor::next(uint64_t pixels) {
@@ -84,7 +85,8 @@ std::vector<PixelRegion> PassCursor::next_cells(uint64_t cells) {
     const uint64_t a = (c0 + offset) % cells_per_row_, n = c1 - c0;
     auto add = [&](uint64_t first_cell, uint64_t cell_count) {
       const uint32_t x0 = region_.x0 + uint32_t(first_cell * cell_pixels);
-      const uint32_t x1 = region_.x0 + uint32_t(std::min<uint64_t>(region_.width(), (first_cell + cell_count) * cell_pixels));
+      const uint64_t end_column = (first_cell + cell_count) * cell_pixels;
+      const uint32_t x1 = region_.x0 + uint32_t(std::min<uint64_t>(region_.width(), end_column));
       piece.push_back({x0, y, x1, y + 1});
       pixels_done_ += x1 - x0;
     };

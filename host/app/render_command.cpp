@@ -304,7 +304,9 @@ int render_image(const RenderCommandOptions& o, const Scene& scene, const Render
   if (stopped)
     spdlog::info("{} after {} of {} spp{}; writing the image so far",
                  result.signal ? "interrupted" : "time limit reached", spp_reached, spp_asked,
-                 result.partial_pixels ? fmt::format(" (and {} pixels of the next)", result.partial_pixels) : "");
+                 result.partial_pixels
+                     ? fmt::format(" (and {} pixels of the next)", result.partial_pixels)
+                     : "");
 
   // the film file first: an interrupted render is resumable from it (from
   // the last whole spp when a pass was cut short)

@@ -43,8 +43,9 @@ namespace {
 /// One spp over `region` in pieces sized by `sizer`; stops before a piece
 /// when `stop()` says so (a signal, the time limit). Returns the pixels done
 /// (all of the region's when the pass is complete).
-uint64_t pieced_pass(Renderer& renderer, const PixelRegion& region, PieceSizer& sizer, Progress& progress,
-                     uint32_t reached, RenderLoopResult& result, const std::function<bool()>& stop) {
+uint64_t pieced_pass(Renderer& renderer, const PixelRegion& region, PieceSizer& sizer,
+                     Progress& progress, uint32_t reached, RenderLoopResult& result,
+                     const std::function<bool()>& stop) {
   PassCursor cursor(region);
   while (!cursor.done()) {
     if (stop()) break;
@@ -86,9 +87,9 @@ RenderLoopResult run_render_loop(Renderer& renderer, const RenderLoopOptions& o,
     const auto batch_start = Clock::now();
     if (pieces) {
       if (o.keep_pass_film) result.pass_start_film = renderer.film();
-      const uint64_t done = pieced_pass(renderer, o.region, piece_sizer, progress, result.reached, result, [&] {
-        return interrupt_signal() != 0 || past_limit();
-      });
+      const auto stop = [&] { return interrupt_signal() != 0 || past_limit(); };
+      const uint64_t done =
+          pieced_pass(renderer, o.region, piece_sizer, progress, result.reached, result, stop);
       if (done < uint64_t(o.region.width()) * o.region.height()) {
         result.partial_pixels = done;
         result.signal = interrupt_signal();

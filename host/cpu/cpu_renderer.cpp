@@ -68,7 +68,8 @@ void CpuRenderer::render_bands(uint32_t count, std::span<const PixelRegion> band
       for (uint32_t x = item.x0; x < item.x1; ++x) {
         size_t i = size_t(item.y0) * film_.width + x;
         glm::vec4* aov_sums = film_.has_aovs() ? &film_.aov_sums[AOV_FILM_STRIDE * i] : nullptr;
-        film_.sums[i] = sample_pixel(kernel, integrate, {x, item.y0}, first, count, film_.sums[i], aov_sums);
+        film_.sums[i] =
+            sample_pixel(kernel, integrate, {x, item.y0}, first, count, film_.sums[i], aov_sums);
       }
     }
   };

@@ -112,7 +112,8 @@ void GpuRenderer::render_bands(uint32_t count, std::span<const PixelRegion> band
   for (const PixelRegion& band : bands) {
     pixels += uint64_t(band.width()) * band.height();
     const uint32_t tile_h = std::min(TILE_SIZE, band.height());
-    const uint32_t tile_w = std::max(TILE_SIZE, tile_pixels / std::max(tile_h, 1u) / WORKGROUP_SIZE * WORKGROUP_SIZE);
+    const uint32_t tile_w =
+        std::max(TILE_SIZE, tile_pixels / std::max(tile_h, 1u) / WORKGROUP_SIZE * WORKGROUP_SIZE);
     for (uint32_t first = 0; first < count; first += run) {
       uint32_t n = std::min(run, count - first);
       for (uint32_t y = band.y0; y < band.y1; y += tile_h) {

@@ -91,7 +91,7 @@ std::vector<int> coverage(const PixelRegion& region, uint32_t width, uint32_t he
     uint64_t pixels = 0;
     for (const PixelRegion& r : piece) {
       EXPECT_FALSE(r.empty());
-      EXPECT_TRUE(r.contains(r.x0, r.y0) && region.contains(r.x0, r.y0) && region.contains(r.x1 - 1, r.y1 - 1));
+      EXPECT_TRUE(region.contains(r.x0, r.y0) && region.contains(r.x1 - 1, r.y1 - 1));
       for (uint32_t y = r.y0; y < r.y1; ++y)
         for (uint32_t x = r.x0; x < r.x1; ++x) ++hits[size_t(y) * width + x];
       pixels += uint64_t(r.width()) * r.height();
@@ -145,7 +145,8 @@ TEST(PassCursor, ACellPieceWrapsAroundTheRowAndPiecesOfEightRowsAreWholeRows) {
   ASSERT_EQ(piece.size(), 8u);
   EXPECT_EQ(piece[1], (PixelRegion{0, 8, 20, 9}));
   piece = cursor.next(159); // 19 cells of the group of rows 1 9 5 13 3 11 7 15
-  EXPECT_EQ(cursor.pixels_done(), 160u + 19 * 8 - 7 * 4); // seven of the cells are the 4-pixel last of a row
+  // seven of the cells are the 4-pixel last cell of a row
+  EXPECT_EQ(cursor.pixels_done(), 160u + 19 * 8 - 7 * 4);
   // row 9 (second of the group) starts at cell 4 * 3 / 8 = 1 and wraps: cells 1, 2, then 0
   EXPECT_NE(std::find(piece.begin(), piece.end(), PixelRegion{8, 9, 20, 10}), piece.end());
   EXPECT_NE(std::find(piece.begin(), piece.end(), PixelRegion{0, 9, 8, 10}), piece.end());

@@ -4,9 +4,10 @@
 // ray meets them all, filling the middle of the view: one spp of 256 x 256
 // takes about a minute on lavapipe with two cores (a few times less on
 // sixteen), where a pixel beside the blob costs nothing (200,000 spheres
-// and the blob a third as large took 71-85 s to stop before). The pass is cut into pieces of about a third of a second
-// (app/pass_pieces.h); a stop waits for the piece in flight, then writes the
-// pixels reached, each the mean of its own samples, the others black.
+// and the blob a third as large took 71-85 s to stop before). The pass is
+// cut into pieces of about a third of a second (app/pass_pieces.h); a stop
+// waits for the piece in flight, then writes the pixels reached, each the
+// mean of its own samples, the others black.
 #include <cmath>
 #include <cstdio>
 

@@ -114,7 +114,8 @@ TEST(RenderLoop, TheFirstSppIsRenderedInPiecesCoveringEveryPixelOnce) {
 /// nothing: a blob of overlapping spheres in an empty image.
 class UnevenRenderer final : public Renderer {
 public:
-  UnevenRenderer(PixelRegion costly, double seconds_per_pixel) : costly_(costly), per_pixel_(seconds_per_pixel) {}
+  UnevenRenderer(PixelRegion costly, double seconds_per_pixel)
+      : costly_(costly), per_pixel_(seconds_per_pixel) {}
   void render_samples(uint32_t count) override { spp += count; }
   void render_bands(uint32_t, std::span<const PixelRegion> bands) override {
     uint64_t costly = 0;
@@ -146,8 +147,8 @@ private:
 TEST(RenderLoop, APassWhoseCostSitsInABlobIsCutSoThatNoPieceRunsLong) {
   // 256 x 256, the middle 64 x 64 at 2 ms a pixel: 8 s a pass
   UnevenRenderer renderer({96, 96, 160, 160}, 0.002);
-  RenderLoopOptions o{.first_sample = 0, .end_sample = 4, .time_limit_s = 1.5, .progress = ProgressStyle::none,
-                      .region = {0, 0, 256, 256}};
+  RenderLoopOptions o{.first_sample = 0, .end_sample = 4, .time_limit_s = 1.5,
+                      .progress = ProgressStyle::none, .region = {0, 0, 256, 256}};
   RenderLoopResult r = run_render_loop(renderer, o, 256 * 256);
   EXPECT_TRUE(r.time_limit);
   EXPECT_EQ(r.reached, 0u);
