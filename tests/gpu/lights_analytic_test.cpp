@@ -28,7 +28,6 @@ using namespace vkray;
 namespace {
 
 constexpr float kd = 0.5f;
-constexpr float inv_pi = float(1.0 / M_PI);
 
 /// The plane y = 0 and a camera above it whose centre pixel looks at `target`.
 Scene plane_scene(Integrator integrator, glm::vec3 target) {
@@ -63,7 +62,7 @@ float centre_red(const Scene& scene, const std::string& device) {
 }
 
 /// The diffuse reflectance each integrator applies to irradiance.
-float brdf_factor(Integrator integrator) { return integrator == Integrator::path ? kd * inv_pi : kd; }
+float brdf_factor(Integrator integrator) { return test::diffuse_factor(integrator, kd); }
 
 struct LightCase {
   std::string device;

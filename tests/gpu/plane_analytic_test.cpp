@@ -31,7 +31,6 @@ using namespace vkray;
 namespace {
 
 constexpr float kd = 0.5f;
-constexpr float inv_pi = float(1.0 / M_PI);
 
 Shape plane_shape(glm::vec3 point, glm::vec3 normal, int32_t material) {
   Shape plane;
@@ -66,7 +65,7 @@ float centre_red(const Scene& scene, const std::string& device, bool use_bvh = t
 }
 
 /// The diffuse reflectance each integrator applies to irradiance.
-float brdf_factor(Integrator integrator) { return integrator == Integrator::path ? kd * inv_pi : kd; }
+float brdf_factor(Integrator integrator) { return test::diffuse_factor(integrator, kd); }
 
 struct PlaneCase {
   std::string device;

@@ -3,6 +3,7 @@
 // small scenes of the analytic tests.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "render/film.h"
@@ -36,6 +37,12 @@ Rendered render_scene(const Scene& scene, const RenderConfig& config, const std:
 /// render_scene(), and EXPECTs that no sample came out NaN or infinite.
 Rendered render_finite(const Scene& scene, const RenderConfig& config, const std::string& device,
                        uint32_t spp);
+
+/// What a diffuse surface of reflectance `kd` applies to irradiance: kd / pi
+/// under the path tracer, kd under Whitted (the convention of its lights).
+inline float diffuse_factor(Integrator integrator, float kd) {
+  return integrator == Integrator::path ? kd * float(1.0 / M_PI) : kd;
+}
 
 // ---- Scenes -----------------------------------------------------------------------
 
