@@ -155,14 +155,7 @@ float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::v
 
 bool emitter_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
                       glm::vec3 n, glm::vec3 q, float time, uint32_t alpha_key) {
-  Ray shadow;
-  shadow.origin = p + scene.globals.shadow_epsilon * n;
-  glm::vec3 to_q = q - shadow.origin;
-  float distance = glm::length(to_q);
-  shadow.direction = to_q / distance;
-  shadow.time = time;
-  return occluded(scene, traversal, shadow, scene.globals.shadow_epsilon, distance * (1.0f - 1e-4f),
-                  alpha_key);
+  return segment_occluded(scene, traversal, p, n, q, time, alpha_key, 1.0f - 1e-4f);
 }
 
 } // namespace vkray::cpu

@@ -79,17 +79,23 @@ LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool 
   return s;
 }
 
-bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
-                    glm::vec3 n, glm::vec3 light_position, float time, uint32_t alpha_key) {
+bool segment_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
+                      glm::vec3 n, glm::vec3 q, float time, uint32_t alpha_key, float reach) {
   Ray shadow;
   shadow.origin = p + scene.globals.shadow_epsilon * n;
-  glm::vec3 to_light = light_position - shadow.origin;
-  float distance = glm::length(to_light);
-  shadow.direction = to_light / distance;
+  glm::vec3 to_q = q - shadow.origin;
+  float distance = glm::length(to_q);
+  shadow.direction = to_q / distance;
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(scene, traversal, shadow, scene.globals.shadow_epsilon, distance, alpha_key);
+  return occluded(scene, traversal, shadow, scene.globals.shadow_epsilon, distance * reach,
+                  alpha_key);
+}
+
+bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
+                    glm::vec3 n, glm::vec3 light_position, float time, uint32_t alpha_key) {
+  return segment_occluded(scene, traversal, p, n, light_position, time, alpha_key, 1.0f);
 }
 
 } // namespace vkray::cpu

@@ -30,8 +30,13 @@ struct LightSample {
 /// directional light a point 1e18 back along its direction).
 LightSample sample_light(const LightData& light, glm::vec3 p, glm::vec2 u, bool soft);
 
-/// Is the segment from p (offset along n by the shadow epsilon) to the light
-/// blocked at `time`? `alpha_key` is the shadow ray's coverage key.
+/// Is the segment from p (offset along n by the shadow epsilon) to q blocked
+/// at `time` within `reach` of its length (1: up to q)? `alpha_key` is the
+/// shadow ray's coverage key.
+bool segment_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
+                      glm::vec3 n, glm::vec3 q, float time, uint32_t alpha_key, float reach);
+
+/// Is the segment from p to the light blocked at `time` (segment_occluded)?
 bool light_occluded(const SceneBuffers& scene, const TraversalOptions& traversal, glm::vec3 p,
                     glm::vec3 n, glm::vec3 light_position, float time, uint32_t alpha_key);
 

@@ -195,13 +195,7 @@ float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
 /// relative margin, as the path tracer's shadow rays. `alpha_key`: the shadow
 /// ray's coverage key.
 bool emitter_occluded(vec3 p, vec3 n, vec3 q, float time, uint alpha_key) {
-  Ray shadow;
-  shadow.origin = p + globals.shadow_epsilon * n;
-  vec3 to_q = q - shadow.origin;
-  float distance = length(to_q);
-  shadow.direction = to_q / distance;
-  shadow.time = time;
-  return occluded(shadow, globals.shadow_epsilon, distance * (1.0 - 1e-4), alpha_key);
+  return segment_occluded(p, n, q, time, alpha_key, 1.0 - 1e-4);
 }
 
 #endif

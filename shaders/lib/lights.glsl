@@ -111,18 +111,24 @@ LightSample sample_light(LightData light, vec3 p, vec2 u, bool soft) {
   return s;
 }
 
-/// Is the segment from p (offset along n by the shadow epsilon) to the light
-/// blocked at `time`? `alpha_key` is the shadow ray's coverage key.
-bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time, uint alpha_key) {
+/// Is the segment from p (offset along n by the shadow epsilon) to q blocked
+/// at `time` within `reach` of its length (1: up to q)? `alpha_key` is the
+/// shadow ray's coverage key.
+bool segment_occluded(vec3 p, vec3 n, vec3 q, float time, uint alpha_key, float reach) {
   Ray shadow;
   shadow.origin = p + globals.shadow_epsilon * n;
-  vec3 to_light = light_position - shadow.origin;
-  float distance = length(to_light);
-  shadow.direction = to_light / distance;
+  vec3 to_q = q - shadow.origin;
+  float distance = length(to_q);
+  shadow.direction = to_q / distance;
   shadow.time = time;
   // occluders closer than the epsilon are ignored as well: a point on a
   // concave edge (two walls meeting) may round to just outside the other wall
-  return occluded(shadow, globals.shadow_epsilon, distance, alpha_key);
+  return occluded(shadow, globals.shadow_epsilon, distance * reach, alpha_key);
+}
+
+/// Is the segment from p to the light blocked at `time` (segment_occluded)?
+bool light_occluded(vec3 p, vec3 n, vec3 light_position, float time, uint alpha_key) {
+  return segment_occluded(p, n, light_position, time, alpha_key, 1.0);
 }
 
 #endif
