@@ -46,6 +46,23 @@ glm::vec4 emitter_sphere(const InstanceData& inst, const ShapeData& s) {
   return {centre, s.p0.w * scale};
 }
 
+/// The world-area pdf of emitter e (of instance inst) at the point of unit
+/// object-space normal local_n: 1 / area, or for an ellipsoid (e.by_area),
+/// sampled uniformly on its object sphere of radius r, 1 / (4 pi r^2 J) with
+/// J = |det L| |L^-T n| (L the instance's linear map).
+float emitter_area_pdf(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
+                       glm::vec3 local_n) {
+  if (e.by_area == 0) return 1.0f / e.area;
+  float r = scene.shapes[inst.index].p0.w;
+  glm::vec3 w0 = inst.world_to_object[0], w1 = inst.world_to_object[1],
+            w2 = inst.world_to_object[2];
+  float det_inverse = std::fabs(glm::dot(w0, glm::cross(w1, w2)));
+  float j = glm::length(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
+                                         inst.world_to_object[2], local_n)) /
+            det_inverse;
+  return 1.0f / (4.0f * pi * r * r * j);
+}
+
 } // namespace
 
 glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
@@ -94,7 +111,11 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
     local_n = glm::cross(v1 - v0, v2 - v0);
   } else {
     const ShapeData& shape = scene.shapes[inst.index];
-    if (shape.type == SHAPE_SPHERE) {
+    if (shape.type == SHAPE_SPHERE && e.by_area != 0) {
+      // an ellipsoid: uniform on the object sphere, converted below
+      local_n = sample_uniform_sphere(u);
+      local_p = glm::vec3(shape.p0) + shape.p0.w * local_n;
+    } else if (shape.type == SHAPE_SPHERE) {
       glm::vec4 sphere = emitter_sphere(inst, shape);
       glm::vec3 to_centre = glm::vec3(sphere) - p;
       float d2 = glm::dot(to_centre, to_centre);
@@ -113,8 +134,7 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       s.radiance *= emitter_texture(scene, e, inst, m, q, glm::vec2(0));
       s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
-    }
-    if (shape.type == SHAPE_QUAD) {
+    } else if (shape.type == SHAPE_QUAD) {
       local_p = glm::vec3(shape.p0) + u.x * glm::vec3(shape.p1) + u.y * glm::vec3(shape.p2);
       local_n = glm::cross(glm::vec3(shape.p1), glm::vec3(shape.p2));
     } else {
@@ -131,7 +151,8 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
                                              inst.world_to_object[2], local_n));
   s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
                emitter_texture(scene, e, inst, m, local_p, b) * coverage;
-  s.pdf = e.probability * area_to_solid_angle(1.0f / e.area, p, s.position, s.normal);
+  s.pdf = e.probability * area_to_solid_angle(emitter_area_pdf(scene, e, inst, glm::normalize(local_n)),
+                                              p, s.position, s.normal);
   return s;
 }
 
@@ -141,6 +162,13 @@ float emitter_pdf(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::v
   if (e.type == EMITTER_SHAPE) {
     const InstanceData& inst = scene.instances[e.index];
     const ShapeData& shape = scene.shapes[inst.index];
+    if (shape.type == SHAPE_SPHERE && e.by_area != 0) {
+      glm::vec3 local_q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
+                                          inst.world_to_object[2], q);
+      float pdf_area =
+          emitter_area_pdf(scene, e, inst, glm::normalize(local_q - glm::vec3(shape.p0)));
+      return e.probability * area_to_solid_angle(pdf_area, p, q, nq);
+    }
     if (shape.type == SHAPE_SPHERE) {
       glm::vec4 sphere = emitter_sphere(inst, shape);
       glm::vec3 to_centre = glm::vec3(sphere) - p;

@@ -1,10 +1,8 @@
 // scene_emitters.cpp — see scene_emitters.h.
 #include "render/scene_emitters.h"
 
+#include <algorithm>
 #include <cmath>
-#include <string>
-
-#include "core/error.h"
 
 namespace vkray {
 
@@ -15,6 +13,29 @@ float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * 
 glm::vec3 linear_part(const vec4 rows[3], glm::vec3 v) {
   return {glm::dot(glm::vec3(rows[0]), v), glm::dot(glm::vec3(rows[1]), v),
           glm::dot(glm::vec3(rows[2]), v)};
+}
+
+/// The world area of the sphere of radius r under the linear map whose
+/// inverse has the rows w (an ellipsoid): the integral over the object sphere
+/// of J = |L^-T n| / |det L^-1| (emitters.glsl, emitter_area_pdf), by the
+/// midpoint rule in (z, phi), where the object area element is r^2 dz dphi.
+/// It weighs the ellipsoid's pick only, so its few 1e-5 of error bias nothing.
+float ellipsoid_area(const vec4 w[3], float r) {
+  const glm::dvec3 w0(w[0]), w1(w[1]), w2(w[2]);
+  const double det_inverse = std::fabs(glm::dot(w0, glm::cross(w1, w2)));
+  constexpr int steps_z = 128, steps_phi = 256;
+  double sum = 0;
+  for (int i = 0; i < steps_z; ++i) {
+    double z = -1 + 2 * (i + 0.5) / steps_z;
+    double s = std::sqrt(std::max(0.0, 1 - z * z));
+    for (int k = 0; k < steps_phi; ++k) {
+      double phi = 2 * M_PI * (k + 0.5) / steps_phi;
+      glm::dvec3 n(s * std::cos(phi), s * std::sin(phi), z);
+      sum += glm::length(n.x * w0 + n.y * w1 + n.z * w2);
+    }
+  }
+  double area_element = double(r) * r * (2.0 / steps_z) * (2 * M_PI / steps_phi);
+  return float(sum * area_element / det_inverse);
 }
 
 } // namespace
@@ -54,10 +75,10 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius,
     glm::vec3 emission = out.materials.at(inst.material).emission;
     float radiance = luminance(emission);
     if (!(radiance > 0) || inst.motion != MOTION_NONE) continue;
-    auto add = [&](uint32_t kind, uint32_t triangle, float area) {
+    auto add = [&](uint32_t kind, uint32_t triangle, float area, uint32_t by_area = 0) {
       if (!(area > 0)) return;
       if (out.instance_emitters[i] == EMITTER_NONE) out.instance_emitters[i] = uint32_t(emitters.size());
-      emitters.push_back({kind, uint32_t(i), triangle, 0, 0, 0, area, 0});
+      emitters.push_back({kind, uint32_t(i), triangle, by_area, 0, 0, area, 0});
       power.push_back(float(M_PI) * radiance * area);
     };
     if (inst.type == INSTANCE_MESH) {
@@ -89,13 +110,11 @@ void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius,
       float sy = glm::length(linear_part(inst.object_to_world, {0, 1, 0}));
       float sz = glm::length(linear_part(inst.object_to_world, {0, 0, 1}));
       bool uniform = std::fabs(sx - sy) <= 1e-4f * sx && std::fabs(sx - sz) <= 1e-4f * sx;
-      if (!uniform && table == EmitterTable::whitted) continue;
-      if (!uniform)
-        throw InputError("an emissive sphere must be scaled uniformly for the path tracer to "
-                         "sample it (scale " + std::to_string(sx) + ", " + std::to_string(sy) +
-                         ", " + std::to_string(sz) + ")");
+      // a uniformly scaled sphere is sampled by the cone it subtends, an
+      // ellipsoid uniformly by its object-space area (EmitterData.by_area)
       float r = s.p0.w * sx;
-      add(EMITTER_SHAPE, 0, 4 * float(M_PI) * r * r);
+      if (uniform) add(EMITTER_SHAPE, 0, 4 * float(M_PI) * r * r);
+      else add(EMITTER_SHAPE, 0, ellipsoid_area(inst.world_to_object, s.p0.w), 1);
     }
   }
   double total = 0;

@@ -20,7 +20,7 @@ float light_power(const Light& light, float scene_radius);
 /// Which integrator the table is for.
 enum class EmitterTable {
   path,    ///< the lights of `lights` and the emissive surfaces
-  whitted, ///< the emissive surfaces only; a non-uniformly scaled sphere is left out
+  whitted, ///< the emissive surfaces only
 };
 
 /// Fills out.emitters, out.instance_emitters and out.globals.emitter_count from the
@@ -28,10 +28,10 @@ enum class EmitterTable {
 /// emits. Power: pi x luminance(emission) x world area for surfaces,
 /// light_power() for lights. Emissive boxes, cylinders, cones, tori and
 /// moving instances still emit where rays hit them, but are not sampled.
-/// `scene_radius` bounds the scene (directional lights' power). For the path
-/// tracer, throws InputError for an emissive sphere scaled non-uniformly,
-/// which the cone sampling cannot take; the Whitted table leaves it out (it
-/// glows where rays see it, as it did before Whitted sampled emitters).
+/// A sphere scaled non-uniformly (an ellipsoid), which the cone sampling of
+/// spheres cannot take, is sampled by area (EmitterData.by_area), its world
+/// area integrated numerically. `scene_radius` bounds the scene (directional
+/// lights' power).
 void compile_emitters(const Scene& scene, SceneBuffers& out, float scene_radius,
                       EmitterTable table = EmitterTable::path);
 

@@ -5,7 +5,10 @@
 // picked with probability in proportion to its power (the host's CDF in
 // EmitterData.pick). Area emitters are sampled uniformly by area (quads,
 // disks, triangles: Heitz 2019's square-to-triangle map) and spheres by the
-// cone they subtend (pbrt-v4 SphereShape::Sample, Shirley et al. 1996);
+// cone they subtend (pbrt-v4 SphereShape::Sample, Shirley et al. 1996); a
+// sphere scaled non-uniformly (an ellipsoid) uniformly on its object-space
+// sphere, whose area pdf in the world is 1 / (4 pi r^2 J), J the area scale
+// of the instance's linear map at that point (EmitterData.by_area);
 // pdfs are per steradian at the shading point. Emission is one-sided, on
 // the side the geometric normal points to. C++ twin: host/cpu/emitters.cpp.
 #ifndef VKRAY_LIB_EMITTERS_GLSL
@@ -73,6 +76,23 @@ vec4 emitter_sphere(InstanceData inst, ShapeData s) {
   return vec4(centre, s.p0.w * scale);
 }
 
+/// The world-area pdf with which emitter e (of instance inst) is sampled at
+/// the point of unit object-space normal local_n: 1 / area, uniform by area;
+/// for an ellipsoid (e.by_area), sampled uniformly on its object sphere of
+/// radius r, 1 / (4 pi r^2 J) with J = |det L| |L^-T n| the world area of a
+/// unit object area there (L the instance's linear map, L^-1 its world-to-object
+/// rows).
+float emitter_area_pdf(EmitterData e, InstanceData inst, vec3 local_n) {
+  if (e.by_area == 0u) return 1.0 / e.area;
+  float r = shapes[inst.index].p0.w;
+  vec3 w0 = inst.world_to_object[0].xyz, w1 = inst.world_to_object[1].xyz,
+       w2 = inst.world_to_object[2].xyz;
+  float det_inverse = abs(dot(w0, cross(w1, w2)));
+  float j = length(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
+                                    inst.world_to_object[2], local_n)) / det_inverse;
+  return 1.0 / (4.0 * PI * r * r * j);
+}
+
 /// The emission texture's value where emitter e (of instance inst, material
 /// m) was sampled, at object-space point q (a triangle: barycentrics b): what
 /// apply_textures multiplies the emission of a ray's hit there by; 1 without one.
@@ -129,7 +149,11 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   } else {
     ShapeData shape = shapes[inst.index];
     uint type = live_type(shape_types, shape.type);
-    if (type == SHAPE_SPHERE) {
+    if (type == SHAPE_SPHERE && e.by_area != 0u) {
+      // an ellipsoid: uniform on the object sphere, converted below
+      local_n = sample_uniform_sphere(u);
+      local_p = shape.p0.xyz + shape.p0.w * local_n;
+    } else if (type == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;
       float d2 = dot(to_centre, to_centre);
@@ -148,8 +172,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
       s.radiance *= emitter_texture(e, inst, m, q, vec2(0.0));
       s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
-    }
-    if (type == SHAPE_QUAD) {
+    } else if (type == SHAPE_QUAD) {
       local_p = shape.p0.xyz + u.x * shape.p1.xyz + u.y * shape.p2.xyz;
       local_n = cross(shape.p1.xyz, shape.p2.xyz);
     } else { // SHAPE_DISK: uniform in the annulus, plane y = 0
@@ -166,7 +189,8 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
                                         inst.world_to_object[2], local_n));
   s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position)) *
                emitter_texture(e, inst, m, local_p, b) * coverage;
-  s.pdf = e.probability * area_to_solid_angle(1.0 / e.area, p, s.position, s.normal);
+  s.pdf = e.probability * area_to_solid_angle(emitter_area_pdf(e, inst, normalize(local_n)), p,
+                                              s.position, s.normal);
   return s;
 }
 
@@ -177,6 +201,12 @@ float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
   if (live_type(emitter_types, e.type) == EMITTER_SHAPE) {
     InstanceData inst = instances[e.index];
     ShapeData shape = shapes[inst.index];
+    if (live_type(shape_types, shape.type) == SHAPE_SPHERE && e.by_area != 0u) {
+      vec3 local_q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
+                                     inst.world_to_object[2], q);
+      float pdf_area = emitter_area_pdf(e, inst, normalize(local_q - shape.p0.xyz));
+      return e.probability * area_to_solid_angle(pdf_area, p, q, nq);
+    }
     if (live_type(shape_types, shape.type) == SHAPE_SPHERE) {
       vec4 sphere = emitter_sphere(inst, shape);
       vec3 to_centre = sphere.xyz - p;

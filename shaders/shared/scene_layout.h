@@ -565,7 +565,7 @@ struct EmitterData {
   uint type;      ///< EMITTER_*
   uint index;     ///< the instance (EMITTER_SHAPE, EMITTER_TRIANGLE) or the light (EMITTER_LIGHT)
   uint triangle;  ///< EMITTER_TRIANGLE: the triangle of the mesh
-  uint unused0;
+  uint by_area;   ///< 1: a sphere scaled non-uniformly (an ellipsoid), sampled by area, not by its cone
   float probability; ///< of picking it
   float cdf;         ///< up to and including it
   float area;        ///< in world space
@@ -576,7 +576,7 @@ static_assert(sizeof(EmitterData) == 32 && alignof(EmitterData) == 4);
 static_assert(offsetof(EmitterData, type) == 0);
 static_assert(offsetof(EmitterData, index) == 4);
 static_assert(offsetof(EmitterData, triangle) == 8);
-static_assert(offsetof(EmitterData, unused0) == 12);
+static_assert(offsetof(EmitterData, by_area) == 12);
 static_assert(offsetof(EmitterData, probability) == 16);
 static_assert(offsetof(EmitterData, cdf) == 20);
 static_assert(offsetof(EmitterData, area) == 24);

@@ -6,9 +6,14 @@
 //    light of intensity pi at its centre, radiance is 1 (direct 0.5, and the
 //    interreflections sum the geometric series 0.5 / (1 - 0.5));
 //  - an emissive quad seen directly has its radiance; with NEE and MIS the
-//    emission of the box's light comes out the same as without NEE (in expectation).
+//    emission of the box's light comes out the same as without NEE (in expectation);
+//  - an emissive spheroid (a sphere scaled (a, c, a), sampled by area) at
+//    height d over a Lambertian point: E = π L a² / (d² - c² + a²) (the cone
+//    tangent to it has sin² of its half-angle a² / (d² - c² + a²)), with NEE
+//    and MIS and with BSDF sampling alone.
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "gpu/render_util.h"
@@ -140,6 +145,43 @@ TEST_P(PathAnalytic, EmissionSeenDirectlyAndThroughNeeAgree) {
   double without = mean_red(render(s, GetParam(), /*nee=*/false));
   EXPECT_GT(with_nee, 0.05);
   EXPECT_NEAR(with_nee, without, 0.03 * with_nee);
+}
+
+TEST_P(PathAnalytic, EmissiveSpheroidLightsThePointBelowAsItsTangentCone) {
+  const float a = 0.4f, c = 0.8f, d = 2, kd = 0.5f, radiance = 10;
+  Scene s = test::camera_scene(3, {0, 3, 2}, glm::normalize(glm::vec3(0, -3, -2)), 1);
+  s.settings.integrator = Integrator::path;
+  s.settings.aa = AaMode::none;
+  s.settings.max_depth = 2; // the camera's hit and one bounce: direct light only
+  s.background.color = glm::vec3(0);
+  Material floor_material, lamp;
+  floor_material.diffuse = glm::vec3(kd);
+  lamp.diffuse = glm::vec3(0);
+  lamp.emission = glm::vec3(radiance);
+  s.materials = {floor_material, lamp};
+  Shape floor;
+  floor.type = ShapeType::quad;
+  floor.corner = {-20, 0, -20};
+  floor.edge_u = {0, 0, 40};
+  floor.edge_v = {40, 0, 0};
+  floor.material = 0;
+  Shape spheroid;
+  spheroid.radius = 1;
+  spheroid.material = 1;
+  spheroid.transform = glm::scale(glm::translate(glm::mat4(1), {0, d, 0}), {a, c, a});
+  s.shapes = {floor, spheroid};
+  const float expected = kd / float(M_PI) * float(M_PI) * radiance * a * a / (d * d - c * c + a * a);
+  // one point, so many samples: an area sample's relative deviation is 2.1
+  // (half fall on the far side), a BSDF ray's 4.6 (4.5% of them hit it);
+  // the bounds are 3 sigma
+  s.settings.spp = 65536;
+  float with_nee = render(s, GetParam()).at(1, 1).x;
+  s.settings.spp = 131072;
+  float without = render(s, GetParam(), /*nee=*/false).at(1, 1).x;
+  std::printf("spheroid emitter: NEE + MIS %.6f, BSDF sampling %.6f, closed form %.6f\n", with_nee,
+              without, expected);
+  EXPECT_NEAR(with_nee, expected, 0.025f * expected);
+  EXPECT_NEAR(without, expected, 0.04f * expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(Devices, PathAnalytic, ::testing::Values("lavapipe", "cpu"));

@@ -11,6 +11,10 @@
 //    π R² L at its centre);
 //  - an emissive disk of radius r at height h, facing down, over the point
 //    below its centre: E = π L r² / (h² + r²);
+//  - an emissive spheroid (a sphere scaled (a, c, a), sampled by area) at
+//    height d over the point below its centre: the cone tangent to it from
+//    there has sin² of its half-angle a² / (d² - c² + a²), so
+//    E = π L a² / (d² - c² + a²);
 //  - an opaque sphere that hides the whole emitter from the point: 0.
 #include <cmath>
 
@@ -106,6 +110,21 @@ TEST_P(WhittedEmitters, EmissiveDiskFacingDownLightsThePointBelow) {
   // facing up, away from the plane: emission is one-sided, the plane stays dark
   s.shapes.back().transform = glm::translate(glm::mat4(1), {0, h, 0});
   EXPECT_EQ(centre_red(s, GetParam(), 1), 0.0f);
+}
+
+TEST_P(WhittedEmitters, EmissiveSpheroidLightsThePointBelowAsItsTangentCone) {
+  const float a = 0.4f, c = 0.8f, d = 2;
+  Scene s = plane_scene({0, 0, 0});
+  Shape spheroid = sphere({0, 0, 0}, 1, 1);
+  spheroid.transform = glm::scale(glm::translate(glm::mat4(1), {0, d, 0}), {a, c, a});
+  s.shapes.push_back(spheroid);
+  float expected = kd * float(M_PI) * radiance * a * a / (d * d - c * c + a * a);
+  float got = centre_red(s, GetParam(), 64);
+  std::printf("spheroid emitter: %.6f, closed form %.6f (%+.4f%%)\n", got, expected,
+              100 * (got / expected - 1));
+  // sampled by area, half the samples fall on its far side: 1.5% is 3 sigma
+  // of 64 x 64 stratified samples (+0.06% at 4096 spp)
+  EXPECT_NEAR(got, expected, 1.5e-2f * expected);
 }
 
 TEST_P(WhittedEmitters, AnOccluderHidingTheEmitterShadowsIt) {

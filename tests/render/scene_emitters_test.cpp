@@ -122,18 +122,38 @@ TEST(SceneEmitters, WhittedTableHoldsTheEmissiveSurfacesAlone) {
   glowing.material = 1;
   glowing.center = {3, 0, 0};
   glowing.radius = 0.5f;
-  Shape ellipsoid = glowing; // scaled non-uniformly: left out of the Whitted table, not refused
-  ellipsoid.center = {0, 0, 0};
-  ellipsoid.transform = glm::scale(glm::translate(glm::mat4(1), {-3, 0, 0}), {1, 2, 1});
-  s.shapes = {ball, glowing, ellipsoid};
+  s.shapes = {ball, glowing};
   SceneBuffers b = compile_scene(s, s.settings);
   ASSERT_EQ(b.emitters.size(), 1u);
   EXPECT_EQ(b.emitters[0].type, EMITTER_SHAPE);
+  EXPECT_EQ(b.emitters[0].by_area, 0u); // a sphere: sampled by its cone
   EXPECT_EQ(b.emitters[0].probability, 1.0f);
   EXPECT_NEAR(b.emitters[0].area, 4 * M_PI * 0.25, 1e-5);
   EXPECT_EQ(b.globals.emitter_count, 1u);
+}
 
-  // the path tracer's table of the same scene refuses the ellipsoid
-  s.settings.integrator = Integrator::path;
-  EXPECT_THROW(compile_scene(s, s.settings), InputError);
+TEST(SceneEmitters, AnEllipsoidIsSampledByAreaWithItsWorldArea) {
+  // a sphere of radius 0.5 scaled (1, 2, 1): the prolate spheroid of
+  // semi-axes a = 0.5, c = 1, area 2 pi a^2 (1 + c / (a e) asin e), e^2 = 1 - a^2 / c^2
+  for (Integrator integrator : {Integrator::whitted, Integrator::path}) {
+    SCOPED_TRACE(int(integrator));
+    Scene s;
+    s.settings.integrator = integrator;
+    Material lamp;
+    lamp.emission = glm::vec3(2);
+    s.materials = {lamp};
+    Shape ellipsoid;
+    ellipsoid.material = 0;
+    ellipsoid.radius = 0.5f;
+    ellipsoid.transform = glm::scale(glm::translate(glm::mat4(1), {-3, 0, 0}), {1, 2, 1});
+    s.shapes = {ellipsoid};
+    SceneBuffers b = compile_scene(s, s.settings);
+    ASSERT_EQ(b.emitters.size(), 1u);
+    const double a = 0.5, c = 1, e = std::sqrt(1 - a * a / (c * c));
+    const double area = 2 * M_PI * a * a * (1 + c / (a * e) * std::asin(e));
+    EXPECT_EQ(b.emitters[0].type, EMITTER_SHAPE);
+    EXPECT_EQ(b.emitters[0].by_area, 1u);
+    EXPECT_NEAR(b.emitters[0].area, area, 1e-4 * area);
+    EXPECT_EQ(b.emitters[0].probability, 1.0f);
+  }
 }
