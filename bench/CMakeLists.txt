@@ -15,6 +15,7 @@ add_executable(vkray_bench
   embree_raycast.cpp
   first_sample_bench.cpp
   gpu_raycast.cpp
+  lanes_bench.cpp
   mitsuba_child.cpp
   raycast_bench.cpp
   rays.cpp

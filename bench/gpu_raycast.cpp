@@ -14,7 +14,7 @@ namespace {
 /// The raycast kernel with the traversal's constants set as the renderer
 /// sets them (gpu_renderer.cpp), in closest- or any-hit mode.
 gpu::ComputePipelineDesc raycast_desc(uint32_t stack_size, bool use_bvh, bool any_hit,
-                                      bool node_texels) {
+                                      bool node_texels, bool lane_counters) {
   gpu::ComputePipelineDesc desc;
   desc.name = any_hit ? "raycast_bench (any hit)" : "raycast_bench (closest hit)";
   desc.spirv = shader_spirv("raycast_bench");
@@ -27,7 +27,8 @@ gpu::ComputePipelineDesc raycast_desc(uint32_t stack_size, bool use_bvh, bool an
                          {SPEC_STACK_SIZE, stack_size},
                          {SPEC_MESH_BOUNDS, 0u},
                          {SPEC_BENCH_ANY_HIT, any_hit ? 1u : 0u},
-                         {SPEC_NODE_TEXELS, node_texels ? 1u : 0u}};
+                         {SPEC_NODE_TEXELS, node_texels ? 1u : 0u},
+                         {SPEC_LANE_COUNTERS, lane_counters ? 1u : 0u}};
   return desc;
 }
 
@@ -42,18 +43,20 @@ gpu::GpuScene timed_upload(gpu::Context& context, const SceneBuffers& scene, dou
 } // namespace
 
 RaycastKernels::Kernel& RaycastKernels::get(uint32_t stack_size, bool use_bvh, bool any_hit,
-                                            bool node_texels) {
-  auto key = std::make_tuple(stack_size, use_bvh, any_hit, node_texels);
+                                            bool node_texels, bool lane_counters) {
+  auto key = std::make_tuple(stack_size, use_bvh, any_hit, node_texels, lane_counters);
   auto it = kernels_.find(key);
   if (it != kernels_.end()) return *it->second;
-  gpu::ComputePipeline pipeline(*context_, raycast_desc(stack_size, use_bvh, any_hit, node_texels));
+  gpu::ComputePipeline pipeline(
+      *context_, raycast_desc(stack_size, use_bvh, any_hit, node_texels, lane_counters));
   double ms = pipeline.creation_ms();
   auto kernel = std::make_unique<Kernel>(Kernel{std::move(pipeline), ms, std::nullopt});
   return *kernels_.emplace(key, std::move(kernel)).first->second;
 }
 
 GpuRaycaster::GpuRaycaster(gpu::Context& context, RaycastKernels& kernels,
-                           const SceneBuffers& scene, size_t max_rays, bool use_bvh)
+                           const SceneBuffers& scene, size_t max_rays, bool use_bvh,
+                           bool lane_counters)
     : context_(&context), scene_(timed_upload(context, scene, upload_ms_)),
       rays_(context, "bench rays", std::max<size_t>(max_rays, 1) * sizeof(BenchRay)),
       results_(context, "bench results", std::max<size_t>(max_rays, 1) * sizeof(BenchResult)),
@@ -64,7 +67,7 @@ GpuRaycaster::GpuRaycaster(gpu::Context& context, RaycastKernels& kernels,
   const PushConstants none{}; // zero rays
   for (bool any_hit : {false, true}) {
     RaycastKernels::Kernel& k =
-        kernels.get(scene.stack_size, use_bvh, any_hit, scene_.texel_views_whole());
+        kernels.get(scene.stack_size, use_bvh, any_hit, scene_.texel_views_whole(), lane_counters);
     kernels_[any_hit] = &k;
     if (k.first_dispatch_ms) continue;
     creation_ms_ += k.creation_ms;
@@ -117,6 +120,13 @@ double GpuRaycaster::trace(bool any_hit) {
     kernel_ms += *ms;
   }
   return kernel_ms;
+}
+
+std::vector<uint32_t> GpuRaycaster::take_counters() {
+  std::vector<uint32_t> words(COUNTER_COUNT);
+  scene_.counters().download(words.data(), words.size() * sizeof(uint32_t), 0);
+  scene_.counters().fill_zero();
+  return words;
 }
 
 std::vector<BenchResult> GpuRaycaster::results() const {

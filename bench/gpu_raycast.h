@@ -33,12 +33,14 @@ public:
     double creation_ms = 0;                    ///< vkCreateComputePipelines
     std::optional<double> first_dispatch_ms;   ///< set by the first GpuRaycaster that runs it
   };
-  /// The pipeline for these constants, made now if it is new.
-  Kernel& get(uint32_t stack_size, bool use_bvh, bool any_hit, bool node_texels);
+  /// The pipeline for these constants, made now if it is new; `lane_counters`:
+  /// SPEC_LANE_COUNTERS (shaders/lib/lane_counters.glsl).
+  Kernel& get(uint32_t stack_size, bool use_bvh, bool any_hit, bool node_texels,
+              bool lane_counters = false);
 
 private:
   gpu::Context* context_;
-  std::map<std::tuple<uint32_t, bool, bool, bool>, std::unique_ptr<Kernel>> kernels_;
+  std::map<std::tuple<uint32_t, bool, bool, bool, bool>, std::unique_ptr<Kernel>> kernels_;
 };
 
 /// One scene uploaded (gpu::GpuScene), with ray and result buffers for up to
@@ -54,7 +56,7 @@ public:
   /// lavapipe compiles it with LLVM, timed as first_dispatch_ms(). Throws
   /// RuntimeError.
   GpuRaycaster(gpu::Context& context, RaycastKernels& kernels, const SceneBuffers& scene,
-               size_t max_rays, bool use_bvh = true);
+               size_t max_rays, bool use_bvh = true, bool lane_counters = false);
 
   /// Host time of the closest-hit (false) or any-hit (true) kernel's first
   /// dispatch (the JIT compile plus a submit), when it happened here; empty
@@ -76,6 +78,9 @@ public:
   double trace(bool any_hit);
   /// The results of the last trace().
   std::vector<BenchResult> results() const;
+  /// The scene's counters (COUNTER_*; the lane counts with lane_counters),
+  /// zeroed after reading.
+  std::vector<uint32_t> take_counters();
 
 private:
   gpu::ComputePipeline& bound(bool any_hit);

@@ -48,6 +48,7 @@
 #include "core/error.h"
 #include "embree_raycast.h"
 #include "gpu_raycast.h"
+#include "lanes_bench.h"
 #include "gpu/context.h"
 #include "raycast_bench.h"
 #include "render_bench.h"
@@ -111,7 +112,9 @@ int main(int argc, char** argv) {
                  "renders (brute force vs BVH), build (the terrain's BLAS build against Embree's), "
                  "cornell (the path-traced Cornell box and Mitsuba 3), terrain-path (the terrain path "
                  "traced by vkray and Mitsuba 3 from one PLY), first-sample (vkray render's time to "
-                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise)");
+                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise), lanes (the "
+                 "active SIMD lanes, nodes and triangles per ray of the terrain's rays and the Cornell "
+                 "box's path tracer, from kernels built with lane counters)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -227,6 +230,16 @@ int main(int argc, char** argv) {
       if (s.name == "cow" || s.name == "terrain")
         leaves.push_back(bench_leaf_sizes(context, kernels, s, {2, 4, 8}, 4, raycast));
     doc["blas_leaf_size"] = leaves;
+
+    // ---- what the SIMD lanes get: the kernels built with lane counters ----
+    if (wanted("lanes")) {
+      json lanes;
+      lanes["terrain_rays"] = bench_lanes_raycast(context, terrain_scene(), threads);
+      lanes["cornell_path"] = bench_lanes_path(
+          std::filesystem::path(VKRAY_SOURCE_DIR) / "scenes" / "cornell-box.json",
+          sizes.cornell_size, quick ? 1u : 4u);
+      doc["lanes"] = lanes;
+    }
 
     // ---- the path-traced Cornell box against Mitsuba 3 ----
     if (wanted("cornell")) {

@@ -35,6 +35,7 @@ TWINS = {
     "shaders/lib/texture_bindings.glsl": None,     # descriptor declarations only
     "shaders/lib/environment_bindings.glsl": None, # descriptor declarations only
     "shaders/lib/constants.glsl": None,            # constants, no functions
+    "shaders/lib/lane_counters.glsl": None,        # a benchmark's instrument: counts SIMD lanes, which C++ lacks
 }
 
 # Modules whose "C++ twin:" comment may name a file that does not exist yet

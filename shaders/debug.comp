@@ -9,6 +9,7 @@
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_samplerless_texture_functions : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_KHR_shader_subgroup_ballot : require // lib/lane_counters.glsl
 
 // the BVH nodes and triangles through texel buffers (lib/scene_bindings.glsl)
 #define VKRAY_NODE_TEXELS 1

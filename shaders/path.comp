@@ -17,6 +17,7 @@
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_samplerless_texture_functions : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_KHR_shader_subgroup_ballot : require // lib/lane_counters.glsl
 #extension GL_EXT_control_flow_attributes : require
 
 // the BVH nodes and triangles through texel buffers (lib/scene_bindings.glsl)
@@ -99,6 +100,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
   while (true) {
     bool tracing_shadow = shadow_pending;
     if (!tracing_shadow && (path_ended || depth >= max_depth)) break;
+    count_lanes(COUNTER_LANES_PATH);
     uint alpha_key = tracing_shadow
                          ? shadow_key
                          : rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA), seed);

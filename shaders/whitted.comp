@@ -21,6 +21,7 @@
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_samplerless_texture_functions : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_KHR_shader_subgroup_ballot : require // lib/lane_counters.glsl
 #extension GL_EXT_control_flow_attributes : require
 
 // the BVH nodes and triangles through texel buffers (lib/scene_bindings.glsl)

@@ -55,7 +55,8 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, const RenderConfig&
                          {SPEC_EMITTER_TYPES, types.emitters},
                          {SPEC_MESHES, types.meshes ? 1u : 0u},
                          {SPEC_ENVIRONMENT, scene.globals.sample_environment != 0 ? 1u : 0u},
-                         {SPEC_NODE_TEXELS, node_texels ? 1u : 0u}};
+                         {SPEC_NODE_TEXELS, node_texels ? 1u : 0u},
+                         {SPEC_LANE_COUNTERS, options.lane_counters ? 1u : 0u}};
   desc.spirv = shader_spirv(desc.name);
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel '" + desc.name + "'");
   return desc;
@@ -196,6 +197,12 @@ void GpuRenderer::restore(const Film& film, uint32_t next_sample) {
   film_ = film;
   film_stale_ = false;
   next_sample_ = next_sample;
+}
+
+std::vector<uint32_t> GpuRenderer::counters() {
+  std::vector<uint32_t> words(COUNTER_COUNT);
+  scene_.counters().download(words.data(), words.size() * sizeof(uint32_t), 0);
+  return words;
 }
 
 RenderStats GpuRenderer::stats() const {

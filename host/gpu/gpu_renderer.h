@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "gpu/buffer.h"
 #include "gpu/compute_pipeline.h"
@@ -37,6 +38,9 @@ public:
   RenderStats stats() const override;
 
   Context& context() { return *context_; }
+  /// The kernel's counters since the scene was uploaded (COUNTER_*): the
+  /// dropped samples, and with RenderConfig::lane_counters the lane counts.
+  std::vector<uint32_t> counters();
 
   /// Most pixel samples one submit may trace: a bound on each submit's time,
   /// for progress reports and a real GPU's watchdog.

@@ -29,6 +29,7 @@ SceneGlobals with_addresses(SceneGlobals globals, const GpuScene::Addresses& a) 
   globals.emitters_address = split_address(a.emitters.device_address());
   globals.instance_emitters_address = split_address(a.instance_emitters.device_address());
   globals.texels_address = split_address(a.texels.device_address());
+  globals.counters_address = split_address(a.counters.device_address());
   return globals;
 }
 
@@ -65,7 +66,7 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       emitters_(Buffer::from_vector_with_device_address(context, "emitters", scene.emitters)),
       instance_emitters_(
           Buffer::from_vector_with_device_address(context, "instance emitters", scene.instance_emitters)),
-      counters_(context, "counters", COUNTER_COUNT * sizeof(uint32_t)),
+      counters_(Buffer::with_device_address(context, "counters", COUNTER_COUNT * sizeof(uint32_t))),
       aov_film_(context, "aov film",
                 aovs ? size_t(scene.width()) * scene.height() * AOV_FILM_STRIDE * sizeof(glm::vec4)
                      : 0),
@@ -78,7 +79,7 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       globals_data_(with_addresses(scene.globals,
                                    {blas_, triangles_, attributes_, colors_, tlas_, instances_,
                                     shapes_, meshes_, materials_, lights_, motions_, emitters_,
-                                    instance_emitters_, texels_})),
+                                    instance_emitters_, texels_, counters_})),
       globals_(Buffer::from_vector(context, "globals", std::vector<SceneGlobals>{globals_data_})) {
   blas_view_ = texel_view(context, blas_, texel_views_whole_);
   tlas_view_ = texel_view(context, tlas_, texel_views_whole_);

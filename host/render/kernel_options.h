@@ -18,6 +18,7 @@ struct KernelOptions {
   bool mis = true;     ///< path.comp SPEC_MIS (--no-mis)
   bool rr = true;      ///< path.comp SPEC_RR (--no-rr)
   bool aovs = false;   ///< SPEC_AOVS: also accumulate the albedo, normal and depth AOVs (--aov)
+  bool lane_counters = false; ///< SPEC_LANE_COUNTERS (RenderConfig::lane_counters)
 };
 
 /// The kernel of an integrator and its mode constants.

@@ -243,7 +243,8 @@ KernelOptions kernel_options(const RenderConfig& config) {
                        .nee = s.nee,
                        .mis = s.mis,
                        .rr = s.rr,
-                       .aovs = !s.aovs.empty() || config.denoise};
+                       .aovs = !s.aovs.empty() || config.denoise,
+                       .lane_counters = config.lane_counters};
 }
 
 SceneBuffers compile_scene(const Scene& scene, const RenderConfig& config, const AccelOptions& accel) {

@@ -98,6 +98,9 @@ struct RenderConfig {
   bool use_bvh = true;     ///< false: brute force over every primitive (--accel none)
   bool denoise = false;    ///< the film keeps the albedo and normal AOVs for the denoiser
   PixelRegion region;      ///< the pixels rendered (--region); empty: the whole image
+  /// the kernels count active SIMD lanes, nodes and triangles
+  /// (SPEC_LANE_COUNTERS, lib/lane_counters.glsl): the benchmark's `lanes` part
+  bool lane_counters = false;
   /// The switches given that change nothing here, each named with the reason
   /// (render/ineffective_switches.h); the command line prints them.
   std::vector<std::string> warnings;

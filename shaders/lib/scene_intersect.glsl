@@ -19,6 +19,7 @@
 #include "lib/intersect.glsl"
 #include "lib/intersect_quadrics.glsl"
 #include "lib/intersect_torus.glsl"
+#include "lib/lane_counters.glsl"
 #include "lib/motion.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/scene_types.glsl"
@@ -82,6 +83,7 @@ float hit_limit(uint i, Hit hit) {
 
 /// Instance i as one surface: its shape, or (bounds view) its mesh's box.
 bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
+  count_lanes(COUNTER_LANES_SHAPE);
   InstanceData inst = instances[i];
   vec4 r0, r1, r2;
   instance_world_to_object(i, world.time, r0, r1, r2);
@@ -126,6 +128,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
   float cutoff = material_alpha_cutoff(material);
   bool cull_back = camera_ray && material_single_sided(material);
   for (uint k = first; k < first + count; ++k) {
+    count_lanes(COUNTER_LANES_TRIANGLE);
     TriangleData tri = load_triangle(k);
     float t;
     vec2 b;
@@ -150,6 +153,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
 /// nearer first. `visited` counts nodes (the heatmap view).
 bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool camera_ray, inout Hit hit,
                   inout uint visited) {
+  count_lanes(COUNTER_LANES_QUERY);
   if (globals.instance_count == 0u) return false;
   uint stack[stack_size];
   uint sp = 0u;
@@ -166,6 +170,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
     if (in_blas) n = load_blas_node(node);
     else n = load_tlas_node(node);
     ++visited;
+    count_lanes(COUNTER_LANES_NODE);
     float t_left, t_right;
     bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min * scale,
                               hit.t * scale, t_left);
@@ -221,6 +226,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
     uint entry = stack[--sp];
     if (!in_blas && (entry & STACK_INSTANCE_BIT) != 0u) {
       instance = entry & ~STACK_INSTANCE_BIT;
+      count_lanes(COUNTER_LANES_BLAS);
       vec4 r0, r1, r2;
       instance_world_to_object(instance, world.time, r0, r1, r2);
       ray = transform_ray(r0, r1, r2, world, scale);

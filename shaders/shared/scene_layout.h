@@ -92,7 +92,15 @@ VKRAY_CONST uint EMITTER_TRIANGLE = 2u; ///< triangle `triangle` of mesh instanc
 VKRAY_CONST uint EMITTER_NONE = 0xffffffffu;
 /// Kernel counters (BINDING_COUNTERS).
 VKRAY_CONST uint COUNTER_NONFINITE = 0u; ///< samples that came out NaN or infinite (dropped)
-VKRAY_CONST uint COUNTER_COUNT = 4u;
+/// With SPEC_LANE_COUNTERS (lib/lane_counters.glsl), pairs of subgroup steps
+/// and active lanes summed over them, where:
+VKRAY_CONST uint COUNTER_LANES_QUERY = 4u;    ///< a ray query starts (lanes: rays traced)
+VKRAY_CONST uint COUNTER_LANES_NODE = 6u;     ///< a BVH node is visited (lanes: nodes, TLAS and BLAS)
+VKRAY_CONST uint COUNTER_LANES_TRIANGLE = 8u; ///< a triangle is tested (lanes: triangles)
+VKRAY_CONST uint COUNTER_LANES_SHAPE = 10u;   ///< an instance's shape (or mesh box) is tested
+VKRAY_CONST uint COUNTER_LANES_BLAS = 12u;    ///< a mesh instance's BLAS is entered
+VKRAY_CONST uint COUNTER_LANES_PATH = 14u;    ///< path.comp's loop turns (lanes: path vertices)
+VKRAY_CONST uint COUNTER_COUNT = 16u;
 /// RNG dimensions of path vertex k: block DIM_CAMERA_COUNT + k * DIM_PATH_BLOCK.
 VKRAY_CONST uint DIM_PATH_LIGHT = 0u;   ///< which light
 VKRAY_CONST uint DIM_PATH_LIGHT_U = 1u; ///< where on it (2)
@@ -197,6 +205,9 @@ VKRAY_CONST uint SPEC_SINGLE_SIDED = 19u;
 /// buffers (BINDING_*_TEXELS), 0 by device address: 0 where an array has more
 /// texels than the device's maxTexelBufferElements. Changes no result.
 VKRAY_CONST uint SPEC_NODE_TEXELS = 20u;
+/// 1: the kernels count active lanes (lib/lane_counters.glsl, the benchmark's
+/// `lanes` part); 0 (every render) compiles the counting out.
+VKRAY_CONST uint SPEC_LANE_COUNTERS = 21u;
 /// Every type of a family (the default of the SPEC_*_TYPES constants).
 VKRAY_CONST uint ALL_TYPES = 0xffffffffu;
 /// A mesh without vertex colours (MeshData.first_color).
@@ -625,8 +636,7 @@ struct SceneGlobals {
   uint shade_exits;
   float radiance_clamp;    ///< 0: none
   uint unused3;
-  uint unused4;
-  uint unused5;
+  uvec2 counters_address;   ///< of the counters (BINDING_COUNTERS; lib/lane_counters.glsl)
   uvec2 blas_address;       ///< device address (lo, hi) of the BLAS nodes
   uvec2 triangles_address;  ///< of the TriangleData
   uvec2 attributes_address; ///< of the TriangleAttributes
@@ -681,8 +691,7 @@ static_assert(offsetof(SceneGlobals, sample_environment) == 232);
 static_assert(offsetof(SceneGlobals, shade_exits) == 236);
 static_assert(offsetof(SceneGlobals, radiance_clamp) == 240);
 static_assert(offsetof(SceneGlobals, unused3) == 244);
-static_assert(offsetof(SceneGlobals, unused4) == 248);
-static_assert(offsetof(SceneGlobals, unused5) == 252);
+static_assert(offsetof(SceneGlobals, counters_address) == 248);
 static_assert(offsetof(SceneGlobals, blas_address) == 256);
 static_assert(offsetof(SceneGlobals, triangles_address) == 264);
 static_assert(offsetof(SceneGlobals, attributes_address) == 272);
