@@ -21,7 +21,10 @@ add_executable(vkray_bench
   render_bench.cpp
   scenes.cpp
   targets.cpp
-  terrain_path_bench.cpp)
+  terrain_path_bench.cpp
+  wide_bench.cpp
+  wide_bvh.cpp
+  wide_raycast.cpp)
 target_include_directories(vkray_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vkray_bench PRIVATE vkray_lib embree)
 # the shared folder (scenes/external/) sits beside the repository

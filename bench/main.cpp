@@ -22,6 +22,9 @@
 //   issue13_targets each figure of issue 13's table beside its target
 //   denoise         Intel Open Image Denoise at 256², 512² and 1920x1080, with the
 //                   albedo and normal (as render --denoise) and without
+//   wide_bvh        the terrain (cow, duck) rays through BVH4 and compressed BVH8
+//                   nodes collapsed from the binary BLAS, against the binary kernel
+//                   and Embree in alternation (bench/wide_bench.h)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -52,6 +55,7 @@
 #include "raycast_bench.h"
 #include "render_bench.h"
 #include "scenes.h"
+#include "wide_bench.h"
 
 using namespace vkray;
 using namespace vkray::bench;
@@ -111,7 +115,8 @@ int main(int argc, char** argv) {
                  "renders (brute force vs BVH), build (the terrain's BLAS build against Embree's), "
                  "cornell (the path-traced Cornell box and Mitsuba 3), terrain-path (the terrain path "
                  "traced by vkray and Mitsuba 3 from one PLY), first-sample (vkray render's time to "
-                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise)");
+                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise), wide "
+                 "(wide BVH nodes against the binary traversal)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -209,6 +214,23 @@ int main(int argc, char** argv) {
     for (const BenchScene& s : scenes) ray_casting.push_back(bench_raycast(context, s, raycast));
     doc["ray_casting"] = ray_casting;
     if (!skipped.empty()) doc["skipped"] = skipped;
+
+    // ---- wide BVH nodes against the binary traversal ----
+    if (wanted("wide")) {
+      json wide = json::array();
+      wide.push_back(bench_wide(context, terrain_scene(), raycast));
+      const std::filesystem::path cow = external / "cs488-meshes" / "cow.obj";
+      const std::filesystem::path duck = external / "gltf" / "Duck" / "glTF-Binary" / "Duck.glb";
+      if (std::filesystem::exists(cow))
+        wide.push_back(bench_wide(context, mesh_scene("cow", cow.string(), load_mesh_merged(cow),
+                                                      cow_view, sizes.mesh_width,
+                                                      sizes.mesh_height), raycast));
+      if (std::filesystem::exists(duck))
+        wide.push_back(bench_wide(context, mesh_scene("duck", duck.string(), load_gltf_mesh(duck),
+                                                      duck_view, sizes.mesh_width,
+                                                      sizes.mesh_height), raycast));
+      doc["wide_bvh"] = wide;
+    }
 
     // ---- brute force vs BVH ----
     json renders = json::array();

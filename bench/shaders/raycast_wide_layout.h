@@ -1,0 +1,115 @@
+// raycast_wide_layout.h — the wide BVH nodes of the wide-traversal benchmark
+// (bench/shaders/raycast_wide.comp, built by bench/wide_bvh.cpp), read as
+// GLSL and as C++ like the headers of shaders/shared/.
+//
+// Two formats, each collapsed from the scene's binary BLAS (BvhNode):
+//   Bvh4Node  4 children, boxes as floats in SoA order: 7 texels a node
+//   Bvh8Node  8 children, boxes quantized to 8 bits against the node's origin
+//             and power-of-two scales (Ylitie, Karras and Laine, "Efficient
+//             incoherent ray traversal on GPUs through compressed wide BVHs",
+//             HPG 2017): 5 texels a node
+//
+// The kernel binds the scene's storage buffers at 0 .. BINDING_COUNT - 1
+// (gpu::GpuScene::bindings()), then its own two texel buffers, then the ray
+// and result buffers of raycast_layout.h.
+#ifndef VKRAY_BENCH_RAYCAST_WIDE_LAYOUT_H
+#define VKRAY_BENCH_RAYCAST_WIDE_LAYOUT_H
+
+#include "shared/scene_layout.h"
+
+VKRAY_BEGIN_NAMESPACE
+
+/// The wide nodes (Bvh4Node[] or Bvh8Node[]), as R32G32B32A32_UINT texels.
+VKRAY_CONST uint BINDING_WIDE_NODE_TEXELS = BINDING_COUNT;
+/// The triangles in the wide tree's leaf order (TriangleData[], 3 texels each).
+VKRAY_CONST uint BINDING_WIDE_TRIANGLE_TEXELS = BINDING_COUNT + 1u;
+VKRAY_CONST uint WIDE_TEXEL_BINDING_COUNT = 2u;
+/// BenchRay[] and BenchResult[] (raycast_layout.h).
+VKRAY_CONST uint BINDING_WIDE_RAYS = BINDING_COUNT + 2u;
+VKRAY_CONST uint BINDING_WIDE_RESULTS = BINDING_COUNT + 3u;
+/// The kernel's storage buffers: the scene's and these two.
+VKRAY_CONST uint WIDE_BUFFER_COUNT = BINDING_COUNT + 2u;
+
+/// Specialization constants: the node format (4: Bvh4Node, 8: Bvh8Node), the
+/// query (0 closest hit, 1 any hit), the stack's entries.
+VKRAY_CONST uint SPEC_WIDE_WIDTH = 40u;
+VKRAY_CONST uint SPEC_WIDE_ANY_HIT = 41u;
+VKRAY_CONST uint SPEC_WIDE_STACK_SIZE = 42u;
+
+// ---- Bvh4Node ----------------------------------------------------------------
+
+/// Bvh4Node.child[i]: an inner node's index, or with WIDE_LEAF_BIT a leaf of
+/// (ref >> WIDE_COUNT_SHIFT) & WIDE_COUNT_MASK triangles from ref & WIDE_FIRST_MASK.
+VKRAY_CONST uint WIDE_LEAF_BIT = 0x80000000u;
+VKRAY_CONST uint WIDE_COUNT_SHIFT = 27u;
+VKRAY_CONST uint WIDE_COUNT_MASK = 15u;
+VKRAY_CONST uint WIDE_FIRST_MASK = 0x07ffffffu;
+
+/// Four child boxes, one texel per slab side and axis, so that a ray tests
+/// all four with vector operations; an empty slot is a leaf of no triangle
+/// whose box is a point at FLT_MAX (no ray with t_max <= 1e30 reaches it, as
+/// bvh::to_gpu_layout's placeholder). 7 texels.
+struct Bvh4Node {
+  vec4 min_x;
+  vec4 max_x;
+  vec4 min_y;
+  vec4 max_y;
+  vec4 min_z;
+  vec4 max_z;
+  uvec4 child;
+};
+VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
+
+#ifdef __cplusplus
+static_assert(sizeof(Bvh4Node) == 16 * BVH4_NODE_TEXELS && alignof(Bvh4Node) == 4);
+static_assert(offsetof(Bvh4Node, min_x) == 0);
+static_assert(offsetof(Bvh4Node, max_x) == 16);
+static_assert(offsetof(Bvh4Node, min_y) == 32);
+static_assert(offsetof(Bvh4Node, max_y) == 48);
+static_assert(offsetof(Bvh4Node, min_z) == 64);
+static_assert(offsetof(Bvh4Node, max_z) == 80);
+static_assert(offsetof(Bvh4Node, child) == 96);
+#endif
+
+// ---- Bvh8Node (compressed) ------------------------------------------------------
+
+/// Eight child boxes quantized to bytes: child i's box on axis a is
+/// [origin_a + lo_a[i] * 2^e_a, origin_a + hi_a[i] * 2^e_a], rounded outwards
+/// on the host so that the decoded box (one exact product and one rounded
+/// addition, the same on both sides) holds the child's real box. Inner
+/// children are nodes child_base + their rank among the inner slots (imask);
+/// a leaf child's meta byte is count << 5 | offset: triangles [triangle_base +
+/// offset, + count) of the wide tree's triangle order. Meta 0 and no imask
+/// bit: an empty slot. Slots are assigned so that a ray in octant o visits
+/// them well in the order slot ^ o (Ylitie et al., section 3.2). 5 texels.
+struct Bvh8Node {
+  vec3 origin;
+  uint exponents_imask; ///< biased exponents of the x, y, z scales (bytes 0..2), imask (byte 3)
+  uint child_base;
+  uint triangle_base;
+  uint meta_lo;         ///< meta bytes of slots 0..3
+  uint meta_hi;         ///< slots 4..7
+  uvec4 lo_x_lo_y;      ///< bytes: lo_x[0..7], lo_y[0..7]
+  uvec4 lo_z_hi_x;      ///< lo_z[0..7], hi_x[0..7]
+  uvec4 hi_y_hi_z;      ///< hi_y[0..7], hi_z[0..7]
+};
+VKRAY_CONST uint BVH8_NODE_TEXELS = 5u;
+VKRAY_CONST uint WIDE_META_COUNT_SHIFT = 5u;
+VKRAY_CONST uint WIDE_META_OFFSET_MASK = 31u;
+
+#ifdef __cplusplus
+static_assert(sizeof(Bvh8Node) == 16 * BVH8_NODE_TEXELS && alignof(Bvh8Node) == 4);
+static_assert(offsetof(Bvh8Node, origin) == 0);
+static_assert(offsetof(Bvh8Node, exponents_imask) == 12);
+static_assert(offsetof(Bvh8Node, child_base) == 16);
+static_assert(offsetof(Bvh8Node, triangle_base) == 20);
+static_assert(offsetof(Bvh8Node, meta_lo) == 24);
+static_assert(offsetof(Bvh8Node, meta_hi) == 28);
+static_assert(offsetof(Bvh8Node, lo_x_lo_y) == 32);
+static_assert(offsetof(Bvh8Node, lo_z_hi_x) == 48);
+static_assert(offsetof(Bvh8Node, hi_y_hi_z) == 64);
+#endif
+
+VKRAY_END_NAMESPACE
+
+#endif

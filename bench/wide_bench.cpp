@@ -1,0 +1,196 @@
+// wide_bench.cpp — see wide_bench.h.
+#include "wide_bench.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "bench_common.h"
+#include "core/error.h"
+#include "cpu_raycast.h"
+#include "embree_raycast.h"
+#include "gpu_raycast.h"
+#include "rays.h"
+#include "wide_bvh.h"
+#include "wide_raycast.h"
+
+namespace vkray::bench {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+void progress(const std::string& line) { std::fprintf(stderr, "vkray_bench: %s\n", line.c_str()); }
+
+/// `repetitions` rounds of `passes`, one of each per round in turn (as
+/// raycast_bench.cpp's measure_interleaved); a pass returns its kernel ms,
+/// or a negative number to be timed by the host clock.
+std::vector<Throughput> rounds(size_t rays, uint32_t repetitions,
+                               const std::vector<std::function<double()>>& passes) {
+  std::vector<std::vector<double>> runs(passes.size());
+  for (uint32_t r = 0; r < repetitions; ++r) {
+    for (size_t i = 0; i < passes.size(); ++i) {
+      auto start = Clock::now();
+      double ms = passes[i]();
+      runs[i].push_back(ms >= 0 ? ms : ms_since(start));
+    }
+  }
+  std::vector<Throughput> out;
+  for (std::vector<double>& r : runs) out.push_back(throughput(rays, std::move(r)));
+  return out;
+}
+
+/// A wide traversal's hits against the binary one's: the same answer where
+/// both hit or both miss and, for closest hits, t within 1e-6 relative;
+/// among those, how many name another primitive (ties: a shared edge, hit
+/// at the same t up to rounding by two triangles, goes to whichever the
+/// traversal order tests first).
+json against_binary(const std::vector<BenchResult>& wide, const std::vector<BenchResult>& binary,
+                    bool any_hit) {
+  size_t same = 0, other_primitive = 0, exact_ties = 0;
+  for (size_t i = 0; i < wide.size() && i < binary.size(); ++i) {
+    const BenchResult &w = wide[i], &b = binary[i];
+    if (w.hit != b.hit) continue;
+    if (any_hit || w.hit == 0) {
+      ++same;
+      continue;
+    }
+    if (std::abs(w.t - b.t) > 1e-6f * std::abs(b.t)) continue;
+    ++same;
+    if (w.primitive != b.primitive) {
+      ++other_primitive;
+      exact_ties += w.t == b.t;
+    }
+  }
+  double n = double(std::max<size_t>(binary.size(), 1));
+  json out;
+  out["agreement"] = double(same) / n;
+  out["rays_disagreeing"] = binary.size() - same;
+  if (!any_hit) {
+    out["agreeing_on_another_primitive"] = other_primitive;
+    out["of_which_at_exactly_the_same_t"] = exact_ties;
+  }
+  return out;
+}
+
+json figures(const Throughput& t, const Throughput& embree, const Throughput& binary) {
+  json out;
+  out["mrays_per_s"] = t.mrays_per_s;
+  out["ms"] = t.ms;
+  out["ratio_to_binary"] = binary.mrays_per_s > 0 ? t.mrays_per_s / binary.mrays_per_s : 0;
+  out["ratio_to_embree"] = embree.mrays_per_s > 0 ? t.mrays_per_s / embree.mrays_per_s : 0;
+  out["median_mrays_per_s"] = t.median_mrays_per_s;
+  out["median_ratio_to_binary"] =
+      binary.median_mrays_per_s > 0 ? t.median_mrays_per_s / binary.median_mrays_per_s : 0;
+  out["runs_ms"] = t.runs_ms;
+  return out;
+}
+
+} // namespace
+
+json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOptions& options) {
+  progress(scene.name + " (wide BVH): building the BVHs");
+  SceneBuffers buffers = compile_scene(scene.scene, scene.scene.settings);
+  if (buffers.meshes.size() != 1)
+    throw RuntimeError("wide BVH benchmark: scene '" + scene.name + "' is not one mesh");
+  const uint32_t root = buffers.meshes[0].first_node;
+
+  auto start = Clock::now();
+  Bvh4 bvh4 = collapse_bvh4(buffers.blas, root);
+  double bvh4_ms = ms_since(start);
+  start = Clock::now();
+  Bvh8 bvh8 = collapse_bvh8(buffers.blas, root, buffers.triangles);
+  double bvh8_ms = ms_since(start);
+  std::string bvh4_check = check_bvh4(bvh4, buffers.blas, root, buffers.triangles);
+  std::string bvh8_check = check_bvh8(bvh8, buffers.blas, root);
+  if (!bvh4_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh4_check);
+  if (!bvh8_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh8_check);
+
+  json out;
+  out["scene"] = scene.name;
+  out["triangles"] = buffers.triangles.size();
+  out["image"] = {buffers.width(), buffers.height()};
+  out["trees"] = {
+      {"binary", {{"nodes", buffers.blas.size()}, {"depth", buffers.blas_stats.depth},
+                  {"bytes", buffers.blas.size() * sizeof(BvhNode)}, {"texels_per_node", 4}}},
+      {"bvh4", {{"nodes", bvh4.nodes.size()}, {"depth", bvh4.depth},
+                {"bytes", bvh4.nodes.size() * sizeof(Bvh4Node)},
+                {"texels_per_node", BVH4_NODE_TEXELS}, {"collapse_ms", bvh4_ms},
+                {"invariants", "checked: every triangle once, every box holds its subtree"}}},
+      {"bvh8", {{"nodes", bvh8.nodes.size()}, {"depth", bvh8.depth},
+                {"bytes", bvh8.nodes.size() * sizeof(Bvh8Node)},
+                {"texels_per_node", BVH8_NODE_TEXELS}, {"collapse_ms", bvh8_ms},
+                {"invariants", "checked: every triangle once, every decoded box holds its subtree"}}}};
+
+  // the rays of raycast_bench: primary, then shadow and diffuse from the
+  // primary hits found by the CPU reference
+  RaySet primary = primary_rays(buffers);
+  std::vector<BenchResult> primary_hits = trace_cpu(buffers, primary.rays, false, options.threads);
+  float epsilon = 1e-4f * scene_radius(buffers);
+  SecondaryRays secondary = secondary_rays(buffers, primary, primary_hits, epsilon);
+  const RaySet* sets[] = {&primary, &secondary.shadow, &secondary.diffuse};
+
+  progress(scene.name + " (wide BVH): Embree build, upload and JIT");
+  EmbreeTracer embree(scene.scene, options.threads);
+  RaycastKernels kernels(context);
+  GpuRaycaster binary(context, kernels, buffers, primary.rays.size());
+  WideRaycaster wide(context, buffers, bvh4, bvh8, primary.rays.size());
+  out["first_dispatch_ms"] = {
+      {"binary_closest_hit", binary.first_dispatch_ms(false).value_or(0)},
+      {"binary_any_hit", binary.first_dispatch_ms(true).value_or(0)},
+      {"bvh4_closest_hit", wide.first_dispatch_ms(WideFormat::bvh4, false)},
+      {"bvh4_any_hit", wide.first_dispatch_ms(WideFormat::bvh4, true)},
+      {"bvh8_closest_hit", wide.first_dispatch_ms(WideFormat::bvh8, false)},
+      {"bvh8_any_hit", wide.first_dispatch_ms(WideFormat::bvh8, true)}};
+
+  json rays;
+  for (const RaySet* set : sets) {
+    progress(scene.name + " (wide BVH): " + set->name + " rays (" +
+             std::to_string(set->rays.size()) + ")");
+    const bool any = set->any_hit;
+    std::vector<BenchResult> embree_results;
+    auto embree_pass = [&] {
+      embree_results = embree.trace(set->rays, any, options.threads);
+      return -1.0;
+    };
+    auto binary_pass = [&] { return binary.trace(any); };
+    auto bvh4_pass = [&] { return wide.trace(WideFormat::bvh4, any); };
+    auto bvh8_pass = [&] { return wide.trace(WideFormat::bvh8, any); };
+    binary.upload_rays(set->rays);
+    wide.upload_rays(set->rays);
+    // warm-ups, then the rounds, every back end once a round
+    embree_pass(), binary_pass(), bvh4_pass(), bvh8_pass();
+    std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions,
+                                       {embree_pass, binary_pass, bvh4_pass, bvh8_pass});
+    std::vector<BenchResult> binary_results = binary.results();
+    wide.trace(WideFormat::bvh4, any);
+    std::vector<BenchResult> bvh4_results = wide.results(WideFormat::bvh4);
+    wide.trace(WideFormat::bvh8, any);
+    std::vector<BenchResult> bvh8_results = wide.results(WideFormat::bvh8);
+
+    json r;
+    r["rays"] = set->rays.size();
+    r["mode"] = any ? "any_hit" : "closest_hit";
+    r["hit_fraction"] = hit_fraction(embree_results);
+    r["embree"] = {{"mrays_per_s", t[0].mrays_per_s}, {"ms", t[0].ms},
+                   {"median_mrays_per_s", t[0].median_mrays_per_s}, {"runs_ms", t[0].runs_ms}};
+    r["binary"] = figures(t[1], t[0], t[1]);
+    r["binary"]["agreement_with_embree"] = agreement(binary_results, embree_results, any);
+    r["bvh4"] = figures(t[2], t[0], t[1]);
+    r["bvh4"]["against_binary"] = against_binary(bvh4_results, binary_results, any);
+    r["bvh4"]["agreement_with_embree"] = agreement(bvh4_results, embree_results, any);
+    r["bvh8"] = figures(t[3], t[0], t[1]);
+    r["bvh8"]["against_binary"] = against_binary(bvh8_results, binary_results, any);
+    r["bvh8"]["agreement_with_embree"] = agreement(bvh8_results, embree_results, any);
+    rays[set->name] = r;
+    progress(scene.name + " (wide BVH): " + set->name + ": binary " +
+             std::to_string(t[1].mrays_per_s) + ", BVH4 " + std::to_string(t[2].mrays_per_s) +
+             ", BVH8 " + std::to_string(t[3].mrays_per_s) + ", Embree " +
+             std::to_string(t[0].mrays_per_s) + " Mrays/s");
+  }
+  out["rays"] = rays;
+  out["peak_rss_mib_so_far"] = peak_rss_mib();
+  return out;
+}
+
+} // namespace vkray::bench

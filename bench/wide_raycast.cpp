@@ -1,0 +1,138 @@
+// wide_raycast.cpp — see wide_raycast.h.
+#include "wide_raycast.h"
+
+#include <algorithm>
+
+#include "bench_common.h"
+#include "core/error.h"
+#include "gpu/vk_check.h"
+#include "gpu/shader_registry.h"
+#include "gpu_raycast.h"
+#include "shaders/raycast_wide_layout.h"
+
+namespace vkray::bench {
+
+namespace {
+
+/// A whole R32G32B32A32_UINT view of `buffer` (as gpu_scene.cpp makes the
+/// scene's); throws when the device's maxTexelBufferElements is too small.
+gpu::Handle<VkBufferView> whole_texel_view(gpu::Context& context, const gpu::Buffer& buffer) {
+  const VkDeviceSize max_bytes =
+      VkDeviceSize(context.properties().limits.maxTexelBufferElements) * 16;
+  if (buffer.size() > max_bytes)
+    throw RuntimeError("wide BVH benchmark: " + buffer.name() + " has more texels than " +
+                       context.device_name() + "'s maxTexelBufferElements");
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = buffer.handle();
+  info.format = VK_FORMAT_R32G32B32A32_UINT;
+  info.offset = 0;
+  info.range = buffer.allocated_size() / 16 * 16;
+  VkBufferView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBufferView(context.device(), &info, nullptr, &view));
+  return gpu::Handle<VkBufferView>(context.device(), view);
+}
+
+gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t stack_size) {
+  gpu::ComputePipelineDesc desc;
+  desc.name = std::string("raycast_wide_bench (") + (format == WideFormat::bvh8 ? "BVH8" : "BVH4") +
+              (any_hit ? ", any hit)" : ", closest hit)");
+  desc.spirv = shader_spirv("raycast_wide_bench");
+  if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel 'raycast_wide_bench'");
+  desc.buffer_count = WIDE_BUFFER_COUNT;
+  desc.texel_buffer_count = WIDE_TEXEL_BINDING_COUNT;
+  desc.texel_buffer_first = BINDING_WIDE_NODE_TEXELS;
+  desc.push_constant_size = sizeof(PushConstants);
+  desc.specialization = {{SPEC_WIDE_WIDTH, format == WideFormat::bvh8 ? 8u : 4u},
+                         {SPEC_WIDE_ANY_HIT, any_hit ? 1u : 0u},
+                         {SPEC_WIDE_STACK_SIZE, stack_size}};
+  return desc;
+}
+
+} // namespace
+
+WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, const Bvh4& bvh4,
+                             const Bvh8& bvh8, size_t max_rays)
+    : context_(&context), scene_(context, scene),
+      bvh4_nodes_(gpu::Buffer::from_vector_with_device_address(context, "BVH4 nodes", bvh4.nodes)),
+      bvh8_nodes_(gpu::Buffer::from_vector_with_device_address(context, "BVH8 nodes", bvh8.nodes)),
+      bvh8_triangles_(gpu::Buffer::from_vector_with_device_address(context, "BVH8 triangles",
+                                                                   bvh8.triangles)),
+      bvh8_order_(bvh8.order),
+      rays_(context, "wide bench rays", std::max<size_t>(max_rays, 1) * sizeof(BenchRay)),
+      results_(context, "wide bench results", std::max<size_t>(max_rays, 1) * sizeof(BenchResult)),
+      timer_(context) {
+  if (scene.instances.size() != 1 || scene.instances[0].type != INSTANCE_MESH ||
+      scene.meshes.size() != 1)
+    throw RuntimeError("wide BVH benchmark: the scene must be one mesh instance");
+  bvh4_view_ = whole_texel_view(context, bvh4_nodes_);
+  bvh8_view_ = whole_texel_view(context, bvh8_nodes_);
+  bvh8_triangles_view_ = whole_texel_view(context, bvh8_triangles_);
+  buffers_ = scene_.bindings();
+  buffers_.push_back(&rays_);
+  buffers_.push_back(&results_);
+  // a BVH4 node pushes at most three children, a BVH8 node one group
+  const uint32_t stacks[2] = {3 * bvh4.depth + 1, bvh8.depth + 1};
+  const PushConstants none{}; // zero rays
+  for (WideFormat format : {WideFormat::bvh4, WideFormat::bvh8}) {
+    for (bool any_hit : {false, true}) {
+      pipelines_.emplace_back(context, wide_desc(format, any_hit, stacks[size_t(format)]));
+      gpu::ComputePipeline& pipeline = bound(format, any_hit);
+      auto start = Clock::now();
+      context_->submit_and_wait(
+          [&](VkCommandBuffer cmd) { pipeline.record_dispatch(cmd, none, 1, 1, 1); });
+      first_dispatch_ms_[size_t(format)][any_hit] = ms_since(start);
+    }
+  }
+}
+
+gpu::ComputePipeline& WideRaycaster::bound(WideFormat format, bool any_hit) {
+  gpu::ComputePipeline& pipeline = pipelines_.at(size_t(format) * 2 + (any_hit ? 1 : 0));
+  pipeline.bind_buffers(buffers_);
+  // the BVH4 indexes the scene's triangles; the BVH8 its own copy in its leaf order
+  VkBufferView triangles = format == WideFormat::bvh8 ? bvh8_triangles_view_.get()
+                                                      : scene_.texel_views()[2];
+  VkBufferView nodes = format == WideFormat::bvh8 ? bvh8_view_.get() : bvh4_view_.get();
+  pipeline.bind_texel_buffers(std::vector<VkBufferView>{nodes, triangles});
+  return pipeline;
+}
+
+void WideRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
+  if (rays.size() * sizeof(BenchRay) > rays_.size())
+    throw RuntimeError("WideRaycaster: " + std::to_string(rays.size()) +
+                       " rays exceed the buffers made for " +
+                       std::to_string(rays_.size() / sizeof(BenchRay)));
+  rays_.upload(rays);
+  ray_count_ = rays.size();
+}
+
+double WideRaycaster::trace(WideFormat format, bool any_hit) {
+  gpu::ComputePipeline& pipeline = bound(format, any_hit);
+  double kernel_ms = 0;
+  const size_t per_dispatch = GpuRaycaster::max_rays_per_dispatch;
+  for (size_t first = 0; first < ray_count_; first += per_dispatch) {
+    auto count = uint32_t(std::min(per_dispatch, ray_count_ - first));
+    PushConstants push{};
+    push.first_sample = uint32_t(first);
+    push.sample_count = count;
+    uint32_t groups = (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE;
+    context_->submit_and_wait([&](VkCommandBuffer cmd) {
+      timer_.begin(cmd);
+      pipeline.record_dispatch(cmd, push, groups, 1, 1);
+      timer_.end(cmd);
+    });
+    std::optional<double> ms = timer_.elapsed_ms();
+    if (!ms) throw RuntimeError(context_->device_name() + " gave no timestamps");
+    kernel_ms += *ms;
+  }
+  return kernel_ms;
+}
+
+std::vector<BenchResult> WideRaycaster::results(WideFormat format) const {
+  std::vector<BenchResult> out = results_.download_vector<BenchResult>(ray_count_);
+  if (format == WideFormat::bvh8)
+    for (BenchResult& r : out)
+      if (r.hit) r.primitive = bvh8_order_.at(r.primitive);
+  return out;
+}
+
+} // namespace vkray::bench
