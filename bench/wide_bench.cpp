@@ -140,6 +140,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
       {"binary_any_hit", binary.first_dispatch_ms(true).value_or(0)},
       {"bvh4_closest_hit", wide.first_dispatch_ms(WideFormat::bvh4, false)},
       {"bvh4_any_hit", wide.first_dispatch_ms(WideFormat::bvh4, true)},
+      {"bvh4_stack_distances_closest_hit",
+       wide.first_dispatch_ms(WideFormat::bvh4_stack_distances, false)},
       {"bvh8_closest_hit", wide.first_dispatch_ms(WideFormat::bvh8, false)},
       {"bvh8_any_hit", wide.first_dispatch_ms(WideFormat::bvh8, true)}};
 
@@ -155,18 +157,26 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     };
     auto binary_pass = [&] { return binary.trace(any); };
     auto bvh4_pass = [&] { return wide.trace(WideFormat::bvh4, any); };
+    auto bvh4d_pass = [&] { return wide.trace(WideFormat::bvh4_stack_distances, any); };
     auto bvh8_pass = [&] { return wide.trace(WideFormat::bvh8, any); };
     binary.upload_rays(set->rays);
     wide.upload_rays(set->rays);
     // warm-ups, then the rounds, every back end once a round
-    embree_pass(), binary_pass(), bvh4_pass(), bvh8_pass();
-    std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions,
-                                       {embree_pass, binary_pass, bvh4_pass, bvh8_pass});
+    // (any hit stops at the first hit: there the stack's distances change nothing)
+    std::vector<std::function<double()>> passes{embree_pass, binary_pass, bvh4_pass, bvh8_pass};
+    if (!any) passes.push_back(bvh4d_pass);
+    for (auto& pass : passes) pass();
+    std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions, passes);
     std::vector<BenchResult> binary_results = binary.results();
     wide.trace(WideFormat::bvh4, any);
     std::vector<BenchResult> bvh4_results = wide.results(WideFormat::bvh4);
     wide.trace(WideFormat::bvh8, any);
     std::vector<BenchResult> bvh8_results = wide.results(WideFormat::bvh8);
+    std::vector<BenchResult> bvh4d_results;
+    if (!any) {
+      wide.trace(WideFormat::bvh4_stack_distances, any);
+      bvh4d_results = wide.results(WideFormat::bvh4_stack_distances);
+    }
 
     json r;
     r["rays"] = set->rays.size();
@@ -182,10 +192,17 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     r["bvh8"] = figures(t[3], t[0], t[1]);
     r["bvh8"]["against_binary"] = against_binary(bvh8_results, binary_results, any);
     r["bvh8"]["agreement_with_embree"] = agreement(bvh8_results, embree_results, any);
+    if (!any) {
+      r["bvh4_stack_distances"] = figures(t[4], t[0], t[1]);
+      r["bvh4_stack_distances"]["against_binary"] = against_binary(bvh4d_results, binary_results, any);
+      r["bvh4_stack_distances"]["agreement_with_embree"] =
+          agreement(bvh4d_results, embree_results, any);
+    }
     rays[set->name] = r;
     progress(scene.name + " (wide BVH): " + set->name + ": binary " +
              std::to_string(t[1].mrays_per_s) + ", BVH4 " + std::to_string(t[2].mrays_per_s) +
-             ", BVH8 " + std::to_string(t[3].mrays_per_s) + ", Embree " +
+             ", BVH8 " + std::to_string(t[3].mrays_per_s) +
+             (any ? "" : ", BVH4 stack distances " + std::to_string(t[4].mrays_per_s)) + ", Embree " +
              std::to_string(t[0].mrays_per_s) + " Mrays/s");
   }
   out["rays"] = rays;

@@ -32,9 +32,18 @@ gpu::Handle<VkBufferView> whole_texel_view(gpu::Context& context, const gpu::Buf
   return gpu::Handle<VkBufferView>(context.device(), view);
 }
 
+const char* format_name(WideFormat format) {
+  switch (format) {
+    case WideFormat::bvh4: return "BVH4";
+    case WideFormat::bvh4_stack_distances: return "BVH4, stack distances";
+    case WideFormat::bvh8: return "BVH8";
+  }
+  return "?";
+}
+
 gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t stack_size) {
   gpu::ComputePipelineDesc desc;
-  desc.name = std::string("raycast_wide_bench (") + (format == WideFormat::bvh8 ? "BVH8" : "BVH4") +
+  desc.name = std::string("raycast_wide_bench (") + format_name(format) +
               (any_hit ? ", any hit)" : ", closest hit)");
   desc.spirv = shader_spirv("raycast_wide_bench");
   if (desc.spirv.empty()) throw RuntimeError("no embedded SPIR-V for kernel 'raycast_wide_bench'");
@@ -44,7 +53,9 @@ gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t sta
   desc.push_constant_size = sizeof(PushConstants);
   desc.specialization = {{SPEC_WIDE_WIDTH, format == WideFormat::bvh8 ? 8u : 4u},
                          {SPEC_WIDE_ANY_HIT, any_hit ? 1u : 0u},
-                         {SPEC_WIDE_STACK_SIZE, stack_size}};
+                         {SPEC_WIDE_STACK_SIZE, stack_size},
+                         {SPEC_WIDE_STACK_DISTANCES,
+                          format == WideFormat::bvh4_stack_distances ? 1u : 0u}};
   return desc;
 }
 
@@ -71,11 +82,14 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
   buffers_.push_back(&rays_);
   buffers_.push_back(&results_);
   // a BVH4 node pushes at most three children, a BVH8 node one group
-  const uint32_t stacks[2] = {3 * bvh4.depth + 1, bvh8.depth + 1};
+  stacks_[0] = 3 * bvh4.depth + 1;
+  stacks_[1] = bvh8.depth + 1;
   const PushConstants none{}; // zero rays
-  for (WideFormat format : {WideFormat::bvh4, WideFormat::bvh8}) {
+  for (WideFormat format :
+       {WideFormat::bvh4, WideFormat::bvh4_stack_distances, WideFormat::bvh8}) {
     for (bool any_hit : {false, true}) {
-      pipelines_.emplace_back(context, wide_desc(format, any_hit, stacks[size_t(format)]));
+      uint32_t stack = stacks_[format == WideFormat::bvh8 ? 1 : 0];
+      pipelines_.emplace_back(context, wide_desc(format, any_hit, stack));
       gpu::ComputePipeline& pipeline = bound(format, any_hit);
       auto start = Clock::now();
       context_->submit_and_wait(
@@ -92,7 +106,7 @@ gpu::ComputePipeline& WideRaycaster::bound(WideFormat format, bool any_hit) {
   VkBufferView triangles = format == WideFormat::bvh8 ? bvh8_triangles_view_.get()
                                                       : scene_.texel_views()[2];
   VkBufferView nodes = format == WideFormat::bvh8 ? bvh8_view_.get() : bvh4_view_.get();
-  pipeline.bind_texel_buffers(std::vector<VkBufferView>{nodes, triangles});
+  pipeline.bind_texel_buffers(std::vector<VkBufferView>{nodes, triangles, scene_.texel_views()[1]});
   return pipeline;
 }
 

@@ -19,12 +19,14 @@
 
 namespace vkray::bench {
 
-/// The wide node formats the kernel traverses (SPEC_WIDE_WIDTH).
-enum class WideFormat { bvh4 = 0, bvh8 = 1 };
+/// The kernel's variants: the node format (SPEC_WIDE_WIDTH) and, for BVH4,
+/// whether the stack keeps entry distances (SPEC_WIDE_STACK_DISTANCES).
+enum class WideFormat { bvh4 = 0, bvh4_stack_distances = 1, bvh8 = 2 };
+inline constexpr size_t wide_format_count = 3;
 
 /// One single-mesh scene uploaded with its two wide trees, ray and result
 /// buffers for up to `max_rays` rays, and the kernel in its four variants
-/// (format x closest/any hit), each JIT-compiled by a first empty dispatch.
+/// (WideFormat x closest/any hit), each JIT-compiled by a first empty dispatch.
 class WideRaycaster {
 public:
   /// Throws RuntimeError when the scene is not one mesh instance or a tree
@@ -41,8 +43,8 @@ public:
   /// Traces the uploaded rays in dispatches of at most
   /// GpuRaycaster::max_rays_per_dispatch; returns the summed kernel time in ms.
   double trace(WideFormat format, bool any_hit);
-  /// The results of the last trace() of `format`, primitives as indices of
-  /// SceneBuffers::triangles (the BVH8's leaf order mapped back).
+  /// The results of the last trace(), which was of `format`, primitives as
+  /// indices of SceneBuffers::triangles (the BVH8's leaf order mapped back).
   std::vector<BenchResult> results(WideFormat format) const;
 
 private:
@@ -56,9 +58,10 @@ private:
   gpu::Buffer rays_, results_;
   std::vector<const gpu::Buffer*> buffers_;
   std::vector<gpu::ComputePipeline> pipelines_; ///< [format * 2 + any_hit]
+  uint32_t stacks_[2];                          ///< stack entries, BVH4 and BVH8
   gpu::GpuTimer timer_;
   size_t ray_count_ = 0;
-  std::array<std::array<double, 2>, 2> first_dispatch_ms_{};
+  std::array<std::array<double, 2>, wide_format_count> first_dispatch_ms_{};
 };
 
 } // namespace vkray::bench

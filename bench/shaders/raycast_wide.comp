@@ -23,6 +23,7 @@
 #include "raycast_wide_layout.h"
 #include "shared/scene_layout.h"
 
+#include "lib/bvh.glsl"
 #include "lib/intersect.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/transform.glsl"
@@ -30,11 +31,13 @@
 layout(constant_id = SPEC_WIDE_WIDTH) const uint wide_width = 4u;
 layout(constant_id = SPEC_WIDE_ANY_HIT) const uint any_hit = 0u;
 layout(constant_id = SPEC_WIDE_STACK_SIZE) const uint wide_stack_size = 64u;
+layout(constant_id = SPEC_WIDE_STACK_DISTANCES) const uint stack_distances = 0u;
 
 layout(local_size_x = BENCH_GROUP_SIZE, local_size_y = 1, local_size_z = 1) in;
 
 layout(set = 0, binding = BINDING_WIDE_NODE_TEXELS) uniform utextureBuffer wide_nodes;
 layout(set = 0, binding = BINDING_WIDE_TRIANGLE_TEXELS) uniform utextureBuffer wide_triangles;
+layout(set = 0, binding = BINDING_WIDE_TLAS_TEXELS) uniform utextureBuffer wide_tlas;
 layout(std430, set = 0, binding = BINDING_WIDE_RAYS) readonly buffer WideRays {
   BenchRay bench_rays[];
 };
@@ -91,6 +94,7 @@ void sort_pair(inout float da, inout uint ra, inout float db, inout uint rb) {
 
 bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
   uint stack[wide_stack_size];
+  float stack_t[stack_distances != 0u ? wide_stack_size : 1u];
   uint sp = 0u;
   bool found = false;
   vec3 inv_d = 1.0 / ray.direction;
@@ -114,9 +118,15 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
       sort_pair(d0, r0, d2, r2);
       sort_pair(d1, r1, d3, r3);
       sort_pair(d1, r1, d2, r2);
-      if (d3 < INFINITY) stack[sp++] = r3;
-      if (d2 < INFINITY) stack[sp++] = r2;
-      if (d1 < INFINITY) stack[sp++] = r1;
+      if (stack_distances != 0u) {
+        if (d3 < INFINITY) stack_t[sp] = d3, stack[sp++] = r3;
+        if (d2 < INFINITY) stack_t[sp] = d2, stack[sp++] = r2;
+        if (d1 < INFINITY) stack_t[sp] = d1, stack[sp++] = r1;
+      } else {
+        if (d3 < INFINITY) stack[sp++] = r3;
+        if (d2 < INFINITY) stack[sp++] = r2;
+        if (d1 < INFINITY) stack[sp++] = r1;
+      }
       if (d0 < INFINITY) {
         ref = r0;
         continue;
@@ -127,6 +137,10 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
         found = true;
         if (any_hit != 0u) return true;
       }
+    }
+    if (stack_distances != 0u && any_hit == 0u) {
+      // entries entered beyond the nearest hit so far: dropped unloaded
+      while (sp > 0u && stack_t[sp - 1u] > hit.t * scale) --sp;
     }
     if (sp == 0u) return found;
     ref = stack[--sp];
@@ -227,17 +241,26 @@ void main() {
   world.direction = r.direction;
   world.time = 0.0;
 
-  // into the one instance's object space, as traverse_bvh enters a BLAS
-  InstanceData inst = instances[0];
-  float scale;
-  Ray ray = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
-                          inst.world_to_object[2], world, scale);
   Hit hit;
   hit.t = r.t_max;
   hit.instance = 0u;
   hit.primitive = 0u;
-  bool found = wide_width == 8u ? traverse_bvh8(ray, r.t_min, scale, hit)
-                                : traverse_bvh4(ray, r.t_min, scale, hit);
+  // the TLAS root, as traverse_bvh visits it: its left child is the one
+  // instance (bvh::to_gpu_layout's lone leaf root; the right a placeholder)
+  uvec4 root_min = texelFetch(wide_tlas, 0), root_max = texelFetch(wide_tlas, 1);
+  vec3 inv_world = 1.0 / world.direction;
+  float t_root;
+  bool found = false;
+  if (slab_test(uintBitsToFloat(root_min.xyz), uintBitsToFloat(root_max.xyz), world.origin,
+                inv_world, r.t_min, hit.t, t_root)) {
+    // into the instance's object space, as traverse_bvh enters a BLAS
+    InstanceData inst = instances[root_min.w];
+    float scale;
+    Ray ray = transform_ray(inst.world_to_object[0], inst.world_to_object[1],
+                            inst.world_to_object[2], world, scale);
+    found = wide_width == 8u ? traverse_bvh8(ray, r.t_min, scale, hit)
+                             : traverse_bvh4(ray, r.t_min, scale, hit);
+  }
   BenchResult result;
   result.t = any_hit != 0u ? 0.0 : (found ? hit.t : 0.0);
   result.instance = 0u;

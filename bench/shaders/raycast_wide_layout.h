@@ -10,7 +10,7 @@
 //             HPG 2017): 5 texels a node
 //
 // The kernel binds the scene's storage buffers at 0 .. BINDING_COUNT - 1
-// (gpu::GpuScene::bindings()), then its own two texel buffers, then the ray
+// (gpu::GpuScene::bindings()), then its own three texel buffers, then the ray
 // and result buffers of raycast_layout.h.
 #ifndef VKRAY_BENCH_RAYCAST_WIDE_LAYOUT_H
 #define VKRAY_BENCH_RAYCAST_WIDE_LAYOUT_H
@@ -23,18 +23,24 @@ VKRAY_BEGIN_NAMESPACE
 VKRAY_CONST uint BINDING_WIDE_NODE_TEXELS = BINDING_COUNT;
 /// The triangles in the wide tree's leaf order (TriangleData[], 3 texels each).
 VKRAY_CONST uint BINDING_WIDE_TRIANGLE_TEXELS = BINDING_COUNT + 1u;
-VKRAY_CONST uint WIDE_TEXEL_BINDING_COUNT = 2u;
+/// The scene's TLAS (BvhNode[], 4 texels a node), whose root the kernel
+/// visits as the binary traversal does before it enters the mesh.
+VKRAY_CONST uint BINDING_WIDE_TLAS_TEXELS = BINDING_COUNT + 2u;
+VKRAY_CONST uint WIDE_TEXEL_BINDING_COUNT = 3u;
 /// BenchRay[] and BenchResult[] (raycast_layout.h).
-VKRAY_CONST uint BINDING_WIDE_RAYS = BINDING_COUNT + 2u;
-VKRAY_CONST uint BINDING_WIDE_RESULTS = BINDING_COUNT + 3u;
+VKRAY_CONST uint BINDING_WIDE_RAYS = BINDING_COUNT + 3u;
+VKRAY_CONST uint BINDING_WIDE_RESULTS = BINDING_COUNT + 4u;
 /// The kernel's storage buffers: the scene's and these two.
 VKRAY_CONST uint WIDE_BUFFER_COUNT = BINDING_COUNT + 2u;
 
 /// Specialization constants: the node format (4: Bvh4Node, 8: Bvh8Node), the
-/// query (0 closest hit, 1 any hit), the stack's entries.
+/// query (0 closest hit, 1 any hit), the stack's entries, and whether a
+/// BVH4 stack entry keeps its entry distance (1: a popped child farther than
+/// the nearest hit so far is dropped without loading it).
 VKRAY_CONST uint SPEC_WIDE_WIDTH = 40u;
 VKRAY_CONST uint SPEC_WIDE_ANY_HIT = 41u;
 VKRAY_CONST uint SPEC_WIDE_STACK_SIZE = 42u;
+VKRAY_CONST uint SPEC_WIDE_STACK_DISTANCES = 43u;
 
 // ---- Bvh4Node ----------------------------------------------------------------
 
