@@ -101,7 +101,11 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
   start = Clock::now();
   Bvh8 bvh8 = collapse_bvh8(buffers.blas, root, buffers.triangles);
   double bvh8_ms = ms_since(start);
+  start = Clock::now();
+  std::vector<Bvh4QuantizedNode> bvh4q = quantize_bvh4(bvh4);
+  double bvh4q_ms = ms_since(start);
   std::string bvh4_check = check_bvh4(bvh4, buffers.blas, root, buffers.triangles);
+  if (bvh4_check.empty()) bvh4_check = check_bvh4_quantized(bvh4q, bvh4);
   std::string bvh8_check = check_bvh8(bvh8, buffers.blas, root);
   if (!bvh4_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh4_check);
   if (!bvh8_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh8_check);
@@ -117,6 +121,11 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
                 {"bytes", bvh4.nodes.size() * sizeof(Bvh4Node)},
                 {"texels_per_node", BVH4_NODE_TEXELS}, {"collapse_ms", bvh4_ms},
                 {"invariants", "checked: every triangle once, every box holds its subtree"}}},
+      {"bvh4_quantized", {{"nodes", bvh4q.size()}, {"depth", bvh4.depth},
+                          {"bytes", bvh4q.size() * sizeof(Bvh4QuantizedNode)},
+                          {"texels_per_node", BVH4_QUANTIZED_NODE_TEXELS},
+                          {"quantize_ms", bvh4q_ms},
+                          {"invariants", "checked: every decoded box holds the BVH4's float box"}}},
       {"bvh8", {{"nodes", bvh8.nodes.size()}, {"depth", bvh8.depth},
                 {"bytes", bvh8.nodes.size() * sizeof(Bvh8Node)},
                 {"texels_per_node", BVH8_NODE_TEXELS}, {"collapse_ms", bvh8_ms},
@@ -134,7 +143,7 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
   EmbreeTracer embree(scene.scene, options.threads);
   RaycastKernels kernels(context);
   GpuRaycaster binary(context, kernels, buffers, primary.rays.size());
-  WideRaycaster wide(context, buffers, bvh4, bvh8, primary.rays.size());
+  WideRaycaster wide(context, buffers, bvh4, bvh4q, bvh8, primary.rays.size());
   out["first_dispatch_ms"] = {
       {"binary_closest_hit", binary.first_dispatch_ms(false).value_or(0)},
       {"binary_any_hit", binary.first_dispatch_ms(true).value_or(0)},
@@ -142,6 +151,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
       {"bvh4_any_hit", wide.first_dispatch_ms(WideFormat::bvh4, true)},
       {"bvh4_stack_distances_closest_hit",
        wide.first_dispatch_ms(WideFormat::bvh4_stack_distances, false)},
+      {"bvh4_quantized_closest_hit", wide.first_dispatch_ms(WideFormat::bvh4_quantized, false)},
+      {"bvh4_quantized_any_hit", wide.first_dispatch_ms(WideFormat::bvh4_quantized, true)},
       {"bvh8_closest_hit", wide.first_dispatch_ms(WideFormat::bvh8, false)},
       {"bvh8_any_hit", wide.first_dispatch_ms(WideFormat::bvh8, true)}};
 
@@ -163,7 +174,9 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     wide.upload_rays(set->rays);
     // warm-ups, then the rounds, every back end once a round
     // (any hit stops at the first hit: there the stack's distances change nothing)
-    std::vector<std::function<double()>> passes{embree_pass, binary_pass, bvh4_pass, bvh8_pass};
+    auto bvh4q_pass = [&] { return wide.trace(WideFormat::bvh4_quantized, any); };
+    std::vector<std::function<double()>> passes{embree_pass, binary_pass, bvh4_pass, bvh8_pass,
+                                                bvh4q_pass};
     if (!any) passes.push_back(bvh4d_pass);
     for (auto& pass : passes) pass();
     std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions, passes);
@@ -172,6 +185,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     std::vector<BenchResult> bvh4_results = wide.results(WideFormat::bvh4);
     wide.trace(WideFormat::bvh8, any);
     std::vector<BenchResult> bvh8_results = wide.results(WideFormat::bvh8);
+    wide.trace(WideFormat::bvh4_quantized, any);
+    std::vector<BenchResult> bvh4q_results = wide.results(WideFormat::bvh4_quantized);
     std::vector<BenchResult> bvh4d_results;
     if (!any) {
       wide.trace(WideFormat::bvh4_stack_distances, any);
@@ -192,8 +207,11 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     r["bvh8"] = figures(t[3], t[0], t[1]);
     r["bvh8"]["against_binary"] = against_binary(bvh8_results, binary_results, any);
     r["bvh8"]["agreement_with_embree"] = agreement(bvh8_results, embree_results, any);
+    r["bvh4_quantized"] = figures(t[4], t[0], t[1]);
+    r["bvh4_quantized"]["against_binary"] = against_binary(bvh4q_results, binary_results, any);
+    r["bvh4_quantized"]["agreement_with_embree"] = agreement(bvh4q_results, embree_results, any);
     if (!any) {
-      r["bvh4_stack_distances"] = figures(t[4], t[0], t[1]);
+      r["bvh4_stack_distances"] = figures(t[5], t[0], t[1]);
       r["bvh4_stack_distances"]["against_binary"] = against_binary(bvh4d_results, binary_results, any);
       r["bvh4_stack_distances"]["agreement_with_embree"] =
           agreement(bvh4d_results, embree_results, any);
@@ -202,7 +220,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     progress(scene.name + " (wide BVH): " + set->name + ": binary " +
              std::to_string(t[1].mrays_per_s) + ", BVH4 " + std::to_string(t[2].mrays_per_s) +
              ", BVH8 " + std::to_string(t[3].mrays_per_s) +
-             (any ? "" : ", BVH4 stack distances " + std::to_string(t[4].mrays_per_s)) + ", Embree " +
+             ", BVH4 quantized " + std::to_string(t[4].mrays_per_s) +
+             (any ? "" : ", BVH4 stack distances " + std::to_string(t[5].mrays_per_s)) + ", Embree " +
              std::to_string(t[0].mrays_per_s) + " Mrays/s");
   }
   out["rays"] = rays;

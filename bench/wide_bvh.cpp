@@ -139,6 +139,23 @@ float exponent_scale(uint32_t biased) { return std::ldexp(1.0f, int(biased) - 12
 /// rounding, as the kernel's (fused or not) multiply-add gives.
 float decode(float origin, uint32_t q, float scale) { return std::fma(float(q), scale, origin); }
 
+/// The byte planes of box [c_lo, c_hi] against `origin` and the biased
+/// exponents: floor and ceil, then outwards until the decoded planes hold
+/// the box (rounding is monotonic, so that loop only guards a mistake).
+void quantize_box(glm::vec3 c_lo, glm::vec3 c_hi, glm::vec3 origin, const uint32_t biased[3],
+                  uint32_t q_lo[3], uint32_t q_hi[3]) {
+  for (int a = 0; a < 3; ++a) {
+    float scale = exponent_scale(biased[a]);
+    double rel_lo = (double(c_lo[a]) - double(origin[a])) / double(scale);
+    double rel_hi = (double(c_hi[a]) - double(origin[a])) / double(scale);
+    auto ql = uint32_t(std::clamp(std::floor(rel_lo), 0.0, 255.0));
+    auto qh = uint32_t(std::clamp(std::ceil(rel_hi), 0.0, 255.0));
+    while (ql > 0 && decode(origin[a], ql, scale) > c_lo[a]) --ql;
+    while (qh < 255 && decode(origin[a], qh, scale) < c_hi[a]) ++qh;
+    q_lo[a] = ql, q_hi[a] = qh;
+  }
+}
+
 void build8(const std::vector<BvhNode>& blas, uint32_t node, uint32_t index, uint32_t level,
             const std::vector<TriangleData>& scene_triangles, Bvh8& out) {
   out.depth = std::max(out.depth, level);
@@ -169,18 +186,7 @@ void build8(const std::vector<BvhNode>& blas, uint32_t node, uint32_t index, uin
     }
     const BvhChild& c = kids[size_t(slot_child[s])];
     uint32_t q_lo[3], q_hi[3];
-    for (int a = 0; a < 3; ++a) {
-      float scale = exponent_scale(biased[a]);
-      double rel_lo = (double(c.min[a]) - double(lo[a])) / double(scale);
-      double rel_hi = (double(c.max[a]) - double(lo[a])) / double(scale);
-      auto ql = uint32_t(std::clamp(std::floor(rel_lo), 0.0, 255.0));
-      auto qh = uint32_t(std::clamp(std::ceil(rel_hi), 0.0, 255.0));
-      // outwards until the decoded planes hold the box (rounding is monotonic,
-      // so this only guards against a mistake)
-      while (ql > 0 && decode(lo[a], ql, scale) > c.min[a]) --ql;
-      while (qh < 255 && decode(lo[a], qh, scale) < c.max[a]) ++qh;
-      q_lo[a] = ql, q_hi[a] = qh;
-    }
+    quantize_box(c.min, c.max, lo, biased, q_lo, q_hi);
     set_pair_byte(n.lo_x_lo_y.x, n.lo_x_lo_y.y, s, q_lo[0]);
     set_pair_byte(n.lo_x_lo_y.z, n.lo_x_lo_y.w, s, q_lo[1]);
     set_pair_byte(n.lo_z_hi_x.x, n.lo_z_hi_x.y, s, q_lo[2]);
@@ -295,6 +301,66 @@ void bvh8_child_box(const Bvh8Node& node, uint32_t slot, glm::vec3& lo, glm::vec
   hi.x = decode(node.origin.x, pair_byte(node.lo_z_hi_x.z, node.lo_z_hi_x.w, slot), sx);
   hi.y = decode(node.origin.y, pair_byte(node.hi_y_hi_z.x, node.hi_y_hi_z.y, slot), sy);
   hi.z = decode(node.origin.z, pair_byte(node.hi_y_hi_z.z, node.hi_y_hi_z.w, slot), sz);
+}
+
+std::vector<Bvh4QuantizedNode> quantize_bvh4(const Bvh4& tree) {
+  std::vector<Bvh4QuantizedNode> out(tree.nodes.size());
+  for (size_t i = 0; i < tree.nodes.size(); ++i) {
+    const Bvh4Node& n = tree.nodes[i];
+    glm::vec3 lo(FLT_MAX), hi(-FLT_MAX);
+    for (glm::length_t k = 0; k < 4; ++k) {
+      if (n.child[k] == WIDE_LEAF_BIT) continue; // empty
+      lo = glm::min(lo, glm::vec3(n.min_x[k], n.min_y[k], n.min_z[k]));
+      hi = glm::max(hi, glm::vec3(n.max_x[k], n.max_y[k], n.max_z[k]));
+    }
+    Bvh4QuantizedNode& q = out[i];
+    q = {};
+    q.origin = lo;
+    uint32_t biased[3];
+    for (int a = 0; a < 3; ++a)
+      biased[a] = uint32_t(scale_exponent(double(hi[a]) - double(lo[a])) + 127);
+    q.exponents = biased[0] | biased[1] << 8 | biased[2] << 16;
+    q.child = n.child;
+    for (glm::length_t k = 0; k < 4; ++k) {
+      if (n.child[k] == WIDE_LEAF_BIT) continue;
+      uint32_t q_lo[3], q_hi[3];
+      quantize_box(glm::vec3(n.min_x[k], n.min_y[k], n.min_z[k]),
+                   glm::vec3(n.max_x[k], n.max_y[k], n.max_z[k]), lo, biased, q_lo, q_hi);
+      auto b = uint32_t(k);
+      set_byte(q.x_y.x, b, q_lo[0]);
+      set_byte(q.x_y.y, b, q_hi[0]);
+      set_byte(q.x_y.z, b, q_lo[1]);
+      set_byte(q.x_y.w, b, q_hi[1]);
+      set_byte(q.z.x, b, q_lo[2]);
+      set_byte(q.z.y, b, q_hi[2]);
+    }
+  }
+  return out;
+}
+
+std::string check_bvh4_quantized(const std::vector<Bvh4QuantizedNode>& quantized, const Bvh4& tree) {
+  if (quantized.size() != tree.nodes.size()) return "quantized BVH4: not one node per node";
+  for (size_t i = 0; i < quantized.size(); ++i) {
+    const Bvh4QuantizedNode& q = quantized[i];
+    const Bvh4Node& n = tree.nodes[i];
+    float s[3] = {exponent_scale(get_byte(q.exponents, 0)), exponent_scale(get_byte(q.exponents, 1)),
+                  exponent_scale(get_byte(q.exponents, 2))};
+    for (glm::length_t k = 0; k < 4; ++k) {
+      if (n.child[k] == WIDE_LEAF_BIT) continue;
+      auto b = uint32_t(k);
+      glm::vec3 lo(decode(q.origin.x, get_byte(q.x_y.x, b), s[0]),
+                   decode(q.origin.y, get_byte(q.x_y.z, b), s[1]),
+                   decode(q.origin.z, get_byte(q.z.x, b), s[2]));
+      glm::vec3 hi(decode(q.origin.x, get_byte(q.x_y.y, b), s[0]),
+                   decode(q.origin.y, get_byte(q.x_y.w, b), s[1]),
+                   decode(q.origin.z, get_byte(q.z.y, b), s[2]));
+      if (!holds(lo, hi, glm::vec3(n.min_x[k], n.min_y[k], n.min_z[k])) ||
+          !holds(lo, hi, glm::vec3(n.max_x[k], n.max_y[k], n.max_z[k])))
+        return "quantized BVH4: node " + std::to_string(i) + " child " + std::to_string(k) +
+               "'s decoded box does not hold its box";
+    }
+  }
+  return "";
 }
 
 Bvh4 collapse_bvh4(const std::vector<BvhNode>& blas, uint32_t root) {

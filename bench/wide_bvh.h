@@ -18,6 +18,11 @@ struct Bvh4 {
   uint32_t depth = 0; ///< nodes on the longest root-to-leaf path
 };
 
+/// A Bvh4 with quantized boxes: node i is Bvh4::nodes[i]'s.
+std::vector<Bvh4QuantizedNode> quantize_bvh4(const Bvh4& tree);
+/// "" when every decoded box of `quantized` holds `tree`'s float box, else what is wrong.
+std::string check_bvh4_quantized(const std::vector<Bvh4QuantizedNode>& quantized, const Bvh4& tree);
+
 /// An 8-wide compressed tree: node 0 is the root; leaves index `triangles`,
 /// which holds the mesh's triangles reordered so that each node's leaf
 /// triangles are contiguous; order[i] is triangles[i]'s index in

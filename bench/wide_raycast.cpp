@@ -37,6 +37,7 @@ const char* format_name(WideFormat format) {
     case WideFormat::bvh4: return "BVH4";
     case WideFormat::bvh4_stack_distances: return "BVH4, stack distances";
     case WideFormat::bvh8: return "BVH8";
+    case WideFormat::bvh4_quantized: return "BVH4, quantized";
   }
   return "?";
 }
@@ -55,16 +56,20 @@ gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t sta
                          {SPEC_WIDE_ANY_HIT, any_hit ? 1u : 0u},
                          {SPEC_WIDE_STACK_SIZE, stack_size},
                          {SPEC_WIDE_STACK_DISTANCES,
-                          format == WideFormat::bvh4_stack_distances ? 1u : 0u}};
+                          format == WideFormat::bvh4_stack_distances ? 1u : 0u},
+                         {SPEC_WIDE_QUANTIZED, format == WideFormat::bvh4_quantized ? 1u : 0u}};
   return desc;
 }
 
 } // namespace
 
 WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, const Bvh4& bvh4,
+                             const std::vector<Bvh4QuantizedNode>& bvh4_quantized,
                              const Bvh8& bvh8, size_t max_rays)
     : context_(&context), scene_(context, scene),
       bvh4_nodes_(gpu::Buffer::from_vector_with_device_address(context, "BVH4 nodes", bvh4.nodes)),
+      bvh4_quantized_nodes_(gpu::Buffer::from_vector_with_device_address(
+          context, "quantized BVH4 nodes", bvh4_quantized)),
       bvh8_nodes_(gpu::Buffer::from_vector_with_device_address(context, "BVH8 nodes", bvh8.nodes)),
       bvh8_triangles_(gpu::Buffer::from_vector_with_device_address(context, "BVH8 triangles",
                                                                    bvh8.triangles)),
@@ -76,6 +81,7 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
       scene.meshes.size() != 1)
     throw RuntimeError("wide BVH benchmark: the scene must be one mesh instance");
   bvh4_view_ = whole_texel_view(context, bvh4_nodes_);
+  bvh4_quantized_view_ = whole_texel_view(context, bvh4_quantized_nodes_);
   bvh8_view_ = whole_texel_view(context, bvh8_nodes_);
   bvh8_triangles_view_ = whole_texel_view(context, bvh8_triangles_);
   buffers_ = scene_.bindings();
@@ -85,8 +91,8 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
   stacks_[0] = 3 * bvh4.depth + 1;
   stacks_[1] = bvh8.depth + 1;
   const PushConstants none{}; // zero rays
-  for (WideFormat format :
-       {WideFormat::bvh4, WideFormat::bvh4_stack_distances, WideFormat::bvh8}) {
+  for (WideFormat format : {WideFormat::bvh4, WideFormat::bvh4_stack_distances, WideFormat::bvh8,
+                            WideFormat::bvh4_quantized}) {
     for (bool any_hit : {false, true}) {
       uint32_t stack = stacks_[format == WideFormat::bvh8 ? 1 : 0];
       pipelines_.emplace_back(context, wide_desc(format, any_hit, stack));
@@ -105,7 +111,9 @@ gpu::ComputePipeline& WideRaycaster::bound(WideFormat format, bool any_hit) {
   // the BVH4 indexes the scene's triangles; the BVH8 its own copy in its leaf order
   VkBufferView triangles = format == WideFormat::bvh8 ? bvh8_triangles_view_.get()
                                                       : scene_.texel_views()[2];
-  VkBufferView nodes = format == WideFormat::bvh8 ? bvh8_view_.get() : bvh4_view_.get();
+  VkBufferView nodes = format == WideFormat::bvh8             ? bvh8_view_.get()
+                       : format == WideFormat::bvh4_quantized ? bvh4_quantized_view_.get()
+                                                              : bvh4_view_.get();
   pipeline.bind_texel_buffers(std::vector<VkBufferView>{nodes, triangles, scene_.texel_views()[1]});
   return pipeline;
 }

@@ -21,8 +21,9 @@ namespace vkray::bench {
 
 /// The kernel's variants: the node format (SPEC_WIDE_WIDTH) and, for BVH4,
 /// whether the stack keeps entry distances (SPEC_WIDE_STACK_DISTANCES).
-enum class WideFormat { bvh4 = 0, bvh4_stack_distances = 1, bvh8 = 2 };
-inline constexpr size_t wide_format_count = 3;
+/// and whether its boxes are quantized (SPEC_WIDE_QUANTIZED).
+enum class WideFormat { bvh4 = 0, bvh4_stack_distances = 1, bvh8 = 2, bvh4_quantized = 3 };
+inline constexpr size_t wide_format_count = 4;
 
 /// One single-mesh scene uploaded with its two wide trees, ray and result
 /// buffers for up to `max_rays` rays, and the kernel in its four variants
@@ -32,7 +33,8 @@ public:
   /// Throws RuntimeError when the scene is not one mesh instance or a tree
   /// has more texels than the device's maxTexelBufferElements.
   WideRaycaster(gpu::Context& context, const SceneBuffers& scene, const Bvh4& bvh4,
-                const Bvh8& bvh8, size_t max_rays);
+                const std::vector<Bvh4QuantizedNode>& bvh4_quantized, const Bvh8& bvh8,
+                size_t max_rays);
 
   /// Host time of a kernel's first dispatch (its JIT compile and a submit).
   double first_dispatch_ms(WideFormat format, bool any_hit) const {
@@ -52,8 +54,8 @@ private:
 
   gpu::Context* context_;
   gpu::GpuScene scene_;
-  gpu::Buffer bvh4_nodes_, bvh8_nodes_, bvh8_triangles_;
-  gpu::Handle<VkBufferView> bvh4_view_, bvh8_view_, bvh8_triangles_view_;
+  gpu::Buffer bvh4_nodes_, bvh4_quantized_nodes_, bvh8_nodes_, bvh8_triangles_;
+  gpu::Handle<VkBufferView> bvh4_view_, bvh4_quantized_view_, bvh8_view_, bvh8_triangles_view_;
   std::vector<uint32_t> bvh8_order_;
   gpu::Buffer rays_, results_;
   std::vector<const gpu::Buffer*> buffers_;

@@ -4,6 +4,7 @@
 // the binary one (bench/wide_bvh.cpp, shaders/raycast_wide_layout.h):
 //   SPEC_WIDE_WIDTH 4: Bvh4Node, four float boxes tested at once by vector
 //     operations, the children hit pushed far to near (a stack of refs);
+//   SPEC_WIDE_QUANTIZED 1: the same over Bvh4QuantizedNode (byte boxes, 4 texels);
 //   SPEC_WIDE_WIDTH 8: Bvh8Node, eight byte-quantized boxes against the
 //     node's origin and scales, traversed as Ylitie, Karras and Laine (HPG
 //     2017, algorithm 1): a stack of node groups (the inner children hit, as
@@ -32,6 +33,7 @@ layout(constant_id = SPEC_WIDE_WIDTH) const uint wide_width = 4u;
 layout(constant_id = SPEC_WIDE_ANY_HIT) const uint any_hit = 0u;
 layout(constant_id = SPEC_WIDE_STACK_SIZE) const uint wide_stack_size = 64u;
 layout(constant_id = SPEC_WIDE_STACK_DISTANCES) const uint stack_distances = 0u;
+layout(constant_id = SPEC_WIDE_QUANTIZED) const uint quantized = 0u;
 
 layout(local_size_x = BENCH_GROUP_SIZE, local_size_y = 1, local_size_z = 1) in;
 
@@ -79,6 +81,13 @@ vec4 slab_test4(vec4 lo_x, vec4 hi_x, vec4 lo_y, vec4 hi_y, vec4 lo_z, vec4 hi_z
   return mix(vec4(INFINITY), t_entry, lessThanEqual(t_entry, t_exit));
 }
 
+/// The decoded planes of a quantized node: its origin and power-of-two scales.
+/// Bytes 0..3 of `w` as floats.
+vec4 unpack_bytes(uint w) { return vec4((uvec4(w) >> uvec4(0u, 8u, 16u, 24u)) & 0xffu); }
+
+/// Decoded planes origin + q * scale (the product exact: one rounding).
+vec4 decode(uint w, float origin, float scale) { return fma(unpack_bytes(w), vec4(scale), vec4(origin)); }
+
 // ---- BVH4 ----
 
 void sort_pair(inout float da, inout uint ra, inout float db, inout uint rb) {
@@ -101,15 +110,33 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
   uint ref = 0u; // the root
   while (true) {
     if ((ref & WIDE_LEAF_BIT) == 0u) {
-      int k = int(BVH4_NODE_TEXELS * ref);
-      vec4 d = slab_test4(uintBitsToFloat(texelFetch(wide_nodes, k)),
-                          uintBitsToFloat(texelFetch(wide_nodes, k + 1)),
-                          uintBitsToFloat(texelFetch(wide_nodes, k + 2)),
-                          uintBitsToFloat(texelFetch(wide_nodes, k + 3)),
-                          uintBitsToFloat(texelFetch(wide_nodes, k + 4)),
-                          uintBitsToFloat(texelFetch(wide_nodes, k + 5)), ray.origin, inv_d,
-                          t_min * scale, hit.t * scale);
-      uvec4 child = texelFetch(wide_nodes, k + 6);
+      vec4 d;
+      uvec4 child;
+      if (quantized != 0u) {
+        // Bvh4QuantizedNode: origin and scales, byte planes, children
+        int k = int(BVH4_QUANTIZED_NODE_TEXELS * ref);
+        uvec4 a = texelFetch(wide_nodes, k);
+        uvec4 q0 = texelFetch(wide_nodes, k + 1);
+        uvec4 q1 = texelFetch(wide_nodes, k + 2);
+        child = texelFetch(wide_nodes, k + 3);
+        vec3 origin = uintBitsToFloat(a.xyz);
+        vec3 s = uintBitsToFloat(((uvec3(a.w) >> uvec3(0u, 8u, 16u)) & 0xffu) << 23);
+        d = slab_test4(decode(q0.x, origin.x, s.x), decode(q0.y, origin.x, s.x),
+                       decode(q0.z, origin.y, s.y), decode(q0.w, origin.y, s.y),
+                       decode(q1.x, origin.z, s.z), decode(q1.y, origin.z, s.z), ray.origin,
+                       inv_d, t_min * scale, hit.t * scale);
+        d = mix(d, vec4(INFINITY), equal(child, uvec4(WIDE_LEAF_BIT))); // empty slots
+      } else {
+        int k = int(BVH4_NODE_TEXELS * ref);
+        d = slab_test4(uintBitsToFloat(texelFetch(wide_nodes, k)),
+                       uintBitsToFloat(texelFetch(wide_nodes, k + 1)),
+                       uintBitsToFloat(texelFetch(wide_nodes, k + 2)),
+                       uintBitsToFloat(texelFetch(wide_nodes, k + 3)),
+                       uintBitsToFloat(texelFetch(wide_nodes, k + 4)),
+                       uintBitsToFloat(texelFetch(wide_nodes, k + 5)), ray.origin, inv_d,
+                       t_min * scale, hit.t * scale);
+        child = texelFetch(wide_nodes, k + 6);
+      }
       // nearest first: a sorting network of four
       float d0 = d.x, d1 = d.y, d2 = d.z, d3 = d.w;
       uint r0 = child.x, r1 = child.y, r2 = child.z, r3 = child.w;
@@ -149,12 +176,6 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
 }
 
 // ---- BVH8 (compressed) ----
-
-/// Bytes 0..3 of `w` as floats.
-vec4 unpack_bytes(uint w) { return vec4((uvec4(w) >> uvec4(0u, 8u, 16u, 24u)) & 0xffu); }
-
-/// Decoded planes origin + q * scale (the product exact: one rounding).
-vec4 decode(uint w, float origin, float scale) { return fma(unpack_bytes(w), vec4(scale), vec4(origin)); }
 
 /// The meta byte's triangle count per slot (0 for an inner or empty slot).
 uvec4 leaf_counts(uint meta) { return (uvec4(meta) >> uvec4(5u, 13u, 21u, 29u)) & 7u; }

@@ -2,8 +2,9 @@
 // (bench/shaders/raycast_wide.comp, built by bench/wide_bvh.cpp), read as
 // GLSL and as C++ like the headers of shaders/shared/.
 //
-// Two formats, each collapsed from the scene's binary BLAS (BvhNode):
+// Three formats, each collapsed from the scene's binary BLAS (BvhNode):
 //   Bvh4Node  4 children, boxes as floats in SoA order: 7 texels a node
+//   Bvh4QuantizedNode  the same with byte boxes as Bvh8Node's: 4 texels
 //   Bvh8Node  8 children, boxes quantized to 8 bits against the node's origin
 //             and power-of-two scales (Ylitie, Karras and Laine, "Efficient
 //             incoherent ray traversal on GPUs through compressed wide BVHs",
@@ -41,6 +42,8 @@ VKRAY_CONST uint SPEC_WIDE_WIDTH = 40u;
 VKRAY_CONST uint SPEC_WIDE_ANY_HIT = 41u;
 VKRAY_CONST uint SPEC_WIDE_STACK_SIZE = 42u;
 VKRAY_CONST uint SPEC_WIDE_STACK_DISTANCES = 43u;
+/// 1: the BVH4's boxes are quantized (Bvh4QuantizedNode) instead of floats.
+VKRAY_CONST uint SPEC_WIDE_QUANTIZED = 44u;
 
 // ---- Bvh4Node ----------------------------------------------------------------
 
@@ -75,6 +78,30 @@ static_assert(offsetof(Bvh4Node, max_y) == 48);
 static_assert(offsetof(Bvh4Node, min_z) == 64);
 static_assert(offsetof(Bvh4Node, max_z) == 80);
 static_assert(offsetof(Bvh4Node, child) == 96);
+#endif
+
+/// A Bvh4Node with its boxes quantized to bytes as Bvh8Node's are (origin,
+/// power-of-two scales, rounded outwards): child i's box on axis a is
+/// [origin_a + lo_a[i] * 2^e_a, origin_a + hi_a[i] * 2^e_a]. An empty slot
+/// (child WIDE_LEAF_BIT: no triangle) is masked by the kernel. 4 texels
+/// where Bvh4Node takes 7.
+struct Bvh4QuantizedNode {
+  vec3 origin;
+  uint exponents;  ///< biased exponents of the x, y, z scales (bytes 0..2)
+  uvec4 x_y;       ///< bytes: lo_x[0..3], hi_x[0..3], lo_y[0..3], hi_y[0..3]
+  uvec4 z;         ///< lo_z[0..3], hi_z[0..3], then unused
+  uvec4 child;     ///< as Bvh4Node.child
+};
+VKRAY_CONST uint BVH4_QUANTIZED_NODE_TEXELS = 4u;
+
+#ifdef __cplusplus
+static_assert(sizeof(Bvh4QuantizedNode) == 16 * BVH4_QUANTIZED_NODE_TEXELS &&
+              alignof(Bvh4QuantizedNode) == 4);
+static_assert(offsetof(Bvh4QuantizedNode, origin) == 0);
+static_assert(offsetof(Bvh4QuantizedNode, exponents) == 12);
+static_assert(offsetof(Bvh4QuantizedNode, x_y) == 16);
+static_assert(offsetof(Bvh4QuantizedNode, z) == 32);
+static_assert(offsetof(Bvh4QuantizedNode, child) == 48);
 #endif
 
 // ---- Bvh8Node (compressed) ------------------------------------------------------
