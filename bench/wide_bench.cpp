@@ -7,6 +7,7 @@
 
 #include "bench_common.h"
 #include "core/error.h"
+#include "cpu/scene_intersect.h"
 #include "cpu_raycast.h"
 #include "embree_raycast.h"
 #include "gpu_raycast.h"
@@ -73,6 +74,15 @@ json against_binary(const std::vector<BenchResult>& wide, const std::vector<Benc
   return out;
 }
 
+/// The median over the rounds of binary's pass time over `t`'s in the same
+/// round: the speed-up least disturbed by load that comes and goes.
+double same_round_ratio(const Throughput& t, const Throughput& binary) {
+  std::vector<double> ratios;
+  for (size_t i = 0; i < t.runs_ms.size() && i < binary.runs_ms.size(); ++i)
+    if (t.runs_ms[i] > 0) ratios.push_back(binary.runs_ms[i] / t.runs_ms[i]);
+  return median(ratios);
+}
+
 json figures(const Throughput& t, const Throughput& embree, const Throughput& binary) {
   json out;
   out["mrays_per_s"] = t.mrays_per_s;
@@ -82,6 +92,8 @@ json figures(const Throughput& t, const Throughput& embree, const Throughput& bi
   out["median_mrays_per_s"] = t.median_mrays_per_s;
   out["median_ratio_to_binary"] =
       binary.median_mrays_per_s > 0 ? t.median_mrays_per_s / binary.median_mrays_per_s : 0;
+  out["same_round_ratio_to_binary"] = same_round_ratio(t, binary);
+  out["same_round_ratio_to_embree"] = 1 / std::max(same_round_ratio(embree, t), 1e-9);
   out["runs_ms"] = t.runs_ms;
   return out;
 }
@@ -175,8 +187,9 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     // warm-ups, then the rounds, every back end once a round
     // (any hit stops at the first hit: there the stack's distances change nothing)
     auto bvh4q_pass = [&] { return wide.trace(WideFormat::bvh4_quantized, any); };
+    auto bvh4i_pass = [&] { return wide.trace(WideFormat::bvh4_inline_leaves, any); };
     std::vector<std::function<double()>> passes{embree_pass, binary_pass, bvh4_pass, bvh8_pass,
-                                                bvh4q_pass};
+                                                bvh4q_pass, bvh4i_pass};
     if (!any) passes.push_back(bvh4d_pass);
     for (auto& pass : passes) pass();
     std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions, passes);
@@ -187,14 +200,37 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     std::vector<BenchResult> bvh8_results = wide.results(WideFormat::bvh8);
     wide.trace(WideFormat::bvh4_quantized, any);
     std::vector<BenchResult> bvh4q_results = wide.results(WideFormat::bvh4_quantized);
+    wide.trace(WideFormat::bvh4_inline_leaves, any);
+    std::vector<BenchResult> bvh4i_results = wide.results(WideFormat::bvh4_inline_leaves);
     std::vector<BenchResult> bvh4d_results;
     if (!any) {
       wide.trace(WideFormat::bvh4_stack_distances, any);
       bvh4d_results = wide.results(WideFormat::bvh4_stack_distances);
     }
 
+    json work;
+    if (!any) {
+      double visited = 0;
+      for (const BenchRay& ray : set->rays) {
+        cpu::Ray cray{ray.origin, ray.direction};
+        cpu::Hit hit;
+        uint32_t v = 0;
+        cpu::intersect_scene_counted(buffers, {}, cray, ray.t_min, ray.t_max, 0, false, hit, v);
+        visited += v;
+      }
+      work["binary_nodes_per_ray_cpu_reference"] = visited / double(std::max<size_t>(set->rays.size(), 1));
+    }
+    for (auto [format, name] : {std::pair{WideFormat::bvh4, "bvh4"},
+                                {WideFormat::bvh4_quantized, "bvh4_quantized"},
+                                {WideFormat::bvh4_inline_leaves, "bvh4_inline_leaves"},
+                                {WideFormat::bvh8, "bvh8"}}) {
+      auto [nodes, triangles] = wide.work_per_ray(format, any);
+      work[name] = {{"nodes_per_ray", nodes}, {"triangles_per_ray", triangles}};
+    }
+
     json r;
     r["rays"] = set->rays.size();
+    r["work"] = work;
     r["mode"] = any ? "any_hit" : "closest_hit";
     r["hit_fraction"] = hit_fraction(embree_results);
     r["embree"] = {{"mrays_per_s", t[0].mrays_per_s}, {"ms", t[0].ms},
@@ -210,8 +246,12 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
     r["bvh4_quantized"] = figures(t[4], t[0], t[1]);
     r["bvh4_quantized"]["against_binary"] = against_binary(bvh4q_results, binary_results, any);
     r["bvh4_quantized"]["agreement_with_embree"] = agreement(bvh4q_results, embree_results, any);
+    r["bvh4_inline_leaves"] = figures(t[5], t[0], t[1]);
+    r["bvh4_inline_leaves"]["against_binary"] = against_binary(bvh4i_results, binary_results, any);
+    r["bvh4_inline_leaves"]["agreement_with_embree"] =
+        agreement(bvh4i_results, embree_results, any);
     if (!any) {
-      r["bvh4_stack_distances"] = figures(t[5], t[0], t[1]);
+      r["bvh4_stack_distances"] = figures(t[6], t[0], t[1]);
       r["bvh4_stack_distances"]["against_binary"] = against_binary(bvh4d_results, binary_results, any);
       r["bvh4_stack_distances"]["agreement_with_embree"] =
           agreement(bvh4d_results, embree_results, any);
@@ -221,7 +261,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
              std::to_string(t[1].mrays_per_s) + ", BVH4 " + std::to_string(t[2].mrays_per_s) +
              ", BVH8 " + std::to_string(t[3].mrays_per_s) +
              ", BVH4 quantized " + std::to_string(t[4].mrays_per_s) +
-             (any ? "" : ", BVH4 stack distances " + std::to_string(t[5].mrays_per_s)) + ", Embree " +
+             ", BVH4 leaves inline " + std::to_string(t[5].mrays_per_s) +
+             (any ? "" : ", BVH4 stack distances " + std::to_string(t[6].mrays_per_s)) + ", Embree " +
              std::to_string(t[0].mrays_per_s) + " Mrays/s");
   }
   out["rays"] = rays;

@@ -38,11 +38,13 @@ const char* format_name(WideFormat format) {
     case WideFormat::bvh4_stack_distances: return "BVH4, stack distances";
     case WideFormat::bvh8: return "BVH8";
     case WideFormat::bvh4_quantized: return "BVH4, quantized";
+    case WideFormat::bvh4_inline_leaves: return "BVH4, leaves inline";
   }
   return "?";
 }
 
-gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t stack_size) {
+gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t stack_size,
+                                   bool count = false) {
   gpu::ComputePipelineDesc desc;
   desc.name = std::string("raycast_wide_bench (") + format_name(format) +
               (any_hit ? ", any hit)" : ", closest hit)");
@@ -57,7 +59,10 @@ gpu::ComputePipelineDesc wide_desc(WideFormat format, bool any_hit, uint32_t sta
                          {SPEC_WIDE_STACK_SIZE, stack_size},
                          {SPEC_WIDE_STACK_DISTANCES,
                           format == WideFormat::bvh4_stack_distances ? 1u : 0u},
-                         {SPEC_WIDE_QUANTIZED, format == WideFormat::bvh4_quantized ? 1u : 0u}};
+                         {SPEC_WIDE_QUANTIZED, format == WideFormat::bvh4_quantized ? 1u : 0u},
+                         {SPEC_WIDE_COUNT, count ? 1u : 0u},
+                         {SPEC_WIDE_INLINE_LEAVES,
+                          format == WideFormat::bvh4_inline_leaves ? 1u : 0u}};
   return desc;
 }
 
@@ -92,7 +97,7 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
   stacks_[1] = bvh8.depth + 1;
   const PushConstants none{}; // zero rays
   for (WideFormat format : {WideFormat::bvh4, WideFormat::bvh4_stack_distances, WideFormat::bvh8,
-                            WideFormat::bvh4_quantized}) {
+                            WideFormat::bvh4_quantized, WideFormat::bvh4_inline_leaves}) {
     for (bool any_hit : {false, true}) {
       uint32_t stack = stacks_[format == WideFormat::bvh8 ? 1 : 0];
       pipelines_.emplace_back(context, wide_desc(format, any_hit, stack));
@@ -105,8 +110,21 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
   }
 }
 
-gpu::ComputePipeline& WideRaycaster::bound(WideFormat format, bool any_hit) {
-  gpu::ComputePipeline& pipeline = pipelines_.at(size_t(format) * 2 + (any_hit ? 1 : 0));
+gpu::ComputePipeline& WideRaycaster::bound(WideFormat format, bool any_hit, bool count) {
+  gpu::ComputePipeline* p = nullptr;
+  if (count) {
+    auto key = std::make_pair(format, any_hit);
+    auto it = counting_.find(key);
+    if (it == counting_.end()) {
+      uint32_t stack = stacks_[format == WideFormat::bvh8 ? 1 : 0];
+      it = counting_.emplace(key, gpu::ComputePipeline(*context_, wide_desc(format, any_hit, stack,
+                                                                            true))).first;
+    }
+    p = &it->second;
+  } else {
+    p = &pipelines_.at(size_t(format) * 2 + (any_hit ? 1 : 0));
+  }
+  gpu::ComputePipeline& pipeline = *p;
   pipeline.bind_buffers(buffers_);
   // the BVH4 indexes the scene's triangles; the BVH8 its own copy in its leaf order
   VkBufferView triangles = format == WideFormat::bvh8 ? bvh8_triangles_view_.get()
@@ -128,7 +146,19 @@ void WideRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
 }
 
 double WideRaycaster::trace(WideFormat format, bool any_hit) {
-  gpu::ComputePipeline& pipeline = bound(format, any_hit);
+  return dispatch(bound(format, any_hit));
+}
+
+std::pair<double, double> WideRaycaster::work_per_ray(WideFormat format, bool any_hit) {
+  dispatch(bound(format, any_hit, true));
+  std::vector<BenchResult> out = results_.download_vector<BenchResult>(ray_count_);
+  double nodes = 0, triangles = 0;
+  for (const BenchResult& r : out) nodes += r.instance & 0xffffu, triangles += r.instance >> 16;
+  double n = double(std::max<size_t>(out.size(), 1));
+  return {nodes / n, triangles / n};
+}
+
+double WideRaycaster::dispatch(gpu::ComputePipeline& pipeline) {
   double kernel_ms = 0;
   const size_t per_dispatch = GpuRaycaster::max_rays_per_dispatch;
   for (size_t first = 0; first < ray_count_; first += per_dispatch) {

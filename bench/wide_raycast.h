@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -22,8 +23,14 @@ namespace vkray::bench {
 /// The kernel's variants: the node format (SPEC_WIDE_WIDTH) and, for BVH4,
 /// whether the stack keeps entry distances (SPEC_WIDE_STACK_DISTANCES).
 /// and whether its boxes are quantized (SPEC_WIDE_QUANTIZED).
-enum class WideFormat { bvh4 = 0, bvh4_stack_distances = 1, bvh8 = 2, bvh4_quantized = 3 };
-inline constexpr size_t wide_format_count = 4;
+enum class WideFormat {
+  bvh4 = 0,
+  bvh4_stack_distances = 1,
+  bvh8 = 2,
+  bvh4_quantized = 3,
+  bvh4_inline_leaves = 4 ///< SPEC_WIDE_INLINE_LEAVES
+};
+inline constexpr size_t wide_format_count = 5;
 
 /// One single-mesh scene uploaded with its two wide trees, ray and result
 /// buffers for up to `max_rays` rays, and the kernel in its four variants
@@ -45,12 +52,17 @@ public:
   /// Traces the uploaded rays in dispatches of at most
   /// GpuRaycaster::max_rays_per_dispatch; returns the summed kernel time in ms.
   double trace(WideFormat format, bool any_hit);
+  /// Mean wide nodes loaded (the TLAS root included) and triangles tested
+  /// per ray of the uploaded rays, by a counting variant of the kernel
+  /// (SPEC_WIDE_COUNT, made on first use, not timed).
+  std::pair<double, double> work_per_ray(WideFormat format, bool any_hit);
   /// The results of the last trace(), which was of `format`, primitives as
   /// indices of SceneBuffers::triangles (the BVH8's leaf order mapped back).
   std::vector<BenchResult> results(WideFormat format) const;
 
 private:
-  gpu::ComputePipeline& bound(WideFormat format, bool any_hit);
+  gpu::ComputePipeline& bound(WideFormat format, bool any_hit, bool count = false);
+  double dispatch(gpu::ComputePipeline& pipeline);
 
   gpu::Context* context_;
   gpu::GpuScene scene_;
@@ -60,6 +72,7 @@ private:
   gpu::Buffer rays_, results_;
   std::vector<const gpu::Buffer*> buffers_;
   std::vector<gpu::ComputePipeline> pipelines_; ///< [format * 2 + any_hit]
+  std::map<std::pair<WideFormat, bool>, gpu::ComputePipeline> counting_;
   uint32_t stacks_[2];                          ///< stack entries, BVH4 and BVH8
   gpu::GpuTimer timer_;
   size_t ray_count_ = 0;

@@ -34,6 +34,11 @@ layout(constant_id = SPEC_WIDE_ANY_HIT) const uint any_hit = 0u;
 layout(constant_id = SPEC_WIDE_STACK_SIZE) const uint wide_stack_size = 64u;
 layout(constant_id = SPEC_WIDE_STACK_DISTANCES) const uint stack_distances = 0u;
 layout(constant_id = SPEC_WIDE_QUANTIZED) const uint quantized = 0u;
+layout(constant_id = SPEC_WIDE_COUNT) const uint count_work = 0u;
+layout(constant_id = SPEC_WIDE_INLINE_LEAVES) const uint inline_leaves = 0u;
+
+// work done by this invocation's ray (SPEC_WIDE_COUNT)
+uint nodes_loaded = 0u, triangles_tested = 0u;
 
 layout(local_size_x = BENCH_GROUP_SIZE, local_size_y = 1, local_size_z = 1) in;
 
@@ -53,6 +58,7 @@ layout(std430, set = 0, binding = BINDING_WIDE_RESULTS) writeonly buffer WideRes
 bool intersect_leaf(uint first, uint count, Ray ray, float t_min, float scale, inout Hit hit) {
   bool found = false;
   for (uint k = first; k < first + count; ++k) {
+    if (count_work != 0u) ++triangles_tested;
     int i = int(3u * k);
     vec3 v0 = uintBitsToFloat(texelFetch(wide_triangles, i).xyz);
     vec3 v1 = uintBitsToFloat(texelFetch(wide_triangles, i + 1).xyz);
@@ -101,6 +107,15 @@ void sort_pair(inout float da, inout uint ra, inout float db, inout uint rb) {
   }
 }
 
+/// A child of a BVH4 node, hit at d: a leaf is intersected now and its d
+/// set to +inf (no longer to visit). True when it found a hit.
+bool leaf_child(inout float d, uint ref, Ray ray, float t_min, float scale, inout Hit hit) {
+  if (d == INFINITY || (ref & WIDE_LEAF_BIT) == 0u) return false;
+  d = INFINITY;
+  return intersect_leaf(ref & WIDE_FIRST_MASK, (ref >> WIDE_COUNT_SHIFT) & WIDE_COUNT_MASK, ray,
+                        t_min, scale, hit);
+}
+
 bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
   uint stack[wide_stack_size];
   float stack_t[stack_distances != 0u ? wide_stack_size : 1u];
@@ -110,6 +125,7 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
   uint ref = 0u; // the root
   while (true) {
     if ((ref & WIDE_LEAF_BIT) == 0u) {
+      if (count_work != 0u) ++nodes_loaded;
       vec4 d;
       uvec4 child;
       if (quantized != 0u) {
@@ -145,7 +161,31 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
       sort_pair(d0, r0, d2, r2);
       sort_pair(d1, r1, d3, r3);
       sort_pair(d1, r1, d2, r2);
-      if (stack_distances != 0u) {
+      if (inline_leaves != 0u) {
+        // the leaves hit, nearest first, at once; then the inner children
+        // still nearer than the nearest hit go on the stack, the nearest on top
+        if (leaf_child(d0, r0, ray, t_min, scale, hit)) {
+          found = true;
+          if (any_hit != 0u) return true;
+        }
+        if (leaf_child(d1, r1, ray, t_min, scale, hit)) {
+          found = true;
+          if (any_hit != 0u) return true;
+        }
+        if (leaf_child(d2, r2, ray, t_min, scale, hit)) {
+          found = true;
+          if (any_hit != 0u) return true;
+        }
+        if (leaf_child(d3, r3, ray, t_min, scale, hit)) {
+          found = true;
+          if (any_hit != 0u) return true;
+        }
+        float limit = hit.t * scale;
+        if (d3 <= limit) stack[sp++] = r3;
+        if (d2 <= limit) stack[sp++] = r2;
+        if (d1 <= limit) stack[sp++] = r1;
+        if (d0 <= limit) stack[sp++] = r0;
+      } else if (stack_distances != 0u) {
         if (d3 < INFINITY) stack_t[sp] = d3, stack[sp++] = r3;
         if (d2 < INFINITY) stack_t[sp] = d2, stack[sp++] = r2;
         if (d1 < INFINITY) stack_t[sp] = d1, stack[sp++] = r1;
@@ -154,7 +194,7 @@ bool traverse_bvh4(Ray ray, float t_min, float scale, inout Hit hit) {
         if (d2 < INFINITY) stack[sp++] = r2;
         if (d1 < INFINITY) stack[sp++] = r1;
       }
-      if (d0 < INFINITY) {
+      if (inline_leaves == 0u && d0 < INFINITY) {
         ref = r0;
         continue;
       }
@@ -192,6 +232,7 @@ bool traverse_bvh8(Ray ray, float t_min, float scale, inout Hit hit) {
   uint node = 0u;
   while (true) {
     // the node: eight boxes, its hit leaves now, its hit inner children as a group
+    if (count_work != 0u) ++nodes_loaded;
     int k = int(BVH8_NODE_TEXELS * node);
     uvec4 a = texelFetch(wide_nodes, k);
     uvec4 b = texelFetch(wide_nodes, k + 1);
@@ -272,6 +313,7 @@ void main() {
   vec3 inv_world = 1.0 / world.direction;
   float t_root;
   bool found = false;
+  if (count_work != 0u) ++nodes_loaded;
   if (slab_test(uintBitsToFloat(root_min.xyz), uintBitsToFloat(root_max.xyz), world.origin,
                 inv_world, r.t_min, hit.t, t_root)) {
     // into the instance's object space, as traverse_bvh enters a BLAS
@@ -287,5 +329,6 @@ void main() {
   result.instance = 0u;
   result.primitive = any_hit != 0u || !found ? 0u : hit.primitive;
   result.hit = found ? 1u : 0u;
+  if (count_work != 0u) result.instance = min(nodes_loaded, 0xffffu) | min(triangles_tested, 0xffffu) << 16;
   bench_results[index] = result;
 }

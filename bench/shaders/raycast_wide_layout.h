@@ -44,6 +44,13 @@ VKRAY_CONST uint SPEC_WIDE_STACK_SIZE = 42u;
 VKRAY_CONST uint SPEC_WIDE_STACK_DISTANCES = 43u;
 /// 1: the BVH4's boxes are quantized (Bvh4QuantizedNode) instead of floats.
 VKRAY_CONST uint SPEC_WIDE_QUANTIZED = 44u;
+/// 1: the kernel counts its work instead of naming the instance:
+/// BenchResult.instance = nodes loaded (the TLAS root included) | triangles
+/// tested << 16. Timed runs use 0.
+VKRAY_CONST uint SPEC_WIDE_COUNT = 45u;
+/// 1: a BVH4 node's hit leaves are intersected at once, nearest first (as
+/// the binary traversal does), instead of going through the stack.
+VKRAY_CONST uint SPEC_WIDE_INLINE_LEAVES = 46u;
 
 // ---- Bvh4Node ----------------------------------------------------------------
 
