@@ -25,9 +25,14 @@ float half_area(const BvhChild& c) {
 /// A binary node's children, opened largest surface area first until there
 /// are `width` or only leaves are left (Wald et al. 2008). The children stay
 /// in the binary tree's left-to-right order.
+/// bvh::to_gpu_layout's placeholder beside a lone leaf root: a box at FLT_MAX.
+bool placeholder(const BvhChild& c) { return c.count > 0 && c.min.x == FLT_MAX && c.max.x == FLT_MAX; }
+
 std::vector<BvhChild> gather_children(const std::vector<BvhNode>& blas, uint32_t node,
                                       uint32_t width) {
-  std::vector<BvhChild> kids{bvh::left_child(blas[node]), bvh::right_child(blas[node])};
+  std::vector<BvhChild> kids;
+  for (const BvhChild& c : {bvh::left_child(blas[node]), bvh::right_child(blas[node])})
+    if (!placeholder(c)) kids.push_back(c); // (an empty slot of the wide node instead)
   while (kids.size() < width) {
     int best = -1;
     float best_area = -1;
@@ -116,7 +121,11 @@ std::array<int, 8> assign_slots(const std::vector<BvhChild>& kids) {
 
 /// The smallest e with 255 * 2^e >= extent, within the normal floats.
 int scale_exponent(double extent) {
-  int e = -126;
+  if (!(extent > 0)) return -126;
+  int e = 0;
+  std::frexp(extent / 255.0, &e); // extent / 255 < 2^e: e is at most one too many
+  e = std::clamp(e, -126, 127);
+  while (e > -126 && std::ldexp(255.0, e - 1) >= extent) --e;
   while (e < 127 && std::ldexp(255.0, e) < extent) ++e;
   return e;
 }
@@ -221,6 +230,7 @@ bool holds(glm::vec3 lo, glm::vec3 hi, glm::vec3 p) {
 /// The triangle indices under binary child `c`, in order.
 void binary_triangles(const std::vector<BvhNode>& blas, const BvhChild& c,
                       std::vector<uint32_t>& out) {
+  if (placeholder(c)) return;
   if (c.count > 0) {
     for (uint32_t t = c.index; t < c.index + c.count; ++t) out.push_back(t);
     return;
