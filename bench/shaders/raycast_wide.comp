@@ -9,9 +9,11 @@
 //     node's origin and scales, traversed as Ylitie, Karras and Laine (HPG
 //     2017, algorithm 1): a stack of node groups (the inner children hit, as
 //     bits in the ray octant's order), a node's hit leaves tested at once.
-// The benchmark scenes are one mesh instance: the ray is moved into its
-// object space once, as lib/scene_intersect.glsl does when it enters a BLAS
-// (the TLAS, one leaf, is left out). Triangles go through the same
+//   SPEC_WIDE_STACK_DISTANCES, SPEC_WIDE_INLINE_LEAVES: BVH4 variants;
+//   SPEC_WIDE_COUNT: counts the nodes and triangles each ray takes.
+// The benchmark scenes are one mesh instance: the ray tests the TLAS root
+// (a lone leaf) and is moved into the instance's object space once, as
+// lib/scene_intersect.glsl does when it enters a BLAS. Triangles go through the same
 // intersect_triangle (lib/intersect.glsl), boxes through the same slab test
 // and exit widening as lib/bvh.glsl.
 #version 460
