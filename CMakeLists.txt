@@ -30,6 +30,7 @@ vkray_add_shader(texture_test SOURCE tests/shaders/texture_test.comp)
 vkray_add_shader(environment_test SOURCE tests/shaders/environment_test.comp)
 vkray_add_shader(fast_math_test SOURCE tests/shaders/fast_math_test.comp)
 vkray_add_shader(raycast_bench SOURCE bench/shaders/raycast.comp)
+vkray_add_shader(raycast_rq_bench SOURCE bench/shaders/raycast_rq.comp)
 vkray_embed_shaders(vkray_shaders)
 
 # ---- The host library: everything but main() ---------------------------------

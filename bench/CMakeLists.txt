@@ -8,6 +8,7 @@
 
 add_executable(vkray_bench
   main.cpp
+  accel_structure.cpp
   build_bench.cpp
   cornell_bench.cpp
   cpu_raycast.cpp
@@ -19,6 +20,8 @@ add_executable(vkray_bench
   raycast_bench.cpp
   rays.cpp
   render_bench.cpp
+  rq_bench.cpp
+  rq_raycast.cpp
   scenes.cpp
   targets.cpp
   terrain_path_bench.cpp)

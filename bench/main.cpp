@@ -22,6 +22,8 @@
 //   issue13_targets each figure of issue 13's table beside its target
 //   denoise         Intel Open Image Denoise at 256², 512² and 1920x1080, with the
 //                   albedo and normal (as render --denoise) and without
+//   ray_query       (--only rayquery) the terrain and the triangulated Cornell box
+//                   through VK_KHR_ray_query against the software BVH kernel
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -51,6 +53,7 @@
 #include "gpu/context.h"
 #include "raycast_bench.h"
 #include "render_bench.h"
+#include "rq_bench.h"
 #include "scenes.h"
 
 using namespace vkray;
@@ -111,7 +114,8 @@ int main(int argc, char** argv) {
                  "renders (brute force vs BVH), build (the terrain's BLAS build against Embree's), "
                  "cornell (the path-traced Cornell box and Mitsuba 3), terrain-path (the terrain path "
                  "traced by vkray and Mitsuba 3 from one PLY), first-sample (vkray render's time to "
-                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise)");
+                 "its first sample, cold and warm shader cache), denoise (Open Image Denoise), "
+                 "rayquery (VK_KHR_ray_query against the software BVH; not in a full run)");
   app.add_option("--shared-dir", shared_dir, "Where scenes/external/ is (the shared folder)")
       ->capture_default_str();
   app.add_option("--threads", threads,
@@ -275,6 +279,34 @@ int main(int argc, char** argv) {
       DenoiseBenchOptions denoise;
       if (quick) denoise.sizes = {{256, 256}}, denoise.repetitions = 1;
       doc["denoise"] = bench_denoise(denoise);
+    }
+
+    // ---- issue 13's ray-query lever: only when asked for by name ----
+    if (std::find(only.begin(), only.end(), "rayquery") != only.end()) {
+      gpu::Context rq_context({.device = "lavapipe", .ray_query = true});
+      if (!rq_context.features().ray_query) {
+        skipped.push_back({{"part", "rayquery"},
+                           {"reason", rq_context.device_name() +
+                                          " offers no VK_KHR_acceleration_structure and "
+                                          "VK_KHR_ray_query"}});
+        doc["skipped"] = skipped;
+      } else {
+        const RayQueryOptions rq{.threads = threads,
+                                 .repetitions = sizes.repetitions,
+                                 .build_rounds = quick ? 1u : 3u};
+        json ray_query = json::array();
+        ray_query.push_back(bench_ray_query(rq_context, terrain_scene(), rq));
+        // the Cornell box's quads as triangles, a point light under the ceiling's emitter
+        const uint32_t cornell_size = quick ? 64u : 768u;
+        ray_query.push_back(bench_ray_query(
+            rq_context,
+            triangulated_scene("cornell_box",
+                               std::filesystem::path(VKRAY_SOURCE_DIR) / "scenes" /
+                                   "cornell-box.json",
+                               cornell_size, {0.0f, 0.9f, 0.0f}),
+            rq));
+        doc["ray_query"] = ray_query;
+      }
     }
 
     doc["issue13_targets"] = issue13_targets(doc);

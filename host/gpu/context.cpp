@@ -158,7 +158,7 @@ Handle<VkInstance> make_instance(std::atomic<uint32_t>* message_count,
 Context::Context(const ContextOptions& options) : force_staging_(options.force_staging) {
   create_instance(options);
   choose_device(options);
-  create_device(options.device_extensions);
+  create_device(options.device_extensions, options.ray_query);
 }
 
 Context::~Context() = default; // Handles free in reverse order of declaration
@@ -214,7 +214,7 @@ void Context::choose_device(const ContextOptions& options) {
   timestamp_valid_bits_ = families[queue_family_].timestampValidBits;
 }
 
-void Context::create_device(const std::vector<std::string>& extra_extensions) {
+void Context::create_device(const std::vector<std::string>& extra_extensions, bool ray_query) {
   // Optional features: query what the device has, enable the ones vkray may use.
   uint32_t extension_count = 0;
   VK_CHECK(
@@ -234,6 +234,16 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
       has_shader_object ? &shader_object : nullptr};
   void* query_chain = has_clock ? static_cast<void*>(&clock)
                                 : (has_shader_object ? &shader_object : nullptr);
+  // ray queries only on request (ContextOptions::ray_query)
+  const bool has_ray_query =
+      ray_query && contains_extension(available, VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
+      contains_extension(available, VK_KHR_RAY_QUERY_EXTENSION_NAME) &&
+      contains_extension(available, VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME);
+  VkPhysicalDeviceRayQueryFeaturesKHR ray_query_features{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR, query_chain};
+  VkPhysicalDeviceAccelerationStructureFeaturesKHR accel_features{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &ray_query_features};
+  if (has_ray_query) query_chain = &accel_features;
   VkPhysicalDeviceVulkan12Features vk12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
                                         query_chain};
   VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &vk12};
@@ -247,6 +257,9 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
   features_.shader_clock =
       has_clock && clock.shaderSubgroupClock == VK_TRUE && clock.shaderDeviceClock == VK_TRUE;
   features_.shader_object = has_shader_object && shader_object.shaderObject == VK_TRUE;
+  features_.ray_query = has_ray_query && accel_features.accelerationStructure == VK_TRUE &&
+                        ray_query_features.rayQuery == VK_TRUE &&
+                        features_.buffer_device_address;
 
   VkPhysicalDeviceShaderObjectFeaturesEXT enable_shader_object{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_OBJECT_FEATURES_EXT};
@@ -260,6 +273,13 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
     enable_clock.pNext = enable_chain;
     enable_chain = &enable_clock;
   }
+  VkPhysicalDeviceRayQueryFeaturesKHR enable_ray_query{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_RAY_QUERY_FEATURES_KHR, enable_chain};
+  enable_ray_query.rayQuery = VK_TRUE;
+  VkPhysicalDeviceAccelerationStructureFeaturesKHR enable_accel{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ACCELERATION_STRUCTURE_FEATURES_KHR, &enable_ray_query};
+  enable_accel.accelerationStructure = VK_TRUE;
+  if (features_.ray_query) enable_chain = &enable_accel;
   VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
                                             enable_chain};
   enable12.scalarBlockLayout = features_.scalar_block_layout ? VK_TRUE : VK_FALSE;
@@ -272,6 +292,11 @@ void Context::create_device(const std::vector<std::string>& extra_extensions) {
   std::vector<const char*> extensions;
   if (features_.shader_clock) extensions.push_back(VK_KHR_SHADER_CLOCK_EXTENSION_NAME);
   if (features_.shader_object) extensions.push_back(VK_EXT_SHADER_OBJECT_EXTENSION_NAME);
+  if (features_.ray_query)
+    for (const char* name : {VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME,
+                             VK_KHR_RAY_QUERY_EXTENSION_NAME,
+                             VK_KHR_DEFERRED_HOST_OPERATIONS_EXTENSION_NAME})
+      extensions.push_back(name);
   // The spec requires enabling VK_KHR_portability_subset wherever it is offered.
   if (contains_extension(available, "VK_KHR_portability_subset"))
     extensions.push_back("VK_KHR_portability_subset");

@@ -50,6 +50,11 @@ struct ContextOptions {
   /// Device extensions to enable beyond vkray's own (VK_KHR_swapchain for the
   /// viewer). Throws if the chosen device lacks one.
   std::vector<std::string> device_extensions;
+  /// Enable VK_KHR_acceleration_structure and VK_KHR_ray_query (with
+  /// VK_KHR_deferred_host_operations, which the first needs) where the device
+  /// offers them; DeviceFeatures::ray_query says whether it did. Off by
+  /// default: only the ray-query benchmark (bench/rq_raycast.h) uses them.
+  bool ray_query = false;
 };
 
 /// Optional device features, enabled at device creation where supported.
@@ -66,6 +71,10 @@ struct DeviceFeatures {
   /// only without the validation layer, whose Debian 12 release (1.3.239)
   /// predates the extension and would not see a shader bound by it
   bool shader_object = false;
+  /// VK_KHR_acceleration_structure + VK_KHR_ray_query (accelerationStructure,
+  /// rayQuery, and bufferDeviceAddress, which building them needs); enabled
+  /// only when ContextOptions::ray_query asks
+  bool ray_query = false;
 };
 
 /// The VK_EXT_shader_object entry points and the driver's binary identity
@@ -157,7 +166,7 @@ public:
 private:
   void create_instance(const ContextOptions& options);
   void choose_device(const ContextOptions& options);
-  void create_device(const std::vector<std::string>& extra_extensions);
+  void create_device(const std::vector<std::string>& extra_extensions, bool ray_query);
   void load_shader_object_api();
 
   /// Validation messages seen; the debug callback holds its address (a

@@ -247,6 +247,39 @@ TEST_F(GpuContext, BadSelectorThrowsListingTheDevices) {
   }
 }
 
+// Ray queries (the ray-query benchmark's device, bench/accel_structure.h) are
+// off unless asked for, and on where the device offers both extensions.
+TEST_F(GpuContext, RayQueryOnlyWhenAskedAndOffered) {
+  {
+    Context ctx(lavapipe_options());
+    EXPECT_FALSE(ctx.features().ray_query);
+    EXPECT_EQ(ctx.validation_message_count(), 0u);
+  }
+  ContextOptions options = lavapipe_options();
+  options.ray_query = true;
+  Context ctx(options);
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(ctx.physical_device(), nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(ctx.physical_device(), nullptr, &count,
+                                                extensions.data()));
+  auto offers = [&](const char* name) {
+    for (const VkExtensionProperties& e : extensions)
+      if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+  };
+  const bool offered = offers(VK_KHR_ACCELERATION_STRUCTURE_EXTENSION_NAME) &&
+                       offers(VK_KHR_RAY_QUERY_EXTENSION_NAME);
+  EXPECT_EQ(ctx.features().ray_query, offered && ctx.features().buffer_device_address);
+  if (!offered)
+    GTEST_SKIP() << ctx.device_name() << " offers no VK_KHR_acceleration_structure and "
+                 << "VK_KHR_ray_query (Mesa before 24.1): nothing more to check";
+  // the extension's entry points are there once it is enabled
+  EXPECT_NE(vkGetDeviceProcAddr(ctx.device(), "vkCmdBuildAccelerationStructuresKHR"), nullptr);
+  EXPECT_NE(vkGetDeviceProcAddr(ctx.device(), "vkGetAccelerationStructureBuildSizesKHR"), nullptr);
+  EXPECT_EQ(ctx.validation_message_count(), 0u);
+}
+
 // Ranking on made-up devices (no Vulkan involved): what "auto" prefers, and
 // the reason each other device gets.
 TEST(GpuDeviceSelect, RanksDiscreteThenIntegratedThenCpu) {
