@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <utility>
 
 #include <sys/resource.h>
@@ -178,8 +179,13 @@ void AccelerationStructure::reset() {
 
 // ---- HwAccel -------------------------------------------------------------------
 
-HwAccel::HwAccel(gpu::Context& context, const SceneBuffers& scene)
+HwAccel::HwAccel(gpu::Context& context, const SceneBuffers& scene,
+                 std::span<const TriangleData> triangles)
     : api_(ray_query_device(context)) {
+  if (triangles.empty()) triangles = scene.triangles;
+  if (triangles.size() != scene.triangles.size())
+    throw RuntimeError("HwAccel: " + std::to_string(triangles.size()) + " triangles given for a " +
+                       "scene of " + std::to_string(scene.triangles.size()));
   const VkDevice device = context.device();
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const InstanceData& instance = scene.instances[i];
@@ -194,9 +200,9 @@ HwAccel::HwAccel(gpu::Context& context, const SceneBuffers& scene)
   // the inputs: every mesh's triangles (TriangleData: three vec4 corners, so
   // a vertex stride of 16 bytes and no index buffer) and the instances
   auto input_start = Clock::now();
-  AsBuffer vertices(context, "rq vertices", scene.triangles.size() * sizeof(TriangleData),
+  AsBuffer vertices(context, "rq vertices", triangles.size() * sizeof(TriangleData),
                     build_input_usage, true);
-  vertices.upload(scene.triangles.data(), scene.triangles.size() * sizeof(TriangleData));
+  vertices.upload(triangles.data(), triangles.size() * sizeof(TriangleData));
   stats_.input_ms = ms_since(input_start);
 
   // the BLASes: sizes first, then one scratch buffer with a slice for each
@@ -213,14 +219,14 @@ HwAccel::HwAccel(gpu::Context& context, const SceneBuffers& scene)
     geometry = {VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_KHR};
     geometry.geometryType = VK_GEOMETRY_TYPE_TRIANGLES_KHR;
     geometry.flags = VK_GEOMETRY_OPAQUE_BIT_KHR;
-    VkAccelerationStructureGeometryTrianglesDataKHR& triangles = geometry.geometry.triangles;
-    triangles = {VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_TRIANGLES_DATA_KHR};
-    triangles.vertexFormat = VK_FORMAT_R32G32B32_SFLOAT;
-    triangles.vertexData.deviceAddress =
+    VkAccelerationStructureGeometryTrianglesDataKHR& data = geometry.geometry.triangles;
+    data = {VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_GEOMETRY_TRIANGLES_DATA_KHR};
+    data.vertexFormat = VK_FORMAT_R32G32B32_SFLOAT;
+    data.vertexData.deviceAddress =
         vertices.address() + VkDeviceAddress(mesh.first_triangle) * sizeof(TriangleData);
-    triangles.vertexStride = sizeof(vec4);
-    triangles.maxVertex = std::max(1u, 3 * mesh.triangle_count) - 1;
-    triangles.indexType = VK_INDEX_TYPE_NONE_KHR;
+    data.vertexStride = sizeof(vec4);
+    data.maxVertex = std::max(1u, 3 * mesh.triangle_count) - 1;
+    data.indexType = VK_INDEX_TYPE_NONE_KHR;
 
     VkAccelerationStructureBuildGeometryInfoKHR& build = builds[m];
     build = {VK_STRUCTURE_TYPE_ACCELERATION_STRUCTURE_BUILD_GEOMETRY_INFO_KHR};
@@ -357,6 +363,55 @@ HwAccel::HwAccel(gpu::Context& context, const SceneBuffers& scene)
                  VK_ACCESS_ACCELERATION_STRUCTURE_READ_BIT_KHR);
   });
   stats_.tlas_ms = ms_since(tlas_start);
+}
+
+
+// ---- The model of lavapipe's builder -------------------------------------------
+
+namespace {
+
+struct Box {
+  glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
+  void grow(const Box& b) { lo = glm::min(lo, b.lo), hi = glm::max(hi, b.hi); }
+  double area() const {
+    glm::dvec3 d = glm::max(glm::dvec3(hi - lo), glm::dvec3(0));
+    return 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
+  }
+};
+
+Box triangle_box(const TriangleData& t) {
+  Box b;
+  for (const vec4& v : {t.v0, t.v1, t.v2}) b.grow({glm::vec3(v), glm::vec3(v)});
+  return b;
+}
+
+/// lvp_build_internal_node's recursion over leaves first..last: the node's
+/// box; adds the areas of its inner nodes to `inner` and of its leaves to `leaves`.
+Box median_split(std::span<const TriangleData> triangles, uint32_t first, uint32_t last,
+                 double& inner, double& leaves) {
+  const uint32_t split = (first + last) / 2;
+  Box node;
+  auto leaf = [&](uint32_t i) {
+    Box b = triangle_box(triangles[i]);
+    leaves += b.area();
+    return b;
+  };
+  node.grow(first < split ? median_split(triangles, first, split, inner, leaves) : leaf(first));
+  if (first < last)
+    node.grow(split + 1 < last ? median_split(triangles, split + 1, last, inner, leaves)
+                               : leaf(last));
+  inner += node.area();
+  return node;
+}
+
+} // namespace
+
+double lavapipe_median_split_sah_cost(std::span<const TriangleData> triangles) {
+  if (triangles.empty()) return 0;
+  double inner = 0, leaves = 0;
+  Box root = median_split(triangles, 0, uint32_t(triangles.size() - 1), inner, leaves);
+  double root_area = root.area();
+  return root_area > 0 ? (inner + leaves) / root_area : double(triangles.size());
 }
 
 } // namespace vkray::bench

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -115,7 +116,11 @@ public:
   /// InputError for a scene the structures cannot hold as built here: an
   /// analytic-shape instance or a moving one (the renderer would need AABB
   /// geometry with vkray's intersection routines, and motion, for those).
-  HwAccel(gpu::Context& context, const SceneBuffers& scene);
+  /// `triangles`, when given, replaces scene.triangles as the build input
+  /// (the same count per mesh, in another order: primitive indices then
+  /// follow that order, not the software BVH's).
+  HwAccel(gpu::Context& context, const SceneBuffers& scene,
+          std::span<const TriangleData> triangles = {});
 
   /// The top-level structure, for the kernel's descriptor.
   VkAccelerationStructureKHR tlas() const { return tlas_.handle(); }
@@ -131,5 +136,15 @@ private:
   std::vector<uint32_t> first_triangles_;
   HwAccelStats stats_;
 };
+
+/// The SAH cost (as bvh::sah_cost: 1 per inner node, 1 per triangle, each
+/// weighted by its box's area over the root's) of the BLAS that lavapipe's
+/// builder of Mesa 25.0 makes over `triangles`: no sorting, a binary tree
+/// split at the middle index of the triangles in the order given, one
+/// triangle a leaf (lvp_build_internal_node in Mesa's
+/// lvp_acceleration_structure.c; later Mesa releases use the common
+/// Morton-code builder instead). Modelled on the host, so that it does not
+/// depend on the driver's private node layout.
+double lavapipe_median_split_sah_cost(std::span<const TriangleData> triangles);
 
 } // namespace vkray::bench

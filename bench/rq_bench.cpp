@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "accel_structure.h"
 #include "bench_common.h"
@@ -53,8 +54,11 @@ double median_ratio(const std::vector<double>& a, const std::vector<double>& b) 
 }
 
 /// How the ray-query results `rq` agree with the software BVH's `sw`.
+/// With `primitives` false the primitive indices are not compared (the
+/// structure was built over another triangle order).
 json agreement_with_software(const std::vector<BenchResult>& rq,
-                             const std::vector<BenchResult>& sw, bool any_hit) {
+                             const std::vector<BenchResult>& sw, bool any_hit,
+                             bool primitives = true) {
   size_t same = 0, same_t = 0, rq_only = 0, sw_only = 0;
   for (size_t i = 0; i < rq.size() && i < sw.size(); ++i) {
     if (rq[i].hit != sw[i].hit) {
@@ -72,14 +76,26 @@ json agreement_with_software(const std::vector<BenchResult>& rq,
   double n = rq.empty() || rq.size() != sw.size() ? 0 : double(rq.size());
   auto fraction = [n](size_t k) { return n > 0 ? double(k) / n : 0.0; };
   json out;
-  out["same_hit_t_and_primitive"] = fraction(same);
+  if (primitives || any_hit) out["same_hit_t_and_primitive"] = fraction(same);
   if (!any_hit) out["same_hit_and_t"] = fraction(same_t);
   out["hit_flag_differs"] = fraction(rq_only + sw_only);
   out["ray_query_hits_software_misses"] = fraction(rq_only);
   out["software_hits_ray_query_misses"] = fraction(sw_only);
-  out["criterion"] = any_hit ? "the same occluded flag"
-                             : "the same hit flag; hits: t within a relative 1e-4, the same "
-                               "instance and primitive (SceneBuffers::triangles order)";
+  out["criterion"] = any_hit       ? "the same occluded flag"
+                     : primitives ? "the same hit flag; hits: t within a relative 1e-4, the same "
+                                    "instance and primitive (SceneBuffers::triangles order)"
+                                  : "the same hit flag; hits: t within a relative 1e-4";
+  return out;
+}
+
+/// Every mesh's triangles in the order of the scene's mesh (not the software
+/// BVH's leaf order), meshes in SceneBuffers::meshes order.
+std::vector<TriangleData> mesh_order_triangles(const Scene& scene) {
+  std::vector<TriangleData> out;
+  auto v4 = [](glm::vec3 p) { return vec4(p, 1.0f); };
+  for (const Mesh& mesh : scene.meshes)
+    for (const glm::uvec3& t : mesh.triangles)
+      out.push_back({v4(mesh.positions[t.x]), v4(mesh.positions[t.y]), v4(mesh.positions[t.z])});
   return out;
 }
 
@@ -162,6 +178,21 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
   progress(scene.name + ": device structures, upload and JIT");
   HwAccel accel(context, buffers);
   RqRaycaster rq(context, accel, primary.rays.size());
+  // lavapipe's builder (Mesa 25.0) does not sort: its tree follows the order
+  // of its input, so a one-mesh scene is also traced through a structure
+  // built over the mesh's own triangle order
+  const bool one_mesh = buffers.meshes.size() == 1;
+  std::vector<TriangleData> mesh_order = mesh_order_triangles(scene.scene);
+  out["tree"] = {{"software_blas_sah_cost", buffers.blas_stats.sah_cost}};
+  std::unique_ptr<HwAccel> accel_mesh_order;
+  std::unique_ptr<RqRaycaster> rq_mesh_order;
+  if (one_mesh) {
+    out["tree"]["lavapipe_model_sah_cost_leaf_order"] =
+        lavapipe_median_split_sah_cost(buffers.triangles);
+    out["tree"]["lavapipe_model_sah_cost_mesh_order"] = lavapipe_median_split_sah_cost(mesh_order);
+    accel_mesh_order = std::make_unique<HwAccel>(context, buffers, mesh_order);
+    rq_mesh_order = std::make_unique<RqRaycaster>(context, *accel_mesh_order, primary.rays.size());
+  }
   RaycastKernels kernels(context);
   GpuRaycaster sw(context, kernels, buffers, primary.rays.size());
   auto or_null = [](std::optional<double> v) { return v ? json(*v) : json(nullptr); };
@@ -179,6 +210,7 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
     const size_t n = set->rays.size();
     sw.upload_rays(set->rays);
     rq.upload_rays(set->rays);
+    if (rq_mesh_order) rq_mesh_order->upload_rays(set->rays);
     std::vector<BenchResult> embree_results;
     auto embree_pass = [&] {
       auto start = Clock::now();
@@ -188,11 +220,13 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
     // warm-ups, then the three in turn, round by round
     sw.trace(set->any_hit);
     rq.trace(set->any_hit);
+    if (rq_mesh_order) rq_mesh_order->trace(set->any_hit);
     embree_pass();
-    std::vector<double> sw_ms, rq_ms, embree_ms;
+    std::vector<double> sw_ms, rq_ms, rq_mesh_order_ms, embree_ms;
     for (uint32_t r = 0; r < options.repetitions; ++r) {
       sw_ms.push_back(sw.trace(set->any_hit));
       rq_ms.push_back(rq.trace(set->any_hit));
+      if (rq_mesh_order) rq_mesh_order_ms.push_back(rq_mesh_order->trace(set->any_hit));
       embree_ms.push_back(embree_pass());
     }
     const Throughput s = throughput(n, sw_ms), q = throughput(n, rq_ms),
@@ -214,6 +248,13 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
         agreement_with_software(rq_results, sw_results, set->any_hit);
     r["ray_query_agreement_with_embree"] = agreement(rq_results, embree_results, set->any_hit);
     r["software_agreement_with_embree"] = agreement(sw_results, embree_results, set->any_hit);
+    if (rq_mesh_order) {
+      const Throughput m = throughput(n, rq_mesh_order_ms);
+      r["ray_query_mesh_order"] = figures(m);
+      r["ray_query_mesh_order"]["over_software"] = s.ms / m.ms;
+      r["ray_query_mesh_order"]["agreement_with_software"] =
+          agreement_with_software(rq_mesh_order->results(), sw_results, set->any_hit, false);
+    }
     rays[set->name] = r;
   }
   out["load_average_before_rays"] = load_before;
