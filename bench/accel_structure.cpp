@@ -404,7 +404,33 @@ Box median_split(std::span<const TriangleData> triangles, uint32_t first, uint32
   return node;
 }
 
+/// Orders order[first..last] as lavapipe's recursion will split it.
+void median_order(std::span<const glm::vec3> centroids, std::vector<uint32_t>& order,
+                  uint32_t first, uint32_t last) {
+  if (first >= last) return;
+  Box bounds;
+  for (uint32_t i = first; i <= last; ++i) bounds.grow({centroids[order[i]], centroids[order[i]]});
+  const glm::vec3 extent = bounds.hi - bounds.lo;
+  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+  const uint32_t split = (first + last) / 2; // lvp_build_internal_node: [first, split], [split + 1, last]
+  std::nth_element(order.begin() + first, order.begin() + split, order.begin() + last + 1,
+                   [&](uint32_t a, uint32_t b) { return centroids[a][axis] < centroids[b][axis]; });
+  median_order(centroids, order, first, split);
+  median_order(centroids, order, split + 1, last);
+}
+
 } // namespace
+
+std::vector<uint32_t> lavapipe_median_order(std::span<const TriangleData> triangles) {
+  std::vector<glm::vec3> centroids(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i)
+    centroids[i] = (glm::vec3(triangles[i].v0) + glm::vec3(triangles[i].v1) +
+                    glm::vec3(triangles[i].v2)) / 3.0f;
+  std::vector<uint32_t> order(triangles.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = uint32_t(i);
+  if (!order.empty()) median_order(centroids, order, 0, uint32_t(order.size() - 1));
+  return order;
+}
 
 double lavapipe_median_split_sah_cost(std::span<const TriangleData> triangles) {
   if (triangles.empty()) return 0;

@@ -147,4 +147,13 @@ private:
 /// depend on the driver's private node layout.
 double lavapipe_median_split_sah_cost(std::span<const TriangleData> triangles);
 
+/// An order of `triangles` for lavapipe's builder (see above): a
+/// permutation p such that, given triangles[p[0]], triangles[p[1]], ..., its
+/// split at the middle index of each range is an object-median split along
+/// the longest axis of the range's centroids (the median-cut hierarchy of Kay
+/// and Kajiya, "Ray Tracing Complex Scenes", SIGGRAPH 1986), built by
+/// recursive std::nth_element on the host with the builder's own index
+/// arithmetic. The hit primitive i of a structure built so is p[i].
+std::vector<uint32_t> lavapipe_median_order(std::span<const TriangleData> triangles);
+
 } // namespace vkray::bench

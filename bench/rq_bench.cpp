@@ -99,6 +99,16 @@ std::vector<TriangleData> mesh_order_triangles(const Scene& scene) {
   return out;
 }
 
+/// The one-mesh scene's triangles in another order, its structure and kernel.
+struct OrderVariant {
+  std::string name;                    ///< "mesh_order", "median_order"
+  std::vector<TriangleData> triangles; ///< the build input
+  std::vector<uint32_t> order;         ///< triangles[i] = SceneBuffers::triangles[order[i]]; empty: unknown
+  std::unique_ptr<HwAccel> accel;
+  std::unique_ptr<RqRaycaster> rq;
+  std::vector<double> ms;              ///< this ray set's rounds
+};
+
 /// The builds of the device's structures, compile_scene's BLAS and Embree's,
 /// one of each per round in turn, after one warm-up round.
 json bench_builds(gpu::Context& context, const BenchScene& scene, const RayQueryOptions& options) {
@@ -179,19 +189,22 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
   HwAccel accel(context, buffers);
   RqRaycaster rq(context, accel, primary.rays.size());
   // lavapipe's builder (Mesa 25.0) does not sort: its tree follows the order
-  // of its input, so a one-mesh scene is also traced through a structure
-  // built over the mesh's own triangle order
-  const bool one_mesh = buffers.meshes.size() == 1;
-  std::vector<TriangleData> mesh_order = mesh_order_triangles(scene.scene);
+  // of its input, so a one-mesh scene is also traced through structures built
+  // over the mesh's own triangle order and over lavapipe_median_order's
   out["tree"] = {{"software_blas_sah_cost", buffers.blas_stats.sah_cost}};
-  std::unique_ptr<HwAccel> accel_mesh_order;
-  std::unique_ptr<RqRaycaster> rq_mesh_order;
-  if (one_mesh) {
+  std::vector<OrderVariant> variants;
+  if (buffers.meshes.size() == 1) {
     out["tree"]["lavapipe_model_sah_cost_leaf_order"] =
         lavapipe_median_split_sah_cost(buffers.triangles);
-    out["tree"]["lavapipe_model_sah_cost_mesh_order"] = lavapipe_median_split_sah_cost(mesh_order);
-    accel_mesh_order = std::make_unique<HwAccel>(context, buffers, mesh_order);
-    rq_mesh_order = std::make_unique<RqRaycaster>(context, *accel_mesh_order, primary.rays.size());
+    variants.push_back({"mesh_order", mesh_order_triangles(scene.scene), {}});
+    OrderVariant median{"median_order", {}, lavapipe_median_order(buffers.triangles)};
+    for (uint32_t i : median.order) median.triangles.push_back(buffers.triangles[i]);
+    variants.push_back(std::move(median));
+    for (OrderVariant& v : variants) {
+      out["tree"]["lavapipe_model_sah_cost_" + v.name] = lavapipe_median_split_sah_cost(v.triangles);
+      v.accel = std::make_unique<HwAccel>(context, buffers, v.triangles);
+      v.rq = std::make_unique<RqRaycaster>(context, *v.accel, primary.rays.size());
+    }
   }
   RaycastKernels kernels(context);
   GpuRaycaster sw(context, kernels, buffers, primary.rays.size());
@@ -210,7 +223,7 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
     const size_t n = set->rays.size();
     sw.upload_rays(set->rays);
     rq.upload_rays(set->rays);
-    if (rq_mesh_order) rq_mesh_order->upload_rays(set->rays);
+    for (OrderVariant& v : variants) v.rq->upload_rays(set->rays), v.ms.clear();
     std::vector<BenchResult> embree_results;
     auto embree_pass = [&] {
       auto start = Clock::now();
@@ -220,13 +233,13 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
     // warm-ups, then the three in turn, round by round
     sw.trace(set->any_hit);
     rq.trace(set->any_hit);
-    if (rq_mesh_order) rq_mesh_order->trace(set->any_hit);
+    for (OrderVariant& v : variants) v.rq->trace(set->any_hit);
     embree_pass();
-    std::vector<double> sw_ms, rq_ms, rq_mesh_order_ms, embree_ms;
+    std::vector<double> sw_ms, rq_ms, embree_ms;
     for (uint32_t r = 0; r < options.repetitions; ++r) {
       sw_ms.push_back(sw.trace(set->any_hit));
       rq_ms.push_back(rq.trace(set->any_hit));
-      if (rq_mesh_order) rq_mesh_order_ms.push_back(rq_mesh_order->trace(set->any_hit));
+      for (OrderVariant& v : variants) v.ms.push_back(v.rq->trace(set->any_hit));
       embree_ms.push_back(embree_pass());
     }
     const Throughput s = throughput(n, sw_ms), q = throughput(n, rq_ms),
@@ -248,12 +261,18 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
         agreement_with_software(rq_results, sw_results, set->any_hit);
     r["ray_query_agreement_with_embree"] = agreement(rq_results, embree_results, set->any_hit);
     r["software_agreement_with_embree"] = agreement(sw_results, embree_results, set->any_hit);
-    if (rq_mesh_order) {
-      const Throughput m = throughput(n, rq_mesh_order_ms);
-      r["ray_query_mesh_order"] = figures(m);
-      r["ray_query_mesh_order"]["over_software"] = s.ms / m.ms;
-      r["ray_query_mesh_order"]["agreement_with_software"] =
-          agreement_with_software(rq_mesh_order->results(), sw_results, set->any_hit, false);
+    for (OrderVariant& v : variants) {
+      const Throughput m = throughput(n, v.ms);
+      std::vector<BenchResult> results = v.rq->results();
+      // one mesh (first triangle 0): a permuted build's primitive i is order[i]
+      if (!v.order.empty())
+        for (BenchResult& h : results)
+          if (h.hit != 0 && !set->any_hit) h.primitive = v.order[h.primitive];
+      json& f = r["ray_query_" + v.name] = figures(m);
+      f["over_software"] = s.ms / m.ms;
+      f["over_software_median_same_round"] = median_ratio(sw_ms, v.ms);
+      f["agreement_with_software"] =
+          agreement_with_software(results, sw_results, set->any_hit, !v.order.empty());
     }
     rays[set->name] = r;
   }
