@@ -197,7 +197,9 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
     out["tree"]["lavapipe_model_sah_cost_leaf_order"] =
         lavapipe_median_split_sah_cost(buffers.triangles);
     variants.push_back({"mesh_order", mesh_order_triangles(scene.scene), {}});
+    auto order_start = Clock::now();
     OrderVariant median{"median_order", {}, lavapipe_median_order(buffers.triangles)};
+    out["tree"]["lavapipe_median_order_ms"] = ms_since(order_start);
     for (uint32_t i : median.order) median.triangles.push_back(buffers.triangles[i]);
     variants.push_back(std::move(median));
     for (OrderVariant& v : variants) {
