@@ -232,7 +232,7 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
       embree_results = embree.trace(set->rays, set->any_hit, options.threads);
       return ms_since(start);
     };
-    // warm-ups, then the three in turn, round by round
+    // warm-ups, then each kernel and Embree in turn, round by round
     sw.trace(set->any_hit);
     rq.trace(set->any_hit);
     for (OrderVariant& v : variants) v.rq->trace(set->any_hit);

@@ -28,7 +28,10 @@ struct RayQueryOptions {
 /// (primary, shadow, diffuse) Mrays/s of the ray-query kernel, the software
 /// BVH kernel and Embree with their ratios, and the ray-query kernel's
 /// agreement with the software BVH (same hit flag; closest hits: t within a
-/// relative 1e-4 and the same instance and primitive). `context` must have
+/// relative 1e-4 and the same instance and primitive). A one-mesh scene is
+/// also traced through structures built over two other triangle orders (the
+/// mesh's own, and lavapipe_median_order's), with the SAH cost of each tree
+/// lavapipe builds (lavapipe_median_split_sah_cost). `context` must have
 /// been made with ContextOptions::ray_query; throws RuntimeError where the
 /// device lacks it, InputError for a scene with analytic shapes or motion.
 nlohmann::ordered_json bench_ray_query(gpu::Context& context, const BenchScene& scene,
