@@ -79,7 +79,7 @@ uint32_t build4(const std::vector<BvhNode>& blas, uint32_t node, uint32_t level,
       refs[i] = WIDE_LEAF_BIT | c.count << WIDE_COUNT_SHIFT | c.index;
     }
   }
-  n.child = glm::uvec4(refs[0], refs[1], refs[2], refs[3]);
+  for (int i = 0; i < 4; ++i) n.child[i] = refs[i];
   out.nodes[index] = n;
   return index;
 }
@@ -190,18 +190,18 @@ void build8(const std::vector<BvhNode>& blas, uint32_t node, uint32_t index, uin
   uint32_t offset = 0;
   for (uint32_t s = 0; s < 8; ++s) {
     if (slot_child[s] < 0) { // empty: meta 0, no imask bit, a box that is not tested
-      set_pair_byte(n.lo_x_lo_y.x, n.lo_x_lo_y.y, s, 255);
+      set_pair_byte(n.lo_x[0], n.lo_x[1], s, 255);
       continue;
     }
     const BvhChild& c = kids[size_t(slot_child[s])];
     uint32_t q_lo[3], q_hi[3];
     quantize_box(c.min, c.max, lo, biased, q_lo, q_hi);
-    set_pair_byte(n.lo_x_lo_y.x, n.lo_x_lo_y.y, s, q_lo[0]);
-    set_pair_byte(n.lo_x_lo_y.z, n.lo_x_lo_y.w, s, q_lo[1]);
-    set_pair_byte(n.lo_z_hi_x.x, n.lo_z_hi_x.y, s, q_lo[2]);
-    set_pair_byte(n.lo_z_hi_x.z, n.lo_z_hi_x.w, s, q_hi[0]);
-    set_pair_byte(n.hi_y_hi_z.x, n.hi_y_hi_z.y, s, q_hi[1]);
-    set_pair_byte(n.hi_y_hi_z.z, n.hi_y_hi_z.w, s, q_hi[2]);
+    set_pair_byte(n.lo_x[0], n.lo_x[1], s, q_lo[0]);
+    set_pair_byte(n.lo_y[0], n.lo_y[1], s, q_lo[1]);
+    set_pair_byte(n.lo_z[0], n.lo_z[1], s, q_lo[2]);
+    set_pair_byte(n.hi_x[0], n.hi_x[1], s, q_hi[0]);
+    set_pair_byte(n.hi_y[0], n.hi_y[1], s, q_hi[1]);
+    set_pair_byte(n.hi_z[0], n.hi_z[1], s, q_hi[2]);
     if (c.count == 0) {
       uint32_t rank = uint32_t(std::popcount(imask & ((1u << s) - 1u)));
       inner.emplace_back(c.index, n.child_base + rank);
@@ -305,12 +305,12 @@ void bvh8_child_box(const Bvh8Node& node, uint32_t slot, glm::vec3& lo, glm::vec
   uint32_t e = node.exponents_imask;
   float sx = exponent_scale(get_byte(e, 0)), sy = exponent_scale(get_byte(e, 1)),
         sz = exponent_scale(get_byte(e, 2));
-  lo.x = decode(node.origin.x, pair_byte(node.lo_x_lo_y.x, node.lo_x_lo_y.y, slot), sx);
-  lo.y = decode(node.origin.y, pair_byte(node.lo_x_lo_y.z, node.lo_x_lo_y.w, slot), sy);
-  lo.z = decode(node.origin.z, pair_byte(node.lo_z_hi_x.x, node.lo_z_hi_x.y, slot), sz);
-  hi.x = decode(node.origin.x, pair_byte(node.lo_z_hi_x.z, node.lo_z_hi_x.w, slot), sx);
-  hi.y = decode(node.origin.y, pair_byte(node.hi_y_hi_z.x, node.hi_y_hi_z.y, slot), sy);
-  hi.z = decode(node.origin.z, pair_byte(node.hi_y_hi_z.z, node.hi_y_hi_z.w, slot), sz);
+  lo.x = decode(node.origin.x, pair_byte(node.lo_x[0], node.lo_x[1], slot), sx);
+  lo.y = decode(node.origin.y, pair_byte(node.lo_y[0], node.lo_y[1], slot), sy);
+  lo.z = decode(node.origin.z, pair_byte(node.lo_z[0], node.lo_z[1], slot), sz);
+  hi.x = decode(node.origin.x, pair_byte(node.hi_x[0], node.hi_x[1], slot), sx);
+  hi.y = decode(node.origin.y, pair_byte(node.hi_y[0], node.hi_y[1], slot), sy);
+  hi.z = decode(node.origin.z, pair_byte(node.hi_z[0], node.hi_z[1], slot), sz);
 }
 
 std::vector<Bvh4QuantizedNode> quantize_bvh4(const Bvh4& tree) {
@@ -330,19 +330,19 @@ std::vector<Bvh4QuantizedNode> quantize_bvh4(const Bvh4& tree) {
     for (int a = 0; a < 3; ++a)
       biased[a] = uint32_t(scale_exponent(double(hi[a]) - double(lo[a])) + 127);
     q.exponents = biased[0] | biased[1] << 8 | biased[2] << 16;
-    q.child = n.child;
+    for (int k = 0; k < 4; ++k) q.child[k] = n.child[k];
     for (glm::length_t k = 0; k < 4; ++k) {
       if (n.child[k] == WIDE_LEAF_BIT) continue;
       uint32_t q_lo[3], q_hi[3];
       quantize_box(glm::vec3(n.min_x[k], n.min_y[k], n.min_z[k]),
                    glm::vec3(n.max_x[k], n.max_y[k], n.max_z[k]), lo, biased, q_lo, q_hi);
       auto b = uint32_t(k);
-      set_byte(q.x_y.x, b, q_lo[0]);
-      set_byte(q.x_y.y, b, q_hi[0]);
-      set_byte(q.x_y.z, b, q_lo[1]);
-      set_byte(q.x_y.w, b, q_hi[1]);
-      set_byte(q.z.x, b, q_lo[2]);
-      set_byte(q.z.y, b, q_hi[2]);
+      set_byte(q.lo_x, b, q_lo[0]);
+      set_byte(q.hi_x, b, q_hi[0]);
+      set_byte(q.lo_y, b, q_lo[1]);
+      set_byte(q.hi_y, b, q_hi[1]);
+      set_byte(q.lo_z, b, q_lo[2]);
+      set_byte(q.hi_z, b, q_hi[2]);
     }
   }
   return out;
@@ -358,12 +358,12 @@ std::string check_bvh4_quantized(const std::vector<Bvh4QuantizedNode>& quantized
     for (glm::length_t k = 0; k < 4; ++k) {
       if (n.child[k] == WIDE_LEAF_BIT) continue;
       auto b = uint32_t(k);
-      glm::vec3 lo(decode(q.origin.x, get_byte(q.x_y.x, b), s[0]),
-                   decode(q.origin.y, get_byte(q.x_y.z, b), s[1]),
-                   decode(q.origin.z, get_byte(q.z.x, b), s[2]));
-      glm::vec3 hi(decode(q.origin.x, get_byte(q.x_y.y, b), s[0]),
-                   decode(q.origin.y, get_byte(q.x_y.w, b), s[1]),
-                   decode(q.origin.z, get_byte(q.z.y, b), s[2]));
+      glm::vec3 lo(decode(q.origin.x, get_byte(q.lo_x, b), s[0]),
+                   decode(q.origin.y, get_byte(q.lo_y, b), s[1]),
+                   decode(q.origin.z, get_byte(q.lo_z, b), s[2]));
+      glm::vec3 hi(decode(q.origin.x, get_byte(q.hi_x, b), s[0]),
+                   decode(q.origin.y, get_byte(q.hi_y, b), s[1]),
+                   decode(q.origin.z, get_byte(q.hi_z, b), s[2]));
       if (!holds(lo, hi, glm::vec3(n.min_x[k], n.min_y[k], n.min_z[k])) ||
           !holds(lo, hi, glm::vec3(n.max_x[k], n.max_y[k], n.max_z[k])))
         return "quantized BVH4: node " + std::to_string(i) + " child " + std::to_string(k) +

@@ -72,7 +72,7 @@ struct Bvh4Node {
   vec4 max_y;
   vec4 min_z;
   vec4 max_z;
-  uvec4 child;
+  uint child[4];
 };
 VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
 
@@ -95,9 +95,15 @@ static_assert(offsetof(Bvh4Node, child) == 96);
 struct Bvh4QuantizedNode {
   vec3 origin;
   uint exponents;  ///< biased exponents of the x, y, z scales (bytes 0..2)
-  uvec4 x_y;       ///< bytes: lo_x[0..3], hi_x[0..3], lo_y[0..3], hi_y[0..3]
-  uvec4 z;         ///< lo_z[0..3], hi_z[0..3], then unused
-  uvec4 child;     ///< as Bvh4Node.child
+  uint lo_x;       ///< byte i: child i's quantized lower x
+  uint hi_x;
+  uint lo_y;
+  uint hi_y;
+  uint lo_z;
+  uint hi_z;
+  uint unused0;
+  uint unused1;
+  uint child[4];   ///< as Bvh4Node.child
 };
 VKRAY_CONST uint BVH4_QUANTIZED_NODE_TEXELS = 4u;
 
@@ -106,8 +112,14 @@ static_assert(sizeof(Bvh4QuantizedNode) == 16 * BVH4_QUANTIZED_NODE_TEXELS &&
               alignof(Bvh4QuantizedNode) == 4);
 static_assert(offsetof(Bvh4QuantizedNode, origin) == 0);
 static_assert(offsetof(Bvh4QuantizedNode, exponents) == 12);
-static_assert(offsetof(Bvh4QuantizedNode, x_y) == 16);
-static_assert(offsetof(Bvh4QuantizedNode, z) == 32);
+static_assert(offsetof(Bvh4QuantizedNode, lo_x) == 16);
+static_assert(offsetof(Bvh4QuantizedNode, hi_x) == 20);
+static_assert(offsetof(Bvh4QuantizedNode, lo_y) == 24);
+static_assert(offsetof(Bvh4QuantizedNode, hi_y) == 28);
+static_assert(offsetof(Bvh4QuantizedNode, lo_z) == 32);
+static_assert(offsetof(Bvh4QuantizedNode, hi_z) == 36);
+static_assert(offsetof(Bvh4QuantizedNode, unused0) == 40);
+static_assert(offsetof(Bvh4QuantizedNode, unused1) == 44);
 static_assert(offsetof(Bvh4QuantizedNode, child) == 48);
 #endif
 
@@ -129,9 +141,12 @@ struct Bvh8Node {
   uint triangle_base;
   uint meta_lo;         ///< meta bytes of slots 0..3
   uint meta_hi;         ///< slots 4..7
-  uvec4 lo_x_lo_y;      ///< bytes: lo_x[0..7], lo_y[0..7]
-  uvec4 lo_z_hi_x;      ///< lo_z[0..7], hi_x[0..7]
-  uvec4 hi_y_hi_z;      ///< hi_y[0..7], hi_z[0..7]
+  uint lo_x[2];         ///< byte i of the pair: slot i's quantized lower x
+  uint lo_y[2];
+  uint lo_z[2];
+  uint hi_x[2];
+  uint hi_y[2];
+  uint hi_z[2];
 };
 VKRAY_CONST uint BVH8_NODE_TEXELS = 5u;
 VKRAY_CONST uint WIDE_META_COUNT_SHIFT = 5u;
@@ -145,9 +160,12 @@ static_assert(offsetof(Bvh8Node, child_base) == 16);
 static_assert(offsetof(Bvh8Node, triangle_base) == 20);
 static_assert(offsetof(Bvh8Node, meta_lo) == 24);
 static_assert(offsetof(Bvh8Node, meta_hi) == 28);
-static_assert(offsetof(Bvh8Node, lo_x_lo_y) == 32);
-static_assert(offsetof(Bvh8Node, lo_z_hi_x) == 48);
-static_assert(offsetof(Bvh8Node, hi_y_hi_z) == 64);
+static_assert(offsetof(Bvh8Node, lo_x) == 32);
+static_assert(offsetof(Bvh8Node, lo_y) == 40);
+static_assert(offsetof(Bvh8Node, lo_z) == 48);
+static_assert(offsetof(Bvh8Node, hi_x) == 56);
+static_assert(offsetof(Bvh8Node, hi_y) == 64);
+static_assert(offsetof(Bvh8Node, hi_z) == 72);
 #endif
 
 VKRAY_END_NAMESPACE

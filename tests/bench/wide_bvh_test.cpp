@@ -96,9 +96,9 @@ TEST(WideBvh, ChecksFindABoxThatMissesItsTriangles) {
   EXPECT_EQ(check_bvh4(shrunk, b.blas, root, b.triangles),
             "BVH4: a child box does not hold a triangle of its subtree");
   std::vector<Bvh4QuantizedNode> q = quantize_bvh4(bvh4);
-  q[0].x_y.y = 0; // hi_x of children 0..3 decoded at the origin
+  q[0].hi_x = 0; // hi_x of children 0..3 decoded at the origin
   EXPECT_EQ(check_bvh4_quantized(q, bvh4).rfind("quantized BVH4: node 0 child ", 0), 0u);
   Bvh8 bvh8 = collapse_bvh8(b.blas, root, b.triangles);
-  bvh8.nodes[0].lo_z_hi_x.z = bvh8.nodes[0].lo_z_hi_x.w = 0;
+  bvh8.nodes[0].hi_x[0] = bvh8.nodes[0].hi_x[1] = 0;
   EXPECT_EQ(check_bvh8(bvh8, b.blas, root), "BVH8: a decoded child box misses a triangle below it");
 }
