@@ -81,4 +81,23 @@ inline Throughput throughput(size_t rays, std::vector<double> runs_ms) {
   return t;
 }
 
+/// Times `repetitions` rounds of the passes in `passes`, one pass of each
+/// per round in turn, so that a burst of load on a shared machine slows all
+/// of them alike; a pass returns its own time in ms, or a negative number to
+/// be timed by the host clock. The ith Throughput is passes[i]'s.
+inline std::vector<Throughput> measure_interleaved(size_t rays, uint32_t repetitions,
+                                                   const std::vector<std::function<double()>>& passes) {
+  std::vector<std::vector<double>> runs(passes.size());
+  for (uint32_t r = 0; r < repetitions; ++r) {
+    for (size_t i = 0; i < passes.size(); ++i) {
+      auto start = Clock::now();
+      double ms = passes[i]();
+      runs[i].push_back(ms >= 0 ? ms : ms_since(start));
+    }
+  }
+  std::vector<Throughput> out;
+  for (std::vector<double>& r : runs) out.push_back(throughput(rays, std::move(r)));
+  return out;
+}
+
 } // namespace vkray::bench

@@ -101,25 +101,33 @@ void GpuRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
   ray_count_ = rays.size();
 }
 
-double GpuRaycaster::trace(bool any_hit) {
-  gpu::ComputePipeline& pipeline = bound(any_hit);
+double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray_count,
+                         const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record) {
+  const size_t batch = GpuRaycaster::max_rays_per_dispatch;
   double kernel_ms = 0;
-  for (size_t first = 0; first < ray_count_; first += max_rays_per_dispatch) {
-    auto count = uint32_t(std::min<size_t>(max_rays_per_dispatch, ray_count_ - first));
-    PushConstants push{};
-    push.first_sample = uint32_t(first);
-    push.sample_count = count;
-    uint32_t groups = (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE;
-    context_->submit_and_wait([&](VkCommandBuffer cmd) {
-      timer_.begin(cmd);
-      pipeline.record_dispatch(cmd, push, groups, 1, 1);
-      timer_.end(cmd);
+  for (size_t first = 0; first < ray_count; first += batch) {
+    auto count = uint32_t(std::min(batch, ray_count - first));
+    context.submit_and_wait([&](VkCommandBuffer cmd) {
+      timer.begin(cmd);
+      record(cmd, uint32_t(first), count);
+      timer.end(cmd);
     });
-    std::optional<double> ms = timer_.elapsed_ms();
-    if (!ms) throw RuntimeError(context_->device_name() + " gave no timestamps");
+    std::optional<double> ms = timer.elapsed_ms();
+    if (!ms) throw RuntimeError(context.device_name() + " gave no timestamps");
     kernel_ms += *ms;
   }
   return kernel_ms;
+}
+
+double GpuRaycaster::trace(bool any_hit) {
+  gpu::ComputePipeline& pipeline = bound(any_hit);
+  return timed_ray_batches(*context_, timer_, ray_count_, [&](VkCommandBuffer cmd, uint32_t first,
+                                                              uint32_t count) {
+    PushConstants push{};
+    push.first_sample = first;
+    push.sample_count = count;
+    pipeline.record_dispatch(cmd, push, (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE, 1, 1);
+  });
 }
 
 std::vector<uint32_t> GpuRaycaster::take_counters() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -42,6 +43,13 @@ private:
   gpu::Context* context_;
   std::map<std::tuple<uint32_t, bool, bool, bool, bool>, std::unique_ptr<Kernel>> kernels_;
 };
+
+/// Traces `ray_count` rays in batches of at most GpuRaycaster::max_rays_per_dispatch,
+/// one submit each, `record` recording the batch [first, first + count) between
+/// the timer's stamps; returns the summed kernel time in ms. Throws RuntimeError
+/// when the device gives no timestamps.
+double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray_count,
+                         const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record);
 
 /// One scene uploaded (gpu::GpuScene), with ray and result buffers for up to
 /// `max_rays` rays, traced by the kernels of a RaycastKernels.

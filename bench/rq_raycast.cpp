@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "gpu/shader_registry.h"
 #include "gpu/vk_check.h"
+#include "gpu_raycast.h"
 #include "shaders/raycast_rq_layout.h"
 
 namespace vkray::bench {
@@ -139,19 +140,10 @@ void RqRaycaster::upload_rays(const std::vector<BenchRay>& rays) {
 }
 
 double RqRaycaster::trace(bool any_hit) {
-  double kernel_ms = 0;
-  for (size_t first = 0; first < ray_count_; first += max_rays_per_dispatch) {
-    auto count = uint32_t(std::min<size_t>(max_rays_per_dispatch, ray_count_ - first));
-    context_->submit_and_wait([&](VkCommandBuffer cmd) {
-      timer_.begin(cmd);
-      record(cmd, any_hit, uint32_t(first), count);
-      timer_.end(cmd);
-    });
-    std::optional<double> ms = timer_.elapsed_ms();
-    if (!ms) throw RuntimeError(context_->device_name() + " gave no timestamps");
-    kernel_ms += *ms;
-  }
-  return kernel_ms;
+  return timed_ray_batches(*context_, timer_, ray_count_, [&](VkCommandBuffer cmd, uint32_t first,
+                                                              uint32_t count) {
+    record(cmd, any_hit, first, count);
+  });
 }
 
 std::vector<BenchResult> RqRaycaster::results() const {

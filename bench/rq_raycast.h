@@ -22,9 +22,6 @@ namespace vkray::bench {
 /// scene's TLAS, with ray and result buffers for up to `max_rays` rays.
 class RqRaycaster {
 public:
-  /// Most rays one dispatch (and one submit) traces, as GpuRaycaster.
-  static constexpr uint32_t max_rays_per_dispatch = 1u << 18;
-
   /// Makes both pipelines and gives each a first, empty dispatch (lavapipe's
   /// JIT compile), timed. `accel` must outlive this. Throws RuntimeError.
   RqRaycaster(gpu::Context& context, const HwAccel& accel, size_t max_rays);
@@ -36,8 +33,8 @@ public:
 
   /// Copies `rays` to the ray buffer (at most max_rays).
   void upload_rays(const std::vector<BenchRay>& rays);
-  /// Traces the uploaded rays in dispatches of at most max_rays_per_dispatch,
-  /// one submit each; returns the summed kernel time from GpuTimer in ms.
+  /// Traces the uploaded rays in batches (timed_ray_batches, as GpuRaycaster);
+  /// returns the summed kernel time from GpuTimer in ms.
   double trace(bool any_hit);
   /// The results of the last trace().
   std::vector<BenchResult> results() const;

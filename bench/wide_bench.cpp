@@ -23,24 +23,6 @@ using json = nlohmann::ordered_json;
 
 void progress(const std::string& line) { std::fprintf(stderr, "vkray_bench: %s\n", line.c_str()); }
 
-/// `repetitions` rounds of `passes`, one of each per round in turn (as
-/// raycast_bench.cpp's measure_interleaved); a pass returns its kernel ms,
-/// or a negative number to be timed by the host clock.
-std::vector<Throughput> rounds(size_t rays, uint32_t repetitions,
-                               const std::vector<std::function<double()>>& passes) {
-  std::vector<std::vector<double>> runs(passes.size());
-  for (uint32_t r = 0; r < repetitions; ++r) {
-    for (size_t i = 0; i < passes.size(); ++i) {
-      auto start = Clock::now();
-      double ms = passes[i]();
-      runs[i].push_back(ms >= 0 ? ms : ms_since(start));
-    }
-  }
-  std::vector<Throughput> out;
-  for (std::vector<double>& r : runs) out.push_back(throughput(rays, std::move(r)));
-  return out;
-}
-
 /// A wide traversal's hits against the binary one's: the same answer where
 /// both hit or both miss and, for closest hits, t within 1e-6 relative;
 /// among those, how many name another primitive (ties: a shared edge, hit
@@ -192,7 +174,7 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
                                                 bvh4q_pass, bvh4i_pass};
     if (!any) passes.push_back(bvh4d_pass);
     for (auto& pass : passes) pass();
-    std::vector<Throughput> t = rounds(set->rays.size(), options.repetitions, passes);
+    std::vector<Throughput> t = measure_interleaved(set->rays.size(), options.repetitions, passes);
     std::vector<BenchResult> binary_results = binary.results();
     wide.trace(WideFormat::bvh4, any);
     std::vector<BenchResult> bvh4_results = wide.results(WideFormat::bvh4);

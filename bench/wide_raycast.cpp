@@ -159,24 +159,13 @@ std::pair<double, double> WideRaycaster::work_per_ray(WideFormat format, bool an
 }
 
 double WideRaycaster::dispatch(gpu::ComputePipeline& pipeline) {
-  double kernel_ms = 0;
-  const size_t per_dispatch = GpuRaycaster::max_rays_per_dispatch;
-  for (size_t first = 0; first < ray_count_; first += per_dispatch) {
-    auto count = uint32_t(std::min(per_dispatch, ray_count_ - first));
+  return timed_ray_batches(*context_, timer_, ray_count_, [&](VkCommandBuffer cmd, uint32_t first,
+                                                              uint32_t count) {
     PushConstants push{};
-    push.first_sample = uint32_t(first);
+    push.first_sample = first;
     push.sample_count = count;
-    uint32_t groups = (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE;
-    context_->submit_and_wait([&](VkCommandBuffer cmd) {
-      timer_.begin(cmd);
-      pipeline.record_dispatch(cmd, push, groups, 1, 1);
-      timer_.end(cmd);
-    });
-    std::optional<double> ms = timer_.elapsed_ms();
-    if (!ms) throw RuntimeError(context_->device_name() + " gave no timestamps");
-    kernel_ms += *ms;
-  }
-  return kernel_ms;
+    pipeline.record_dispatch(cmd, push, (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE, 1, 1);
+  });
 }
 
 std::vector<BenchResult> WideRaycaster::results(WideFormat format) const {
