@@ -29,4 +29,12 @@ std::vector<BenchResult> trace_cpu(const SceneBuffers& scene, const std::vector<
   return results;
 }
 
+RaySets bench_ray_sets(const SceneBuffers& scene, uint32_t threads) {
+  RaySets sets;
+  sets.primary = primary_rays(scene);
+  std::vector<BenchResult> hits = trace_cpu(scene, sets.primary.rays, false, threads);
+  sets.secondary = secondary_rays(scene, sets.primary, hits, 1e-4f * scene_radius(scene));
+  return sets;
+}
+
 } // namespace vkray::bench

@@ -119,15 +119,19 @@ double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray
   return kernel_ms;
 }
 
-double GpuRaycaster::trace(bool any_hit) {
-  gpu::ComputePipeline& pipeline = bound(any_hit);
-  return timed_ray_batches(*context_, timer_, ray_count_, [&](VkCommandBuffer cmd, uint32_t first,
-                                                              uint32_t count) {
+double timed_raycast(gpu::Context& context, gpu::GpuTimer& timer, gpu::ComputePipeline& pipeline,
+                     size_t ray_count) {
+  return timed_ray_batches(context, timer, ray_count, [&](VkCommandBuffer cmd, uint32_t first,
+                                                          uint32_t count) {
     PushConstants push{};
     push.first_sample = first;
     push.sample_count = count;
     pipeline.record_dispatch(cmd, push, (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE, 1, 1);
   });
+}
+
+double GpuRaycaster::trace(bool any_hit) {
+  return timed_raycast(*context_, timer_, bound(any_hit), ray_count_);
 }
 
 std::vector<uint32_t> GpuRaycaster::take_counters() {

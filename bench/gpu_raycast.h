@@ -51,6 +51,11 @@ private:
 double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray_count,
                          const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record);
 
+/// timed_ray_batches of a kernel that reads BenchRay[first, first + count)
+/// from its push constants (first_sample, sample_count), BENCH_GROUP_SIZE a group.
+double timed_raycast(gpu::Context& context, gpu::GpuTimer& timer, gpu::ComputePipeline& pipeline,
+                     size_t ray_count);
+
 /// One scene uploaded (gpu::GpuScene), with ray and result buffers for up to
 /// `max_rays` rays, traced by the kernels of a RaycastKernels.
 class GpuRaycaster {

@@ -65,10 +65,9 @@ json lane_figures(const std::vector<uint32_t>& c, uint32_t subgroup_size) {
 json bench_lanes_raycast(gpu::Context& context, const BenchScene& scene, uint32_t threads) {
   std::fprintf(stderr, "vkray_bench: %s: lane counts of the ray-cast kernel\n", scene.name.c_str());
   SceneBuffers buffers = compile_scene(scene.scene, scene.scene.settings);
-  RaySet primary = primary_rays(buffers);
-  std::vector<BenchResult> primary_hits = trace_cpu(buffers, primary.rays, false, threads);
-  SecondaryRays secondary =
-      secondary_rays(buffers, primary, primary_hits, 1e-4f * scene_radius(buffers));
+  const RaySets ray_sets = bench_ray_sets(buffers, threads);
+  const RaySet& primary = ray_sets.primary;
+  const auto sets = ray_sets.all();
   RaycastKernels kernels(context);
   GpuRaycaster gpu(context, kernels, buffers, primary.rays.size(), true, /*lane_counters=*/true);
   const uint32_t subgroup = context.subgroup_size();
@@ -76,7 +75,7 @@ json bench_lanes_raycast(gpu::Context& context, const BenchScene& scene, uint32_
   out["scene"] = scene.name;
   out["triangles"] = buffers.triangles.size();
   gpu.take_counters(); // the set-up's empty dispatches
-  for (const RaySet* set : {&primary, &secondary.shadow, &secondary.diffuse}) {
+  for (const RaySet* set : sets) {
     gpu.upload_rays(set->rays);
     gpu.trace(set->any_hit);
     json r = lane_figures(gpu.take_counters(), subgroup);

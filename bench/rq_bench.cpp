@@ -178,11 +178,9 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
   out["software_bvh_bytes"] = buffers.blas.size() * sizeof(BvhNode) +
                               buffers.tlas.size() * sizeof(BvhNode) +
                               buffers.triangles.size() * sizeof(TriangleData);
-  RaySet primary = primary_rays(buffers);
-  std::vector<BenchResult> primary_hits = trace_cpu(buffers, primary.rays, false, options.threads);
-  SecondaryRays secondary =
-      secondary_rays(buffers, primary, primary_hits, 1e-4f * scene_radius(buffers));
-  const RaySet* sets[] = {&primary, &secondary.shadow, &secondary.diffuse};
+  const RaySets ray_sets = bench_ray_sets(buffers, options.threads);
+  const RaySet& primary = ray_sets.primary;
+  const auto sets = ray_sets.all();
   EmbreeTracer embree(scene.scene, options.threads);
 
   progress(scene.name + ": device structures, upload and JIT");

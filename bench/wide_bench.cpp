@@ -127,11 +127,9 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
 
   // the rays of raycast_bench: primary, then shadow and diffuse from the
   // primary hits found by the CPU reference
-  RaySet primary = primary_rays(buffers);
-  std::vector<BenchResult> primary_hits = trace_cpu(buffers, primary.rays, false, options.threads);
-  float epsilon = 1e-4f * scene_radius(buffers);
-  SecondaryRays secondary = secondary_rays(buffers, primary, primary_hits, epsilon);
-  const RaySet* sets[] = {&primary, &secondary.shadow, &secondary.diffuse};
+  const RaySets ray_sets = bench_ray_sets(buffers, options.threads);
+  const RaySet& primary = ray_sets.primary;
+  const auto sets = ray_sets.all();
 
   progress(scene.name + " (wide BVH): Embree build, upload and JIT");
   EmbreeTracer embree(scene.scene, options.threads);

@@ -159,13 +159,7 @@ std::pair<double, double> WideRaycaster::work_per_ray(WideFormat format, bool an
 }
 
 double WideRaycaster::dispatch(gpu::ComputePipeline& pipeline) {
-  return timed_ray_batches(*context_, timer_, ray_count_, [&](VkCommandBuffer cmd, uint32_t first,
-                                                              uint32_t count) {
-    PushConstants push{};
-    push.first_sample = first;
-    push.sample_count = count;
-    pipeline.record_dispatch(cmd, push, (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE, 1, 1);
-  });
+  return timed_raycast(*context_, timer_, pipeline, ray_count_);
 }
 
 std::vector<BenchResult> WideRaycaster::results(WideFormat format) const {
