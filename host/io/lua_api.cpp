@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "io/lua_args.h"
+#include "io/lua_budget.h"
 #include "io/lua_modules.h"
 #include "io/mesh_file.h"
 
@@ -334,8 +335,14 @@ int node_add_child(LuaSceneBuilder& b, lua_State* L) {
   LuaArgs args(L, "node:add_child", 2);
   int32_t child = args.handle(1, "child", lua_node_type);
   // a node never added under another cannot be below `child`: no walk, so a
-  // chain built bottom-up takes linear time, not quadratic
-  if ((parent.has_parent || child == parent_index) && b.graph.reaches(child, parent_index))
+  // chain built bottom-up takes linear time, not quadratic. A walk is
+  // charged to the step budget (io/lua_budget.h): a script that makes one
+  // long walk after another stops at its budget, not hours later.
+  uint64_t visited = 0;
+  const bool cycle = (parent.has_parent || child == parent_index) &&
+                     b.graph.reaches(child, parent_index, visited);
+  charge_lua_steps(L, visited);
+  if (cycle)
     args.fail(1, "child",
               "adding " + in_quotes(b.graph.nodes[size_t(child)].name) + " under " +
                   in_quotes(parent.name) + " would make a cycle (" + in_quotes(parent.name) + " is " +

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -98,20 +99,23 @@ private:
 
 } // namespace
 
-bool LuaNodes::reaches(int32_t from, int32_t to) const {
+bool LuaNodes::reaches(int32_t from, int32_t to, uint64_t& visited) const {
   // depth-first with an explicit stack and a visited set: shared children
-  // make the graph a DAG whose paths can be exponentially many
-  std::vector<char> seen(nodes.size(), 0);
+  // make the graph a DAG whose paths can be exponentially many. The set
+  // holds the nodes visited only, so that a call costs what it walks (a
+  // flag per node of the graph made a chain built top-down quadratic).
+  std::unordered_set<int32_t> seen;
   std::vector<int32_t> stack{from};
-  while (!stack.empty()) {
+  bool found = false;
+  while (!stack.empty() && !found) {
     int32_t n = stack.back();
     stack.pop_back();
-    if (n == to) return true;
-    if (seen[size_t(n)]) continue;
-    seen[size_t(n)] = 1;
+    found = n == to;
+    if (found || !seen.insert(n).second) continue;
     for (int32_t child : nodes[size_t(n)].children) stack.push_back(child);
   }
-  return false;
+  visited = seen.size();
+  return found;
 }
 
 namespace {

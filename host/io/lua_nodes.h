@@ -41,8 +41,9 @@ struct LuaNode {
 struct LuaNodes {
   std::vector<LuaNode> nodes;
 
-  /// Whether `to` is `from` or is reached from `from` through children.
-  bool reaches(int32_t from, int32_t to) const;
+  /// Whether `to` is `from` or is reached from `from` through children;
+  /// `visited` is set to the number of nodes the walk visited, its cost.
+  bool reaches(int32_t from, int32_t to, uint64_t& visited) const;
 };
 
 /// Appends the shapes of the tree under `root` to scene.shapes, depth first

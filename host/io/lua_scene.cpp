@@ -16,6 +16,7 @@
 #include "core/file.h"
 #include "core/limits.h"
 #include "io/lua_api.h"
+#include "io/lua_budget.h"
 #include "io/lua_modules.h"
 #include "io/lua_patterns.h"
 
@@ -69,6 +70,7 @@ void open_safe_libraries(lua_State* L) {
     lua_pop(L, 1);
   }
   bound_lua_patterns(L); // matching runs in C, beyond the step budget's hook
+  bound_lua_loops(L);    // and so do string.rep's and table.move's loops
   lua_getglobal(L, "setmetatable");
   lua_pushcclosure(L, setmetatable_without_gc, 1);
   lua_setglobal(L, "setmetatable");
@@ -103,55 +105,6 @@ int message_handler(lua_State* L) {
   }
   lua_pushfstring(L, "\n%s", message);
   return 1;
-}
-
-/// What a script may take: bytes allocated and VM instructions run. The
-/// state's allocator and count hook find it as the allocator's userdata.
-struct LuaBudget {
-  size_t bytes = 0;           ///< allocated now
-  size_t max_bytes = 0;
-  bool out_of_memory = false; ///< an allocation was refused
-  uint64_t steps_left = 0;    ///< instructions, counted down by hook_interval
-  int hook_interval = 0;
-  bool default_steps = true;  ///< the CLI's budget (its message says how to raise it)
-};
-
-/// lua_Alloc under a memory budget: an allocation past it fails, which Lua
-/// reports as a memory error (LUA_ERRMEM) and unwinds cleanly.
-void* budget_alloc(void* ud, void* ptr, size_t osize, size_t nsize) {
-  auto& budget = *static_cast<LuaBudget*>(ud);
-  const size_t old_size = ptr != nullptr ? osize : 0; // for a new block, osize is a type tag
-  if (nsize == 0) {
-    std::free(ptr);
-    budget.bytes -= old_size;
-    return nullptr;
-  }
-  if (nsize > old_size && nsize - old_size > budget.max_bytes - budget.bytes) {
-    budget.out_of_memory = true;
-    return nullptr;
-  }
-  void* block = std::realloc(ptr, nsize);
-  if (block != nullptr) budget.bytes = budget.bytes - old_size + nsize;
-  return block;
-}
-
-/// The count hook of a step budget: a Lua error, located at the line the
-/// script had reached, once the budget is spent. Once spent it stays spent,
-/// so that a __gc or __tostring loop run later stops at its next count.
-void budget_hook(lua_State* L, lua_Debug*) {
-  void* ud = nullptr;
-  lua_getallocf(L, &ud);
-  auto& budget = *static_cast<LuaBudget*>(ud);
-  if (budget.steps_left > uint64_t(budget.hook_interval)) {
-    budget.steps_left -= uint64_t(budget.hook_interval);
-    return;
-  }
-  budget.steps_left = 0;
-  if (budget.default_steps)
-    luaL_error(L, "the script ran past its step budget of %I Lua instructions (an endless loop? "
-                  "set VKRAY_MAX_LUA_STEPS to raise it)",
-               static_cast<lua_Integer>(max_lua_steps()));
-  luaL_error(L, "the script ran past its step budget (an endless loop?)");
 }
 
 /// Outside a protected call (opening the libraries) a Lua error has nowhere

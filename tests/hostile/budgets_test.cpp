@@ -143,6 +143,44 @@ TEST_F(Budgets, LuaPatternBacktrackingIsRefusedBeforeMatching) {
                 "repetitions or a shorter string)");
 }
 
+const std::string lua_steps = "the script ran past its step budget of 10000000 Lua instructions (an "
+                              "endless loop? set VKRAY_MAX_LUA_STEPS to raise it)";
+
+// string.rep and table.move loop in C, where the count hook never fires:
+// without their charge, these ran for hours (the first, found by fuzz.lua,
+// allocates nothing; the second moves nils)
+TEST_F(Budgets, LuaRepOfAnEmptyStringStopsAtTheStepBudget) {
+  write_file(dir / "rep.lua", "local n = 1e12\nlocal s = ('').rep('', n)\n");
+  expect_exit_2(vkray(render_args("rep.lua"), small_budgets()), "vkray: error: rep.lua:2: " + lua_steps);
+}
+
+TEST_F(Budgets, LuaTableMoveOfNilsStopsAtTheStepBudget) {
+  write_file(dir / "move.lua", "local t = {}\ntable.move(t, 1, 1e12, 1)\n");
+  expect_exit_2(vkray(render_args("move.lua"), small_budgets()), "vkray: error: move.lua:2: " + lua_steps);
+}
+
+// node:add_child walks the child's subtree for a cycle: a walk of 5000 nodes
+// 4000 times is 2 10^7 steps of C++, past the budget of 10^7
+TEST_F(Budgets, LuaCycleChecksAreChargedToTheStepBudget) {
+  write_file(dir / "walk.lua",
+             "local chain = gr.node('c0')\nlocal n = chain\n"
+             "for i = 1, 5000 do local m = gr.node('c' .. i); n:add_child(m); n = m end\n"
+             "local top, under = gr.node('top'), gr.node('under')\ntop:add_child(under)\n"
+             "for i = 1, 4000 do under:add_child(chain) end\n");
+  expect_exit_2(vkray(render_args("walk.lua"), small_budgets()), "vkray: error: walk.lua:6: " + lua_steps);
+}
+
+// the charges leave ordinary uses alone
+TEST_F(Budgets, LuaRepAndMoveStillWork) {
+  write_file(dir / "ok.lua",
+             lua_scene("assert(('ab'):rep(3, ',') == 'ab,ab,ab')\n"
+                       "assert(#string.rep('x', 100000) == 100000)\n"
+                       "assert(table.concat(table.move({1, 2, 3}, 1, 3, 2), ' ') == '1 1 2 3')\n"
+                       "root = gr.node('root')"));
+  const Outcome run = vkray(render_args("ok.lua"), small_budgets());
+  EXPECT_EQ(run.status, 0) << run.describe();
+}
+
 TEST_F(Budgets, LuaPlainFindAndSmallPatternsStillWork) {
   write_file(dir / "ok.lua",
              lua_scene("assert(('a.b'):find('.', 1, true) == 2)\n"
