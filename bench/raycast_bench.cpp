@@ -39,6 +39,7 @@ json accel_stats(const AccelStats& s) {
   out["sah_cost"] = s.sah_cost;
   out["nodes"] = s.nodes;
   out["depth"] = s.depth;
+  out["node_depth"] = s.node_depth;
   out["leaf_sizes"] = s.leaf_sizes;
   return out;
 }

@@ -175,7 +175,7 @@ json bench_ray_query(gpu::Context& context, const BenchScene& scene,
                                        AccelOptions{.threads = options.threads});
   out["triangles"] = buffers.triangles.size();
   out["image"] = {buffers.width(), buffers.height()};
-  out["software_bvh_bytes"] = buffers.blas.size() * sizeof(BvhNode) +
+  out["software_bvh_bytes"] = buffers.blas.size() * sizeof(Bvh4Node) +
                               buffers.tlas.size() * sizeof(BvhNode) +
                               buffers.triangles.size() * sizeof(TriangleData);
   const RaySets ray_sets = bench_ray_sets(buffers, options.threads);

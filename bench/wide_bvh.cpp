@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bvh/build.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
 
@@ -371,6 +372,12 @@ std::string check_bvh4_quantized(const std::vector<Bvh4QuantizedNode>& quantized
     }
   }
   return "";
+}
+
+std::vector<BvhNode> binary_blas(const Scene& scene) {
+  if (scene.meshes.size() != 1) throw RuntimeError("binary_blas: the scene is not one mesh");
+  const Mesh& mesh = scene.meshes[0];
+  return bvh::to_gpu_layout(bvh::build_triangle_bvh(mesh.positions, mesh.triangles, {.max_leaf_size = 4}));
 }
 
 Bvh4 collapse_bvh4(const std::vector<BvhNode>& blas, uint32_t root) {

@@ -34,6 +34,12 @@ struct Bvh8 {
   uint32_t depth = 0;
 };
 
+/// The binary BLAS (BvhNode, bvh::to_gpu_layout; root 0) that the renderer
+/// built before its BLAS went 4-wide, of the scene's one mesh: the same
+/// builder and options as compile_scene, so its leaves index compile_scene's
+/// SceneBuffers::triangles (the leaf order is the build's either way).
+std::vector<BvhNode> binary_blas(const Scene& scene);
+
 /// Collapses the binary tree rooted at blas[root] into 4-wide nodes: each
 /// wide node takes its binary node's two children, then repeatedly opens the
 /// inner child of largest surface area until it holds four (Wald, Benthin

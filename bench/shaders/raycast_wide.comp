@@ -76,18 +76,7 @@ bool intersect_leaf(uint first, uint count, Ray ray, float t_min, float scale, i
   return found;
 }
 
-/// Four slab tests at once (lib/bvh.glsl's, lane by child): the entry
-/// distances, +inf where the child is missed.
-vec4 slab_test4(vec4 lo_x, vec4 hi_x, vec4 lo_y, vec4 hi_y, vec4 lo_z, vec4 hi_z, vec3 origin,
-                vec3 inv_d, float t_min, float t_max) {
-  vec4 tx0 = (lo_x - origin.x) * inv_d.x, tx1 = (hi_x - origin.x) * inv_d.x;
-  vec4 ty0 = (lo_y - origin.y) * inv_d.y, ty1 = (hi_y - origin.y) * inv_d.y;
-  vec4 tz0 = (lo_z - origin.z) * inv_d.z, tz1 = (hi_z - origin.z) * inv_d.z;
-  vec4 t_entry = max(max(min(tx0, tx1), min(ty0, ty1)), max(min(tz0, tz1), vec4(t_min)));
-  vec4 t_exit = min(min(max(tx0, tx1), max(ty0, ty1)), max(tz0, tz1)) * 1.0000004;
-  t_exit = min(t_exit, vec4(t_max));
-  return mix(vec4(INFINITY), t_entry, lessThanEqual(t_entry, t_exit));
-}
+// slab_test4 and sort_pair: lib/bvh.glsl's, the renderer's
 
 /// The decoded planes of a quantized node: its origin and power-of-two scales.
 /// Bytes 0..3 of `w` as floats.
@@ -97,17 +86,6 @@ vec4 unpack_bytes(uint w) { return vec4((uvec4(w) >> uvec4(0u, 8u, 16u, 24u)) & 
 vec4 decode(uint w, float origin, float scale) { return fma(unpack_bytes(w), vec4(scale), vec4(origin)); }
 
 // ---- BVH4 ----
-
-void sort_pair(inout float da, inout uint ra, inout float db, inout uint rb) {
-  if (db < da) {
-    float d = da;
-    da = db;
-    db = d;
-    uint r = ra;
-    ra = rb;
-    rb = r;
-  }
-}
 
 /// A child of a BVH4 node, hit at d: a leaf is intersected now and its d
 /// set to +inf (no longer to visit). True when it found a hit.

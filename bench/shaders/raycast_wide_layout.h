@@ -61,31 +61,9 @@ VKRAY_CONST uint WIDE_COUNT_SHIFT = 27u;
 VKRAY_CONST uint WIDE_COUNT_MASK = 15u;
 VKRAY_CONST uint WIDE_FIRST_MASK = 0x07ffffffu;
 
-/// Four child boxes, one texel per slab side and axis, so that a ray tests
-/// all four with vector operations; an empty slot is a leaf of no triangle
-/// whose box is a point at FLT_MAX (no ray with t_max <= 1e30 reaches it, as
-/// bvh::to_gpu_layout's placeholder). 7 texels.
-struct Bvh4Node {
-  vec4 min_x;
-  vec4 max_x;
-  vec4 min_y;
-  vec4 max_y;
-  vec4 min_z;
-  vec4 max_z;
-  uint child[4];
-};
-VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
-
-#ifdef __cplusplus
-static_assert(sizeof(Bvh4Node) == 16 * BVH4_NODE_TEXELS && alignof(Bvh4Node) == 4);
-static_assert(offsetof(Bvh4Node, min_x) == 0);
-static_assert(offsetof(Bvh4Node, max_x) == 16);
-static_assert(offsetof(Bvh4Node, min_y) == 32);
-static_assert(offsetof(Bvh4Node, max_y) == 48);
-static_assert(offsetof(Bvh4Node, min_z) == 64);
-static_assert(offsetof(Bvh4Node, max_z) == 80);
-static_assert(offsetof(Bvh4Node, child) == 96);
-#endif
+/// Bvh4Node itself (7 texels) is the renderer's, shaders/shared/scene_layout.h;
+/// the benchmark's collapse encodes its refs with the WIDE_* constants above
+/// (a 4-bit count), the renderer's with BVH4_*.
 
 /// A Bvh4Node with its boxes quantized to bytes as Bvh8Node's are (origin,
 /// power-of-two scales, rounded outwards): child i's box on axis a is

@@ -17,7 +17,7 @@ template <typename T> double megabytes(const std::vector<T>& v) {
 }
 
 nlohmann::json accel_json(const AccelStats& s) {
-  return {{"nodes", s.nodes},         {"depth", s.depth},
+  return {{"nodes", s.nodes},         {"depth", s.depth},         {"node_depth", s.node_depth},
           {"sah_cost", s.sah_cost},   {"leaf_size_histogram", s.leaf_sizes},
           {"build_ms", s.build_ms}};
 }
@@ -76,8 +76,8 @@ int run_info(const std::string& scene_path, uint32_t leaf_size, bool json) {
   std::printf("  lights %zu, materials %zu; loaded in %.1f ms\n", scene.lights.size(),
               scene.materials.size(), load_ms);
   for (auto [name, s] : {std::pair{"TLAS", &b.tlas_stats}, std::pair{"BLAS", &b.blas_stats}}) {
-    std::printf("  %s: %u nodes, depth %u, SAH cost %.2f, built in %.1f ms; leaf sizes:", name,
-                s->nodes, s->depth, s->sah_cost, s->build_ms);
+    std::printf("  %s: %u nodes, depth %u (%u node levels), SAH cost %.2f, built in %.1f ms; leaf sizes:",
+                name, s->nodes, s->depth, s->node_depth, s->sah_cost, s->build_ms);
     for (size_t i = 1; i < s->leaf_sizes.size(); ++i)
       if (s->leaf_sizes[i]) std::printf(" %zu:%u", i, s->leaf_sizes[i]);
     std::printf("\n");

@@ -130,6 +130,9 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
   return found;
 }
 
+/// Two-level traversal with one stack: the binary TLAS, 4-wide BLASes
+/// (Bvh4Node), as lib/scene_intersect.glsl's traverse_bvh, step by step: the
+/// same sorting network, so that both visit the children in one order.
 bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, const Ray& world,
                   float t_min, bool any_hit, uint32_t alpha_key, bool camera_ray, Hit& hit, uint32_t& visited) {
   if (scene.globals.instance_count == 0) return false;
@@ -141,52 +144,76 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
   Ray ray = world;
   float scale = 1.0f;
   glm::vec3 inv_d = 1.0f / ray.direction;
-  uint32_t node = 0;
+  uint32_t node = 0; // a TLAS node, or in a BLAS a Bvh4Node ref
   while (true) {
-    const BvhNode& n = in_blas ? scene.blas[node] : scene.tlas[node];
-    ++visited;
-    float t_left, t_right;
-    bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min * scale,
-                              hit.t * scale, t_left);
-    bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d, t_min * scale,
-                               hit.t * scale, t_right);
-    uint32_t left = n.left_index, left_count = n.left_count;
-    uint32_t right = n.right_index, right_count = n.right_count;
-
-    // leaves now: triangles, shapes; mesh instances onto the stack
-    for (int side = 0; side < 2; ++side) {
-      bool hit_child = side == 0 ? hit_left : hit_right;
-      uint32_t count = side == 0 ? left_count : right_count;
-      if (!hit_child || count == 0) continue;
-      uint32_t first = side == 0 ? left : right;
-      if (in_blas) {
+    if (in_blas) {
+      if ((node & BVH4_LEAF_BIT) == 0) {
+        // a 4-wide node: the children hit, nearest first
+        const Bvh4Node& n = scene.blas[node];
+        ++visited;
+        glm::vec4 d = slab_test4(n.min_x, n.max_x, n.min_y, n.max_y, n.min_z, n.max_z, ray.origin,
+                                 inv_d, t_min * scale, hit.t * scale);
+        float d0 = d.x, d1 = d.y, d2 = d.z, d3 = d.w;
+        uint32_t r0 = n.child.x, r1 = n.child.y, r2 = n.child.z, r3 = n.child.w;
+        sort_pair(d0, r0, d1, r1);
+        sort_pair(d2, r2, d3, r3);
+        sort_pair(d0, r0, d2, r2);
+        sort_pair(d1, r1, d3, r3);
+        sort_pair(d1, r1, d2, r2);
+        if (d3 < SLAB_MISS) stack[sp++] = r3;
+        if (d2 < SLAB_MISS) stack[sp++] = r2;
+        if (d1 < SLAB_MISS) stack[sp++] = r1;
+        if (d0 < SLAB_MISS) {
+          node = r0;
+          continue;
+        }
+      } else {
+        // a leaf: its triangles
+        uint32_t first = node & BVH4_FIRST_MASK, count = (node >> BVH4_COUNT_SHIFT) & BVH4_COUNT_MASK;
         if (intersect_triangles(scene, first, count, instance, ray, scale, t_min, any_hit, alpha_key, camera_ray,
                                 hit)) {
           found = true;
           if (any_hit) return true;
         }
-      } else if (scene.instances[first].type == INSTANCE_SHAPE || options.mesh_bounds) {
-        if (intersect_instance_shape(scene, first, world, t_min, hit)) {
-          found = true;
-          if (any_hit) return true;
-        }
-      } else {
-        stack[sp++] = first | STACK_INSTANCE_BIT;
       }
-    }
+    } else {
+      const BvhNode& n = scene.tlas[node];
+      ++visited;
+      float t_left, t_right;
+      bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min, hit.t, t_left);
+      bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d, t_min, hit.t, t_right);
+      uint32_t left = n.left_index, left_count = n.left_count;
+      uint32_t right = n.right_index, right_count = n.right_count;
 
-    // inner children, nearer first, unless a hit found above is nearer
-    bool go_left = hit_left && left_count == 0 && t_left <= hit.t * scale;
-    bool go_right = hit_right && right_count == 0 && t_right <= hit.t * scale;
-    if (go_left && go_right) {
-      bool left_first = t_left <= t_right;
-      node = left_first ? left : right;
-      stack[sp++] = left_first ? right : left;
-      continue;
-    }
-    if (go_left || go_right) {
-      node = go_left ? left : right;
-      continue;
+      // leaves now: shapes; mesh instances onto the stack
+      for (int side = 0; side < 2; ++side) {
+        bool hit_child = side == 0 ? hit_left : hit_right;
+        uint32_t count = side == 0 ? left_count : right_count;
+        if (!hit_child || count == 0) continue;
+        uint32_t first = side == 0 ? left : right;
+        if (scene.instances[first].type == INSTANCE_SHAPE || options.mesh_bounds) {
+          if (intersect_instance_shape(scene, first, world, t_min, hit)) {
+            found = true;
+            if (any_hit) return true;
+          }
+        } else {
+          stack[sp++] = first | STACK_INSTANCE_BIT;
+        }
+      }
+
+      // inner children, nearer first, unless a hit found above is nearer
+      bool go_left = hit_left && left_count == 0 && t_left <= hit.t;
+      bool go_right = hit_right && right_count == 0 && t_right <= hit.t;
+      if (go_left && go_right) {
+        bool left_first = t_left <= t_right;
+        node = left_first ? left : right;
+        stack[sp++] = left_first ? right : left;
+        continue;
+      }
+      if (go_left || go_right) {
+        node = go_left ? left : right;
+        continue;
+      }
     }
 
     // pop: leave a finished BLAS, enter a pending mesh instance

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "bvh/build.h"
+#include "bvh/bvh4_layout.h"
 #include "bvh/gpu_layout.h"
 #include "core/error.h"
 #include "core/huge_pages.h"
@@ -202,9 +203,11 @@ TreeStats tree_stats(const bvh::Bvh& tree) {
   return {bvh::sah_cost(tree), bvh::leaf_size_histogram(tree)};
 }
 
-void add_stats(AccelStats& into, const bvh::Bvh& tree, const TreeStats& stats, size_t gpu_nodes) {
+void add_stats(AccelStats& into, const bvh::Bvh& tree, const TreeStats& stats, size_t gpu_nodes,
+               uint32_t node_depth) {
   into.nodes += uint32_t(gpu_nodes);
   into.depth = std::max(into.depth, tree.depth);
+  into.node_depth = std::max(into.node_depth, node_depth);
   into.sah_cost += stats.sah_cost;
   const std::vector<uint32_t>& h = stats.leaf_sizes;
   if (into.leaf_sizes.size() < h.size()) into.leaf_sizes.resize(h.size(), 0);
@@ -256,14 +259,16 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
   const auto first_triangle = uint32_t(out.triangles.size());
   const auto first_color = uint32_t(out.colors.size());
   const bool parallel = n >= (1u << 16) && threads > 1;
-  // the GPU layout's size is known before it is made (a full binary tree)
-  bvh::GpuLayoutWriter layout(tree);
-  if (out.blas.empty()) reserve_huge(out.blas, layout.size()); // core/huge_pages.h
-  // the three arrays grown (zeroed, in their reserved room) two at a time
-  run_tasks(parallel ? 2 : 1, 3, [&](uint32_t task) {
+  // the 4-wide layout's size is known once it is numbered; a full binary
+  // tree of m inner nodes collapses into at most m wide nodes
+  constexpr uint32_t bvh4_block_shift = 13;
+  bvh::Bvh4LayoutWriter layout(tree, bvh4_block_shift);
+  if (out.blas.empty() && !tree.nodes.empty())
+    reserve_huge(out.blas, std::max<size_t>(1, (tree.nodes.size() - 1) / 2)); // core/huge_pages.h
+  // the two arrays grown (zeroed, in their reserved room) at once
+  run_tasks(parallel ? 2 : 1, 2, [&](uint32_t task) {
     if (task == 0) out.triangles.resize(first_triangle + n);
-    else if (task == 1) out.attributes.resize(first_triangle + n);
-    else out.blas.resize(first_node + layout.size());
+    else out.attributes.resize(first_triangle + n);
   });
   if (has_colors) out.colors.resize(first_color + n);
 
@@ -312,31 +317,39 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
       for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.triangles[i][k]]);
     return b;
   };
-  // tasks: the numbering of the GPU layout with the statistics (one pass in
-  // order), the chunks of the copy and of the box, then the layout's blocks,
-  // written in place with the scene's offsets (each waits for the numbering,
-  // which the first task taken does)
+  // tasks: the numbering of the 4-wide layout (one pass from the root down)
+  // and the BLAS array grown to its size, the statistics (one pass in order),
+  // the chunks of the copy and of the box, then the layout's blocks, written
+  // in place with the scene's offsets (each waits for the numbering, which
+  // the first task taken does; a block's count is bounded before it is
+  // known, and the blocks past the layout's end write nothing)
   const uint32_t chunks = parallel ? 4 * threads : 1;
   std::vector<bvh::Bounds3> boxes(exact_root ? 0 : chunks);
-  const uint32_t blocks = layout.blocks();
-  const uint32_t first_block = 1 + chunks + uint32_t(boxes.size());
+  const size_t max_nodes = tree.nodes.empty() ? 0 : std::max<size_t>(1, (tree.nodes.size() - 1) / 2);
+  const auto blocks = uint32_t((max_nodes + (size_t(1) << bvh4_block_shift) - 1) >> bvh4_block_shift);
+  const uint32_t first_block = 2 + chunks + uint32_t(boxes.size());
   std::atomic<bool> numbered{false};
+  TreeStats stats;
   run_tasks(parallel ? threads : 1, first_block + blocks, [&](uint32_t task) {
     if (task == 0) {
       layout.number();
+      out.blas.resize(first_node + layout.size());
       numbered = true;
       numbered.notify_all();
-    } else if (task < 1 + chunks) {
-      copy(chunk_start(n, chunks, task - 1), chunk_start(n, chunks, task));
+    } else if (task == 1) {
+      stats = tree_stats(tree);
+    } else if (task < 2 + chunks) {
+      copy(chunk_start(n, chunks, task - 2), chunk_start(n, chunks, task - 1));
     } else if (task < first_block) {
-      const uint32_t c = task - 1 - chunks;
+      const uint32_t c = task - 2 - chunks;
       boxes[c] = box(chunk_start(n, chunks, c), chunk_start(n, chunks, c + 1));
     } else {
       numbered.wait(false);
-      layout.write(task - first_block, out.blas.data() + first_node, first_node, first_triangle);
+      if (task - first_block < layout.blocks())
+        layout.write(task - first_block, out.blas.data() + first_node, first_node, first_triangle);
     }
   });
-  add_stats(out.blas_stats, tree, {layout.sah_cost(), layout.leaf_sizes()}, layout.size());
+  add_stats(out.blas_stats, tree, stats, layout.size(), layout.depth());
   bvh::Bounds3 all = exact_root ? root : bvh::Bounds3{};
   for (const bvh::Bounds3& b : boxes) all.grow(b);
 
@@ -531,12 +544,13 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   out.instance_shapes.insert(out.instance_shapes.end(), unbounded_shapes.begin(), unbounded_shapes.end());
   out.tlas = bvh::to_gpu_layout(tlas);
   out.tlas_stats.build_ms = ms_since(start);
-  add_stats(out.tlas_stats, tlas, tree_stats(tlas), out.tlas.size());
+  add_stats(out.tlas_stats, tlas, tree_stats(tlas), out.tlas.size(), tlas.depth);
 
-  // a stack entry per level of the TLAS for the farther child and up to two
-  // pending instances, then one per BLAS level
+  // a stack entry per level of the (binary) TLAS for the farther child and
+  // up to two pending instances, then up to three per level of a 4-wide
+  // BLAS (its farther children hit; the nearest is visited next)
   // (rounded up to 16s: each size is a pipeline variant to compile)
-  uint32_t needed = 3 * out.tlas_stats.depth + out.blas_stats.depth + 2;
+  uint32_t needed = 3 * out.tlas_stats.depth + 3 * out.blas_stats.node_depth + 2;
   out.stack_size = (needed + 15) / 16 * 16;
   if (out.stack_size > MAX_STACK_SIZE)
     throw RuntimeError("the scene's BVHs are too deep for the kernels' traversal stack (" +
@@ -581,8 +595,9 @@ SceneBuffers compile_scene(const Scene& scene, const Camera& camera, const Rende
   g.glossy_samples = settings.glossy_samples;
   g.textures_on = settings.textures ? 1 : 0;
   g.background_texture = background_texture(bg, settings.textures);
-  // the heatmap's full scale: three nodes per level of both trees
-  float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.depth)));
+  // the heatmap's full scale: three nodes per level of both trees (the
+  // BLAS's 4-wide levels)
+  float heatmap_scale = float(std::max(8u, 3 * (out.tlas_stats.depth + out.blas_stats.node_depth)));
   g.shadow_epsilon = settings.shadow_epsilon;
   g.heatmap_scale = heatmap_scale;
   g.filter_radius = pixel_filter_radius(settings);

@@ -23,8 +23,9 @@ struct AccelOptions {
 
 /// What was built, for `vkray info` and the benchmarks.
 struct AccelStats {
-  uint32_t nodes = 0;                 ///< GPU nodes (inner nodes; children are stored in them)
-  uint32_t depth = 0;                 ///< deepest tree, leaves counted
+  uint32_t nodes = 0;                 ///< GPU nodes (TLAS: binary inner nodes, BLAS: Bvh4Node)
+  uint32_t depth = 0;                 ///< deepest built (binary) tree, leaves counted
+  uint32_t node_depth = 0;            ///< GPU nodes on the deepest root-to-leaf path (BLAS: 4-wide)
   double sah_cost = 0;                ///< summed over the trees
   std::vector<uint32_t> leaf_sizes;   ///< leaves holding 1, 2, ... primitives
   double build_ms = 0;
@@ -40,7 +41,7 @@ struct SceneBuffers {
   std::vector<ShapeData> shapes;         ///< analytic shapes in object space
   std::vector<MeshData> meshes;          ///< one per Scene::meshes entry
   std::vector<BvhNode> tlas;
-  std::vector<BvhNode> blas;             ///< every mesh's tree; indices are global
+  std::vector<Bvh4Node> blas;            ///< every mesh's 4-wide tree; refs are global
   std::vector<TriangleData> triangles;   ///< every mesh's triangles in BLAS leaf order
   std::vector<TriangleAttributes> attributes;
   std::vector<TriangleColors> colors;    ///< vertex colours of the meshes with them (MeshData.colors)

@@ -1,4 +1,4 @@
-// bvh.glsl — the slab test of a BvhNode's child boxes. C++ twin: host/cpu/bvh.cpp.
+// bvh.glsl — the slab tests of BvhNode's and Bvh4Node's child boxes. C++ twin: host/cpu/bvh.cpp.
 #ifndef VKRAY_LIB_BVH_GLSL
 #define VKRAY_LIB_BVH_GLSL
 
@@ -18,6 +18,38 @@ bool slab_test(vec3 box_min, vec3 box_max, vec3 origin, vec3 inv_direction, floa
   float t_exit = min(min(t_far.x, t_far.y), t_far.z) * 1.0000004;
   t_exit = min(t_exit, t_max);
   return t_entry <= t_exit;
+}
+
+/// slab_test4's distance of a child missed: +inf.
+#define SLAB_MISS uintBitsToFloat(0x7f800000u)
+
+/// Four slab tests at once, lane by child of a Bvh4Node (slab_test's
+/// arithmetic, in the same order): the entry distances, +inf where the child
+/// is missed.
+vec4 slab_test4(vec4 lo_x, vec4 hi_x, vec4 lo_y, vec4 hi_y, vec4 lo_z, vec4 hi_z, vec3 origin,
+                vec3 inv_direction, float t_min, float t_max) {
+  vec4 tx0 = (lo_x - origin.x) * inv_direction.x, tx1 = (hi_x - origin.x) * inv_direction.x;
+  vec4 ty0 = (lo_y - origin.y) * inv_direction.y, ty1 = (hi_y - origin.y) * inv_direction.y;
+  vec4 tz0 = (lo_z - origin.z) * inv_direction.z, tz1 = (hi_z - origin.z) * inv_direction.z;
+  vec4 t_entry = max(max(min(tx0, tx1), min(ty0, ty1)), max(min(tz0, tz1), vec4(t_min)));
+  vec4 t_exit = min(min(max(tx0, tx1), max(ty0, ty1)), max(tz0, tz1)) * 1.0000004;
+  t_exit = min(t_exit, vec4(t_max));
+  return mix(vec4(SLAB_MISS), t_entry, lessThanEqual(t_entry, t_exit));
+}
+
+/// One compare-swap of the four-child sorting network: (da, ra) before
+/// (db, rb) unless db is strictly nearer, so that equal distances keep the
+/// children's order (both twins must sort alike: the order decides which of
+/// two triangles at one t wins).
+void sort_pair(inout float da, inout uint ra, inout float db, inout uint rb) {
+  if (db < da) {
+    float d = da;
+    da = db;
+    db = d;
+    uint r = ra;
+    ra = rb;
+    rb = r;
+  }
 }
 
 #endif

@@ -13,6 +13,9 @@ layout(std430, set = 0, binding = BINDING_GLOBALS) readonly buffer GlobalsBuffer
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer BvhNodes {
   BvhNode nodes[];
 };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Bvh4Nodes {
+  Bvh4Node nodes[];
+};
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Instances {
   InstanceData items[];
 };
@@ -69,7 +72,7 @@ layout(push_constant) uniform Push {
   PushConstants push;
 };
 
-BvhNode load_blas_node_by_address(uint i) { return BvhNodes(globals.blas_address).nodes[i]; }
+Bvh4Node load_blas_node_by_address(uint i) { return Bvh4Nodes(globals.blas_address).nodes[i]; }
 TriangleData load_triangle_by_address(uint i) {
   return Triangles(globals.triangles_address).triangles[i];
 }
@@ -93,11 +96,19 @@ BvhNode node_from_texels(uvec4 a, uvec4 b, uvec4 c, uvec4 d) {
   n.right_count = d.w;
   return n;
 }
-BvhNode load_blas_node(uint i) {
+/// A Bvh4Node from its seven texels.
+Bvh4Node load_blas_node(uint i) {
   if (node_texels == 0u) return load_blas_node_by_address(i);
-  int k = int(4u * i);
-  return node_from_texels(texelFetch(blas_texels, k), texelFetch(blas_texels, k + 1),
-                          texelFetch(blas_texels, k + 2), texelFetch(blas_texels, k + 3));
+  int k = int(BVH4_NODE_TEXELS * i);
+  Bvh4Node n;
+  n.min_x = uintBitsToFloat(texelFetch(blas_texels, k));
+  n.max_x = uintBitsToFloat(texelFetch(blas_texels, k + 1));
+  n.min_y = uintBitsToFloat(texelFetch(blas_texels, k + 2));
+  n.max_y = uintBitsToFloat(texelFetch(blas_texels, k + 3));
+  n.min_z = uintBitsToFloat(texelFetch(blas_texels, k + 4));
+  n.max_z = uintBitsToFloat(texelFetch(blas_texels, k + 5));
+  n.child = texelFetch(blas_texels, k + 6);
+  return n;
 }
 BvhNode load_tlas_node(uint i) {
   if (node_texels == 0u) return tlas[i];
@@ -115,7 +126,7 @@ TriangleData load_triangle(uint i) {
   return t;
 }
 #else
-BvhNode load_blas_node(uint i) { return load_blas_node_by_address(i); }
+Bvh4Node load_blas_node(uint i) { return load_blas_node_by_address(i); }
 BvhNode load_tlas_node(uint i) { return tlas[i]; }
 TriangleData load_triangle(uint i) { return load_triangle_by_address(i); }
 #endif

@@ -149,8 +149,13 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
 
 /// Two-level traversal with one stack: TLAS leaves hold one instance each;
 /// a shape instance is tested at once, a mesh instance is pushed and later
-/// entered, its BLAS entries stacked above `blas_base`. Children are visited
-/// nearer first. `visited` counts nodes (the heatmap view).
+/// entered, its BLAS entries stacked above `blas_base`. The TLAS is binary
+/// (BvhNode), its children visited nearer first. A BLAS is 4-wide
+/// (Bvh4Node; bench/README.md, "Wide BVH nodes for 8-wide SIMD"): the four
+/// boxes tested at once, the children hit sorted by entry distance (a network
+/// of five compare-swaps), the farther ones pushed far to near and the
+/// nearest visited next; a leaf child is a stack entry too, its triangles
+/// tested when it is taken. `visited` counts nodes loaded (the heatmap view).
 bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool camera_ray, inout Hit hit,
                   inout uint visited) {
   count_lanes(COUNTER_LANES_QUERY);
@@ -163,56 +168,77 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
   Ray ray = world;
   float scale = 1.0;
   vec3 inv_d = 1.0 / ray.direction;
-  uint node = 0u;
+  uint node = 0u; // a TLAS node, or in a BLAS a Bvh4Node ref
   while (true) {
-    // (not a ?: of the two loads: the SSBOs' struct types differ in SPIR-V)
-    BvhNode n;
-    if (in_blas) n = load_blas_node(node);
-    else n = load_tlas_node(node);
-    ++visited;
-    count_lanes(COUNTER_LANES_NODE);
-    float t_left, t_right;
-    bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min * scale,
-                              hit.t * scale, t_left);
-    bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d,
-                               t_min * scale, hit.t * scale, t_right);
-    uint left = n.left_index, left_count = n.left_count;
-    uint right = n.right_index, right_count = n.right_count;
-
-    // leaves now: triangles, shapes; mesh instances onto the stack
-    for (int side = 0; side < 2; ++side) {
-      bool hit_child = side == 0 ? hit_left : hit_right;
-      uint count = side == 0 ? left_count : right_count;
-      if (!hit_child || count == 0u) continue;
-      uint first = side == 0 ? left : right;
-      if (in_blas) {
+    if (in_blas) {
+      if ((node & BVH4_LEAF_BIT) == 0u) {
+        // a 4-wide node: the children hit, nearest first
+        Bvh4Node n = load_blas_node(node);
+        ++visited;
+        count_lanes(COUNTER_LANES_NODE);
+        vec4 d = slab_test4(n.min_x, n.max_x, n.min_y, n.max_y, n.min_z, n.max_z, ray.origin,
+                            inv_d, t_min * scale, hit.t * scale);
+        float d0 = d.x, d1 = d.y, d2 = d.z, d3 = d.w;
+        uint r0 = n.child.x, r1 = n.child.y, r2 = n.child.z, r3 = n.child.w;
+        sort_pair(d0, r0, d1, r1);
+        sort_pair(d2, r2, d3, r3);
+        sort_pair(d0, r0, d2, r2);
+        sort_pair(d1, r1, d3, r3);
+        sort_pair(d1, r1, d2, r2);
+        if (d3 < SLAB_MISS) stack[sp++] = r3;
+        if (d2 < SLAB_MISS) stack[sp++] = r2;
+        if (d1 < SLAB_MISS) stack[sp++] = r1;
+        if (d0 < SLAB_MISS) {
+          node = r0;
+          continue;
+        }
+      } else {
+        // a leaf: its triangles
+        uint first = node & BVH4_FIRST_MASK, count = (node >> BVH4_COUNT_SHIFT) & BVH4_COUNT_MASK;
         if (intersect_triangles(first, count, instance, ray, scale, t_min, any_hit, alpha_key, camera_ray, hit)) {
           found = true;
           if (any_hit) return true;
         }
-      } else if (meshes_present == 0u || instances[first].type == INSTANCE_SHAPE ||
-                 mesh_bounds != 0u) {
-        if (intersect_instance_shape(first, world, t_min, hit)) {
-          found = true;
-          if (any_hit) return true;
-        }
-      } else {
-        stack[sp++] = first | STACK_INSTANCE_BIT;
       }
-    }
+    } else {
+      BvhNode n = load_tlas_node(node);
+      ++visited;
+      count_lanes(COUNTER_LANES_NODE);
+      float t_left, t_right;
+      bool hit_left = slab_test(n.left_min, n.left_max, ray.origin, inv_d, t_min, hit.t, t_left);
+      bool hit_right = slab_test(n.right_min, n.right_max, ray.origin, inv_d, t_min, hit.t, t_right);
+      uint left = n.left_index, left_count = n.left_count;
+      uint right = n.right_index, right_count = n.right_count;
 
-    // inner children, nearer first, unless a hit found above is nearer
-    bool go_left = hit_left && left_count == 0u && t_left <= hit.t * scale;
-    bool go_right = hit_right && right_count == 0u && t_right <= hit.t * scale;
-    if (go_left && go_right) {
-      bool left_first = t_left <= t_right;
-      node = left_first ? left : right;
-      stack[sp++] = left_first ? right : left;
-      continue;
-    }
-    if (go_left || go_right) {
-      node = go_left ? left : right;
-      continue;
+      // leaves now: shapes; mesh instances onto the stack
+      for (int side = 0; side < 2; ++side) {
+        bool hit_child = side == 0 ? hit_left : hit_right;
+        uint count = side == 0 ? left_count : right_count;
+        if (!hit_child || count == 0u) continue;
+        uint first = side == 0 ? left : right;
+        if (meshes_present == 0u || instances[first].type == INSTANCE_SHAPE || mesh_bounds != 0u) {
+          if (intersect_instance_shape(first, world, t_min, hit)) {
+            found = true;
+            if (any_hit) return true;
+          }
+        } else {
+          stack[sp++] = first | STACK_INSTANCE_BIT;
+        }
+      }
+
+      // inner children, nearer first, unless a hit found above is nearer
+      bool go_left = hit_left && left_count == 0u && t_left <= hit.t;
+      bool go_right = hit_right && right_count == 0u && t_right <= hit.t;
+      if (go_left && go_right) {
+        bool left_first = t_left <= t_right;
+        node = left_first ? left : right;
+        stack[sp++] = left_first ? right : left;
+        continue;
+      }
+      if (go_left || go_right) {
+        node = go_left ? left : right;
+        continue;
+      }
     }
 
     // pop: leave a finished BLAS, enter a pending mesh instance

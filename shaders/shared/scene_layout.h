@@ -43,14 +43,14 @@ VKRAY_CONST uint BINDING_COUNT = 15u;
 // views of the same buffers) after the storage buffers: lavapipe fetches a
 // texel with one 16-byte load a lane, where a storage or device-address load
 // gathers each 4-byte component (bench/README.md, issue 13). SPEC_NODE_TEXELS.
-VKRAY_CONST uint BINDING_BLAS_TEXELS = BINDING_COUNT;          ///< BvhNode[] blas, 4 texels a node
+VKRAY_CONST uint BINDING_BLAS_TEXELS = BINDING_COUNT;          ///< Bvh4Node[] blas, 7 texels a node
 VKRAY_CONST uint BINDING_TLAS_TEXELS = BINDING_COUNT + 1u;     ///< BvhNode[] tlas, 4 texels a node
 VKRAY_CONST uint BINDING_TRIANGLE_TEXELS = BINDING_COUNT + 2u; ///< TriangleData[] triangles, 3 texels each
 VKRAY_CONST uint TEXEL_BINDING_COUNT = 3u;
 // The arrays that grow with the triangle count are reached by buffer device
 // address (SceneGlobals.*_address), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
-//   BvhNode[] blas            every mesh's tree, each from MeshData.first_node
+//   Bvh4Node[] blas           every mesh's 4-wide tree, each from MeshData.first_node
 //   TriangleData[] triangles  every mesh's triangles, in BLAS leaf order
 //   TriangleAttributes[]      parallel to triangles
 //   TriangleColors[]          the vertex colours of the meshes that have them, each
@@ -460,7 +460,7 @@ static_assert(offsetof(MotionData, stretch1) == 112);
 
 /// A mesh's place in the BLAS, triangle, attribute and colour arrays.
 struct MeshData {
-  uint first_node;     ///< its BLAS root in blas[]
+  uint first_node;     ///< its BLAS root in blas[] (a Bvh4Node, never a leaf)
   uint first_triangle; ///< in triangles[] and the attributes
   uint triangle_count;
   uint has_normals;    ///< 1 when it has vertex normals
@@ -512,6 +512,43 @@ static_assert(offsetof(BvhNode, right_min) == 32);
 static_assert(offsetof(BvhNode, right_index) == 44);
 static_assert(offsetof(BvhNode, right_max) == 48);
 static_assert(offsetof(BvhNode, right_count) == 60);
+#endif
+
+/// A 4-wide BLAS node (Wald, Benthin and Boulos, "Getting Rid of Packets",
+/// IRT 2008; Embree's BVH4 from BVH2), collapsed from the binary SAH tree by
+/// bvh::Bvh4LayoutWriter: four child boxes, one texel per slab side and
+/// axis (SoA), so that a ray tests all four with vector operations
+/// (slab_test4, lib/bvh.glsl), then a texel of child refs. child[i] is an
+/// inner node's index in blas[] (no BVH4_LEAF_BIT), or with BVH4_LEAF_BIT a
+/// leaf of (ref >> BVH4_COUNT_SHIFT) & BVH4_COUNT_MASK triangles from
+/// ref & BVH4_FIRST_MASK. An empty slot is BVH4_EMPTY (a leaf of no triangle)
+/// with a box that is a point at FLT_MAX. 7 texels (SPEC_NODE_TEXELS). The
+/// TLAS stays binary (BvhNode).
+struct Bvh4Node {
+  vec4 min_x;
+  vec4 max_x;
+  vec4 min_y;
+  vec4 max_y;
+  vec4 min_z;
+  vec4 max_z;
+  uvec4 child;
+};
+VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
+VKRAY_CONST uint BVH4_LEAF_BIT = 0x80000000u;
+VKRAY_CONST uint BVH4_COUNT_SHIFT = 25u;
+VKRAY_CONST uint BVH4_COUNT_MASK = 63u;      ///< a leaf holds at most 63 triangles
+VKRAY_CONST uint BVH4_FIRST_MASK = 0x01ffffffu; ///< the scene's triangles: fewer than 2^25
+VKRAY_CONST uint BVH4_EMPTY = BVH4_LEAF_BIT;
+#ifdef __cplusplus
+static_assert(sizeof(Bvh4Node) == 16 * BVH4_NODE_TEXELS && alignof(Bvh4Node) == 4);
+static_assert(offsetof(Bvh4Node, min_x) == 0);
+static_assert(offsetof(Bvh4Node, max_x) == 16);
+static_assert(offsetof(Bvh4Node, min_y) == 32);
+static_assert(offsetof(Bvh4Node, max_y) == 48);
+static_assert(offsetof(Bvh4Node, min_z) == 64);
+static_assert(offsetof(Bvh4Node, max_z) == 80);
+static_assert(offsetof(Bvh4Node, child) == 96);
+static_assert((BVH4_COUNT_MASK << BVH4_COUNT_SHIFT | BVH4_FIRST_MASK) == ~BVH4_LEAF_BIT);
 #endif
 
 /// A triangle's vertices in object space; w unused.

@@ -43,16 +43,19 @@ Scene triangle_soup(uint32_t count, float size, glm::vec3 offset, uint32_t seed)
 void expect_valid_trees(const Scene& s) {
   SceneBuffers b = compile_scene(s, s.settings);
   ASSERT_EQ(b.meshes.size(), 1u);
-  const uint32_t root = b.meshes[0].first_node;
-  Bvh4 bvh4 = collapse_bvh4(b.blas, root);
-  EXPECT_EQ(check_bvh4(bvh4, b.blas, root, b.triangles), "");
+  const std::vector<BvhNode> binary = binary_blas(s);
+  const uint32_t root = 0;
+  Bvh4 bvh4 = collapse_bvh4(binary, root);
+  EXPECT_EQ(check_bvh4(bvh4, binary, root, b.triangles), "");
   std::vector<Bvh4QuantizedNode> q = quantize_bvh4(bvh4);
   EXPECT_EQ(check_bvh4_quantized(q, bvh4), "");
-  Bvh8 bvh8 = collapse_bvh8(b.blas, root, b.triangles);
-  EXPECT_EQ(check_bvh8(bvh8, b.blas, root), "");
+  Bvh8 bvh8 = collapse_bvh8(binary, root, b.triangles);
+  EXPECT_EQ(check_bvh8(bvh8, binary, root), "");
   EXPECT_EQ(bvh8.triangles.size(), bvh8.order.size());
   // wider nodes: fewer of them, and shallower trees
-  EXPECT_LE(bvh4.nodes.size(), b.blas.size());
+  EXPECT_LE(bvh4.nodes.size(), binary.size());
+  // the renderer's own 4-wide BLAS is the same collapse
+  EXPECT_EQ(bvh4.nodes.size(), b.blas.size());
   EXPECT_LE(bvh8.nodes.size(), bvh4.nodes.size());
   EXPECT_LE(bvh4.depth, b.blas_stats.depth);
   EXPECT_LE(bvh8.depth, bvh4.depth);
@@ -89,16 +92,17 @@ TEST(WideBvh, OneTriangle) {
 TEST(WideBvh, ChecksFindABoxThatMissesItsTriangles) {
   Scene s = triangle_soup(500, 0.1f, {2, 3, 4}, 5);
   SceneBuffers b = compile_scene(s, s.settings);
-  const uint32_t root = b.meshes[0].first_node;
-  Bvh4 bvh4 = collapse_bvh4(b.blas, root);
+  const std::vector<BvhNode> binary = binary_blas(s);
+  const uint32_t root = 0;
+  Bvh4 bvh4 = collapse_bvh4(binary, root);
   Bvh4 shrunk = bvh4;
   shrunk.nodes[0].max_x = shrunk.nodes[0].min_x;
-  EXPECT_EQ(check_bvh4(shrunk, b.blas, root, b.triangles),
+  EXPECT_EQ(check_bvh4(shrunk, binary, root, b.triangles),
             "BVH4: a child box does not hold a triangle of its subtree");
   std::vector<Bvh4QuantizedNode> q = quantize_bvh4(bvh4);
   q[0].hi_x = 0; // hi_x of children 0..3 decoded at the origin
   EXPECT_EQ(check_bvh4_quantized(q, bvh4).rfind("quantized BVH4: node 0 child ", 0), 0u);
-  Bvh8 bvh8 = collapse_bvh8(b.blas, root, b.triangles);
+  Bvh8 bvh8 = collapse_bvh8(binary, root, b.triangles);
   bvh8.nodes[0].hi_x[0] = bvh8.nodes[0].hi_x[1] = 0;
-  EXPECT_EQ(check_bvh8(bvh8, b.blas, root), "BVH8: a decoded child box misses a triangle below it");
+  EXPECT_EQ(check_bvh8(bvh8, binary, root), "BVH8: a decoded child box misses a triangle below it");
 }

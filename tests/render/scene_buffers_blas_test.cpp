@@ -1,7 +1,7 @@
 // scene_buffers_blas_test.cpp — compile_scene's BLASes, triangles,
 // attributes, colours, mesh records and BLAS statistics are, byte for byte,
 // those of the plain recipe (each mesh's triangle boxes in a list, build_bvh,
-// to_gpu_layout, indices made global, triangles appended in leaf order), at
+// to_bvh4_layout, refs made global, triangles appended in leaf order), at
 // any thread count: the parallel, in-place assembly changes no bit.
 #include <cmath>
 #include <cstring>
@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "bvh/build.h"
-#include "bvh/gpu_layout.h"
+#include "bvh/bvh4_layout.h"
 #include "core/error.h"
 #include "render/scene_buffers.h"
 
@@ -42,13 +42,13 @@ Mesh height_field(uint32_t n, bool colors) {
 
 /// What compile_scene must produce for the meshes, the plain way.
 struct Plain {
-  std::vector<BvhNode> blas;
+  std::vector<Bvh4Node> blas;
   std::vector<TriangleData> triangles;
   std::vector<TriangleAttributes> attributes;
   std::vector<TriangleColors> colors;
   std::vector<MeshData> meshes;
   double sah_cost = 0;
-  uint32_t depth = 0;
+  uint32_t depth = 0, node_depth = 0;
   std::vector<uint32_t> leaf_sizes;
 };
 
@@ -70,9 +70,14 @@ Plain plain_recipe(const Scene& s) {
     d.bounds_min = vec4(all.min, 0);
     d.bounds_max = vec4(all.max, 0);
     d.first_color = m.colors.empty() ? VERTEX_COLORS_NONE : uint32_t(p.colors.size());
-    for (BvhNode node : bvh::to_gpu_layout(tree)) {
-      node.left_index += node.left_count > 0 ? d.first_triangle : d.first_node;
-      node.right_index += node.right_count > 0 ? d.first_triangle : d.first_node;
+    const std::vector<Bvh4Node> wide = bvh::to_bvh4_layout(tree);
+    p.node_depth = std::max(p.node_depth, bvh::bvh4_depth(wide));
+    for (Bvh4Node node : wide) {
+      for (glm::length_t k = 0; k < 4; ++k) {
+        uint32_t& ref = node.child[k];
+        if (ref == BVH4_EMPTY) continue;
+        ref += (ref & BVH4_LEAF_BIT) != 0 ? d.first_triangle : d.first_node;
+      }
       p.blas.push_back(node);
     }
     for (uint32_t t : tree.order) {
@@ -138,6 +143,7 @@ TEST(CompileSceneBlas, SameBytesAsThePlainRecipeAtAnyThreadCount) {
     expect_same_bytes(b.meshes, want.meshes, "mesh");
     EXPECT_EQ(b.blas_stats.sah_cost, want.sah_cost);
     EXPECT_EQ(b.blas_stats.depth, want.depth);
+    EXPECT_EQ(b.blas_stats.node_depth, want.node_depth);
     EXPECT_EQ(b.blas_stats.leaf_sizes, want.leaf_sizes);
     EXPECT_EQ(b.blas_stats.nodes, uint32_t(want.blas.size()));
   }
