@@ -88,21 +88,21 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
   if (buffers.meshes.size() != 1)
     throw RuntimeError("wide BVH benchmark: scene '" + scene.name + "' is not one mesh");
   // the binary tree the collapses start from (the renderer's BLAS is 4-wide)
-  const std::vector<BvhNode> binary = binary_blas(scene.scene);
+  const std::vector<BvhNode> binary_nodes = binary_blas(scene.scene);
   const uint32_t root = 0;
 
   auto start = Clock::now();
-  Bvh4 bvh4 = collapse_bvh4(binary, root);
+  Bvh4 bvh4 = collapse_bvh4(binary_nodes, root);
   double bvh4_ms = ms_since(start);
   start = Clock::now();
-  Bvh8 bvh8 = collapse_bvh8(binary, root, buffers.triangles);
+  Bvh8 bvh8 = collapse_bvh8(binary_nodes, root, buffers.triangles);
   double bvh8_ms = ms_since(start);
   start = Clock::now();
   std::vector<Bvh4QuantizedNode> bvh4q = quantize_bvh4(bvh4);
   double bvh4q_ms = ms_since(start);
-  std::string bvh4_check = check_bvh4(bvh4, binary, root, buffers.triangles);
+  std::string bvh4_check = check_bvh4(bvh4, binary_nodes, root, buffers.triangles);
   if (bvh4_check.empty()) bvh4_check = check_bvh4_quantized(bvh4q, bvh4);
-  std::string bvh8_check = check_bvh8(bvh8, binary, root);
+  std::string bvh8_check = check_bvh8(bvh8, binary_nodes, root);
   if (!bvh4_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh4_check);
   if (!bvh8_check.empty()) throw RuntimeError("wide BVH benchmark: " + bvh8_check);
 
@@ -111,8 +111,8 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
   out["triangles"] = buffers.triangles.size();
   out["image"] = {buffers.width(), buffers.height()};
   out["trees"] = {
-      {"binary", {{"nodes", binary.size()}, {"depth", buffers.blas_stats.depth},
-                  {"bytes", binary.size() * sizeof(BvhNode)}, {"texels_per_node", 4}}},
+      {"binary", {{"nodes", binary_nodes.size()}, {"depth", buffers.blas_stats.depth},
+                  {"bytes", binary_nodes.size() * sizeof(BvhNode)}, {"texels_per_node", 4}}},
       {"bvh4", {{"nodes", bvh4.nodes.size()}, {"depth", bvh4.depth},
                 {"bytes", bvh4.nodes.size() * sizeof(Bvh4Node)},
                 {"texels_per_node", BVH4_NODE_TEXELS}, {"collapse_ms", bvh4_ms},
