@@ -17,6 +17,7 @@
 #include "app/render_command.h"
 #include "app/view_command.h"
 #include "core/error.h"
+#include "shared/scene_layout.h"
 
 using namespace vkray;
 
@@ -100,8 +101,9 @@ int main(int argc, char** argv) {
   bool info_json = false;
   CLI::App* info = app.add_subcommand("info", "Print what a scene holds and what its BVHs look like");
   info->add_option("scene", info_scene, "Scene file: .json, .gltf, .glb, .lua or .xml")->required();
-  info->add_option("--leaf-size", info_leaf_size, "Most triangles per BLAS leaf")
-      ->check(CLI::Range(1, 64))
+  info->add_option("--leaf-size", info_leaf_size,
+                   "Most triangles per BLAS leaf (a BVH4 leaf ref holds up to 63)")
+      ->check(CLI::Range(1u, BVH4_COUNT_MASK))
       ->capture_default_str();
   info->add_flag("--json", info_json, "Print the figures as JSON on stdout");
 

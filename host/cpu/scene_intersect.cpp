@@ -154,7 +154,7 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
         glm::vec4 d = slab_test4(n.min_x, n.max_x, n.min_y, n.max_y, n.min_z, n.max_z, ray.origin,
                                  inv_d, t_min * scale, hit.t * scale);
         float d0 = d.x, d1 = d.y, d2 = d.z, d3 = d.w;
-        uint32_t r0 = n.child.x, r1 = n.child.y, r2 = n.child.z, r3 = n.child.w;
+        uint32_t r0 = n.child[0], r1 = n.child[1], r2 = n.child[2], r3 = n.child[3];
         sort_pair(d0, r0, d1, r1);
         sort_pair(d2, r2, d3, r3);
         sort_pair(d0, r0, d2, r2);

@@ -240,9 +240,9 @@ size_t chunk_start(size_t n, uint32_t chunks, uint32_t c) { return n * c / chunk
 /// fresh memory, so: the builder takes the triangles themselves (no list of
 /// boxes), every array is written once, in place (`out`'s are reserved for
 /// every mesh in huge pages by compile_meshes; the BLAS array grows beside them),
-/// and the GPU layout (numbered in one pass that also sums the statistics,
-/// then written in blocks, in place) and chunks of the leaf-order copy are
-/// tasks that the threads take in turn (bench/README.md, "The BLAS builder
+/// and the 4-wide GPU layout (numbered in one pass beside the arrays'
+/// growth, then written in blocks, in place), the statistics and chunks of
+/// the leaf-order copy are tasks that the threads take in turn (bench/README.md, "The BLAS builder
 /// against Embree's medium build"; Wald 2007's builder is the rest).
 MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t threads,
                       SceneBuffers& out) {
@@ -259,16 +259,22 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
   const auto first_triangle = uint32_t(out.triangles.size());
   const auto first_color = uint32_t(out.colors.size());
   const bool parallel = n >= (1u << 16) && threads > 1;
-  // the 4-wide layout's size is known once it is numbered; a full binary
-  // tree of m inner nodes collapses into at most m wide nodes
-  constexpr uint32_t bvh4_block_shift = 13;
-  bvh::Bvh4LayoutWriter layout(tree, bvh4_block_shift);
-  if (out.blas.empty() && !tree.nodes.empty())
-    reserve_huge(out.blas, std::max<size_t>(1, (tree.nodes.size() - 1) / 2)); // core/huge_pages.h
-  // the two arrays grown (zeroed, in their reserved room) at once
-  run_tasks(parallel ? 2 : 1, 2, [&](uint32_t task) {
-    if (task == 0) out.triangles.resize(first_triangle + n);
-    else out.attributes.resize(first_triangle + n);
+  // the 4-wide layout is numbered (one pass from the root down, ~15 ms for
+  // 2M triangles) and the BLAS array grown to its size beside the other two
+  // arrays: growing is zeroing fresh memory, ~100 ms for the terrain's BLAS,
+  // which on the numbering's task path cost that much more (the three
+  // arrays grown, zeroed in their reserved room, two at a time)
+  bvh::Bvh4LayoutWriter layout(tree);
+  run_tasks(parallel ? 2 : 1, 3, [&](uint32_t task) {
+    if (task == 0) {
+      layout.number();
+      if (out.blas.empty()) reserve_huge(out.blas, layout.size()); // core/huge_pages.h
+      out.blas.resize(first_node + layout.size());
+    } else if (task == 1) {
+      out.attributes.resize(first_triangle + n);
+    } else {
+      out.triangles.resize(first_triangle + n);
+    }
   });
   if (has_colors) out.colors.resize(first_color + n);
 
@@ -317,36 +323,23 @@ MeshData compile_mesh(const Mesh& mesh, const AccelOptions& accel, uint32_t thre
       for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.triangles[i][k]]);
     return b;
   };
-  // tasks: the numbering of the 4-wide layout (one pass from the root down)
-  // and the BLAS array grown to its size, the statistics (one pass in order),
-  // the chunks of the copy and of the box, then the layout's blocks, written
-  // in place with the scene's offsets (each waits for the numbering, which
-  // the first task taken does; a block's count is bounded before it is
-  // known, and the blocks past the layout's end write nothing)
+  // tasks: the statistics (one pass in order), the chunks of the copy and
+  // of the box, then the layout's blocks, written in place with the scene's
+  // offsets
   const uint32_t chunks = parallel ? 4 * threads : 1;
   std::vector<bvh::Bounds3> boxes(exact_root ? 0 : chunks);
-  const size_t max_nodes = tree.nodes.empty() ? 0 : std::max<size_t>(1, (tree.nodes.size() - 1) / 2);
-  const auto blocks = uint32_t((max_nodes + (size_t(1) << bvh4_block_shift) - 1) >> bvh4_block_shift);
-  const uint32_t first_block = 2 + chunks + uint32_t(boxes.size());
-  std::atomic<bool> numbered{false};
+  const uint32_t first_block = 1 + chunks + uint32_t(boxes.size());
   TreeStats stats;
-  run_tasks(parallel ? threads : 1, first_block + blocks, [&](uint32_t task) {
+  run_tasks(parallel ? threads : 1, first_block + layout.blocks(), [&](uint32_t task) {
     if (task == 0) {
-      layout.number();
-      out.blas.resize(first_node + layout.size());
-      numbered = true;
-      numbered.notify_all();
-    } else if (task == 1) {
       stats = tree_stats(tree);
-    } else if (task < 2 + chunks) {
-      copy(chunk_start(n, chunks, task - 2), chunk_start(n, chunks, task - 1));
+    } else if (task < 1 + chunks) {
+      copy(chunk_start(n, chunks, task - 1), chunk_start(n, chunks, task));
     } else if (task < first_block) {
-      const uint32_t c = task - 2 - chunks;
+      const uint32_t c = task - 1 - chunks;
       boxes[c] = box(chunk_start(n, chunks, c), chunk_start(n, chunks, c + 1));
     } else {
-      numbered.wait(false);
-      if (task - first_block < layout.blocks())
-        layout.write(task - first_block, out.blas.data() + first_node, first_node, first_triangle);
+      layout.write(task - first_block, out.blas.data() + first_node, first_node, first_triangle);
     }
   });
   add_stats(out.blas_stats, tree, stats, layout.size(), layout.depth());

@@ -107,7 +107,8 @@ Bvh4Node load_blas_node(uint i) {
   n.max_y = uintBitsToFloat(texelFetch(blas_texels, k + 3));
   n.min_z = uintBitsToFloat(texelFetch(blas_texels, k + 4));
   n.max_z = uintBitsToFloat(texelFetch(blas_texels, k + 5));
-  n.child = texelFetch(blas_texels, k + 6);
+  uvec4 refs = texelFetch(blas_texels, k + 6);
+  n.child = uint[4](refs.x, refs.y, refs.z, refs.w);
   return n;
 }
 BvhNode load_tlas_node(uint i) {

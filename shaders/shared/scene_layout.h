@@ -514,6 +514,14 @@ static_assert(offsetof(BvhNode, right_max) == 48);
 static_assert(offsetof(BvhNode, right_count) == 60);
 #endif
 
+/// Bvh4Node's size and the encoding of its child refs.
+VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
+VKRAY_CONST uint BVH4_LEAF_BIT = 0x80000000u;
+VKRAY_CONST uint BVH4_COUNT_SHIFT = 25u;
+VKRAY_CONST uint BVH4_COUNT_MASK = 63u;      ///< a leaf holds at most 63 triangles
+VKRAY_CONST uint BVH4_FIRST_MASK = 0x01ffffffu; ///< the scene's triangles: fewer than 2^25
+VKRAY_CONST uint BVH4_EMPTY = BVH4_LEAF_BIT;
+
 /// A 4-wide BLAS node (Wald, Benthin and Boulos, "Getting Rid of Packets",
 /// IRT 2008; Embree's BVH4 from BVH2), collapsed from the binary SAH tree by
 /// bvh::Bvh4LayoutWriter: four child boxes, one texel per slab side and
@@ -531,14 +539,8 @@ struct Bvh4Node {
   vec4 max_y;
   vec4 min_z;
   vec4 max_z;
-  uvec4 child;
+  uint child[4];
 };
-VKRAY_CONST uint BVH4_NODE_TEXELS = 7u;
-VKRAY_CONST uint BVH4_LEAF_BIT = 0x80000000u;
-VKRAY_CONST uint BVH4_COUNT_SHIFT = 25u;
-VKRAY_CONST uint BVH4_COUNT_MASK = 63u;      ///< a leaf holds at most 63 triangles
-VKRAY_CONST uint BVH4_FIRST_MASK = 0x01ffffffu; ///< the scene's triangles: fewer than 2^25
-VKRAY_CONST uint BVH4_EMPTY = BVH4_LEAF_BIT;
 #ifdef __cplusplus
 static_assert(sizeof(Bvh4Node) == 16 * BVH4_NODE_TEXELS && alignof(Bvh4Node) == 4);
 static_assert(offsetof(Bvh4Node, min_x) == 0);

@@ -7,8 +7,8 @@
 // child is left to open, fewer nodes and levels than the binary tree.
 #include <algorithm>
 #include <cfloat>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -135,8 +135,8 @@ TEST(Bvh4Layout, LoneLeafRootHasThreeEmptySlots) {
   ASSERT_TRUE(bvh.nodes[0].leaf());
   std::vector<Bvh4Node> nodes = to_bvh4_layout(bvh);
   ASSERT_EQ(nodes.size(), 1u);
-  EXPECT_EQ(nodes[0].child, glm::uvec4(vkray::BVH4_LEAF_BIT | 2u << vkray::BVH4_COUNT_SHIFT,
-                                       vkray::BVH4_EMPTY, vkray::BVH4_EMPTY, vkray::BVH4_EMPTY));
+  EXPECT_EQ(nodes[0].child[0], vkray::BVH4_LEAF_BIT | 2u << vkray::BVH4_COUNT_SHIFT);
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(nodes[0].child[k], vkray::BVH4_EMPTY) << "slot " << k;
   EXPECT_EQ(nodes[0].max_x, glm::vec4(1, FLT_MAX, FLT_MAX, FLT_MAX));
   EXPECT_EQ(bvh4_depth(nodes), 1u);
   expect_valid(nodes, bvh, boxes);
