@@ -17,6 +17,19 @@ namespace vkray::app {
 namespace {
 
 std::atomic<int> g_signal{0};
+std::atomic<bool> g_bar_drawn{false}; ///< a progress bar ends the line stderr is on
+
+/// Writes `text` to stderr from a signal handler (write(2) is async-signal-safe).
+void write_now(const char* text) {
+  size_t length = 0;
+  while (text[length] != '\0') ++length;
+  while (length > 0) {
+    const ssize_t n = ::write(STDERR_FILENO, text, length);
+    if (n <= 0) return;
+    text += n;
+    length -= size_t(n);
+  }
+}
 
 extern "C" void on_signal(int signal) {
   // a second Ctrl-C: out at once, no temporary file left (only async-signal-safe calls here)
@@ -24,6 +37,10 @@ extern "C" void on_signal(int signal) {
     remove_temporary_files_now();
     _exit(128 + signal);
   }
+  // the first: say at once that it was heard, since the samples in flight may take a while
+  if (g_bar_drawn.load()) write_now("\n");
+  write_now("vkray: stopping after the samples in flight, then writing the image reached "
+            "(Ctrl-C again quits at once, writing nothing)\n");
 }
 
 double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -90,11 +107,13 @@ void Progress::update(double done) {
   }
   std::fflush(stderr);
   drawn_ = true;
+  g_bar_drawn = style_ == ProgressStyle::bar;
 }
 
 void Progress::finish() {
   if (drawn_ && style_ == ProgressStyle::bar) std::fputc('\n', stderr);
   drawn_ = false;
+  g_bar_drawn = false;
 }
 
 void install_interrupt_handler() {

@@ -9,24 +9,11 @@
 
 #include "bvh/build.h"
 #include "bvh/gpu_layout.h"
+#include "bvh/random_boxes.h"
 
 using namespace vkray::bvh;
 
 namespace {
-
-std::vector<Bounds3> random_boxes(uint32_t n, uint32_t seed, bool clustered) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0, 1);
-  std::vector<Bounds3> boxes(n);
-  for (auto& b : boxes) {
-    glm::vec3 c(u(rng), u(rng), u(rng));
-    if (clustered && u(rng) < 0.9f) c *= 0.05f; // most in one corner
-    glm::vec3 e = glm::vec3(u(rng), u(rng), u(rng)) * 0.01f;
-    b.grow(c - e);
-    b.grow(c + e);
-  }
-  return boxes;
-}
 
 bool contains(const Bounds3& outer, const Bounds3& inner) {
   return glm::all(glm::lessThanEqual(outer.min, inner.min)) &&

@@ -15,26 +15,13 @@
 
 #include "bvh/build.h"
 #include "bvh/bvh4_layout.h"
+#include "bvh/random_boxes.h"
 #include "core/error.h"
 
 using namespace vkray::bvh;
 using vkray::Bvh4Node;
 
 namespace {
-
-std::vector<Bounds3> random_boxes(uint32_t n, uint32_t seed, bool clustered) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0, 1);
-  std::vector<Bounds3> boxes(n);
-  for (auto& b : boxes) {
-    glm::vec3 c(u(rng), u(rng), u(rng));
-    if (clustered && u(rng) < 0.9f) c *= 0.05f; // most in one corner
-    glm::vec3 e = glm::vec3(u(rng), u(rng), u(rng)) * 0.01f;
-    b.grow(c - e);
-    b.grow(c + e);
-  }
-  return boxes;
-}
 
 std::vector<Bvh4Node> offset(std::vector<Bvh4Node> nodes, uint32_t node_offset, uint32_t leaf_offset) {
   for (Bvh4Node& n : nodes)

@@ -71,6 +71,19 @@ struct SignalledRun {
 /// Runs `vkray ARGS` in `cwd`; once its stderr shows the render loop started
 /// (the "N spp, ... integrator" line) and `delay_s` more have passed, sends
 /// each of `signals`, 20 ms apart; kills it after `timeout_s`.
+/// What vkray prints to stderr when a first SIGINT or SIGTERM reaches it.
+inline const std::string heard_signal = "vkray: stopping after the samples in flight";
+
+/// Polls `file` until it holds `text` or `child` has exited (its status left to reap).
+inline void wait_for_text(const fs::path& file, const std::string& text, pid_t child) {
+  while (hostile::read_all(file).find(text) == std::string::npos) {
+    siginfo_t info{};
+    if (::waitid(P_PID, id_t(child), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == child)
+      return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
 inline SignalledRun run_and_signal(const std::vector<std::string>& args, const fs::path& cwd,
                                    const std::vector<int>& signals, double delay_s, double timeout_s = 120) {
   const fs::path err_file = cwd / "child.err", out_file = cwd / "child.out";
@@ -91,9 +104,13 @@ inline SignalledRun run_and_signal(const std::vector<std::string>& args, const f
       if (started != std::chrono::steady_clock::time_point{} &&
           std::chrono::duration<double>(now - started).count() >= delay_s) {
         signalled = now;
-        for (int s : signals) {
-          ::kill(child, s);
-          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        for (size_t k = 0; k < signals.size(); ++k) {
+          ::kill(child, signals[k]);
+          // the next once the child says it heard this one: two signals sent
+          // a fixed time apart raced the first's batch under load (the child
+          // wrote its image and exited before the second came), and two sent
+          // at once may merge into one pending signal
+          if (k + 1 < signals.size()) wait_for_text(err_file, heard_signal, child);
         }
         run.sent = true;
       }
