@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,7 +23,14 @@
 namespace vkray::fuzz {
 
 /// Runs `import` and swallows the InputError with which it rejects bad input.
+/// The importers' memory limits are those of VKRAY_MAX_MEMORY=512M unless a
+/// target set its own (core/limits.h): at the default 8 GiB an image header
+/// may declare 268M pixels, and an image of 10,000,000 x 20 (a 23-byte PPM
+/// header fuzz.image found) was read into 3.2 GB, past libFuzzer's
+/// -rss_limit_mb=2048; at 512M the limit is 16.7M pixels.
 template <typename Import> int fuzz_importer(Import&& import) {
+  static const bool budget = ::setenv("VKRAY_MAX_MEMORY", "512M", 0) == 0;
+  (void)budget;
   try {
     import();
   } catch (const InputError&) {
