@@ -219,19 +219,16 @@ json bench_wide(gpu::Context& context, const BenchScene& scene, const RaycastOpt
                    {"median_mrays_per_s", t[0].median_mrays_per_s}, {"runs_ms", t[0].runs_ms}};
     r["binary"] = figures(t[1], t[0], t[1]);
     r["binary"]["agreement_with_embree"] = agreement(binary_results, embree_results, any);
-    r["bvh4"] = figures(t[2], t[0], t[1]);
-    r["bvh4"]["against_binary"] = against_binary(bvh4_results, binary_results, any);
-    r["bvh4"]["agreement_with_embree"] = agreement(bvh4_results, embree_results, any);
-    r["bvh8"] = figures(t[3], t[0], t[1]);
-    r["bvh8"]["against_binary"] = against_binary(bvh8_results, binary_results, any);
-    r["bvh8"]["agreement_with_embree"] = agreement(bvh8_results, embree_results, any);
-    r["bvh4_quantized"] = figures(t[4], t[0], t[1]);
-    r["bvh4_quantized"]["against_binary"] = against_binary(bvh4q_results, binary_results, any);
-    r["bvh4_quantized"]["agreement_with_embree"] = agreement(bvh4q_results, embree_results, any);
-    r["bvh4_inline_leaves"] = figures(t[5], t[0], t[1]);
-    r["bvh4_inline_leaves"]["against_binary"] = against_binary(bvh4i_results, binary_results, any);
-    r["bvh4_inline_leaves"]["agreement_with_embree"] =
-        agreement(bvh4i_results, embree_results, any);
+    // each wide variant: its speed, its hits against the binary walk's and Embree's
+    const auto variant = [&](const char* name, const auto& timing, const auto& results) {
+      r[name] = figures(timing, t[0], t[1]);
+      r[name]["against_binary"] = against_binary(results, binary_results, any);
+      r[name]["agreement_with_embree"] = agreement(results, embree_results, any);
+    };
+    variant("bvh4", t[2], bvh4_results);
+    variant("bvh8", t[3], bvh8_results);
+    variant("bvh4_quantized", t[4], bvh4q_results);
+    variant("bvh4_inline_leaves", t[5], bvh4i_results);
     if (!any) {
       r["bvh4_stack_distances"] = figures(t[6], t[0], t[1]);
       r["bvh4_stack_distances"]["against_binary"] = against_binary(bvh4d_results, binary_results, any);
