@@ -6,6 +6,7 @@
 #include "bench_common.h"
 #include "core/error.h"
 #include "gpu/shader_registry.h"
+#include "gpu/work_runs.h"
 
 namespace vkray::bench {
 
@@ -64,7 +65,7 @@ GpuRaycaster::GpuRaycaster(gpu::Context& context, RaycastKernels& kernels,
   buffers_ = scene_.bindings();
   buffers_.push_back(&rays_);
   buffers_.push_back(&results_);
-  const PushConstants none{}; // zero rays
+  const PushConstants none = no_rays();
   for (bool any_hit : {false, true}) {
     RaycastKernels::Kernel& k =
         kernels.get(scene.stack_size, use_bvh, any_hit, scene_.texel_views_whole(), lane_counters);
@@ -119,19 +120,26 @@ double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray
   return kernel_ms;
 }
 
+PushConstants no_rays() {
+  PushConstants push{};
+  push.work_counter = COUNTER_WORK_FIRST;
+  return push;
+}
+
 double timed_raycast(gpu::Context& context, gpu::GpuTimer& timer, gpu::ComputePipeline& pipeline,
-                     size_t ray_count) {
+                     const gpu::Buffer& counters, size_t ray_count) {
   return timed_ray_batches(context, timer, ray_count, [&](VkCommandBuffer cmd, uint32_t first,
                                                           uint32_t count) {
-    PushConstants push{};
+    gpu::record_zero_work_counters(cmd, counters, 1);
+    PushConstants push = no_rays();
     push.first_sample = first;
     push.sample_count = count;
-    pipeline.record_dispatch(cmd, push, (count + BENCH_GROUP_SIZE - 1) / BENCH_GROUP_SIZE, 1, 1);
+    pipeline.record_dispatch(cmd, push, gpu::work_run_groups(context, count, BENCH_GROUP_SIZE), 1, 1);
   });
 }
 
 double GpuRaycaster::trace(bool any_hit) {
-  return timed_raycast(*context_, timer_, bound(any_hit), ray_count_);
+  return timed_raycast(*context_, timer_, bound(any_hit), scene_.counters(), ray_count_);
 }
 
 std::vector<uint32_t> GpuRaycaster::take_counters() {

@@ -52,9 +52,14 @@ double timed_ray_batches(gpu::Context& context, gpu::GpuTimer& timer, size_t ray
                          const std::function<void(VkCommandBuffer, uint32_t, uint32_t)>& record);
 
 /// timed_ray_batches of a kernel that reads BenchRay[first, first + count)
-/// from its push constants (first_sample, sample_count), BENCH_GROUP_SIZE a group.
+/// from its push constants (first_sample, sample_count), BENCH_GROUP_SIZE a
+/// group, its subgroups taking runs of rays from the first run counter of
+/// `counters` (lib/work_runs.glsl), which each batch zeroes first.
 double timed_raycast(gpu::Context& context, gpu::GpuTimer& timer, gpu::ComputePipeline& pipeline,
-                     size_t ray_count);
+                     const gpu::Buffer& counters, size_t ray_count);
+
+/// Push constants of a dispatch of no rays (a kernel's first, compiling dispatch).
+PushConstants no_rays();
 
 /// One scene uploaded (gpu::GpuScene), with ray and result buffers for up to
 /// `max_rays` rays, traced by the kernels of a RaycastKernels.

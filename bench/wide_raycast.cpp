@@ -95,7 +95,7 @@ WideRaycaster::WideRaycaster(gpu::Context& context, const SceneBuffers& scene, c
   // a BVH4 node pushes at most three children, a BVH8 node one group
   stacks_[0] = 3 * bvh4.depth + 1;
   stacks_[1] = bvh8.depth + 1;
-  const PushConstants none{}; // zero rays
+  const PushConstants none = no_rays();
   for (WideFormat format : {WideFormat::bvh4, WideFormat::bvh4_stack_distances, WideFormat::bvh8,
                             WideFormat::bvh4_quantized, WideFormat::bvh4_inline_leaves}) {
     for (bool any_hit : {false, true}) {
@@ -159,7 +159,7 @@ std::pair<double, double> WideRaycaster::work_per_ray(WideFormat format, bool an
 }
 
 double WideRaycaster::dispatch(gpu::ComputePipeline& pipeline) {
-  return timed_raycast(*context_, timer_, pipeline, ray_count_);
+  return timed_raycast(*context_, timer_, pipeline, scene_.counters(), ray_count_);
 }
 
 std::vector<BenchResult> WideRaycaster::results(WideFormat format) const {

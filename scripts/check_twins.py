@@ -36,6 +36,7 @@ TWINS = {
     "shaders/lib/environment_bindings.glsl": None, # descriptor declarations only
     "shaders/lib/constants.glsl": None,            # constants, no functions
     "shaders/lib/lane_counters.glsl": None,        # a benchmark's instrument: counts SIMD lanes, which C++ lacks
+    "shaders/lib/work_runs.glsl": None,            # shares a dispatch among subgroups; the CPU renderer's threads use a std::atomic
 }
 
 # Modules whose "C++ twin:" comment may name a file that does not exist yet
@@ -60,19 +61,21 @@ EXCEPTIONS = {
     # without emissive surfaces; C++ has no specialization and tests the count
     "shaders/lib/whitted_emitters.glsl": {
         "whitted_emitters_present": "GLSL's SPEC_EMITTER_TYPES gate; C++ tests emitter_count"},
+    # the kernel's entry: persistent subgroups taking runs of the dispatch's
+    # pixels from an atomic counter; CpuRenderer::render_bands hands out row
+    # segments from one in the same way
+    "shaders/lib/sample_pixel.glsl": {
+        "main": "the persistent-subgroup loop; its C++ counterpart is CpuRenderer::render_bands"},
 }
 
 # Functions whose parameters differ on purpose, by pair, with the reason.
 PARAMETER_EXCEPTIONS = {
     "shaders/lib/sample_pixel.glsl": {
-        "sample_pixel": "main() takes no parameters; the C++ entry is told the pixel and samples"},
+        "sample_pixel": "GLSL reads the samples and the film from its push constants and buffers; C++ is told them"},
 }
 
 # Functions named differently on purpose, by pair: GLSL name -> C++ name.
 ALIASES = {
-    # GLSL's main() of the shared kernel entry; C++ calls it per pixel with the
-    # integrator passed in (IntegrateFn), since one binary holds every kernel
-    "shaders/lib/sample_pixel.glsl": {"main": "sample_pixel"},
     # each kernel defines the integrate() that sample_pixel.glsl's main calls;
     # the C++ kernels share one namespace, so each is named after its kernel
     "shaders/debug.comp": {"integrate": "debug"},

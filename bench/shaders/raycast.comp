@@ -1,4 +1,4 @@
-// raycast.comp — the ray-casting benchmark kernel: one ray per invocation,
+// raycast.comp — the ray-casting benchmark kernel: one ray a lane at a time,
 // read from BenchRay[] and answered in BenchResult[], through the very
 // traversal the integrators use (lib/scene_intersect.glsl): intersect_scene()
 // for closest hits, occluded() for shadow rays (SPEC_BENCH_ANY_HIT).
@@ -16,6 +16,7 @@
 #include "shared/scene_layout.h"
 
 #include "lib/scene_intersect.glsl"
+#include "lib/work_runs.glsl"
 
 layout(constant_id = SPEC_BENCH_ANY_HIT) const uint any_hit = 0u;
 
@@ -28,10 +29,8 @@ layout(std430, set = 0, binding = BINDING_BENCH_RESULTS) writeonly buffer BenchR
   BenchResult bench_results[];
 };
 
-void main() {
-  uint local = gl_GlobalInvocationID.x;
-  if (local >= push.sample_count) return;
-  uint index = push.first_sample + local;
+/// Traces ray `index` and writes its result.
+void trace_bench_ray(uint index) {
   BenchRay r = bench_rays[index];
   Ray ray;
   ray.origin = r.origin;
@@ -54,4 +53,15 @@ void main() {
     }
   }
   bench_results[index] = result;
+}
+
+/// The dispatch's rays [first_sample, first_sample + sample_count), one a
+/// lane, in runs the subgroups take as the renderer's do (lib/work_runs.glsl).
+void main() {
+  for (;;) {
+    uint first = take_run();
+    if (first >= push.sample_count) break;
+    uint k = first + gl_SubgroupInvocationID;
+    if (k < push.sample_count) trace_bench_ray(push.first_sample + k);
+  }
 }

@@ -1,5 +1,5 @@
-// raycast_wide.comp — the wide-BVH ray-casting benchmark kernel: one ray per
-// invocation, read from BenchRay[] and answered in BenchResult[] as
+// raycast_wide.comp — the wide-BVH ray-casting benchmark kernel: one ray a
+// lane at a time, read from BenchRay[] and answered in BenchResult[] as
 // bench/shaders/raycast.comp does, but through a wide BLAS collapsed from
 // the binary one (bench/wide_bvh.cpp, shaders/raycast_wide_layout.h):
 //   SPEC_WIDE_WIDTH 4: Bvh4Node, four float boxes tested at once by vector
@@ -21,6 +21,7 @@
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_samplerless_texture_functions : require
 #extension GL_EXT_buffer_reference_uvec2 : require
+#extension GL_KHR_shader_subgroup_ballot : require // lib/work_runs.glsl
 
 #include "raycast_layout.h"
 #include "raycast_wide_layout.h"
@@ -30,6 +31,7 @@
 #include "lib/intersect.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/transform.glsl"
+#include "lib/work_runs.glsl"
 
 layout(constant_id = SPEC_WIDE_WIDTH) const uint wide_width = 4u;
 layout(constant_id = SPEC_WIDE_ANY_HIT) const uint any_hit = 0u;
@@ -39,7 +41,7 @@ layout(constant_id = SPEC_WIDE_QUANTIZED) const uint quantized = 0u;
 layout(constant_id = SPEC_WIDE_COUNT) const uint count_work = 0u;
 layout(constant_id = SPEC_WIDE_INLINE_LEAVES) const uint inline_leaves = 0u;
 
-// work done by this invocation's ray (SPEC_WIDE_COUNT)
+// work done by the lane's ray (SPEC_WIDE_COUNT), reset for each ray
 uint nodes_loaded = 0u, triangles_tested = 0u;
 
 layout(local_size_x = BENCH_GROUP_SIZE, local_size_y = 1, local_size_z = 1) in;
@@ -273,10 +275,10 @@ bool traverse_bvh8(Ray ray, float t_min, float scale, inout Hit hit) {
   return found;
 }
 
-void main() {
-  uint local = gl_GlobalInvocationID.x;
-  if (local >= push.sample_count) return;
-  uint index = push.first_sample + local;
+/// Traces ray `index` and writes its result.
+void trace_bench_ray(uint index) {
+  nodes_loaded = 0u;
+  triangles_tested = 0u;
   BenchRay r = bench_rays[index];
   Ray world;
   world.origin = r.origin;
@@ -311,4 +313,14 @@ void main() {
   result.hit = found ? 1u : 0u;
   if (count_work != 0u) result.instance = min(nodes_loaded, 0xffffu) | min(triangles_tested, 0xffffu) << 16;
   bench_results[index] = result;
+}
+
+/// The dispatch's rays, in runs, as raycast.comp takes them.
+void main() {
+  for (;;) {
+    uint first = take_run();
+    if (first >= push.sample_count) break;
+    uint k = first + gl_SubgroupInvocationID;
+    if (k < push.sample_count) trace_bench_ray(push.first_sample + k);
+  }
 }

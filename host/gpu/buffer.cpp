@@ -174,13 +174,30 @@ void Buffer::download(void* data, size_t bytes, size_t offset) const {
   staging.download(data, bytes, 0);
 }
 
-void Buffer::record_fill_zero(VkCommandBuffer cmd) const {
-  if (!buffer_) throw RuntimeError("fill_zero on an empty (moved-from) GPU buffer");
+namespace {
+/// Zeroes [offset, offset + bytes) of `buffer` (VK_WHOLE_SIZE: to its end),
+/// ordered after and before the other compute and transfer work on it.
+void record_fill(VkCommandBuffer cmd, VkBuffer buffer, VkDeviceSize offset, VkDeviceSize bytes) {
   memory_barrier(cmd, buffer_stages, buffer_writes, VK_PIPELINE_STAGE_TRANSFER_BIT,
                  VK_ACCESS_TRANSFER_WRITE_BIT);
-  vkCmdFillBuffer(cmd, buffer_.get(), 0, VK_WHOLE_SIZE, 0);
+  vkCmdFillBuffer(cmd, buffer, offset, bytes, 0);
   memory_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, buffer_stages,
                  buffer_accesses);
+}
+} // namespace
+
+void Buffer::record_fill_zero(VkCommandBuffer cmd) const {
+  if (!buffer_) throw RuntimeError("fill_zero on an empty (moved-from) GPU buffer");
+  record_fill(cmd, buffer_.get(), 0, VK_WHOLE_SIZE);
+}
+
+void Buffer::record_fill_zero(VkCommandBuffer cmd, size_t offset, size_t bytes) const {
+  if (!buffer_) throw RuntimeError("fill_zero on an empty (moved-from) GPU buffer");
+  if (offset % 4 != 0 || bytes % 4 != 0 || offset > size_ || bytes > size_ - offset)
+    throw RuntimeError("fill_zero of bytes [" + std::to_string(offset) + ", " +
+                       std::to_string(offset + bytes) + ") of GPU buffer '" + name_ + "' (" +
+                       std::to_string(size_) + " bytes): not a range of its 4-byte words");
+  record_fill(cmd, buffer_.get(), offset, bytes);
 }
 
 void Buffer::fill_zero() {

@@ -82,6 +82,9 @@ public:
   /// Records the zero fill, with barriers ordering it after and before other
   /// compute and transfer work on the buffer, into a command buffer of yours.
   void record_fill_zero(VkCommandBuffer cmd) const;
+  /// The same for `bytes` bytes at byte `offset` (both multiples of 4).
+  /// Throws RuntimeError if the range passes the end of the buffer.
+  void record_fill_zero(VkCommandBuffer cmd, size_t offset, size_t bytes) const;
 
   /// Uploads a whole vector at the start of the buffer.
   template <typename T> void upload(const std::vector<T>& data) {

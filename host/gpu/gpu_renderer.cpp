@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "gpu/scene_types.h"
 #include "gpu/shader_registry.h"
+#include "gpu/work_runs.h"
 
 namespace vkray::gpu {
 
@@ -62,10 +63,11 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, const RenderConfig&
   return desc;
 }
 
-/// One dispatch: a tile and a range of samples.
-struct WorkItem {
+/// One dispatch: a range of a band's pixels and a range of samples, taken
+/// by `groups` workgroups of persistent subgroups (lib/sample_pixel.glsl).
+struct Dispatch {
   PushConstants push;
-  uint32_t groups_x, groups_y;
+  uint32_t groups;
 };
 
 } // namespace
@@ -87,7 +89,9 @@ GpuRenderer::GpuRenderer(const SceneBuffers& scene, const RenderConfig& config,
   // lavapipe compiles the kernel with LLVM at its first dispatch: do that
   // now, with no samples, so that setup and render times say what they are
   context_->submit_and_wait([&](VkCommandBuffer cmd) {
-    PushConstants push{uvec4(0, 0, 1, 1), uvec4(0, 0, 0, 0)};
+    PushConstants push{}; // no pixels
+    push.region_width = 1;
+    push.work_counter = COUNTER_WORK_FIRST;
     pipeline_.record_dispatch(cmd, push, 1, 1, 1);
   });
   stats_.setup_ms = pipeline_.creation_ms() + ms_since(start);
@@ -101,57 +105,56 @@ void GpuRenderer::render_samples(uint32_t count) {
 void GpuRenderer::render_bands(uint32_t count, std::span<const PixelRegion> bands) {
   auto start = Clock::now();
 
-  // dispatches: for each run of samples, every tile of every band; a run is
-  // as many samples as keep one tile's dispatch within a submit's budget.
-  // A tile is TILE_SIZE² pixels, as wide as that allows in a band fewer
-  // rows high (the one-row pieces of a pass: a dispatch per row, not per 64
-  // pixels of it)
-  const uint32_t tile_pixels = TILE_SIZE * TILE_SIZE;
-  const uint32_t run = uint32_t(std::clamp<uint64_t>(max_samples_per_submit / tile_pixels, 1, count));
-  std::vector<WorkItem> items;
+  // dispatches: for each band, runs of as many samples as keep a dispatch
+  // of the whole band within a submit's budget, or, where one sample of the
+  // band is over it, the band in ranges of that many pixels
+  std::vector<Dispatch> dispatches;
   uint64_t pixels = 0;
   for (const PixelRegion& band : bands) {
-    pixels += uint64_t(band.width()) * band.height();
-    const uint32_t tile_h = std::min(TILE_SIZE, band.height());
-    const uint32_t tile_w =
-        std::max(TILE_SIZE, tile_pixels / std::max(tile_h, 1u) / WORKGROUP_SIZE * WORKGROUP_SIZE);
+    const uint64_t band_pixels = uint64_t(band.width()) * band.height();
+    if (band_pixels == 0) continue;
+    pixels += band_pixels;
+    const uint32_t run =
+        uint32_t(std::clamp<uint64_t>(max_samples_per_submit / band_pixels, 1, count));
+    const uint64_t range = std::min(band_pixels, max_samples_per_submit);
     for (uint32_t first = 0; first < count; first += run) {
-      uint32_t n = std::min(run, count - first);
-      for (uint32_t y = band.y0; y < band.y1; y += tile_h) {
-        for (uint32_t x = band.x0; x < band.x1; x += tile_w) {
-          uint32_t w = std::min(tile_w, band.x1 - x), h = std::min(tile_h, band.y1 - y);
-          WorkItem item{};
-          item.push.tile_origin = uvec2(x, y);
-          item.push.tile_size = uvec2(w, h);
-          item.push.first_sample = next_sample_ + first;
-          item.push.sample_count = n;
-          item.groups_x = (w + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
-          item.groups_y = (h + WORKGROUP_SIZE - 1) / WORKGROUP_SIZE;
-          items.push_back(item);
-        }
+      for (uint64_t begin = 0; begin < band_pixels; begin += range) {
+        Dispatch d{};
+        d.push.region_origin = uvec2(band.x0, band.y0);
+        d.push.region_width = band.width();
+        d.push.first_sample = next_sample_ + first;
+        d.push.sample_count = std::min(run, count - first);
+        d.push.pixel_begin = uint32_t(begin);
+        d.push.pixel_count = uint32_t(std::min(range, band_pixels - begin));
+        d.groups = work_run_groups(*context_, d.push.pixel_count, WORKGROUP_SIZE * WORKGROUP_SIZE);
+        dispatches.push_back(d);
       }
     }
   }
 
-  // submits, each tracing at most max_samples_per_submit samples
+  // submits, each tracing at most max_samples_per_submit samples in at most
+  // COUNTER_WORK_SLOTS dispatches, whose run counters it zeroes first
   double kernel_ms = 0;
   bool timed = timer_.supported();
-  for (size_t begin = 0; begin < items.size();) {
+  for (size_t begin = 0; begin < dispatches.size();) {
     size_t end = begin;
     uint64_t samples = 0;
-    while (end < items.size()) {
-      const PushConstants& p = items[end].push;
-      uint64_t s = uint64_t(p.tile_size.x) * p.tile_size.y * p.sample_count;
+    while (end < dispatches.size() && end - begin < COUNTER_WORK_SLOTS) {
+      const PushConstants& p = dispatches[end].push;
+      uint64_t s = uint64_t(p.pixel_count) * p.sample_count;
       if (end > begin && samples + s > max_samples_per_submit) break;
       samples += s;
       ++end;
     }
     context_->submit_and_wait([&](VkCommandBuffer cmd) {
+      record_zero_work_counters(cmd, scene_.counters(), uint32_t(end - begin));
       if (timed) timer_.begin(cmd);
       for (size_t i = begin; i < end; ++i) {
         // dispatches accumulate into the one film buffer: order them
         if (i > begin) compute_barrier(cmd);
-        pipeline_.record_dispatch(cmd, items[i].push, items[i].groups_x, items[i].groups_y, 1);
+        PushConstants push = dispatches[i].push;
+        push.work_counter = COUNTER_WORK_FIRST + uint32_t(i - begin);
+        pipeline_.record_dispatch(cmd, push, dispatches[i].groups, 1, 1);
       }
       if (timed) timer_.end(cmd);
     });

@@ -17,7 +17,7 @@
 namespace vkray::gpu {
 
 /// Uploads SceneBuffers to storage buffers once, then dispatches the
-/// integrator's kernel over tiles of the image in bounded submits. The
+/// integrator's kernel over the image's pixels in bounded submits. The
 /// kernel and its specialization constants come from `config` (the one the
 /// buffers were compiled with), never from the buffers.
 class GpuRenderer final : public Renderer {

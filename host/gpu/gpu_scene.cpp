@@ -66,7 +66,7 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       emitters_(Buffer::from_vector_with_device_address(context, "emitters", scene.emitters)),
       instance_emitters_(
           Buffer::from_vector_with_device_address(context, "instance emitters", scene.instance_emitters)),
-      counters_(Buffer::with_device_address(context, "counters", COUNTER_COUNT * sizeof(uint32_t))),
+      counters_(Buffer::with_device_address(context, "counters", COUNTER_WORDS * sizeof(uint32_t))),
       aov_film_(context, "aov film",
                 aovs ? size_t(scene.width()) * scene.height() * AOV_FILM_STRIDE * sizeof(glm::vec4)
                      : 0),

@@ -3,10 +3,11 @@
 //
 // The kernel defines `vec3 integrate(Ray ray, vec2 film_point, uint
 // pixel_index, uint sample_index, inout AovSample aov)` (lib/aov.glsl: it
-// fills `aov` in when aovs_enabled) and then includes this file. One
-// invocation is one pixel of the dispatch's tile; it traces samples [first,
-// first + count) and adds their sum to the film, and their AOVs to the AOV
-// film. C++ twin: host/cpu/sample_pixel.cpp.
+// fills `aov` in when aovs_enabled) and then includes this file. A lane
+// takes one pixel of the dispatch at a time (main(), below); it traces
+// samples [first, first + count) and adds their sum to the film, and their
+// AOVs to the AOV film. C++ twin: host/cpu/sample_pixel.cpp (the CPU renderer
+// hands out row segments from an atomic counter as main() hands out runs).
 #ifndef VKRAY_LIB_SAMPLE_PIXEL_GLSL
 #define VKRAY_LIB_SAMPLE_PIXEL_GLSL
 
@@ -15,6 +16,7 @@
 #include "lib/rng.glsl"
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
+#include "lib/work_runs.glsl"
 
 layout(local_size_x = WORKGROUP_SIZE, local_size_y = WORKGROUP_SIZE, local_size_z = 1) in;
 
@@ -55,15 +57,13 @@ float time_sample(uint pixel_index, uint sample_index) {
   return min(mix(t_open, t_close, u), t_close);
 }
 
-void main() {
-  uvec2 local = gl_GlobalInvocationID.xy;
-  if (local.x >= push.tile_size.x || local.y >= push.tile_size.y) return;
-  uvec2 pixel = push.tile_origin + local;
+/// Traces the dispatch's samples of one pixel onto the film.
+void sample_pixel(uvec2 pixel) {
   uint pixel_index = pixel.y * globals.width + pixel.x;
   CameraData camera = globals.camera;
   float focus = camera.focus_distance; // autofocus was resolved on the host (cpu::resolve_autofocus)
 
-  // trace this invocation's samples, adding each onto the pixel's running
+  // trace the pixel's samples, adding each onto the pixel's running
   // sum in sample order: N samples now and M later then give the same float
   // sums, bit for bit, as N + M at once, however the samples are batched
   vec4 film_sum = film[pixel_index];
@@ -96,6 +96,21 @@ void main() {
   if (aovs_enabled != 0u) {
     aov_film[aov_index + AOV_FILM_ALBEDO_DEPTH] = albedo_depth_sum;
     aov_film[aov_index + AOV_FILM_NORMAL] = normal_sum;
+  }
+}
+
+/// One lane a pixel: the dispatch's pixels go out in runs (lib/work_runs.glsl),
+/// each pixel to one lane, its samples in order, so the film is the same bit
+/// for bit in any schedule.
+void main() {
+  for (;;) {
+    uint first = take_run();
+    if (first >= push.pixel_count) break;
+    uint k = first + gl_SubgroupInvocationID;
+    if (k < push.pixel_count) {
+      uint i = push.pixel_begin + k;
+      sample_pixel(push.region_origin + uvec2(i % push.region_width, i / push.region_width));
+    }
   }
 }
 

@@ -13,11 +13,15 @@ VKRAY_BEGIN_NAMESPACE
 
 // ---- Kernel shape --------------------------------------------------------
 
-/// Workgroup edge in pixels; a workgroup is WORKGROUP_SIZE x WORKGROUP_SIZE.
-/// 8x8 = 64 invocations = 8 lavapipe subgroups of 8.
+/// Workgroup edge in invocations; a workgroup is WORKGROUP_SIZE x
+/// WORKGROUP_SIZE. 8x8 = 64 invocations = 8 lavapipe subgroups of 8.
 VKRAY_CONST uint WORKGROUP_SIZE = 8u;
-/// Tile edge in pixels; each dispatch covers one tile and a range of samples.
-VKRAY_CONST uint TILE_SIZE = 64u;
+/// The most workgroups a render dispatch launches on a CPU device (lavapipe).
+/// Its subgroups are persistent (lib/sample_pixel.glsl): each takes runs of
+/// pixels from an atomic counter until none is left, so a few per thread
+/// share out any number of pixels; lavapipe splits a dispatch's workgroups
+/// statically, half to each of two threads, so more would only add calls.
+VKRAY_CONST uint CPU_DEVICE_WORKGROUPS = 64u;
 
 // ---- Descriptor bindings (set 0) -----------------------------------------
 
@@ -101,6 +105,13 @@ VKRAY_CONST uint COUNTER_LANES_SHAPE = 10u;   ///< an instance's shape (or mesh 
 VKRAY_CONST uint COUNTER_LANES_BLAS = 12u;    ///< a mesh instance's BLAS is entered
 VKRAY_CONST uint COUNTER_LANES_PATH = 14u;    ///< path.comp's loop turns (lanes: path vertices)
 VKRAY_CONST uint COUNTER_COUNT = 16u;
+/// After the totals, one run counter per dispatch of a submit: the next run
+/// of pixels its subgroups take (lib/sample_pixel.glsl); the host zeroes
+/// them at the start of each submit.
+VKRAY_CONST uint COUNTER_WORK_FIRST = COUNTER_COUNT;
+VKRAY_CONST uint COUNTER_WORK_SLOTS = 64u;
+/// Words of the counters buffer (BINDING_COUNTERS).
+VKRAY_CONST uint COUNTER_WORDS = COUNTER_WORK_FIRST + COUNTER_WORK_SLOTS;
 /// RNG dimensions of path vertex k: block DIM_CAMERA_COUNT + k * DIM_PATH_BLOCK.
 VKRAY_CONST uint DIM_PATH_LIGHT = 0u;   ///< which light
 VKRAY_CONST uint DIM_PATH_LIGHT_U = 1u; ///< where on it (2)
@@ -747,23 +758,27 @@ static_assert(offsetof(SceneGlobals, instance_emitters_address) == 352);
 static_assert(offsetof(SceneGlobals, texels_address) == 360);
 #endif
 
-/// Per dispatch: one tile and a range of samples.
+/// Per dispatch: a range of a band's pixels and a range of samples. The
+/// band's pixels are numbered row-major from its origin, pixel i at
+/// (region_origin.x + i % region_width, region_origin.y + i / region_width).
 struct PushConstants {
-  uvec2 tile_origin; ///< x0, y0 in pixels
-  uvec2 tile_size;   ///< width, height in pixels
+  uvec2 region_origin; ///< x0, y0 of the band, in pixels
+  uint region_width;   ///< the band's width in pixels
+  uint work_counter;   ///< counters[] slot the subgroups take runs from (COUNTER_WORK_FIRST + k)
   uint first_sample;
   uint sample_count;
-  uint unused0;
-  uint unused1;
+  uint pixel_begin;    ///< the dispatch's pixels: [pixel_begin, pixel_begin + pixel_count)
+  uint pixel_count;
 };
 #ifdef __cplusplus
 static_assert(sizeof(PushConstants) == 32 && alignof(PushConstants) == 4);
-static_assert(offsetof(PushConstants, tile_origin) == 0);
-static_assert(offsetof(PushConstants, tile_size) == 8);
+static_assert(offsetof(PushConstants, region_origin) == 0);
+static_assert(offsetof(PushConstants, region_width) == 8);
+static_assert(offsetof(PushConstants, work_counter) == 12);
 static_assert(offsetof(PushConstants, first_sample) == 16);
 static_assert(offsetof(PushConstants, sample_count) == 20);
-static_assert(offsetof(PushConstants, unused0) == 24);
-static_assert(offsetof(PushConstants, unused1) == 28);
+static_assert(offsetof(PushConstants, pixel_begin) == 24);
+static_assert(offsetof(PushConstants, pixel_count) == 28);
 #endif
 
 VKRAY_END_NAMESPACE

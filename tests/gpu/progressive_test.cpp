@@ -9,6 +9,7 @@
 
 #include "gpu/render_util.h"
 #include "app/make_renderer.h"
+#include "gpu/gpu_renderer.h"
 #include "render/scene_buffers.h"
 
 using namespace vkray;
@@ -135,6 +136,66 @@ TEST_P(Progressive, SetCameraThenResetEqualsARendererMadeForTheCamera) {
   EXPECT_GT(changed, after.pixels.size() / 4);
   EXPECT_EQ(moved->stats().validation_messages, 0u);
   EXPECT_EQ(made->stats().validation_messages, 0u);
+}
+
+// render_bands: each pixel of the bands gets the samples once, other pixels
+// none, and the sums are those of the whole frame rendered at once (on
+// lavapipe each dispatch hands out its pixels in runs from an atomic
+// counter, lib/sample_pixel.glsl; the CPU in row segments). Bands of one row,
+// of one pixel, empty, and more bands than a submit has run counters.
+TEST_P(Progressive, BandsGetTheirSamplesOnceAndOtherPixelsNone) {
+  Scene scene = progressive_scene(3);
+  SceneBuffers buffers = compile_scene(scene, scene.settings);
+  const RenderConfig config = test::config_for(scene, Integrator::whitted);
+  auto whole = app::make_renderer(buffers, config, {GetParam(), true, false});
+  whole->render_samples(3);
+  const Film& at_once = whole->film();
+
+  std::vector<PixelRegion> bands = {{5, 2, 19, 3}, {0, 0, 1, 1}, {3, 10, 24, 16}, {7, 7, 7, 7}};
+  for (uint32_t x = 0; x < 24; ++x)
+    for (uint32_t y = 4; y < 8; ++y) bands.push_back({x, y, x + 1, y + 1}); // 96 one-pixel bands
+  auto banded = app::make_renderer(buffers, config, {GetParam(), true, false});
+  banded->render_bands(3, bands);
+  const Film& film = banded->film();
+  size_t in_bands = 0, wrong = 0;
+  for (uint32_t y = 0; y < 16; ++y) {
+    for (uint32_t x = 0; x < 24; ++x) {
+      bool inside = false;
+      for (const PixelRegion& b : bands) inside |= b.contains(x, y);
+      const size_t i = size_t(y) * 24 + x;
+      const glm::vec4 want = inside ? at_once.sums[i] : glm::vec4(0);
+      in_bands += inside;
+      if (film.sums[i] != want) {
+        if (++wrong <= 5)
+          ADD_FAILURE() << "pixel (" << x << ", " << y << ") " << (inside ? "in" : "outside")
+                        << " the bands: samples " << film.sums[i].w << ", want " << want.w;
+      }
+    }
+  }
+  EXPECT_EQ(in_bands, 14u + 1u + 21u * 6u + 96u);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(banded->stats().samples, 3u * in_bands);
+  EXPECT_EQ(banded->stats().validation_messages, 0u);
+}
+
+// A frame of more pixels than one submit may trace samples
+// (GpuRenderer::max_samples_per_submit): its one band goes in pixel ranges,
+// and every pixel gets its sample once.
+TEST_P(Progressive, AFrameOverASubmitsBudgetGetsEverySampleOnce) {
+  Scene scene = test::camera_scene(2100, {0, 0, 0}, {0, 0, -1}, 40);
+  scene.settings.height = 2000; // 4.2M pixels, over the 4,194,304 of a submit
+  scene.background.color = {0.25f, 0.5f, 1};
+  static_assert(gpu::GpuRenderer::max_samples_per_submit < 2100u * 2000u);
+  SceneBuffers buffers = compile_scene(scene, scene.settings);
+  auto renderer =
+      app::make_renderer(buffers, test::config_for(scene, Integrator::whitted), {GetParam(), true, false});
+  renderer->render_samples(1);
+  const Film& film = renderer->film();
+  ASSERT_EQ(film.sums.size(), 2100u * 2000u);
+  size_t wrong = 0;
+  for (const glm::vec4& s : film.sums) wrong += s != glm::vec4(0.25f, 0.5f, 1, 1);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(renderer->stats().validation_messages, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Devices, Progressive, ::testing::Values("lavapipe", "cpu"));
