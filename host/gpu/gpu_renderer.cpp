@@ -64,7 +64,7 @@ ComputePipelineDesc pipeline_desc(const SceneBuffers& scene, const RenderConfig&
 }
 
 /// One dispatch: a range of a band's pixels and a range of samples, taken
-/// by `groups` workgroups of persistent subgroups (lib/sample_pixel.glsl).
+/// by `groups` workgroups of persistent subgroups (lib/work_runs.glsl).
 struct Dispatch {
   PushConstants push;
   uint32_t groups;
