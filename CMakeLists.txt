@@ -36,21 +36,33 @@ vkray_embed_shaders(vkray_shaders)
 
 # ---- The host library: everything but main() ---------------------------------
 file(GLOB_RECURSE VKRAY_HOST_SOURCES CONFIGURE_DEPENDS host/*.cpp)
-list(FILTER VKRAY_HOST_SOURCES EXCLUDE REGEX "host/app/main\\.cpp$")
+list(FILTER VKRAY_HOST_SOURCES EXCLUDE REGEX "host/app/main\\.cpp$|host/oiio/")
 add_library(vkray_lib STATIC ${VKRAY_HOST_SOURCES})
 target_include_directories(vkray_lib PUBLIC host shaders ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(vkray_lib PUBLIC VKRAY_VERSION="${PROJECT_VERSION}"
                                             GLM_FORCE_XYZW_ONLY)
 target_link_libraries(vkray_lib PUBLIC
-  vkray_shaders Vulkan::Vulkan glm::glm OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+  vkray_shaders Vulkan::Vulkan glm::glm PNG::PNG nlohmann_json::nlohmann_json
   CLI11::CLI11 spdlog::spdlog Threads::Threads assimp::assimp PkgConfig::LUA pugixml::pugixml glfw
-  ${CMAKE_DL_LIBS}) # dlopen: Open Image Denoise (render/oidn_library.h)
+  ${CMAKE_DL_LIBS}) # dlopen: Open Image Denoise (render/oidn_library.h), the image module
+# where core/image_codec.cpp looks for the module when it is not beside the executable
+target_compile_definitions(vkray_lib PRIVATE VKRAY_IMAGE_MODULE_DIR="${CMAKE_BINARY_DIR}")
 vkray_warnings(vkray_lib)
+
+# ---- OpenImageIO, in a module loaded the first time it is needed ----------------
+# (host/core/image_codec.h: linked into vkray, its 261 libraries cost 0.3 s at every start)
+add_library(vkray_oiio MODULE host/oiio/oiio_codec.cpp)
+target_include_directories(vkray_oiio PRIVATE host)
+target_link_libraries(vkray_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(vkray_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                            CXX_VISIBILITY_PRESET hidden)
+vkray_warnings(vkray_oiio)
 # tinygltf's header-only implementation: its own warnings are not ours
 set_source_files_properties(host/io/gltf_tinygltf.cpp PROPERTIES COMPILE_OPTIONS -w)
 
 add_executable(vkray host/app/main.cpp)
 target_link_libraries(vkray PRIVATE vkray_lib)
+add_dependencies(vkray vkray_oiio) # beside it in the build folder
 vkray_warnings(vkray)
 
 # ---- Tests ----------------------------------------------------------------------

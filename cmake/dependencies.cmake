@@ -4,7 +4,8 @@
 # is looked for by tests/ and bench/, which are left out without it.
 find_package(Vulkan 1.3 REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
+find_package(OpenImageIO REQUIRED) # only in the image module (host/core/image_codec.h)
+find_package(PNG REQUIRED)         # PNG output without it (host/core/png_file.h)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

@@ -51,7 +51,7 @@ fi
 RENDER_PACKAGES=(
   cmake ninja-build g++ pkg-config make
   libvulkan-dev glslang-tools zlib1g-dev
-  libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
+  libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools libpng-dev
   nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   liblua5.4-dev libpugixml-dev libassimp-dev libglfw3-dev
 )

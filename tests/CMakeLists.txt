@@ -36,7 +36,8 @@ set(TEST_ENV
 
 function(vkray_test_binary name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE vkray_lib GTest::gtest GTest::gtest_main)
+  # OpenImageIO: tests write and check image files directly; vkray loads it as a module
+  target_link_libraries(${name} PRIVATE vkray_lib OpenImageIO::OpenImageIO GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VKRAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

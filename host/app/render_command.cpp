@@ -23,6 +23,7 @@
 #include "core/error.h"
 #include "core/file.h"
 #include "cpu/autofocus.h"
+#include "core/image_codec.h"
 #include "core/image_io.h"
 #include "io/load_scene.h"
 #include "render/film_file.h"
@@ -172,6 +173,12 @@ int run_render(const RenderCommandOptions& o) {
   if (!o.output.empty() && !is_output_folder(o.output)) image_format_for(o.output, o.ppm_ascii);
   if (!o.film.empty() && image_format_for(o.film) != ImageFormat::exr)
     throw InputError("--film " + o.film + ": a film file is an OpenEXR file (.exr)");
+  // -o or --film in a format of OpenImageIO's module (all but PNG): a module
+  // that cannot load fails the run before the render, not after it
+  if ((!o.output.empty() && !is_output_folder(o.output) &&
+       image_format_for(o.output, o.ppm_ascii) != ImageFormat::png) ||
+      !o.film.empty())
+    image_codec();
   std::optional<FrameRange> frames;
   if (!o.frames.empty()) frames = parse_frame_range(o.frames);
   if (frames && o.time) throw InputError("--frames and --time: give one (frame F is at time F / fps)");

@@ -1,10 +1,8 @@
-// image_io.cpp — PNG, JPEG, EXR and PPM output and input through OpenImageIO.
+// image_io.cpp — PNG, JPEG, EXR and PPM output and input: PNG written through
+// libpng (core/png_file.h), the rest and all reading through OpenImageIO in
+// its module (core/image_codec.h), loaded the first time it is needed.
 //
-// OpenImageIO quirks handled here: ImageOutput::create() picks the plugin from
-// the name it is given, so the plugin is chosen by the final path's format and
-// then opened on the temporary path; errors are per object (out->geterror())
-// or global (OIIO::geterror()) and are always retrieved so that OIIO does not
-// print them itself; the PNM writer writes P3 only when "pnm:binary" is 0.
+// OpenImageIO's PNM writer writes P3 only when "pnm:binary" is 0.
 #include "core/image_io.h"
 
 #include <algorithm>
@@ -16,14 +14,13 @@
 #include <system_error>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include "core/captured_stderr.h"
 #include "core/color.h"
 #include "core/error.h"
 #include "core/file.h"
+#include "core/image_codec.h"
 #include "core/limits.h"
+#include "core/png_file.h"
 
 namespace vkray {
 namespace {
@@ -97,67 +94,45 @@ std::string or_unknown(std::string message) {
   return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
-/// Encodes `image` in `format` into `bytes` (OpenImageIO writing to memory,
-/// so that every write to the file is ours to check). Returns "" on success,
-/// else the error. `channels` names the EXR channels to write, the first
-/// channels.size() of RGBA (empty: all four, R, G, B, A).
-std::string write_with_oiio(std::vector<unsigned char>& bytes, const Image& image, ImageFormat format,
-                            bool encoded, const std::vector<std::string>& channels,
-                            const ImageAttributes& attributes) {
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  auto out = OIIO::ImageOutput::create(oiio_format_name(format), &memory);
-  if (!out)
-    return "no OpenImageIO writer for " + std::string(oiio_format_name(format)) + ": " +
-           or_unknown(OIIO::geterror());
+/// Encodes `image` in `format` into `bytes`: PNG through libpng, the others
+/// through OpenImageIO writing to memory, so that every write to the file is
+/// ours to check. Returns "" on success, else the error. `channels` names
+/// the EXR channels to write, the first channels.size() of RGBA (empty: all
+/// four, R, G, B, A).
+std::string encode_image(std::vector<unsigned char>& bytes, const Image& image, ImageFormat format,
+                         bool encoded, const std::vector<std::string>& channels,
+                         const ImageAttributes& attributes) {
+  if (format == ImageFormat::png) return encode_png(rgb8(image, encoded), image.width, image.height, bytes);
 
-  const int w = int(image.width), h = int(image.height);
+  ImageEncoding e;
+  e.format = oiio_format_name(format);
+  ImageHeader& h = e.header;
+  h.width = int(image.width);
+  h.height = int(image.height);
   const bool is_exr = format == ImageFormat::exr;
-  const OIIO::TypeDesc type = is_exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-  const int exr_channels = channels.empty() ? 4 : int(channels.size());
-  OIIO::ImageSpec spec(w, h, is_exr ? exr_channels : 3, type);
-  if (is_exr && !channels.empty())
-    spec.channelnames = channels;
-  switch (format) {
-  case ImageFormat::exr: spec.attribute("compression", "zip"); break;
-  case ImageFormat::jpeg:
-    spec.attribute("Compression", "jpeg:95");
-    spec.attribute("jpeg:subsampling", "4:4:4");
-    break;
-  case ImageFormat::ppm_binary: spec.attribute("pnm:binary", 1); break;
-  case ImageFormat::ppm_ascii: spec.attribute("pnm:binary", 0); break;
-  case ImageFormat::png: break;
+  if (!is_exr) {
+    h.channels = 3;
+    h.type = SampleType::uint8;
+    e.attributes.push_back({"oiio:ColorSpace", "sRGB"});
+    if (format == ImageFormat::jpeg) {
+      e.attributes.push_back({"Compression", "jpeg:95"});
+      e.attributes.push_back({"jpeg:subsampling", "4:4:4"});
+    }
+    if (format == ImageFormat::ppm_binary || format == ImageFormat::ppm_ascii)
+      e.integers.push_back({"pnm:binary", format == ImageFormat::ppm_binary ? 1 : 0});
+    return image_codec().encode(e, rgb8(image, encoded).data(), bytes);
   }
-  if (!is_exr)
-    spec.attribute("oiio:ColorSpace", "sRGB");
-  else
-    for (const auto& [name, value] : attributes) spec.attribute(name, value);
-
-  void* proxy = &memory; // OpenImageIO 2.4 reads the pointer from this address
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  if (!out->open(std::string("memory.") + oiio_format_name(format), spec))
-    return or_unknown(out->geterror());
-  bool ok = false;
-  if (is_exr && exr_channels == 4) {
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-  } else if (is_exr) {
-    std::vector<float> packed(image.pixel_count() * size_t(exr_channels));
-    for (size_t i = 0; i < image.pixel_count(); ++i)
-      for (int c = 0; c < exr_channels; ++c)
-        packed[i * size_t(exr_channels) + size_t(c)] = image.pixels[i][c];
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, packed.data());
-  } else {
-    const std::vector<uint8_t> codes = rgb8(image, encoded);
-    ok = out->write_image(OIIO::TypeDesc::UINT8, codes.data());
-  }
-  if (!ok) {
-    std::string message = or_unknown(out->geterror());
-    out->close();
-    out->geterror();
-    return message;
-  }
-  if (!out->close())
-    return or_unknown(out->geterror());
-  return "";
+  h.channels = channels.empty() ? 4 : int(channels.size());
+  h.type = SampleType::float32;
+  h.channel_names = channels;
+  h.alpha_channel = h.channels == 4 ? 3 : -1; // OpenImageIO's own choice for 4 channels
+  e.attributes.push_back({"compression", "zip"});
+  e.attributes.insert(e.attributes.end(), attributes.begin(), attributes.end());
+  if (h.channels == 4) return image_codec().encode(e, image.pixels.data(), bytes);
+  std::vector<float> packed(image.pixel_count() * size_t(h.channels));
+  for (size_t i = 0; i < image.pixel_count(); ++i)
+    for (int c = 0; c < h.channels; ++c) packed[i * size_t(h.channels) + size_t(c)] = image.pixels[i][c];
+  return image_codec().encode(e, packed.data(), bytes);
 }
 
 /// The first line of OpenImageIO's message (libpng gives several for one
@@ -200,7 +175,7 @@ ImageFormat image_format_for(const fs::path& path, bool ppm_ascii) {
 namespace {
 
 /// write_image, write_display_image and write_exr_channels: `encoded` says
-/// the pixels are display-encoded already; `channels` as write_with_oiio.
+/// the pixels are display-encoded already; `channels` as encode_image.
 void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, bool encoded,
                      const std::vector<std::string>& channels = {},
                      const ImageAttributes& attributes = {}) {
@@ -224,7 +199,7 @@ void write_any_image(const fs::path& path, const Image& image, bool ppm_ascii, b
   }
 
   std::vector<unsigned char> bytes;
-  const std::string error = write_with_oiio(bytes, image, format, encoded, channels, attributes);
+  const std::string error = encode_image(bytes, image, format, encoded, channels, attributes);
   if (!error.empty())
     throw RuntimeError(what + error);
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
@@ -259,12 +234,7 @@ void write_exr_channels(const fs::path& path, const Image& image,
   write_any_image(path, image, false, false, channel_names);
 }
 
-bool can_write_exr() {
-  auto out = OIIO::ImageOutput::create(oiio_format_name(ImageFormat::exr));
-  if (!out)
-    OIIO::geterror(); // clear it: the caller reports
-  return bool(out);
-}
+bool can_write_exr() { return image_codec().can_write(oiio_format_name(ImageFormat::exr)); }
 
 Image read_image(const fs::path& path) {
   const std::string what = "cannot read image " + quoted(path) + ": ";
@@ -274,23 +244,25 @@ Image read_image(const fs::path& path) {
   if (fs::is_directory(path, ec))
     throw InputError(what + "it is a directory");
   check_input_file(path, what.substr(0, what.size() - 2)); // a regular file: a FIFO or /dev/zero must not block
+  const ImageCodec& codec = image_codec(); // loaded before stderr is captured
   CapturedStderr decoder; // libpng's own error lines: vkray's message says it once
-  auto in = OIIO::ImageInput::open(path.string());
+  std::string error;
+  std::unique_ptr<ImageReader> in = codec.open_file(path.string(), false, error);
   if (!in)
-    throw InputError(what + first_line(OIIO::geterror()));
+    throw InputError(what + first_line(error));
 
-  const OIIO::ImageSpec& spec = in->spec();
-  const int channels = spec.nchannels;
+  const ImageHeader& spec = in->header();
+  const int channels = spec.channels;
   if (spec.width <= 0 || spec.height <= 0 || channels <= 0 || spec.depth > 1)
     throw InputError(what + "not a 2D image with pixels");
   check_image_size(uint64_t(spec.width), uint64_t(spec.height), uint64_t(channels), path.string());
   std::vector<float> data(size_t(spec.width) * size_t(spec.height) * size_t(channels));
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw InputError(what + first_line(in->geterror()));
+  if (error = in->read(SampleType::float32, data.data()); !error.empty())
+    throw InputError(what + first_line(error));
 
   // Integer files hold display-referred (sRGB) values unless they say otherwise.
-  const std::string colorspace = lowercase(spec.get_string_attribute("oiio:ColorSpace"));
-  const bool decode = !spec.format.is_floating_point() && colorspace != "linear";
+  const std::string colorspace = lowercase(in->attribute("oiio:ColorSpace"));
+  const bool decode = spec.type != SampleType::float32 && colorspace != "linear";
   const int alpha = spec.alpha_channel; // -1 when the file has none
   const bool grey = channels < 3;
 

@@ -1,5 +1,6 @@
-// image_io.h — writing and reading images (PNG, JPEG, EXR, PPM) through
-// OpenImageIO.
+// image_io.h — writing and reading images (PNG, JPEG, EXR, PPM): PNG written
+// through libpng, the rest and all reading through OpenImageIO, loaded the
+// first time it is needed (core/image_codec.h).
 //
 // 8-bit formats (PNG, JPEG, PPM) hold sRGB-encoded RGB clamped to [0, 1];
 // EXR holds linear 32-bit float RGBA. Writes go to a temporary file in the
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/image_codec.h" // ImageAttributes
 
 namespace vkray {
 
@@ -43,9 +45,6 @@ ImageFormat image_format_for(const std::filesystem::path& path, bool ppm_ascii =
 /// file and OpenImageIO's or the file system's message) for a failed write,
 /// after removing the temporary file.
 void write_image(const std::filesystem::path& path, const Image& image, bool ppm_ascii = false);
-
-/// Named string attributes of an image file's header ({"vkray:spp", "64"}).
-using ImageAttributes = std::vector<std::pair<std::string, std::string>>;
 
 /// write_image with `attributes` in the header of an EXR file (other
 /// formats ignore them).

@@ -1,15 +1,14 @@
-// film_file.cpp — see film_file.h. OpenImageIO writes to memory, the bytes go
-// to the file atomically (core/file.h), as core/image_io.cpp does.
+// film_file.cpp — see film_file.h. OpenImageIO (its module, core/image_codec.h)
+// writes to memory, the bytes go to the file atomically (core/file.h), as
+// core/image_io.cpp does.
 #include "render/film_file.h"
 
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include "core/error.h"
 #include "core/file.h"
+#include "core/image_codec.h"
 #include "shared/scene_layout.h"
 
 namespace vkray {
@@ -30,10 +29,6 @@ std::vector<std::string> channels_of(bool aovs) {
   return names;
 }
 
-std::string oiio_error(const std::string& message) {
-  return message.empty() ? "unknown OpenImageIO error" : message;
-}
-
 } // namespace
 
 void write_film_part(const fs::path& path, const FilmPart& part) {
@@ -52,53 +47,43 @@ void write_film_part(const fs::path& path, const FilmPart& part) {
           for (int c = 0; c < 4; ++c) out[4 + 4 * k + c] = film.aov_sums[AOV_FILM_STRIDE * i + k][c];
     }
 
-  OIIO::ImageSpec spec(int(r.width()), int(r.height()), int(nc), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  spec.alpha_channel = -1;
-  spec.x = int(r.x0);
-  spec.y = int(r.y0);
-  spec.full_x = spec.full_y = 0;
-  spec.full_width = int(film.width);
-  spec.full_height = int(film.height);
-  spec.attribute("compression", "zip");
-  spec.attribute("vkray:scene", part.scene);
-  spec.attribute("vkray:scene_hash", part.scene_hash);
-  spec.attribute("vkray:settings", part.settings.dump());
-  spec.attribute("vkray:first_sample", std::to_string(part.first_sample));
-  spec.attribute("vkray:sample_count", std::to_string(part.sample_count));
-
-  const std::string what = "cannot write " + path.string() + ": ";
+  ImageEncoding e;
+  e.format = "openexr";
+  ImageHeader& h = e.header;
+  h.width = int(r.width());
+  h.height = int(r.height());
+  h.channels = int(nc);
+  h.channel_names = names;
+  h.x = int(r.x0);
+  h.y = int(r.y0);
+  h.full_width = int(film.width);
+  h.full_height = int(film.height);
+  e.attributes = {{"compression", "zip"},
+                  {"vkray:scene", part.scene},
+                  {"vkray:scene_hash", part.scene_hash},
+                  {"vkray:settings", part.settings.dump()},
+                  {"vkray:first_sample", std::to_string(part.first_sample)},
+                  {"vkray:sample_count", std::to_string(part.sample_count)}};
   std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  auto out = OIIO::ImageOutput::create("openexr", &memory);
-  if (!out) throw RuntimeError(what + oiio_error(OIIO::geterror()));
-  void* proxy = &memory; // OpenImageIO 2.4 reads the pointer from this address
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  if (!out->open("memory.exr", spec)) throw RuntimeError(what + oiio_error(out->geterror()));
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, data.data())) {
-    std::string message = oiio_error(out->geterror());
-    out->close();
-    out->geterror();
-    throw RuntimeError(what + message);
-  }
-  if (!out->close()) throw RuntimeError(what + oiio_error(out->geterror()));
+  if (std::string error = image_codec().encode(e, data.data(), bytes); !error.empty())
+    throw RuntimeError("cannot write " + path.string() + ": " + error);
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 FilmPart read_film_part(const fs::path& path) {
   const std::string name = path.string();
   check_input_file(path, name);
-  auto in = OIIO::ImageInput::open(name);
-  if (!in) throw InputError(name + ": cannot read it as a vkray film file: " + oiio_error(OIIO::geterror()));
-  const OIIO::ImageSpec spec = in->spec();
+  std::string error;
+  std::unique_ptr<ImageReader> in = image_codec().open_file(name, false, error);
+  if (!in) throw InputError(name + ": cannot read it as a vkray film file: " + error);
+  const ImageHeader spec = in->header(); // a copy: used after the file is closed
   auto fail = [&](const std::string& why) -> InputError {
-    in->close();
     return InputError(name + ": not a film file that vkray wrote (--film, --checkpoint): " + why);
   };
   // a render's EXR has vkray:spp and vkray:scene_hash; only a film file has its settings
-  if (spec.get_string_attribute("vkray:settings").empty()) throw fail("no vkray:settings in its header");
-  const bool aovs = spec.nchannels == int(base_channels.size() + aov_channels.size());
-  if (spec.channelnames != channels_of(aovs))
+  if (in->attribute("vkray:settings").empty()) throw fail("no vkray:settings in its header");
+  const bool aovs = spec.channels == int(base_channels.size() + aov_channels.size());
+  if (spec.channel_names != channels_of(aovs))
     throw fail("its channels are not R, G, B, samples [, aov.*]");
   if (spec.x < 0 || spec.y < 0 || spec.width <= 0 || spec.height <= 0 || spec.full_x != 0 ||
       spec.full_y != 0 || spec.x + spec.width > spec.full_width || spec.y + spec.height > spec.full_height)
@@ -107,21 +92,20 @@ FilmPart read_film_part(const fs::path& path) {
   FilmPart part;
   part.region = {uint32_t(spec.x), uint32_t(spec.y), uint32_t(spec.x + spec.width),
                  uint32_t(spec.y + spec.height)};
-  part.scene = spec.get_string_attribute("vkray:scene");
-  part.scene_hash = spec.get_string_attribute("vkray:scene_hash");
+  part.scene = in->attribute("vkray:scene");
+  part.scene_hash = in->attribute("vkray:scene_hash");
   try {
-    part.settings = nlohmann::json::parse(spec.get_string_attribute("vkray:settings"));
-    part.first_sample = uint32_t(std::stoul(spec.get_string_attribute("vkray:first_sample")));
-    part.sample_count = uint32_t(std::stoul(spec.get_string_attribute("vkray:sample_count")));
+    part.settings = nlohmann::json::parse(in->attribute("vkray:settings"));
+    part.first_sample = uint32_t(std::stoul(in->attribute("vkray:first_sample")));
+    part.sample_count = uint32_t(std::stoul(in->attribute("vkray:sample_count")));
   } catch (const std::exception& e) {
     throw fail(std::string("a bad vkray:settings, vkray:first_sample or vkray:sample_count (") +
                e.what() + ")");
   }
-  const size_t nc = size_t(spec.nchannels);
+  const size_t nc = size_t(spec.channels);
   std::vector<float> data(size_t(spec.width) * size_t(spec.height) * nc);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw fail(oiio_error(in->geterror()));
-  in->close();
+  if (error = in->read(SampleType::float32, data.data()); !error.empty()) throw fail(error);
+  in.reset();
 
   part.film = Film(uint32_t(spec.full_width), uint32_t(spec.full_height), aovs);
   const PixelRegion& r = part.region;

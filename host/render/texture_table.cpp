@@ -1,6 +1,7 @@
 // texture_table.cpp — image files and procedural textures -> TextureData and texel words.
 //
-// 8- and 16-bit files are read here through OpenImageIO in their own type:
+// 8- and 16-bit files are read here through OpenImageIO (its module,
+// core/image_codec.h) in their own type:
 // 8-bit codes are kept as they are (one word a texel), the kernel and the
 // C++ twin dividing by 255 (unpackUnorm4x8) or looking the code up in the
 // sRGB decode table of exactly srgb_decode(c / 255.0f); 16-bit codes are
@@ -18,13 +19,11 @@
 #include <cmath>
 #include <system_error>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include "core/captured_stderr.h"
 #include "core/color.h"
 #include "core/error.h"
 #include "core/file.h"
+#include "core/image_codec.h"
 #include "core/image_io.h"
 #include "core/limits.h"
 
@@ -63,12 +62,12 @@ std::string or_unknown(std::string message) {
 /// | a << 24, a grey file's code in r, g and b, alpha 255 where the file has
 /// none), TEXEL_FORMAT_SRGB8_ALPHA8 when `decode` is set, else
 /// TEXEL_FORMAT_RGBA8.
-TexelImage pack_8bit_pixels(OIIO::ImageInput& in, const std::string& what, bool decode) {
-  const OIIO::ImageSpec& spec = in.spec();
-  const int channels = spec.nchannels;
+TexelImage pack_8bit_pixels(ImageReader& in, const std::string& what, bool decode) {
+  const ImageHeader& spec = in.header();
+  const int channels = spec.channels;
   std::vector<uint8_t> data(size_t(spec.width) * size_t(spec.height) * size_t(channels));
-  if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, data.data()))
-    throw InputError(what + or_unknown(in.geterror()));
+  if (std::string error = in.read(SampleType::uint8, data.data()); !error.empty())
+    throw InputError(what + or_unknown(error));
   const int alpha = spec.alpha_channel; // -1 when the file has none
   const bool grey = channels < 3;
   TexelImage image{uint32_t(spec.width), uint32_t(spec.height),
@@ -85,12 +84,12 @@ TexelImage pack_8bit_pixels(OIIO::ImageInput& in, const std::string& what, bool 
 
 /// The 16-bit pixels of an open file as linear RGBA float: code / 65535, the
 /// colour channels sRGB-decoded when `decode` is set.
-TexelImage decode_16bit_pixels(OIIO::ImageInput& in, const std::string& what, bool decode) {
-  const OIIO::ImageSpec& spec = in.spec();
-  const int channels = spec.nchannels;
+TexelImage decode_16bit_pixels(ImageReader& in, const std::string& what, bool decode) {
+  const ImageHeader& spec = in.header();
+  const int channels = spec.channels;
   std::vector<uint16_t> data(size_t(spec.width) * size_t(spec.height) * size_t(channels));
-  if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, data.data()))
-    throw InputError(what + or_unknown(in.geterror()));
+  if (std::string error = in.read(SampleType::uint16, data.data()); !error.empty())
+    throw InputError(what + or_unknown(error));
 
   auto linear = [&](uint16_t code) { return float(code) / 65535.0f; };
   auto colour = [&](uint16_t code) { return decode ? srgb_decode(linear(code)) : linear(code); };
@@ -141,33 +140,27 @@ uint32_t image_flags(uint32_t wrap, uint32_t wrap_v, uint32_t filter) {
 namespace {
 
 /// The pixels of an opened image `in` (read_texture_image's rules); `float_file`
-/// reads a float image, which OpenImageIO's conversion takes as linear.
+/// reads a float image, which OpenImageIO's conversion takes as linear. The
+/// callers open it with straight alpha: colour kept as stored, as PNG and
+/// glTF mean it, not multiplied by alpha.
 template <typename ReadFloat>
-TexelImage read_opened_texture(OIIO::ImageInput* in, const std::string& what, bool srgb,
-                          ReadFloat float_file) {
-  if (!in) throw InputError(what + or_unknown(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+TexelImage read_opened_texture(std::unique_ptr<ImageReader> in, const std::string& open_error,
+                               const std::string& what, bool srgb, ReadFloat float_file) {
+  if (!in) throw InputError(what + or_unknown(open_error));
+  const ImageHeader& spec = in->header();
+  if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0 || spec.depth > 1)
     throw InputError(what + "not a 2D image with pixels");
   // before the pixels are allocated: a small file may declare 100000 x 100000
-  check_image_size(uint64_t(spec.width), uint64_t(spec.height), uint64_t(spec.nchannels),
+  check_image_size(uint64_t(spec.width), uint64_t(spec.height), uint64_t(spec.channels),
                    what.substr(0, what.size() - 2));
-  if (spec.format.is_floating_point()) {
-    in->close();
+  if (spec.type == SampleType::float32) {
+    in.reset();
     return float_texels(float_file()); // linear as it is
   }
-  const std::string colorspace = lowercase(spec.get_string_attribute("oiio:ColorSpace"));
+  const std::string colorspace = lowercase(in->attribute("oiio:ColorSpace"));
   const bool decode = srgb && colorspace != "linear";
-  if (spec.format.basetype == OIIO::TypeDesc::UINT8) return pack_8bit_pixels(*in, what, decode);
+  if (spec.type == SampleType::uint8) return pack_8bit_pixels(*in, what, decode);
   return decode_16bit_pixels(*in, what, decode);
-}
-
-/// Keeps the colour of files with alpha as stored (straight, as PNG and glTF
-/// mean it), not multiplied by alpha, which OpenImageIO does by default.
-OIIO::ImageSpec straight_alpha_config() {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  return config;
 }
 
 } // namespace
@@ -190,10 +183,12 @@ TexelImage read_texture_image(const fs::path& path, bool srgb) {
   if (!fs::exists(path, ec) && ec.value() != ELOOP) throw InputError(what + "no such file");
   if (fs::is_directory(path, ec)) throw InputError(what + "it is a directory");
   check_input_file(path, what.substr(0, what.size() - 2)); // regular: a FIFO must not block
-  const OIIO::ImageSpec config = straight_alpha_config();
+  const ImageCodec& codec = image_codec(); // loaded before stderr is captured
   CapturedStderr decoder; // libpng's own error lines: vkray's message says it once
-  auto in = OIIO::ImageInput::open(path.string(), &config);
-  TexelImage image = read_opened_texture(in.get(), what, srgb, [&] { return read_image(path); });
+  std::string error;
+  std::unique_ptr<ImageReader> in = codec.open_file(path.string(), true, error);
+  TexelImage image =
+      read_opened_texture(std::move(in), error, what, srgb, [&] { return read_image(path); });
   decoder.pass_on();
   return image;
 }
@@ -206,15 +201,12 @@ TexelImage read_texture_bytes(const std::string& name, const std::vector<unsigne
                    bytes[3] == 'G';
   const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
   if (!png && !jpeg) throw InputError(what + "the embedded image is neither PNG nor JPEG");
-  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-  // with a config, OpenImageIO 2.4 takes the proxy from it ("oiio:ioproxy"),
-  // not from open()'s argument
-  OIIO::ImageSpec config = straight_alpha_config();
-  void* proxy = &reader;
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  const ImageCodec& codec = image_codec(); // loaded before stderr is captured
   CapturedStderr decoder; // libpng's own error lines: vkray's message says it once
-  auto in = OIIO::ImageInput::open(png ? "embedded.png" : "embedded.jpg", &config);
-  TexelImage image = read_opened_texture(in.get(), what, srgb, [&]() -> Image {
+  std::string error;
+  std::unique_ptr<ImageReader> in = codec.open_memory(png ? "embedded.png" : "embedded.jpg",
+                                                      bytes.data(), bytes.size(), true, error);
+  TexelImage image = read_opened_texture(std::move(in), error, what, srgb, [&]() -> Image {
     throw InputError(what + "an embedded image must have 8- or 16-bit channels");
   });
   decoder.pass_on();

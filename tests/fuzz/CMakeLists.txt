@@ -28,10 +28,12 @@ if(VKRAY_FUZZ)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_library(vkray_fuzz_io STATIC ${vkray_sources})
   target_include_directories(vkray_fuzz_io PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/shaders)
-  target_compile_definitions(vkray_fuzz_io PUBLIC VKRAY_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY)
+  target_compile_definitions(vkray_fuzz_io PUBLIC VKRAY_VERSION="${PROJECT_VERSION}" GLM_FORCE_XYZW_ONLY
+                                                 VKRAY_IMAGE_MODULE_DIR="${CMAKE_BINARY_DIR}")
   target_compile_options(vkray_fuzz_io PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
   target_link_libraries(vkray_fuzz_io PUBLIC ${vkray_libraries})
   add_custom_target(vkray_fuzzers)
+  add_dependencies(vkray_fuzzers vkray_oiio) # read_image's module (core/image_codec.h)
 endif()
 
 function(vkray_add_fuzzer name)
