@@ -6,7 +6,9 @@
 Parses every #include "..." line of host/ and fails, naming the file, the
 line and the include, where a module includes one that the layer graph below
 does not allow. render may use bvh (compile_scene builds the trees); bvh and io
-are independent of each other and of render. Run by CTest as
+are independent of each other and of render. oiio is the image module
+(libvkray_oiio.so), which implements core/image_codec.h's interface and
+includes nothing else of vkray's. Run by CTest as
 Layers.IncludesRunDownward (label unit); usage: check_includes.py SOURCE_DIR.
 """
 import pathlib
@@ -24,6 +26,7 @@ ALLOWED = {
     "io": {"scene", "core", "shared"},
     "scene": {"core", "shared"},
     "core": {"shared"},
+    "oiio": {"core"},
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
