@@ -74,7 +74,24 @@ public:
     return in_->spec().get_string_attribute(name);
   }
   std::string read(SampleType type, void* pixels) override {
-    if (in_->read_image(0, 0, 0, header_.channels, type_desc(type), pixels)) return "";
+    const OIIO::ImageSpec& spec = in_->spec();
+    const OIIO::TypeDesc want = type_desc(type);
+    bool ok = false;
+    if (spec.format != want && spec.channelformats.empty() && spec.tile_width == 0) {
+      // read_image would convert through a buffer of at least 64 scanlines
+      // whatever the image's height (OpenImageIO 2.4's read_scanlines): 7.7
+      // GB for a 10000001 x 1 PPM, the fuzzer's. The file's own type read
+      // instead, converted by the same convert_image: the same values.
+      std::vector<unsigned char> native(spec.image_bytes(true));
+      ok = in_->read_native_scanlines(0, 0, spec.y, spec.y + spec.height, 0, 0, spec.nchannels,
+                                      native.data()) &&
+           OIIO::convert_image(spec.nchannels, spec.width, spec.height, 1, native.data(), spec.format,
+                               OIIO::AutoStride, OIIO::AutoStride, OIIO::AutoStride, pixels, want,
+                               OIIO::AutoStride, OIIO::AutoStride, OIIO::AutoStride);
+    } else {
+      ok = in_->read_image(0, 0, 0, header_.channels, want, pixels);
+    }
+    if (ok) return "";
     std::string message = in_->geterror();
     return message.empty() ? "unknown OpenImageIO error" : message;
   }
@@ -93,8 +110,10 @@ class OiioCodec final : public ImageCodec {
 public:
   std::unique_ptr<ImageReader> open_file(const std::string& path, bool straight_alpha,
                                          std::string& error) const override {
+    // no config unless one is needed: with one, OpenImageIO 2.4's PNM reader
+    // allocated more than 2 GiB for a 10000001 x 1 P6 header (the fuzzer's)
     const OIIO::ImageSpec config = open_config(straight_alpha);
-    auto in = OIIO::ImageInput::open(path, &config);
+    auto in = OIIO::ImageInput::open(path, straight_alpha ? &config : nullptr);
     if (!in) {
       error = or_unknown(OIIO::geterror());
       return nullptr;

@@ -110,6 +110,19 @@ TEST_F(Budgets, TextureDeclaring100000SquaredIsRefusedBeforeAllocating) {
       << run.describe();
 }
 
+// OpenImageIO 2.4's read_image converts through a buffer of at least 64
+// scanlines whatever the height: 7.7 GB for this one-row file (the image
+// fuzzer's find). Read in its own type and converted, it is 150 MB, and its
+// missing pixels are bad input.
+TEST_F(Budgets, AOneRowImageTenMillionPixelsWideIsReadWithinTheBudget) {
+  write_file(dir / "wide.ppm", "P6\n10000001 1 255\n 1");
+  const Outcome run = vkray({"denoise", "wide.ppm", "-o", "out.exr"}, small_budgets());
+  EXPECT_EQ(run.signal, 0) << run.describe();
+  EXPECT_EQ(run.status, 2) << run.describe();
+  EXPECT_EQ(run.first_line().rfind("vkray: error: cannot read image 'wide.ppm': ", 0), 0u) << run.describe();
+  EXPECT_FALSE(fs::exists(dir / "out.exr"));
+}
+
 TEST_F(Budgets, HugeRenderSizeIsBadInputNotBadAlloc) {
   write_file(dir / "scene.json", small_json_scene());
   std::vector<std::string> args = render_args("scene.json");
