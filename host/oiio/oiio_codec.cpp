@@ -110,8 +110,7 @@ class OiioCodec final : public ImageCodec {
 public:
   std::unique_ptr<ImageReader> open_file(const std::string& path, bool straight_alpha,
                                          std::string& error) const override {
-    // no config unless one is needed: with one, OpenImageIO 2.4's PNM reader
-    // allocated more than 2 GiB for a 10000001 x 1 P6 header (the fuzzer's)
+    // no config unless straight alpha is asked for: OpenImageIO's plain open
     const OIIO::ImageSpec config = open_config(straight_alpha);
     auto in = OIIO::ImageInput::open(path, straight_alpha ? &config : nullptr);
     if (!in) {
