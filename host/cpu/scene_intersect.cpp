@@ -132,11 +132,13 @@ bool intersect_triangles(const SceneBuffers& scene, uint32_t first, uint32_t cou
 
 /// Two-level traversal with one stack: the binary TLAS, 4-wide BLASes
 /// (Bvh4Node), as lib/scene_intersect.glsl's traverse_bvh, step by step: the
-/// same sorting network, so that both visit the children in one order.
+/// same sorting network, so that both visit the children in one order, and
+/// the same BLAS entries dropped unloaded beyond the nearest hit.
 bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, const Ray& world,
                   float t_min, bool any_hit, uint32_t alpha_key, bool camera_ray, Hit& hit, uint32_t& visited) {
   if (scene.globals.instance_count == 0) return false;
   uint32_t stack[MAX_STACK_SIZE];
+  float stack_t[MAX_STACK_SIZE]; // a BLAS entry's entry distance (object space, as slab_test4's)
   uint32_t sp = 0;
   bool found = false;
   bool in_blas = false;
@@ -160,9 +162,18 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
         sort_pair(d0, r0, d2, r2);
         sort_pair(d1, r1, d3, r3);
         sort_pair(d1, r1, d2, r2);
-        if (d3 < SLAB_MISS) stack[sp++] = r3;
-        if (d2 < SLAB_MISS) stack[sp++] = r2;
-        if (d1 < SLAB_MISS) stack[sp++] = r1;
+        if (d3 < SLAB_MISS) {
+          stack_t[sp] = d3;
+          stack[sp++] = r3;
+        }
+        if (d2 < SLAB_MISS) {
+          stack_t[sp] = d2;
+          stack[sp++] = r2;
+        }
+        if (d1 < SLAB_MISS) {
+          stack_t[sp] = d1;
+          stack[sp++] = r1;
+        }
         if (d0 < SLAB_MISS) {
           node = r0;
           continue;
@@ -216,7 +227,10 @@ bool traverse_bvh(const SceneBuffers& scene, const TraversalOptions& options, co
       }
     }
 
-    // pop: leave a finished BLAS, enter a pending mesh instance
+    // pop: drop the BLAS entries beyond the nearest hit (slab_test4 keeps
+    // t_entry <= t_max), leave a finished BLAS, enter a pending mesh instance
+    if (in_blas && !any_hit)
+      while (sp > blas_base && stack_t[sp - 1] > hit.t * scale) --sp;
     if (in_blas && sp == blas_base) {
       in_blas = false;
       ray = world;

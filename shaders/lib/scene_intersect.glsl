@@ -155,12 +155,17 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
 /// boxes tested at once, the children hit sorted by entry distance (a network
 /// of five compare-swaps), the farther ones pushed far to near and the
 /// nearest visited next; a leaf child is a stack entry too, its triangles
-/// tested when it is taken. `visited` counts nodes loaded (the heatmap view).
+/// tested when it is taken. Each BLAS entry keeps its entry distance, and a
+/// closest-hit query drops, unloaded, the entries a nearer hit has since put
+/// out of reach (bench/README.md, "Stack distances in the renderer"): the
+/// slab test would cull their children against that hit all the same.
+/// `visited` counts nodes loaded (the heatmap view).
 bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool camera_ray, inout Hit hit,
                   inout uint visited) {
   count_lanes(COUNTER_LANES_QUERY);
   if (globals.instance_count == 0u) return false;
   uint stack[stack_size];
+  float stack_t[stack_size]; // a BLAS entry's entry distance (object space, as slab_test4's)
   uint sp = 0u;
   bool found = false;
   bool in_blas = false;
@@ -185,9 +190,18 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
         sort_pair(d0, r0, d2, r2);
         sort_pair(d1, r1, d3, r3);
         sort_pair(d1, r1, d2, r2);
-        if (d3 < SLAB_MISS) stack[sp++] = r3;
-        if (d2 < SLAB_MISS) stack[sp++] = r2;
-        if (d1 < SLAB_MISS) stack[sp++] = r1;
+        if (d3 < SLAB_MISS) {
+          stack_t[sp] = d3;
+          stack[sp++] = r3;
+        }
+        if (d2 < SLAB_MISS) {
+          stack_t[sp] = d2;
+          stack[sp++] = r2;
+        }
+        if (d1 < SLAB_MISS) {
+          stack_t[sp] = d1;
+          stack[sp++] = r1;
+        }
         if (d0 < SLAB_MISS) {
           node = r0;
           continue;
@@ -241,7 +255,10 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
       }
     }
 
-    // pop: leave a finished BLAS, enter a pending mesh instance
+    // pop: drop the BLAS entries beyond the nearest hit (slab_test4 keeps
+    // t_entry <= t_max), leave a finished BLAS, enter a pending mesh instance
+    if (in_blas && !any_hit)
+      while (sp > blas_base && stack_t[sp - 1u] > hit.t * scale) --sp;
     if (in_blas && sp == blas_base) {
       in_blas = false;
       ray = world;

@@ -95,3 +95,51 @@ TEST(SceneIntersect, BvhFindsWhatBruteForceFinds) {
         << "the BVH prunes: mean nodes visited " << mean_visited;
   }
 }
+
+namespace {
+
+/// Two walls of 2 x 10 x 10 triangles across x, y in [-1, 1]: at z = 1 and z = 10.
+SceneBuffers two_walls() {
+  Scene s;
+  s.materials.push_back({});
+  Mesh m;
+  for (float z : {1.0f, 10.0f})
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j) {
+        const float x0 = -1 + 0.2f * float(i), y0 = -1 + 0.2f * float(j);
+        const uint32_t v = uint32_t(m.positions.size());
+        m.positions.insert(m.positions.end(), {{x0, y0, z}, {x0 + 0.2f, y0, z}, {x0 + 0.2f, y0 + 0.2f, z},
+                                               {x0, y0 + 0.2f, z}});
+        m.triangles.emplace_back(v, v + 1, v + 2);
+        m.triangles.emplace_back(v, v + 2, v + 3);
+      }
+  s.meshes.push_back(m);
+  Shape shape;
+  shape.type = ShapeType::mesh;
+  shape.material = 0;
+  shape.mesh = 0;
+  s.shapes.push_back(shape);
+  return compile_scene(s, s.settings);
+}
+
+} // namespace
+
+// traverse_bvh drops the BLAS entries a nearer hit has put out of reach,
+// unloaded: a ray through both walls loads the nodes it loads when its t_max
+// stops short of the far wall (whose boxes are then culled before they are
+// stacked), none of the far wall's
+TEST(SceneIntersect, EntriesBeyondTheNearestHitAreNotLoaded) {
+  SceneBuffers scene = two_walls();
+  cpu::TraversalOptions bvh{true, false};
+  for (glm::vec2 xy : {glm::vec2(0.05f, 0.03f), glm::vec2(-0.55f, 0.71f), glm::vec2(0.9f, -0.3f)}) {
+    cpu::Ray ray{glm::vec3(xy, 0.0f), glm::vec3(0, 0, 1)};
+    cpu::Hit through, short_of;
+    uint32_t visited_through = 0, visited_short = 0;
+    ASSERT_TRUE(cpu::intersect_scene_counted(scene, bvh, ray, 0, 1e30f, 0, false, through, visited_through));
+    ASSERT_TRUE(cpu::intersect_scene_counted(scene, bvh, ray, 0, 1.5f, 0, false, short_of, visited_short));
+    EXPECT_FLOAT_EQ(through.t, 1.0f);
+    EXPECT_EQ(through.t, short_of.t);
+    EXPECT_GT(visited_through, 1u);
+    EXPECT_EQ(visited_through, visited_short) << "ray at " << xy.x << ", " << xy.y;
+  }
+}
