@@ -94,7 +94,13 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
   Ray shadow;
   float shadow_t_max = 0.0;
   uint shadow_key = 0u;
-  vec3 shadow_radiance = vec3(0.0); // what reaches the vertex if the shadow ray is clear
+  // what reaches the vertex if the shadow ray is clear:
+  // (shadow_throughput * light) * shadow_weight, light = (radiance * texture) * coverage
+  vec3 shadow_throughput = vec3(0.0); // beta f cos
+  float shadow_weight = 0.0;          // MIS weight / pdf
+  vec3 shadow_light = vec3(0.0);      // the light's radiance without its texture
+  TextureRead shadow_texture = no_texture_read();
+  float shadow_coverage = 1.0;
   bool path_ended = false;          // no further ray after the pending shadow ray
   uint depth = 0u;
   while (true) {
@@ -107,20 +113,31 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     Hit hit;
     bool found = trace_scene(tracing_shadow ? shadow : ray, 0.0, tracing_shadow ? shadow_t_max : 1e30,
                              tracing_shadow, alpha_key, !tracing_shadow && depth == 0u, hit);
-    if (tracing_shadow) {
-      if (!found) radiance += shadow_radiance;
-      shadow_pending = false;
-      continue;
-    }
     if (!found) {
+      // the one read of a light's texture in the loop: of the light the
+      // clear shadow ray reaches, or of the background the path's ray leaves
+      // by (lavapipe would inline a read at each place)
+      vec3 light = tracing_shadow ? shadow_light : background_base(ray.direction);
+      TextureRead r = tracing_shadow ? shadow_texture : background_read(ray.direction, film_point);
+      float coverage = tracing_shadow ? shadow_coverage : 1.0;
+      precise vec3 le = light * read_texture_rgb(r) * coverage;
+      if (tracing_shadow) {
+        precise vec3 arriving = shadow_throughput * le * shadow_weight;
+        radiance += arriving;
+        shadow_pending = false;
+        continue;
+      }
       float w = 1.0;
       if (!specular && nee_enabled != 0u && p_env > 0.0)
         w = mis_enabled != 0u ? power_heuristic(previous_pdf, p_env * environment_pdf(ray.direction))
                               : 0.0;
-      vec3 le = background(ray.direction, film_point);
       radiance += beta * le * w;
       if (aov_albedo_pending) aov.albedo = beta * aov_background_albedo(le);
       break;
+    }
+    if (tracing_shadow) {
+      shadow_pending = false;
+      continue;
     }
     SurfaceHit s = surface_at(ray, hit);
     MaterialData m = materials[s.material];
@@ -133,8 +150,16 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     if (dielectric && dot(ray.direction, s.normal) > 0.0)
       beta *= exp(-m.absorption.rgb * distance(s.position, previous_point));
 
+    // the material's textures, in one loop: the emission alone where the path ends here
+    bool path_goes_on = depth + 1u < max_depth || aovs_enabled != 0u;
+    bool textured = textures_on();
+    vec4 texture_value[TEXTURE_READS];
+    if (textured)
+      read_textures(m, s, path_goes_on ? TEXTURE_READS : TEXTURE_READS_EMISSION, texture_value);
+
     // emission reached by this ray, weighted against having sampled it by NEE
-    vec3 le = emitted(m.emission.rgb * surface_emission_texture(m, s), s.normal, -ray.direction);
+    vec3 emission = textured ? emission_texture_value(m, texture_value) : vec3(1.0);
+    vec3 le = emitted(m.emission.rgb * emission, s.normal, -ray.direction);
     if (positive(le)) {
       float w = 1.0;
       uint e = hit_emitter(hit);
@@ -146,12 +171,12 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
       }
       radiance += beta * le * w;
     }
-    if (depth + 1u >= max_depth && aovs_enabled == 0u) break;
+    if (!path_goes_on) break;
 
     // reflection models are two-sided; dielectrics read the side from the
     // outward frame (wo.z < 0: inside), so only they keep it
     if (!dielectric) face_forward(s, ray.direction);
-    apply_textures(m, s);
+    if (textured) apply_texture_values(m, s, texture_value);
     apply_vertex_color(m, s);
     Bsdf bsdf = make_bsdf(m);
     vec3 n = s.shading_normal;
@@ -185,9 +210,11 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
         EnvironmentSample env = sample_environment(u);
         es.position = s.position + 1e18 * env.direction; // far, yet |d|^2 fits a float
         es.normal = vec3(0.0);
-        es.radiance = env.pdf > 0.0 ? background(env.direction, film_point) : vec3(0.0);
+        es.radiance = env.pdf > 0.0 ? background_base(env.direction) : vec3(0.0);
         es.pdf = p_env * env.pdf;
         es.delta = false;
+        es.texture = background_read(env.direction, film_point);
+        es.coverage = 1.0;
       } else {
         es = sample_emitter(pick_emitter((u_pick - p_env) / (1.0 - p_env)), s.position, u);
         es.pdf *= 1.0 - p_env;
@@ -211,7 +238,11 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
                                 sub_seed(seed, 1u));
           float w = es.delta || mis_enabled == 0u ? 1.0
                                                   : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
-          shadow_radiance = beta * f * es.radiance * (w / es.pdf);
+          shadow_throughput = beta * f;
+          shadow_weight = w / es.pdf;
+          shadow_light = es.radiance;
+          shadow_texture = es.texture;
+          shadow_coverage = es.coverage;
           shadow_pending = true;
         }
       }

@@ -93,22 +93,30 @@ glm::vec4 texel_fetch(std::span<const uint32_t> words, const TextureData& t, glm
 
 glm::vec4 sample_image(std::span<const uint32_t> words, const TextureData& t, glm::vec2 uv) {
   glm::vec2 size = glm::vec2(float(t.width), float(t.height));
-  if (texture_filter(t) == FILTER_NEAREST) {
+  bool nearest = texture_filter(t) == FILTER_NEAREST;
+  glm::ivec2 i;
+  glm::vec2 f(0);
+  if (nearest) {
     glm::vec2 p = uv * size;
-    glm::vec2 cell =
-        glm::floor(glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
-    return texel_fetch(words, t, glm::ivec2(cell));
+    i = glm::ivec2(glm::floor(glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y))));
+  } else {
+    // bilinear between the four texel centres around uv
+    glm::vec2 p = uv * size - 0.5f;
+    p = glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
+    glm::vec2 cell = glm::floor(p);
+    f = p - cell;
+    i = glm::ivec2(cell);
   }
-  // bilinear between the four texel centres around uv
-  glm::vec2 p = uv * size - 0.5f;
-  p = glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
-  glm::vec2 cell = glm::floor(p);
-  glm::vec2 f = p - cell;
-  glm::ivec2 i = glm::ivec2(cell);
-  glm::vec4 c00 = texel_fetch(words, t, i);
-  glm::vec4 c10 = texel_fetch(words, t, i + glm::ivec2(1, 0));
-  glm::vec4 c01 = texel_fetch(words, t, i + glm::ivec2(0, 1));
-  glm::vec4 c11 = texel_fetch(words, t, i + glm::ivec2(1, 1));
+  glm::vec4 c00(0), c10(0), c01(0), c11(0);
+  uint32_t corners = nearest ? 1 : 4;
+  for (uint32_t k = 0; k < corners; ++k) {
+    glm::vec4 c = texel_fetch(words, t, i + glm::ivec2(int(k & 1), int(k >> 1)));
+    if (k == 0) c00 = c;
+    else if (k == 1) c10 = c;
+    else if (k == 2) c01 = c;
+    else c11 = c;
+  }
+  if (nearest) return c00;
   glm::vec4 bottom = c00 * (1.0f - f.x) + c10 * f.x;
   glm::vec4 top = c01 * (1.0f - f.x) + c11 * f.x;
   return bottom * (1.0f - f.y) + top * f.y;
@@ -165,17 +173,20 @@ float perlin_noise(glm::vec3 p) {
   return noise_lerp(w, near_z, far_z);
 }
 
-float turbulence(glm::vec3 p, int octaves) {
+float noise_sum(glm::vec3 p, int octaves, bool absolute) {
   float sum = 0.0f;
   float weight = 1.0f;
   glm::vec3 q = p;
   for (int k = 0; k < octaves; ++k) {
-    sum += weight * std::abs(perlin_noise(q));
+    float n = perlin_noise(q);
+    sum += weight * (absolute ? std::abs(n) : n);
     weight *= 0.5f;
     q *= 2.0f;
   }
   return sum;
 }
+
+float turbulence(glm::vec3 p, int octaves) { return noise_sum(p, octaves, true); }
 
 int noise_octaves(const TextureData& t) {
   float o = t.octaves >= 1.0f ? std::min(t.octaves, float(MAX_NOISE_OCTAVES)) : 1.0f;
@@ -184,14 +195,15 @@ int noise_octaves(const TextureData& t) {
 
 float noise_value(const TextureData& t, glm::vec3 p) {
   uint32_t mode = texture_noise(t);
-  if (mode == NOISE_PERLIN) {
-    float v = 0.5f * (1.0f + perlin_noise(p));
+  bool plain = mode == NOISE_PERLIN;
+  float sum = noise_sum(p, plain ? 1 : noise_octaves(t), !plain);
+  if (plain) {
+    float v = 0.5f * (1.0f + sum);
     return std::clamp(v, 0.0f, 1.0f);
   }
-  int octaves = noise_octaves(t);
-  if (mode == NOISE_TURBULENCE) return std::min(turbulence(p, octaves), 1.0f);
+  if (mode == NOISE_TURBULENCE) return std::min(sum, 1.0f);
   // NOISE_VEIN: marble, sin(x + strength * turbulence)
-  float phase = p.x + t.vein_strength * turbulence(p, octaves);
+  float phase = p.x + t.vein_strength * sum;
   float v = 0.5f * (1.0f + std::sin(phase));
   return std::clamp(v, 0.0f, 1.0f);
 }

@@ -106,6 +106,10 @@ float noise_gradient(int hash, float x, float y, float z);
 /// point that is not finite.
 float perlin_noise(glm::vec3 p);
 
+/// The sum over k < octaves of noise(2^k p) / 2^k, each term |noise| if
+/// `absolute` (one loop over one perlin_noise, as textures.glsl).
+float noise_sum(glm::vec3 p, int octaves, bool absolute);
+
 /// Turbulence: sum over k < octaves of |noise(2^k p)| / 2^k.
 float turbulence(glm::vec3 p, int octaves);
 

@@ -8,7 +8,6 @@
 #include "cpu/lights.h"
 #include "cpu/sampling.h"
 #include "cpu/shape_surface.h"
-#include "core/textures.h"
 #include "cpu/triangle_attributes.h"
 #include "core/transform.h"
 
@@ -65,9 +64,11 @@ float emitter_area_pdf(const SceneBuffers& scene, const EmitterData& e, const In
 
 } // namespace
 
-glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
-                          const MaterialData& m, glm::vec3 q, glm::vec2 b) {
-  if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE) return glm::vec3(1);
+TextureRead emitter_texture_read(const SceneBuffers& scene, const EmitterData& e,
+                                 const InstanceData& inst, const MaterialData& m, glm::vec3 q,
+                                 glm::vec2 b) {
+  if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE)
+    return no_texture_read();
   glm::vec2 uv;
   if (e.type == EMITTER_TRIANGLE) {
     uv = triangle_uv(scene.attributes[e.triangle], b);
@@ -76,7 +77,11 @@ glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const
     glm::vec3 n;
     shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
-  return glm::vec3(evaluate_texture(scene.textures, scene.texels, m.emission_texture, uv, q));
+  return texture_read(m.emission_texture, uv, q);
+}
+
+glm::vec3 emitter_sample_radiance(const SceneBuffers& scene, const EmitterSample& s) {
+  return s.radiance * read_texture_rgb(scene, s.texture) * s.coverage;
 }
 
 EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec3 p, glm::vec2 u) {
@@ -131,7 +136,7 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
       s.radiance = emitted(glm::vec3(m.emission), s.normal, -dir);
       glm::vec3 q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
                                     inst.world_to_object[2], s.position);
-      s.radiance *= emitter_texture(scene, e, inst, m, q, glm::vec2(0));
+      s.texture = emitter_texture_read(scene, e, inst, m, q, glm::vec2(0));
       s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
     } else if (shape.type == SHAPE_QUAD) {
@@ -149,8 +154,9 @@ EmitterSample sample_emitter(const SceneBuffers& scene, uint32_t index, glm::vec
                                inst.object_to_world[2], local_p);
   s.normal = glm::normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
                                              inst.world_to_object[2], local_n));
-  s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position)) *
-               emitter_texture(scene, e, inst, m, local_p, b) * coverage;
+  s.radiance = emitted(glm::vec3(m.emission), s.normal, glm::normalize(p - s.position));
+  s.texture = emitter_texture_read(scene, e, inst, m, local_p, b);
+  s.coverage = coverage;
   s.pdf = e.probability * area_to_solid_angle(emitter_area_pdf(scene, e, inst, glm::normalize(local_n)),
                                               p, s.position, s.normal);
   return s;

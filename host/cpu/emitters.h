@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "cpu/scene_intersect.h"
+#include "cpu/texture_read.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
@@ -15,16 +16,21 @@ namespace vkray::cpu {
 struct EmitterSample {
   glm::vec3 position{0};
   glm::vec3 normal{0};   ///< zero for a light of `lights`
-  glm::vec3 radiance{0}; ///< arriving at p before the BRDF
+  glm::vec3 radiance{0}; ///< arriving at p before the BRDF, without the texture and coverage
   float pdf = 0;         ///< per steradian at p, the pick included; 0: no sample
   bool delta = false;    ///< a light of `lights` (no MIS)
+  TextureRead texture;   ///< the emission texture at the point (emitter_sample_radiance)
+  float coverage = 1;    ///< a blended alpha mask's alpha there, else 1
 };
 
-/// The emission texture's value where emitter e (of instance inst, material
-/// m) was sampled, at object-space point q (a triangle: barycentrics b); 1
-/// without one.
-glm::vec3 emitter_texture(const SceneBuffers& scene, const EmitterData& e, const InstanceData& inst,
-                          const MaterialData& m, glm::vec3 q, glm::vec2 b);
+/// The read of the emission texture where emitter e (of instance inst,
+/// material m) was sampled, at object-space point q (a triangle:
+/// barycentrics b); no read without one.
+TextureRead emitter_texture_read(const SceneBuffers& scene, const EmitterData& e,
+                                 const InstanceData& inst, const MaterialData& m, glm::vec3 q,
+                                 glm::vec2 b);
+/// What arrives from sample s: its radiance times its texture, times its coverage.
+glm::vec3 emitter_sample_radiance(const SceneBuffers& scene, const EmitterSample& s);
 /// The emitter whose CDF interval holds u.
 uint32_t pick_emitter(const SceneBuffers& scene, float u);
 /// One-sided emission: `emission` when w leaves on n's side, else 0.

@@ -64,47 +64,58 @@ glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float sc
 }
 
 uint32_t texture_of_read(const MaterialData& m, uint32_t k) {
-  if (k == 0) return m.diffuse_texture;
-  if (k == 1) return m.specular_texture;
-  if (k == 2) return m.emission_texture;
+  if (k == 0) return m.emission_texture;
+  if (k == 1) return m.diffuse_texture;
+  if (k == 2) return m.specular_texture;
   if (k == 3) return m.normal_texture;
   return m.bump_texture;
 }
 
-glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData& m,
-                                   const SurfaceHit& s) {
-  if (scene.globals.textures_on == 0 || m.emission_texture == TEXTURE_NONE) return glm::vec3(1);
-  return glm::vec3(surface_texture(scene, m.emission_texture, s, glm::vec2(0)));
-}
+bool textures_on(const SceneBuffers& scene) { return scene.globals.textures_on != 0; }
 
-void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
-  if (scene.globals.textures_on == 0) return;
+void read_textures(const SceneBuffers& scene, const MaterialData& m, const SurfaceHit& s,
+                   uint32_t count, TextureValues& value) {
   uint32_t bump = m.bump_texture;
   glm::vec2 step = bump != TEXTURE_NONE ? bump_step(scene, bump) : glm::vec2(0);
-  glm::vec4 value[texture_reads];
   for (uint32_t k = 0; k < texture_reads; ++k) {
     uint32_t index = texture_of_read(m, k);
     value[k] = glm::vec4(0);
-    if (index == TEXTURE_NONE) continue;
+    if (k >= count || index == TEXTURE_NONE) continue;
     glm::vec2 duv = k == 5 ? glm::vec2(step.x, 0) : (k == 6 ? glm::vec2(0, step.y) : glm::vec2(0));
     value[k] = surface_texture(scene, index, s, duv);
   }
+}
+
+glm::vec3 emission_texture_value(const MaterialData& m, const TextureValues& value) {
+  return m.emission_texture != TEXTURE_NONE ? glm::vec3(value[0]) : glm::vec3(1);
+}
+
+void apply_texture_values(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s,
+                          const TextureValues& value) {
+  uint32_t bump = m.bump_texture;
   bool metallic_roughness = m.bsdf_type == BSDF_METALLIC_ROUGHNESS;
+  if (m.emission_texture != TEXTURE_NONE) m.emission *= glm::vec3(value[0]);
   if (m.diffuse_texture != TEXTURE_NONE)
-    m.diffuse = metallic_roughness ? m.diffuse * glm::vec3(value[0]) : glm::vec3(value[0]);
+    m.diffuse = metallic_roughness ? m.diffuse * glm::vec3(value[1]) : glm::vec3(value[1]);
   if (m.specular_texture != TEXTURE_NONE) {
     if (metallic_roughness) {
-      m.ggx_alpha *= value[1].y * value[1].y;
-      m.metallic *= value[1].z;
+      m.ggx_alpha *= value[2].y * value[2].y;
+      m.metallic *= value[2].z;
     } else {
-      m.specular = glm::vec3(value[1]);
+      m.specular = glm::vec3(value[2]);
     }
   }
-  if (m.emission_texture != TEXTURE_NONE) m.emission *= glm::vec3(value[2]);
   if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
   if (bump != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, step,
+    s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, bump_step(scene, bump),
                                       m.bump_scale, s);
+}
+
+void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
+  if (!textures_on(scene)) return;
+  glm::vec4 value[texture_reads];
+  read_textures(scene, m, s, texture_reads, value);
+  apply_texture_values(scene, m, s, value);
 }
 
 void apply_vertex_color(MaterialData& m, const SurfaceHit& s) {

@@ -16,9 +16,13 @@ namespace vkray::cpu {
 /// The finite-difference step in u and v of a bump map that is not an image.
 inline constexpr float bump_procedural_step = 1.0f / 1024.0f;
 
-/// The texture reads of a hit: diffuse, specular, emission, normal map, and
-/// the bump map at s, one step along u, one along v.
+/// The texture reads of a hit: emission, diffuse, specular, normal map, and
+/// the bump map at s, one step along u, one along v; the path tracer reads
+/// the first (the emission) alone at a hit that ends the path.
 inline constexpr uint32_t texture_reads = 7;
+inline constexpr uint32_t texture_reads_emission = 1;
+/// The values of a hit's texture reads, by read.
+using TextureValues = glm::vec4[texture_reads];
 
 /// Texture `index` at the surface point s moved by duv in uv (and by duv
 /// times dp/du, dp/dv in object space; duv = 0 reads at s itself).
@@ -41,14 +45,25 @@ glm::vec2 bump_step(const SceneBuffers& scene, uint32_t index);
 glm::vec3 apply_bump_map(float h, float h_u, float h_v, glm::vec2 step, float scale,
                          const SurfaceHit& s);
 
-/// The texture of read k (k < texture_reads): m's diffuse, specular,
-/// emission, normal map, then the bump map for reads 4 to 6.
+/// The texture of read k (k < texture_reads): m's emission, diffuse,
+/// specular, normal map, then the bump map for reads 4 to 6.
 uint32_t texture_of_read(const MaterialData& m, uint32_t k);
 
-/// The emission texture's value at s, 1 without one or with textures off
-/// (what apply_textures multiplies m's emission by).
-glm::vec3 surface_emission_texture(const SceneBuffers& scene, const MaterialData& m,
-                                   const SurfaceHit& s);
+/// Are textures read at all (not --no-textures)?
+bool textures_on(const SceneBuffers& scene);
+
+/// The first `count` texture reads of m at s (the others and empty slots 0).
+void read_textures(const SceneBuffers& scene, const MaterialData& m, const SurfaceHit& s,
+                   uint32_t count, TextureValues& value);
+
+/// The emission texture's value from the reads, 1 without one.
+glm::vec3 emission_texture_value(const MaterialData& m, const TextureValues& value);
+
+/// Replaces m's textured colours by the read values and bends
+/// s.shading_normal by its normal or bump map.
+void apply_texture_values(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s,
+                          const TextureValues& value);
+
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
 /// empty or textures are off (globals.textures_on == 0, --no-textures).

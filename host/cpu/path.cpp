@@ -72,7 +72,13 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
   Ray shadow{};
   float shadow_t_max = 0;
   uint32_t shadow_key = 0;
-  glm::vec3 shadow_radiance(0); // what reaches the vertex if the shadow ray is clear
+  // what reaches the vertex if the shadow ray is clear (as path.comp):
+  // (shadow_throughput * light) * shadow_weight, light = (radiance * texture) * coverage
+  glm::vec3 shadow_throughput(0); // beta f cos
+  float shadow_weight = 0;        // MIS weight / pdf
+  glm::vec3 shadow_light(0);      // the light's radiance without its texture
+  TextureRead shadow_texture = no_texture_read();
+  float shadow_coverage = 1;
   bool path_ended = false;      // no further ray after the pending shadow ray
   uint32_t depth = 0;
   while (true) {
@@ -86,22 +92,30 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     bool found = trace_scene(scene, traversal, tracing_shadow ? shadow : ray, 0.0f,
                              tracing_shadow ? shadow_t_max : 1e30f, tracing_shadow, alpha_key,
                              !tracing_shadow && depth == 0, hit);
-    if (tracing_shadow) {
-      if (!found) radiance += shadow_radiance;
-      shadow_pending = false;
-      continue;
-    }
     if (!found) {
+      // the one read of a light's texture in the loop (path.comp)
+      glm::vec3 light = tracing_shadow ? shadow_light : background_base(scene, ray.direction);
+      TextureRead r = tracing_shadow ? shadow_texture : background_read(scene, ray.direction, film_point);
+      float coverage = tracing_shadow ? shadow_coverage : 1.0f;
+      glm::vec3 le = light * read_texture_rgb(scene, r) * coverage;
+      if (tracing_shadow) {
+        radiance += shadow_throughput * le * shadow_weight;
+        shadow_pending = false;
+        continue;
+      }
       float w = 1;
       if (!specular && o.nee && p_env > 0)
         w = o.mis ? power_heuristic(previous_pdf,
                                     p_env * environment_pdf(scene.environment, scene.env_cdf,
                                                             ray.direction))
                   : 0.0f;
-      glm::vec3 le = background(scene, ray.direction, film_point);
       radiance += beta * le * w;
       if (aov_albedo_pending) aov.albedo = beta * aov_background_albedo(le);
       break;
+    }
+    if (tracing_shadow) {
+      shadow_pending = false;
+      continue;
     }
     SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
     MaterialData m = scene.materials[s.material];
@@ -114,8 +128,16 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     if (dielectric && glm::dot(ray.direction, s.normal) > 0)
       beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, previous_point));
 
+    // the material's textures, in one loop: the emission alone where the path ends here
+    bool path_goes_on = depth + 1 < max_depth || o.aovs;
+    bool textured = textures_on(scene);
+    glm::vec4 texture_value[texture_reads];
+    if (textured)
+      read_textures(scene, m, s, path_goes_on ? texture_reads : texture_reads_emission, texture_value);
+
     // emission reached by this ray, weighted against having sampled it by NEE
-    glm::vec3 le = emitted(glm::vec3(m.emission) * surface_emission_texture(scene, m, s), s.normal,
+    glm::vec3 emission = textured ? emission_texture_value(m, texture_value) : glm::vec3(1);
+    glm::vec3 le = emitted(glm::vec3(m.emission) * emission, s.normal,
                            -ray.direction);
     if (positive(le)) {
       float w = 1;
@@ -128,11 +150,11 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       }
       radiance += beta * le * w;
     }
-    if (depth + 1 >= max_depth && !o.aovs) break;
+    if (!path_goes_on) break;
 
     // reflection models are two-sided; dielectrics keep the outward frame
     if (!dielectric) face_forward(s, ray.direction);
-    apply_textures(scene, m, s);
+    if (textured) apply_texture_values(scene, m, s, texture_value);
     apply_vertex_color(m, s);
     Bsdf bsdf = make_bsdf(m);
     glm::vec3 n = s.shading_normal;
@@ -164,8 +186,10 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       if (u_pick < p_env) {
         EnvironmentSample env = sample_environment(scene.environment, scene.env_cdf, u);
         es.position = s.position + 1e18f * env.direction; // far, yet |d|^2 fits a float
-        es.radiance = env.pdf > 0 ? background(scene, env.direction, film_point) : glm::vec3(0);
+        es.radiance = env.pdf > 0 ? background_base(scene, env.direction) : glm::vec3(0);
         es.pdf = p_env * env.pdf;
+        es.texture = background_read(scene, env.direction, film_point);
+        es.coverage = 1;
       } else {
         es = sample_emitter(scene, pick_emitter(scene, (u_pick - p_env) / (1.0f - p_env)),
                             s.position, u);
@@ -187,7 +211,11 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
           shadow_key = rng_bits(pixel_index, sample_index, path_dimension(depth, DIM_PATH_ALPHA),
                                 sub_seed(seed, 1));
           float w = es.delta || !o.mis ? 1.0f : power_heuristic(es.pdf, bsdf_pdf(bsdf, wo, wi));
-          shadow_radiance = beta * f * es.radiance * (w / es.pdf);
+          shadow_throughput = beta * f;
+          shadow_weight = w / es.pdf;
+          shadow_light = es.radiance;
+          shadow_texture = es.texture;
+          shadow_coverage = es.coverage;
           shadow_pending = true;
         }
       }

@@ -31,7 +31,8 @@ glm::vec3 emitter_shading(const SceneBuffers& scene, const TraversalOptions& tra
                                                rng(pixel_index, sample_index, dim_v, s)});
     float u_pick = rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), s);
     EmitterSample es = sample_emitter(scene, pick_emitter(scene, u_pick), p, u);
-    if (!(es.pdf > 0) || !(es.radiance.x > 0 || es.radiance.y > 0 || es.radiance.z > 0)) continue;
+    glm::vec3 radiance = emitter_sample_radiance(scene, es);
+    if (!(es.pdf > 0) || !(radiance.x > 0 || radiance.y > 0 || radiance.z > 0)) continue;
     // a point of the surface's own emitter at p itself (a sphere sampled from
     // its surface): no direction; NaN fails the test too
     glm::vec3 to_light = es.position - p;
@@ -43,7 +44,7 @@ glm::vec3 emitter_shading(const SceneBuffers& scene, const TraversalOptions& tra
         emitter_occluded(scene, traversal, p, ng, es.position, time,
                          rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))
       continue;
-    sum += es.radiance * blinn_phong(m, n, l, view) / es.pdf;
+    sum += radiance * blinn_phong(m, n, l, view) / es.pdf;
   }
   return sum / float(count);
 }

@@ -15,7 +15,7 @@
 
 #include "lib/constants.glsl"
 #include "lib/scene_bindings.glsl"
-#include "lib/textures.glsl"
+#include "lib/texture_read.glsl"
 
 /// The latitude-longitude uv of unit direction d (see the file comment).
 vec2 latlong_uv(vec3 d) {
@@ -24,20 +24,38 @@ vec2 latlong_uv(vec3 d) {
   return vec2(u, v);
 }
 
+/// Does the background read its texture (an image background with textures on)?
+bool background_textured() {
+  uint type = globals.background_type;
+  bool image = type == BACKGROUND_SCREEN || type == BACKGROUND_LATLONG;
+  return image && textures_enabled != 0u && globals.textures_on != 0u &&
+         globals.background_texture != TEXTURE_NONE;
+}
+
+/// The background by direction without its texture: the gradient or the
+/// constant colour, and 1 where the texture is the colour.
+vec3 background_base(vec3 direction) {
+  if (globals.background_type == BACKGROUND_GRADIENT)
+    return mix(globals.background_b.rgb, globals.background_a.rgb, 0.5 * direction.y + 0.5);
+  return background_textured() ? vec3(1.0) : globals.background_a.rgb;
+}
+
+/// The read of the background's texture by direction (or at the film
+/// position, BACKGROUND_SCREEN); no read where it has none.
+TextureRead background_read(vec3 direction, vec2 film) {
+  if (globals.background_type == BACKGROUND_GRADIENT || !background_textured())
+    return no_texture_read();
+  vec2 uv = globals.background_type == BACKGROUND_SCREEN ? vec2(film.x, 1.0 - film.y)
+                                                         : latlong_uv(direction);
+  return texture_read(globals.background_texture, uv, direction);
+}
+
 /// Constant colour, a gradient from bottom (-y) to top (+y), or an image in
 /// screen space or by direction. `film` is the camera sample's film position
-/// in [0, 1]^2 (x right, y down).
+/// in [0, 1]^2 (x right, y down). Exactly the base times the read (one of
+/// them is 1).
 vec3 background(vec3 direction, vec2 film) {
-  uint type = globals.background_type;
-  if (type == BACKGROUND_GRADIENT)
-    return mix(globals.background_b.rgb, globals.background_a.rgb, 0.5 * direction.y + 0.5);
-  bool image = type == BACKGROUND_SCREEN || type == BACKGROUND_LATLONG;
-  if (image && textures_enabled != 0u && globals.textures_on != 0u &&
-      globals.background_texture != TEXTURE_NONE) {
-    vec2 uv = type == BACKGROUND_SCREEN ? vec2(film.x, 1.0 - film.y) : latlong_uv(direction);
-    return evaluate_texture(globals.background_texture, uv, direction).rgb;
-  }
-  return globals.background_a.rgb;
+  return background_base(direction) * read_texture_rgb(background_read(direction, film));
 }
 
 #endif

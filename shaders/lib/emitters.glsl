@@ -20,7 +20,7 @@
 #include "lib/scene_bindings.glsl"
 #include "lib/scene_types.glsl"
 #include "lib/shape_surface.glsl"
-#include "lib/textures.glsl"
+#include "lib/texture_read.glsl"
 #include "lib/transform.glsl"
 
 // by device address, as the arrays of lib/scene_bindings.glsl
@@ -37,9 +37,12 @@ layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Ins
 struct EmitterSample {
   vec3 position;
   vec3 normal;    ///< the emitter's geometric normal there (zero for a light of `lights`)
-  vec3 radiance;  ///< what arrives at p before the BRDF (emitted radiance, or sample_light's)
+  vec3 radiance;  ///< what arrives at p before the BRDF (emitted radiance, or sample_light's),
+                  ///< without the texture and coverage (emitter_sample_radiance)
   float pdf;      ///< per steradian at p, the pick included (a light: the pick); 0: no sample
   bool delta;     ///< a light of `lights`: no MIS
+  TextureRead texture; ///< the emission texture at the point (emitter_sample_radiance)
+  float coverage;      ///< a blended alpha mask's alpha there, else 1
 };
 
 /// The emitter whose CDF interval holds u (binary search, fixed steps).
@@ -93,12 +96,12 @@ float emitter_area_pdf(EmitterData e, InstanceData inst, vec3 local_n) {
   return 1.0 / (4.0 * PI * r * r * j);
 }
 
-/// The emission texture's value where emitter e (of instance inst, material
-/// m) was sampled, at object-space point q (a triangle: barycentrics b): what
-/// apply_textures multiplies the emission of a ray's hit there by; 1 without one.
-vec3 emitter_texture(EmitterData e, InstanceData inst, MaterialData m, vec3 q, vec2 b) {
+/// The read of the emission texture where emitter e (of instance inst,
+/// material m) was sampled, at object-space point q (a triangle:
+/// barycentrics b); no read without one.
+TextureRead emitter_texture_read(EmitterData e, InstanceData inst, MaterialData m, vec3 q, vec2 b) {
   if (textures_enabled == 0u || globals.textures_on == 0u || m.emission_texture == TEXTURE_NONE)
-    return vec3(1.0);
+    return no_texture_read();
   vec2 uv;
   if (live_type(emitter_types, e.type) == EMITTER_TRIANGLE) {
     uv = triangle_uv(load_attributes(e.triangle), b);
@@ -107,7 +110,13 @@ vec3 emitter_texture(EmitterData e, InstanceData inst, MaterialData m, vec3 q, v
     vec3 n;
     shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
-  return evaluate_texture(m.emission_texture, uv, q).rgb;
+  return texture_read(m.emission_texture, uv, q);
+}
+
+/// What arrives from sample s: its radiance times its texture, times its
+/// coverage.
+vec3 emitter_sample_radiance(EmitterSample s) {
+  return s.radiance * read_texture_rgb(s.texture) * s.coverage;
 }
 
 /// Samples emitter `index` from p with u in [0, 1)^2.
@@ -118,6 +127,8 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   s.pdf = 0.0;
   s.normal = vec3(0.0);
   s.radiance = vec3(0.0);
+  s.texture = no_texture_read();
+  s.coverage = 1.0;
   uint kind = live_type(emitter_types, e.type);
   if (kind == EMITTER_LIGHT) {
     // what arrives from a point of the light, as the Whitted integrator sees it
@@ -169,7 +180,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
       s.radiance = emitted(m.emission.rgb, s.normal, -dir);
       vec3 q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
                                inst.world_to_object[2], s.position);
-      s.radiance *= emitter_texture(e, inst, m, q, vec2(0.0));
+      s.texture = emitter_texture_read(e, inst, m, q, vec2(0.0));
       s.pdf = e.probability * uniform_cone_pdf(cos_max);
       return s;
     } else if (type == SHAPE_QUAD) {
@@ -187,8 +198,9 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
                                inst.object_to_world[2], local_p);
   s.normal = normalize(transform_normal(inst.world_to_object[0], inst.world_to_object[1],
                                         inst.world_to_object[2], local_n));
-  s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position)) *
-               emitter_texture(e, inst, m, local_p, b) * coverage;
+  s.radiance = emitted(m.emission.rgb, s.normal, normalize(p - s.position));
+  s.texture = emitter_texture_read(e, inst, m, local_p, b);
+  s.coverage = coverage;
   s.pdf = e.probability * area_to_solid_angle(emitter_area_pdf(e, inst, normalize(local_n)), p,
                                               s.position, s.normal);
   return s;

@@ -36,7 +36,9 @@
 //
 // lavapipe compiles a kernel with LLVM, which inlines evaluate_texture (with
 // its noise and turbulence) at every call: the seven reads a hit may need
-// are therefore one loop over a single call, kept rolled ([[dont_unroll]]).
+// are therefore one loop over a single call, kept rolled ([[dont_unroll]]),
+// and the path tracer reads the emission in that loop too (read_textures,
+// then apply_texture_values).
 // With seven inlined calls a cold compile of whitted.comp took 71 s on this
 // project's 2-core machine, with the loop 41 s; SPEC_TEXTURES then compiles
 // the texture code only into pipelines for scenes that read textures.
@@ -110,60 +112,76 @@ vec3 apply_bump_map(float h, float h_u, float h_v, vec2 step, float scale, Surfa
   return normalize(bent);
 }
 
-/// The texture reads of a hit, in this order: diffuse, specular, emission,
-/// normal map, then the bump map at s, one step along u, one along v.
+/// The texture reads of a hit, in this order: emission, diffuse, specular,
+/// normal map, then the bump map at s, one step along u, one along v. The
+/// emission comes first: the path tracer reads it alone at a hit that ends
+/// the path (TEXTURE_READS_EMISSION).
 const uint TEXTURE_READS = 7u;
+const uint TEXTURE_READS_EMISSION = 1u;
 
-/// The texture of read k (k < TEXTURE_READS): m's diffuse, specular,
-/// emission, normal map, then the bump map for reads 4 to 6.
+/// The texture of read k (k < TEXTURE_READS): m's emission, diffuse,
+/// specular, normal map, then the bump map for reads 4 to 6.
 uint texture_of_read(MaterialData m, uint k) {
-  if (k == 0u) return m.diffuse_texture;
-  if (k == 1u) return m.specular_texture;
-  if (k == 2u) return m.emission_texture;
+  if (k == 0u) return m.emission_texture;
+  if (k == 1u) return m.diffuse_texture;
+  if (k == 2u) return m.specular_texture;
   if (k == 3u) return m.normal_texture;
   return m.bump_texture;
 }
 
-/// The emission texture's value at s, 1 without one or with textures off:
-/// what apply_textures multiplies m's emission by, for the path tracer, which
-/// reads the emission before the textures that need the faced normal.
-vec3 surface_emission_texture(MaterialData m, SurfaceHit s) {
-  if (textures_enabled == 0u || globals.textures_on == 0u || m.emission_texture == TEXTURE_NONE)
-    return vec3(1.0);
-  return surface_texture(m.emission_texture, s, vec2(0.0)).rgb;
+/// Are textures read at all (SPEC_TEXTURES, and not --no-textures)?
+bool textures_on() { return textures_enabled != 0u && globals.textures_on != 0u; }
+
+/// The first `count` texture reads of m at s (k < count < TEXTURE_READS; the
+/// others and empty slots 0), in one loop over a single surface_texture,
+/// kept rolled.
+void read_textures(MaterialData m, SurfaceHit s, uint count, out vec4 value[TEXTURE_READS]) {
+  uint bump = m.bump_texture;
+  vec2 step = bump != TEXTURE_NONE ? bump_step(bump) : vec2(0.0);
+  [[dont_unroll]] for (uint k = 0u; k < TEXTURE_READS; ++k) {
+    uint index = texture_of_read(m, k);
+    value[k] = vec4(0.0);
+    if (k >= count || index == TEXTURE_NONE) continue;
+    vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
+    value[k] = surface_texture(index, s, duv);
+  }
+}
+
+/// The emission texture's value from the reads, 1 without one.
+vec3 emission_texture_value(MaterialData m, vec4 value[TEXTURE_READS]) {
+  return m.emission_texture != TEXTURE_NONE ? value[0].rgb : vec3(1.0);
+}
+
+/// Replaces m's textured colours by the read values and bends
+/// s.shading_normal by its normal or bump map.
+void apply_texture_values(inout MaterialData m, inout SurfaceHit s, vec4 value[TEXTURE_READS]) {
+  uint bump = m.bump_texture;
+  bool metallic_roughness = m.bsdf_type == BSDF_METALLIC_ROUGHNESS;
+  if (m.emission_texture != TEXTURE_NONE) m.emission.rgb *= value[0].rgb;
+  if (m.diffuse_texture != TEXTURE_NONE)
+    m.diffuse.rgb = metallic_roughness ? m.diffuse.rgb * value[1].rgb : value[1].rgb;
+  if (m.specular_texture != TEXTURE_NONE) {
+    if (metallic_roughness) {
+      m.ggx_alpha *= value[2].g * value[2].g;
+      m.metallic *= value[2].b;
+    } else {
+      m.specular.rgb = value[2].rgb;
+    }
+  }
+  if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
+  if (bump != TEXTURE_NONE)
+    s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, bump_step(bump),
+                                      m.bump_scale, s);
 }
 
 /// Replaces m's textured colours by the textures' values at s and bends
 /// s.shading_normal by its normal or bump map. No-op while the slots are
 /// empty or textures are off (globals.textures_on == 0, --no-textures).
 void apply_textures(inout MaterialData m, inout SurfaceHit s) {
-  if (textures_enabled == 0u || globals.textures_on == 0u) return;
-  uint bump = m.bump_texture;
-  vec2 step = bump != TEXTURE_NONE ? bump_step(bump) : vec2(0.0);
+  if (!textures_on()) return;
   vec4 value[TEXTURE_READS];
-  [[dont_unroll]] for (uint k = 0u; k < TEXTURE_READS; ++k) {
-    uint index = texture_of_read(m, k);
-    value[k] = vec4(0.0);
-    if (index == TEXTURE_NONE) continue;
-    vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
-    value[k] = surface_texture(index, s, duv);
-  }
-  bool metallic_roughness = m.bsdf_type == BSDF_METALLIC_ROUGHNESS;
-  if (m.diffuse_texture != TEXTURE_NONE)
-    m.diffuse.rgb = metallic_roughness ? m.diffuse.rgb * value[0].rgb : value[0].rgb;
-  if (m.specular_texture != TEXTURE_NONE) {
-    if (metallic_roughness) {
-      m.ggx_alpha *= value[1].g * value[1].g;
-      m.metallic *= value[1].b;
-    } else {
-      m.specular.rgb = value[1].rgb;
-    }
-  }
-  if (m.emission_texture != TEXTURE_NONE) m.emission.rgb *= value[2].rgb;
-  if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
-  if (bump != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, step,
-                                      m.bump_scale, s);
+  read_textures(m, s, TEXTURE_READS, value);
+  apply_texture_values(m, s, value);
 }
 
 /// Multiplies m's diffuse (base) colour by the hit's interpolated vertex

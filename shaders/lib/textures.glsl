@@ -96,24 +96,36 @@ vec4 texel_fetch(TextureData t, ivec2 xy) {
   return load_texel(t, i);
 }
 
-/// Image texture t at uv, filtered nearest or bilinear.
+/// Image texture t at uv, filtered nearest or bilinear. The texels are read
+/// in one loop over a single texel_fetch, kept rolled: lavapipe inlines every
+/// call, and four inlined fetches (each with its wrap modes and formats) made
+/// a texture read four times the code to compile.
 vec4 sample_image(TextureData t, vec2 uv) {
   vec2 size = vec2(t.width, t.height);
-  if (texture_filter(t) == FILTER_NEAREST) {
+  bool nearest = texture_filter(t) == FILTER_NEAREST;
+  ivec2 i;
+  precise vec2 f = vec2(0.0);
+  if (nearest) {
     vec2 p = uv * size;
-    vec2 cell = floor(vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
-    return texel_fetch(t, ivec2(cell));
+    i = ivec2(floor(vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y))));
+  } else {
+    // bilinear between the four texel centres around uv
+    precise vec2 p = uv * size - 0.5;
+    p = vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
+    vec2 cell = floor(p);
+    f = p - cell;
+    i = ivec2(cell);
   }
-  // bilinear between the four texel centres around uv
-  precise vec2 p = uv * size - 0.5;
-  p = vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
-  vec2 cell = floor(p);
-  precise vec2 f = p - cell;
-  ivec2 i = ivec2(cell);
-  vec4 c00 = texel_fetch(t, i);
-  vec4 c10 = texel_fetch(t, i + ivec2(1, 0));
-  vec4 c01 = texel_fetch(t, i + ivec2(0, 1));
-  vec4 c11 = texel_fetch(t, i + ivec2(1, 1));
+  vec4 c00 = vec4(0.0), c10 = vec4(0.0), c01 = vec4(0.0), c11 = vec4(0.0);
+  uint corners = nearest ? 1u : 4u;
+  for (uint k = 0u; k < corners; ++k) { // 1 or 4: not unrolled
+    vec4 c = texel_fetch(t, i + ivec2(k & 1u, k >> 1u));
+    if (k == 0u) c00 = c;
+    else if (k == 1u) c10 = c;
+    else if (k == 2u) c01 = c;
+    else c11 = c;
+  }
+  if (nearest) return c00;
   precise vec4 bottom = c00 * (1.0 - f.x) + c10 * f.x;
   precise vec4 top = c01 * (1.0 - f.x) + c11 * f.x;
   precise vec4 c = bottom * (1.0 - f.y) + top * f.y;
@@ -196,18 +208,24 @@ float perlin_noise(vec3 p) {
   return noise_lerp(w, near_z, far_z);
 }
 
-/// Turbulence (Perlin 1985): sum over k < octaves of |noise(2^k p)| / 2^k.
-float turbulence(vec3 p, int octaves) {
+/// The sum over k < octaves of noise(2^k p) / 2^k, each term |noise| if
+/// `absolute`: one loop over a single perlin_noise, which every noise texture
+/// reads (lavapipe inlines each call of perlin_noise).
+float noise_sum(vec3 p, int octaves, bool absolute) {
   precise float sum = 0.0;
   float weight = 1.0;
   vec3 q = p;
   for (int k = 0; k < octaves; ++k) {
-    sum += weight * abs(perlin_noise(q));
+    float n = perlin_noise(q);
+    sum += weight * (absolute ? abs(n) : n);
     weight *= 0.5;
     q *= 2.0;
   }
   return sum;
 }
+
+/// Turbulence (Perlin 1985): sum over k < octaves of |noise(2^k p)| / 2^k.
+float turbulence(vec3 p, int octaves) { return noise_sum(p, octaves, true); }
 
 /// t.octaves as a whole number of octaves in [1, MAX_NOISE_OCTAVES].
 int noise_octaves(TextureData t) {
@@ -215,17 +233,19 @@ int noise_octaves(TextureData t) {
   return int(o);
 }
 
-/// The blend value in [0, 1] of noise texture t at the scaled point p.
+/// The blend value in [0, 1] of noise texture t at the scaled point p: plain
+/// noise is one octave of noise_sum without the absolute value (0 + 1 n = n).
 float noise_value(TextureData t, vec3 p) {
   uint mode = texture_noise(t);
-  if (mode == NOISE_PERLIN) {
-    precise float v = 0.5 * (1.0 + perlin_noise(p));
+  bool plain = mode == NOISE_PERLIN;
+  float sum = noise_sum(p, plain ? 1 : noise_octaves(t), !plain);
+  if (plain) {
+    precise float v = 0.5 * (1.0 + sum);
     return clamp(v, 0.0, 1.0);
   }
-  int octaves = noise_octaves(t);
-  if (mode == NOISE_TURBULENCE) return min(turbulence(p, octaves), 1.0);
+  if (mode == NOISE_TURBULENCE) return min(sum, 1.0);
   // NOISE_VEIN: marble, sin(x + strength * turbulence)
-  precise float phase = p.x + t.vein_strength * turbulence(p, octaves);
+  precise float phase = p.x + t.vein_strength * sum;
   precise float v = 0.5 * (1.0 + sin(phase));
   return clamp(v, 0.0, 1.0);
 }

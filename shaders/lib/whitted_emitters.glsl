@@ -51,7 +51,8 @@ vec3 emitter_shading(MaterialData m, vec3 p, vec3 n, vec3 ng, vec3 view, float t
                                               rng(pixel_index, sample_index, dim_v, s)));
     float u_pick = rng(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_U), s);
     EmitterSample es = sample_emitter(pick_emitter(u_pick), p, u);
-    if (!(es.pdf > 0.0) || !any(greaterThan(es.radiance, vec3(0.0)))) continue;
+    vec3 radiance = emitter_sample_radiance(es);
+    if (!(es.pdf > 0.0) || !any(greaterThan(radiance, vec3(0.0)))) continue;
     // a point of the surface's own emitter at p itself (a sphere sampled from
     // its surface): no direction; NaN fails the test too
     vec3 to_light = es.position - p;
@@ -63,7 +64,7 @@ vec3 emitter_shading(MaterialData m, vec3 p, vec3 n, vec3 ng, vec3 view, float t
         emitter_occluded(p, ng, es.position, time,
                          rng_bits(pixel_index, sample_index, ray_dimension(key, DIM_GLOSSY_V), s)))
       continue;
-    sum += es.radiance * blinn_phong(m, n, l, view) / es.pdf;
+    sum += radiance * blinn_phong(m, n, l, view) / es.pdf;
   }
   return sum / float(count);
 }

@@ -68,6 +68,12 @@ std::vector<ParityCase> parity_cases() {
   for (const char* s : {"features/reflection-refraction.json", "features/glossy.json", "spheres.json",
                         "features/plane.json"})
     cases.push_back({s, 4, Integrator::path});
+  // Each scene's 1 spp case first, the cases that reuse its kernels after
+  // them: CTest runs neighbours side by side, and two processes that need the
+  // same kernel before either has cached it both wait for its JIT.
+  std::stable_partition(cases.begin(), cases.end(), [](const ParityCase& c) {
+    return c.spp == 1 && !c.integrator && !c.brute_force;
+  });
   return cases;
 }
 
