@@ -113,14 +113,33 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     Hit hit;
     bool found = trace_scene(tracing_shadow ? shadow : ray, 0.0, tracing_shadow ? shadow_t_max : 1e30,
                              tracing_shadow, alpha_key, !tracing_shadow && depth == 0u, hit);
+    // The turn's texture reads, in one loop over one evaluate_texture
+    // (lavapipe inlines each read, and the lanes read together): the texture
+    // of the light that a clear shadow ray or a leaving ray reaches, or the
+    // material's at a hit (the emission alone where the path ends there).
+    bool at_surface = found && !tracing_shadow;
+    SurfaceHit s;
+    MaterialData m;
+    if (at_surface) {
+      s = surface_at(ray, hit);
+      m = materials[s.material];
+    }
+    bool path_goes_on = depth + 1u < max_depth || aovs_enabled != 0u;
+    bool textured = textures_on();
+    uint reads = !textured ? 0u
+                 : !found  ? 1u
+                 : !at_surface ? 0u
+                 : path_goes_on ? TEXTURE_READS : TEXTURE_READS_EMISSION;
+    TextureRead light_texture =
+        tracing_shadow ? shadow_texture : background_read(ray.direction, film_point);
+    vec4 texture_value[TEXTURE_READS];
+    unread_textures(texture_value);
+    if (textured) read_textures(at_surface, m, s, light_texture, reads, texture_value);
+
     if (!found) {
-      // the one read of a light's texture in the loop: of the light the
-      // clear shadow ray reaches, or of the background the path's ray leaves
-      // by (lavapipe would inline a read at each place)
       vec3 light = tracing_shadow ? shadow_light : background_base(ray.direction);
-      TextureRead r = tracing_shadow ? shadow_texture : background_read(ray.direction, film_point);
       float coverage = tracing_shadow ? shadow_coverage : 1.0;
-      precise vec3 le = light * read_texture_rgb(r) * coverage;
+      precise vec3 le = light * texture_value[0].rgb * coverage;
       if (tracing_shadow) {
         precise vec3 arriving = shadow_throughput * le * shadow_weight;
         radiance += arriving;
@@ -139,8 +158,6 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
       shadow_pending = false;
       continue;
     }
-    SurfaceHit s = surface_at(ray, hit);
-    MaterialData m = materials[s.material];
     uint model = live_type(bsdf_types, m.bsdf_type);
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
@@ -150,15 +167,8 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     if (dielectric && dot(ray.direction, s.normal) > 0.0)
       beta *= exp(-m.absorption.rgb * distance(s.position, previous_point));
 
-    // the material's textures, in one loop: the emission alone where the path ends here
-    bool path_goes_on = depth + 1u < max_depth || aovs_enabled != 0u;
-    bool textured = textures_on();
-    vec4 texture_value[TEXTURE_READS];
-    if (textured)
-      read_textures(m, s, path_goes_on ? TEXTURE_READS : TEXTURE_READS_EMISSION, texture_value);
-
     // emission reached by this ray, weighted against having sampled it by NEE
-    vec3 emission = textured ? emission_texture_value(m, texture_value) : vec3(1.0);
+    vec3 emission = emission_texture_value(m, texture_value);
     vec3 le = emitted(m.emission.rgb * emission, s.normal, -ray.direction);
     if (positive(le)) {
       float w = 1.0;

@@ -10,13 +10,6 @@
 
 namespace vkray::cpu {
 
-glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s,
-                          glm::vec2 duv) {
-  glm::vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
-  glm::vec2 uv = s.uv + duv;
-  return evaluate_texture(scene.textures, scene.texels, index, uv, p);
-}
-
 void tangent_frame(const SurfaceHit& s, glm::vec3& t, glm::vec3& b) {
   glm::vec3 n = s.shading_normal;
   glm::vec3 tangent = s.dpdu - n * glm::dot(n, s.dpdu);
@@ -73,18 +66,33 @@ uint32_t texture_of_read(const MaterialData& m, uint32_t k) {
 
 bool textures_on(const SceneBuffers& scene) { return scene.globals.textures_on != 0; }
 
-void read_textures(const SceneBuffers& scene, const MaterialData& m, const SurfaceHit& s,
-                   uint32_t count, TextureValues& value) {
-  uint32_t bump = m.bump_texture;
-  glm::vec2 step = bump != TEXTURE_NONE ? bump_step(scene, bump) : glm::vec2(0);
-  for (uint32_t k = 0; k < texture_reads; ++k) {
-    uint32_t index = texture_of_read(m, k);
-    value[k] = glm::vec4(0);
-    if (k >= count || index == TEXTURE_NONE) continue;
-    glm::vec2 duv = k == 5 ? glm::vec2(step.x, 0) : (k == 6 ? glm::vec2(0, step.y) : glm::vec2(0));
-    value[k] = surface_texture(scene, index, s, duv);
-  }
+glm::vec2 material_bump_step(const SceneBuffers& scene, const MaterialData& m) {
+  return m.bump_texture != TEXTURE_NONE ? bump_step(scene, m.bump_texture) : glm::vec2(0);
 }
+
+TextureRead material_texture_read(const MaterialData& m, const SurfaceHit& s, uint32_t k,
+                                  glm::vec2 step) {
+  glm::vec2 duv = k == 5 ? glm::vec2(step.x, 0) : (k == 6 ? glm::vec2(0, step.y) : glm::vec2(0));
+  glm::vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
+  glm::vec2 uv = s.uv + duv;
+  return texture_read(texture_of_read(m, k), uv, p);
+}
+
+glm::vec4 texture_read_value(const SceneBuffers& scene, const TextureRead& r) {
+  return r.texture == TEXTURE_NONE
+             ? glm::vec4(1)
+             : evaluate_texture(scene.textures, scene.texels, r.texture, r.uv, r.point);
+}
+
+void read_textures(const SceneBuffers& scene, bool at_surface, const MaterialData& m,
+                   const SurfaceHit& s, const TextureRead& light, uint32_t count,
+                   TextureValues& value) {
+  glm::vec2 step = at_surface && count > 1 ? material_bump_step(scene, m) : glm::vec2(0);
+  for (uint32_t k = 0; k < count; ++k)
+    value[k] = texture_read_value(scene, at_surface ? material_texture_read(m, s, k, step) : light);
+}
+
+void unread_textures(TextureValues& value) { value.fill(glm::vec4(1)); }
 
 glm::vec3 emission_texture_value(const MaterialData& m, const TextureValues& value) {
   return m.emission_texture != TEXTURE_NONE ? glm::vec3(value[0]) : glm::vec3(1);
@@ -107,14 +115,15 @@ void apply_texture_values(const SceneBuffers& scene, MaterialData& m, SurfaceHit
   }
   if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(glm::vec3(value[3]), s);
   if (bump != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, bump_step(scene, bump),
+    s.shading_normal = apply_bump_map(value[4].x, value[5].x, value[6].x, material_bump_step(scene, m),
                                       m.bump_scale, s);
 }
 
 void apply_textures(const SceneBuffers& scene, MaterialData& m, SurfaceHit& s) {
   if (!textures_on(scene)) return;
-  glm::vec4 value[texture_reads];
-  read_textures(scene, m, s, texture_reads, value);
+  TextureValues value;
+  unread_textures(value);
+  read_textures(scene, true, m, s, no_texture_read(), texture_reads, value);
   apply_texture_values(scene, m, s, value);
 }
 

@@ -4,11 +4,13 @@
 // documented in the GLSL file.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "cpu/surface.h"
+#include "cpu/texture_read.h"
 #include "render/scene_buffers.h"
 
 namespace vkray::cpu {
@@ -22,12 +24,7 @@ inline constexpr float bump_procedural_step = 1.0f / 1024.0f;
 inline constexpr uint32_t texture_reads = 7;
 inline constexpr uint32_t texture_reads_emission = 1;
 /// The values of a hit's texture reads, by read.
-using TextureValues = glm::vec4[texture_reads];
-
-/// Texture `index` at the surface point s moved by duv in uv (and by duv
-/// times dp/du, dp/dv in object space; duv = 0 reads at s itself).
-glm::vec4 surface_texture(const SceneBuffers& scene, uint32_t index, const SurfaceHit& s,
-                          glm::vec2 duv);
+using TextureValues = std::array<glm::vec4, texture_reads>;
 
 /// Unit tangent t and bitangent b of s's shading normal: dp/du made
 /// orthogonal to it, b = n x t on dp/dv's side; make_frame(n) without dp/du.
@@ -52,9 +49,27 @@ uint32_t texture_of_read(const MaterialData& m, uint32_t k);
 /// Are textures read at all (not --no-textures)?
 bool textures_on(const SceneBuffers& scene);
 
-/// The first `count` texture reads of m at s (the others and empty slots 0).
-void read_textures(const SceneBuffers& scene, const MaterialData& m, const SurfaceHit& s,
-                   uint32_t count, TextureValues& value);
+/// The step of m's bump map's finite differences, 0 without one.
+glm::vec2 material_bump_step(const SceneBuffers& scene, const MaterialData& m);
+
+/// Read k of m at s (see texture_reads): its texture at s moved by one bump
+/// `step` along u (k = 5) or v (k = 6).
+TextureRead material_texture_read(const MaterialData& m, const SurfaceHit& s, uint32_t k,
+                                  glm::vec2 step);
+
+/// The value of read r, 1 for no read (a light without a texture; an empty
+/// slot, which apply_texture_values leaves alone).
+glm::vec4 texture_read_value(const SceneBuffers& scene, const TextureRead& r);
+
+/// The first `count` texture reads of a ray's turn into value[k < count]:
+/// m's at s where the ray hit a surface, else `light` (count 1), the texture
+/// of the light or background it reaches (why one place: the GLSL file).
+void read_textures(const SceneBuffers& scene, bool at_surface, const MaterialData& m,
+                   const SurfaceHit& s, const TextureRead& light, uint32_t count,
+                   TextureValues& value);
+
+/// Every texture read 1: what read_textures fills in.
+void unread_textures(TextureValues& value);
 
 /// The emission texture's value from the reads, 1 without one.
 glm::vec3 emission_texture_value(const MaterialData& m, const TextureValues& value);

@@ -92,12 +92,33 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     bool found = trace_scene(scene, traversal, tracing_shadow ? shadow : ray, 0.0f,
                              tracing_shadow ? shadow_t_max : 1e30f, tracing_shadow, alpha_key,
                              !tracing_shadow && depth == 0, hit);
+    // the turn's texture reads, in one loop (as path.comp): the texture of the
+    // light a clear shadow ray or a leaving ray reaches, or the material's at
+    // a hit (the emission alone where the path ends there)
+    bool at_surface = found && !tracing_shadow;
+    SurfaceHit s{};
+    MaterialData m{};
+    if (at_surface) {
+      s = surface_at(scene, traversal.mesh_bounds, ray, hit);
+      m = scene.materials[s.material];
+    }
+    bool path_goes_on = depth + 1 < max_depth || o.aovs;
+    bool textured = textures_on(scene);
+    uint32_t reads = !textured     ? 0
+                     : !found      ? 1
+                     : !at_surface ? 0
+                     : path_goes_on ? texture_reads
+                                    : texture_reads_emission;
+    TextureRead light_texture =
+        tracing_shadow ? shadow_texture : background_read(scene, ray.direction, film_point);
+    TextureValues texture_value;
+    unread_textures(texture_value);
+    if (textured) read_textures(scene, at_surface, m, s, light_texture, reads, texture_value);
+
     if (!found) {
-      // the one read of a light's texture in the loop (path.comp)
       glm::vec3 light = tracing_shadow ? shadow_light : background_base(scene, ray.direction);
-      TextureRead r = tracing_shadow ? shadow_texture : background_read(scene, ray.direction, film_point);
       float coverage = tracing_shadow ? shadow_coverage : 1.0f;
-      glm::vec3 le = light * read_texture_rgb(scene, r) * coverage;
+      glm::vec3 le = light * glm::vec3(texture_value[0]) * coverage;
       if (tracing_shadow) {
         radiance += shadow_throughput * le * shadow_weight;
         shadow_pending = false;
@@ -117,8 +138,6 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
       shadow_pending = false;
       continue;
     }
-    SurfaceHit s = surface_at(scene, traversal.mesh_bounds, ray, hit);
-    MaterialData m = scene.materials[s.material];
     auto model = m.bsdf_type;
     bool dielectric = model == BSDF_DIELECTRIC || model == BSDF_ROUGH_DIELECTRIC;
 
@@ -128,15 +147,8 @@ glm::vec3 path(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_point
     if (dielectric && glm::dot(ray.direction, s.normal) > 0)
       beta *= glm::exp(-glm::vec3(m.absorption) * glm::distance(s.position, previous_point));
 
-    // the material's textures, in one loop: the emission alone where the path ends here
-    bool path_goes_on = depth + 1 < max_depth || o.aovs;
-    bool textured = textures_on(scene);
-    glm::vec4 texture_value[texture_reads];
-    if (textured)
-      read_textures(scene, m, s, path_goes_on ? texture_reads : texture_reads_emission, texture_value);
-
     // emission reached by this ray, weighted against having sampled it by NEE
-    glm::vec3 emission = textured ? emission_texture_value(m, texture_value) : glm::vec3(1);
+    glm::vec3 emission = emission_texture_value(m, texture_value);
     glm::vec3 le = emitted(glm::vec3(m.emission) * emission, s.normal,
                            -ray.direction);
     if (positive(le)) {

@@ -48,19 +48,12 @@
 #include "lib/sampling.glsl"
 #include "lib/scene_bindings.glsl"
 #include "lib/surface.glsl"
+#include "lib/texture_read.glsl"
 #include "lib/textures.glsl"
 #include "shared/bsdf_layout.h"
 
 /// The finite-difference step in u and v of a bump map that is not an image.
 const float BUMP_PROCEDURAL_STEP = 1.0 / 1024.0;
-
-/// Texture `index` at the surface point s moved by duv in uv (and by duv
-/// times dp/du, dp/dv in object space; duv = 0 reads at s itself).
-vec4 surface_texture(uint index, SurfaceHit s, vec2 duv) {
-  precise vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
-  precise vec2 uv = s.uv + duv;
-  return evaluate_texture(index, uv, p);
-}
 
 /// Unit tangent t and bitangent b of s's shading normal (see the file comment).
 void tangent_frame(SurfaceHit s, out vec3 t, out vec3 b) {
@@ -132,19 +125,41 @@ uint texture_of_read(MaterialData m, uint k) {
 /// Are textures read at all (SPEC_TEXTURES, and not --no-textures)?
 bool textures_on() { return textures_enabled != 0u && globals.textures_on != 0u; }
 
-/// The first `count` texture reads of m at s (k < count < TEXTURE_READS; the
-/// others and empty slots 0), in one loop over a single surface_texture,
-/// kept rolled.
-void read_textures(MaterialData m, SurfaceHit s, uint count, out vec4 value[TEXTURE_READS]) {
-  uint bump = m.bump_texture;
-  vec2 step = bump != TEXTURE_NONE ? bump_step(bump) : vec2(0.0);
-  [[dont_unroll]] for (uint k = 0u; k < TEXTURE_READS; ++k) {
-    uint index = texture_of_read(m, k);
-    value[k] = vec4(0.0);
-    if (k >= count || index == TEXTURE_NONE) continue;
-    vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
-    value[k] = surface_texture(index, s, duv);
-  }
+/// The step of m's bump map's finite differences, 0 without one.
+vec2 material_bump_step(MaterialData m) {
+  return m.bump_texture != TEXTURE_NONE ? bump_step(m.bump_texture) : vec2(0.0);
+}
+
+/// Read k of m at s (see TEXTURE_READS): its texture at s moved by one bump
+/// `step` along u (k = 5) or v (k = 6), as surface_texture reads it.
+TextureRead material_texture_read(MaterialData m, SurfaceHit s, uint k, vec2 step) {
+  vec2 duv = k == 5u ? vec2(step.x, 0.0) : (k == 6u ? vec2(0.0, step.y) : vec2(0.0));
+  precise vec3 p = s.object_point + duv.x * s.object_dpdu + duv.y * s.object_dpdv;
+  precise vec2 uv = s.uv + duv;
+  return texture_read(texture_of_read(m, k), uv, p);
+}
+
+/// The value of read r, 1 for no read (a light without a texture; an empty
+/// slot, which apply_texture_values leaves alone).
+vec4 texture_read_value(TextureRead r) {
+  return r.texture == TEXTURE_NONE ? vec4(1.0) : evaluate_texture(r.texture, r.uv, r.point);
+}
+
+/// The first `count` texture reads of a ray's turn into value[k < count],
+/// in one loop over a single evaluate_texture, kept rolled: m's at s where
+/// the ray hit a surface (at_surface), else `light`, the texture of the
+/// light or background it reaches (count 1). An integrator makes all its
+/// reads of a turn here: lavapipe inlines each place that reads a texture.
+void read_textures(bool at_surface, MaterialData m, SurfaceHit s, TextureRead light, uint count,
+                   inout vec4 value[TEXTURE_READS]) {
+  vec2 step = at_surface && count > 1u ? material_bump_step(m) : vec2(0.0);
+  [[dont_unroll]] for (uint k = 0u; k < count; ++k)
+    value[k] = texture_read_value(at_surface ? material_texture_read(m, s, k, step) : light);
+}
+
+/// Every texture read 1: what read_textures fills in.
+void unread_textures(out vec4 value[TEXTURE_READS]) {
+  value = vec4[](vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0), vec4(1.0));
 }
 
 /// The emission texture's value from the reads, 1 without one.
@@ -170,7 +185,7 @@ void apply_texture_values(inout MaterialData m, inout SurfaceHit s, vec4 value[T
   }
   if (m.normal_texture != TEXTURE_NONE) s.shading_normal = apply_normal_map(value[3].rgb, s);
   if (bump != TEXTURE_NONE)
-    s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, bump_step(bump),
+    s.shading_normal = apply_bump_map(value[4].r, value[5].r, value[6].r, material_bump_step(m),
                                       m.bump_scale, s);
 }
 
@@ -180,7 +195,8 @@ void apply_texture_values(inout MaterialData m, inout SurfaceHit s, vec4 value[T
 void apply_textures(inout MaterialData m, inout SurfaceHit s) {
   if (!textures_on()) return;
   vec4 value[TEXTURE_READS];
-  read_textures(m, s, TEXTURE_READS, value);
+  unread_textures(value);
+  read_textures(true, m, s, no_texture_read(), TEXTURE_READS, value);
   apply_texture_values(m, s, value);
 }
 
