@@ -13,12 +13,15 @@ namespace vkray::bench {
 struct FirstSampleOptions {
   std::filesystem::path vkray;    ///< the executable
   std::filesystem::path scene;    ///< scenes/cornell-box.json
+  /// scenes/parity/path-env-latlong.json: the path tracer with an HDR
+  /// lat-long environment it samples, and textures (a larger kernel)
+  std::filesystem::path environment_scene;
   std::filesystem::path work_dir; ///< the shader cache and the image go here (removed after)
   unsigned warm_runs = 2;         ///< the fastest warm run is the headline
 };
 
 /// Seconds to the first sample, cold and warm, for the scene's own integrator
-/// and for the path tracer, as JSON.
+/// and for the path tracer, and for the environment scene, as JSON.
 nlohmann::ordered_json bench_first_sample(const FirstSampleOptions& options);
 
 } // namespace vkray::bench

@@ -18,7 +18,8 @@
 //   terrain_path    the terrain path traced, 256x192, 64 spp, on lavapipe, the CPU
 //                   reference and Mitsuba 3 from one PLY (bench/mitsuba_terrain.py)
 //   first_sample    vkray render's time to its first sample, cold and warm Mesa
-//                   shader cache (what `make render` waits for)
+//                   shader cache (what `make render` waits for), and of a scene
+//                   with an HDR environment map and textures
 //   issue13_targets each figure of issue 13's table beside its target
 //   denoise         Intel Open Image Denoise at 256², 512² and 1920x1080, with the
 //                   albedo and normal (as render --denoise) and without
@@ -301,6 +302,8 @@ int main(int argc, char** argv) {
       FirstSampleOptions first{
           .vkray = VKRAY_EXECUTABLE,
           .scene = std::filesystem::path(VKRAY_SOURCE_DIR) / "scenes" / "cornell-box.json",
+          .environment_scene =
+              std::filesystem::path(VKRAY_SOURCE_DIR) / "scenes" / "parity" / "path-env-latlong.json",
           .work_dir = std::filesystem::temp_directory_path() /
                       ("vkray-bench-" + std::to_string(getpid()))};
       std::filesystem::create_directories(first.work_dir);

@@ -119,30 +119,17 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     uint alpha_key = rng_bits(pixel_index, sample_index,
                               ray_dimension(ray_key(task.heap, task.branch), DIM_GLOSSY_U),
                               sub_seed(seed, 1u));
-    bool found = intersect_scene(task.ray, 0.0, 1e30, alpha_key, task.depth == 1u, hit);
-    // the turn's texture reads, in one loop (lavapipe inlines each place that
-    // reads a texture): the material's at a hit, the background's at a miss
-    SurfaceHit surface;
-    MaterialData m;
-    if (found) {
-      surface = surface_at(task.ray, hit);
-      m = materials[surface.material];
-    }
-    bool textured = textures_on();
-    vec4 texture_value[TEXTURE_READS];
-    unread_textures(texture_value);
-    if (textured)
-      read_textures(found, m, surface, background_read(d, film_point), found ? TEXTURE_READS : 1u,
-                    texture_value);
-    if (!found) {
-      vec3 le = background_base(d) * texture_value[0].rgb;
+    if (!intersect_scene(task.ray, 0.0, 1e30, alpha_key, task.depth == 1u, hit)) {
+      vec3 le = background(d, film_point);
       radiance += task.throughput * le;
       if (aovs_enabled != 0u && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);
       continue;
     }
+    SurfaceHit surface = surface_at(task.ray, hit);
     bool entering = dot(surface.normal, d) < 0.0;
     face_forward(surface, d);
-    if (textured) apply_texture_values(m, surface, texture_value);
+    MaterialData m = materials[surface.material];
+    apply_textures(m, surface);
     apply_vertex_color(m, surface);
     uint type = m.material_type;
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency.rgb);

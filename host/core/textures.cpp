@@ -93,30 +93,22 @@ glm::vec4 texel_fetch(std::span<const uint32_t> words, const TextureData& t, glm
 
 glm::vec4 sample_image(std::span<const uint32_t> words, const TextureData& t, glm::vec2 uv) {
   glm::vec2 size = glm::vec2(float(t.width), float(t.height));
-  bool nearest = texture_filter(t) == FILTER_NEAREST;
-  glm::ivec2 i;
-  glm::vec2 f(0);
-  if (nearest) {
+  if (texture_filter(t) == FILTER_NEAREST) {
     glm::vec2 p = uv * size;
-    i = glm::ivec2(glm::floor(glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y))));
-  } else {
-    // bilinear between the four texel centres around uv
-    glm::vec2 p = uv * size - 0.5f;
-    p = glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
-    glm::vec2 cell = glm::floor(p);
-    f = p - cell;
-    i = glm::ivec2(cell);
+    glm::vec2 cell =
+        glm::floor(glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
+    return texel_fetch(words, t, glm::ivec2(cell));
   }
-  glm::vec4 c00(0), c10(0), c01(0), c11(0);
-  uint32_t corners = nearest ? 1 : 4;
-  for (uint32_t k = 0; k < corners; ++k) {
-    glm::vec4 c = texel_fetch(words, t, i + glm::ivec2(int(k & 1), int(k >> 1)));
-    if (k == 0) c00 = c;
-    else if (k == 1) c10 = c;
-    else if (k == 2) c01 = c;
-    else c11 = c;
-  }
-  if (nearest) return c00;
+  // bilinear between the four texel centres around uv
+  glm::vec2 p = uv * size - 0.5f;
+  p = glm::vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
+  glm::vec2 cell = glm::floor(p);
+  glm::vec2 f = p - cell;
+  glm::ivec2 i = glm::ivec2(cell);
+  glm::vec4 c00 = texel_fetch(words, t, i);
+  glm::vec4 c10 = texel_fetch(words, t, i + glm::ivec2(1, 0));
+  glm::vec4 c01 = texel_fetch(words, t, i + glm::ivec2(0, 1));
+  glm::vec4 c11 = texel_fetch(words, t, i + glm::ivec2(1, 1));
   glm::vec4 bottom = c00 * (1.0f - f.x) + c10 * f.x;
   glm::vec4 top = c01 * (1.0f - f.x) + c11 * f.x;
   return bottom * (1.0f - f.y) + top * f.y;

@@ -100,30 +100,17 @@ glm::vec3 whitted(const Kernel& kernel, const Ray& camera_ray, glm::vec2 film_po
     uint32_t alpha_key = rng_bits(pixel_index, sample_index,
                                   ray_dimension(ray_key(task.heap, task.branch), DIM_GLOSSY_U),
                                   sub_seed(seed, 1));
-    bool found = intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, alpha_key, task.depth == 1, hit);
-    // the turn's texture reads, in one loop (as whitted.comp): the material's
-    // at a hit, the background's at a miss
-    SurfaceHit surface{};
-    MaterialData m{};
-    if (found) {
-      surface = surface_at(scene, traversal.mesh_bounds, task.ray, hit);
-      m = scene.materials[surface.material];
-    }
-    bool textured = textures_on(scene);
-    TextureValues texture_value;
-    unread_textures(texture_value);
-    if (textured)
-      read_textures(scene, found, m, surface, background_read(scene, d, film_point),
-                    found ? texture_reads : 1, texture_value);
-    if (!found) {
-      glm::vec3 le = background_base(scene, d) * glm::vec3(texture_value[0]);
+    if (!intersect_scene(scene, traversal, task.ray, 0.0f, 1e30f, alpha_key, task.depth == 1, hit)) {
+      glm::vec3 le = background(scene, d, film_point);
       radiance += task.throughput * le;
       if (aovs && task.aov) aov.albedo += task.throughput * aov_background_albedo(le);
       continue;
     }
+    SurfaceHit surface = surface_at(scene, traversal.mesh_bounds, task.ray, hit);
     bool entering = glm::dot(surface.normal, d) < 0;
     face_forward(surface, d);
-    if (textured) apply_texture_values(scene, m, surface, texture_value);
+    MaterialData m = scene.materials[surface.material];
+    apply_textures(scene, m, surface);
     apply_vertex_color(m, surface);
     auto type = m.material_type;
     bool transmissive = type == MATERIAL_DIELECTRIC || positive(m.transparency);

@@ -29,6 +29,7 @@ SceneGlobals with_addresses(SceneGlobals globals, const GpuScene::Addresses& a) 
   globals.emitters_address = split_address(a.emitters.device_address());
   globals.instance_emitters_address = split_address(a.instance_emitters.device_address());
   globals.texels_address = split_address(a.texels.device_address());
+  globals.textures_address = split_address(a.textures.device_address());
   globals.counters_address = split_address(a.counters.device_address());
   return globals;
 }
@@ -60,7 +61,7 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       tlas_(Buffer::from_vector_with_device_address(context, "tlas", scene.tlas)),
       film_(context, "film", size_t(scene.width()) * scene.height() * sizeof(glm::vec4)),
       motions_(Buffer::from_vector_with_device_address(context, "motions", scene.motions)),
-      textures_(Buffer::from_vector(context, "textures", scene.textures)),
+      textures_(Buffer::from_vector_with_device_address(context, "textures", scene.textures)),
       env_distribution_(Buffer::from_vector(context, "environment distribution",
                                             environment_buffer({scene.environment, scene.env_cdf}))),
       emitters_(Buffer::from_vector_with_device_address(context, "emitters", scene.emitters)),
@@ -79,7 +80,7 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       globals_data_(with_addresses(scene.globals,
                                    {blas_, triangles_, attributes_, colors_, tlas_, instances_,
                                     shapes_, meshes_, materials_, lights_, motions_, emitters_,
-                                    instance_emitters_, texels_, counters_})),
+                                    instance_emitters_, texels_, textures_, counters_})),
       globals_(Buffer::from_vector(context, "globals", std::vector<SceneGlobals>{globals_data_})) {
   blas_view_ = texel_view(context, blas_, texel_views_whole_);
   tlas_view_ = texel_view(context, tlas_, texel_views_whole_);

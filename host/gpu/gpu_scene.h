@@ -25,7 +25,8 @@ public:
   /// The buffers the kernels reach by device address (SceneGlobals' *_address).
   struct Addresses {
     const Buffer &blas, &triangles, &attributes, &colors, &tlas, &instances, &shapes, &meshes,
-        &materials, &lights, &motions, &emitters, &instance_emitters, &texels, &counters;
+        &materials, &lights, &motions, &emitters, &instance_emitters, &texels, &textures,
+        &counters;
   };
   Buffer& film() { return film_; }
   Buffer& counters() { return counters_; }

@@ -64,7 +64,7 @@ layout(constant_id = SPEC_MOTION) const uint motion_enabled = 1u;
 layout(constant_id = SPEC_TEXTURES) const uint textures_enabled = 1u;
 layout(constant_id = SPEC_VERTEX_COLORS) const uint vertex_colors_enabled = 1u;
 
-#define TEXTURE_TABLE_BINDING BINDING_SCENE_TEXTURES
+#define TEXTURE_TABLE_ADDRESS (globals.textures_address)
 #define TEXEL_ADDRESS (globals.texels_address)
 #include "lib/texture_bindings.glsl"
 

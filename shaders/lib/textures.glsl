@@ -96,36 +96,24 @@ vec4 texel_fetch(TextureData t, ivec2 xy) {
   return load_texel(t, i);
 }
 
-/// Image texture t at uv, filtered nearest or bilinear. The texels are read
-/// in one loop over a single texel_fetch, kept rolled: lavapipe inlines every
-/// call, and four inlined fetches (each with its wrap modes and formats) made
-/// a texture read four times the code to compile.
+/// Image texture t at uv, filtered nearest or bilinear.
 vec4 sample_image(TextureData t, vec2 uv) {
   vec2 size = vec2(t.width, t.height);
-  bool nearest = texture_filter(t) == FILTER_NEAREST;
-  ivec2 i;
-  precise vec2 f = vec2(0.0);
-  if (nearest) {
+  if (texture_filter(t) == FILTER_NEAREST) {
     vec2 p = uv * size;
-    i = ivec2(floor(vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y))));
-  } else {
-    // bilinear between the four texel centres around uv
-    precise vec2 p = uv * size - 0.5;
-    p = vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
-    vec2 cell = floor(p);
-    f = p - cell;
-    i = ivec2(cell);
+    vec2 cell = floor(vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y)));
+    return texel_fetch(t, ivec2(cell));
   }
-  vec4 c00 = vec4(0.0), c10 = vec4(0.0), c01 = vec4(0.0), c11 = vec4(0.0);
-  uint corners = nearest ? 1u : 4u;
-  for (uint k = 0u; k < corners; ++k) { // 1 or 4: not unrolled
-    vec4 c = texel_fetch(t, i + ivec2(k & 1u, k >> 1u));
-    if (k == 0u) c00 = c;
-    else if (k == 1u) c10 = c;
-    else if (k == 2u) c01 = c;
-    else c11 = c;
-  }
-  if (nearest) return c00;
+  // bilinear between the four texel centres around uv
+  precise vec2 p = uv * size - 0.5;
+  p = vec2(limit_texel_coordinate(p.x), limit_texel_coordinate(p.y));
+  vec2 cell = floor(p);
+  precise vec2 f = p - cell;
+  ivec2 i = ivec2(cell);
+  vec4 c00 = texel_fetch(t, i);
+  vec4 c10 = texel_fetch(t, i + ivec2(1, 0));
+  vec4 c01 = texel_fetch(t, i + ivec2(0, 1));
+  vec4 c11 = texel_fetch(t, i + ivec2(1, 1));
   precise vec4 bottom = c00 * (1.0 - f.x) + c10 * f.x;
   precise vec4 top = c01 * (1.0 - f.x) + c11 * f.x;
   precise vec4 c = bottom * (1.0 - f.y) + top * f.y;

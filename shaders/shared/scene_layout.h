@@ -704,9 +704,10 @@ struct SceneGlobals {
   uvec2 emitters_address;          ///< of the EmitterData
   uvec2 instance_emitters_address; ///< of each instance's first emitter (uint)
   uvec2 texels_address;           ///< of the texel words (texture_layout.h)
+  uvec2 textures_address;         ///< of the TextureData table (texture_layout.h)
 };
 #ifdef __cplusplus
-static_assert(sizeof(SceneGlobals) == 368 && alignof(SceneGlobals) == 4);
+static_assert(sizeof(SceneGlobals) == 376 && alignof(SceneGlobals) == 4);
 static_assert(offsetof(SceneGlobals, camera) == 0);
 static_assert(offsetof(SceneGlobals, background_a) == 80);
 static_assert(offsetof(SceneGlobals, background_b) == 96);
@@ -756,6 +757,7 @@ static_assert(offsetof(SceneGlobals, motions_address) == 336);
 static_assert(offsetof(SceneGlobals, emitters_address) == 344);
 static_assert(offsetof(SceneGlobals, instance_emitters_address) == 352);
 static_assert(offsetof(SceneGlobals, texels_address) == 360);
+static_assert(offsetof(SceneGlobals, textures_address) == 368);
 #endif
 
 /// Per dispatch: a range of a band's pixels and a range of samples. The
