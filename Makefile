@@ -68,7 +68,7 @@ fuzz: test-deps
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) \
 	  -DVKRAY_FUZZ=ON -DVKRAY_FUZZ_SECONDS=$(FUZZ_SECONDS) -DVKRAY_BUILD_BENCH=OFF >/dev/null; \
 	$(CMAKE) --build $(FUZZ_BUILD) --target vkray_fuzzers; \
-	cd $(FUZZ_BUILD) && ctest -L fuzz --output-on-failure
+	cd $(FUZZ_BUILD) && ctest -L fuzz --output-on-failure -j $$(nproc)
 
 bench: test-deps
 	@$(CONFIGURE)
