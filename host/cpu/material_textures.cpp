@@ -78,12 +78,6 @@ TextureRead material_texture_read(const MaterialData& m, const SurfaceHit& s, ui
   return texture_read(texture_of_read(m, k), uv, p);
 }
 
-glm::vec4 texture_read_value(const SceneBuffers& scene, const TextureRead& r) {
-  return r.texture == TEXTURE_NONE
-             ? glm::vec4(1)
-             : evaluate_texture(scene.textures, scene.texels, r.texture, r.uv, r.point);
-}
-
 void read_textures(const SceneBuffers& scene, bool at_surface, const MaterialData& m,
                    const SurfaceHit& s, const TextureRead& light, uint32_t count,
                    TextureValues& value) {

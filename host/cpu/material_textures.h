@@ -57,10 +57,6 @@ glm::vec2 material_bump_step(const SceneBuffers& scene, const MaterialData& m);
 TextureRead material_texture_read(const MaterialData& m, const SurfaceHit& s, uint32_t k,
                                   glm::vec2 step);
 
-/// The value of read r, 1 for no read (a light without a texture; an empty
-/// slot, which apply_texture_values leaves alone).
-glm::vec4 texture_read_value(const SceneBuffers& scene, const TextureRead& r);
-
 /// The first `count` texture reads of a ray's turn into value[k < count]:
 /// m's at s where the ray hit a surface, else `light` (count 1), the texture
 /// of the light or background it reaches (why one place: the GLSL file).

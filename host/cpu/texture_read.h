@@ -24,6 +24,10 @@ TextureRead texture_read(uint32_t texture, glm::vec2 uv, glm::vec3 point);
 /// No read: read_texture_rgb gives 1.
 TextureRead no_texture_read();
 
+/// The value of read r, 1 for no read (a light without a texture; an empty
+/// material slot, which apply_texture_values leaves alone).
+glm::vec4 texture_read_value(const SceneBuffers& scene, const TextureRead& r);
+
 /// The rgb of read r; 1 for no read or with textures off (--no-textures).
 glm::vec3 read_texture_rgb(const SceneBuffers& scene, const TextureRead& r);
 

@@ -139,12 +139,6 @@ TextureRead material_texture_read(MaterialData m, SurfaceHit s, uint k, vec2 ste
   return texture_read(texture_of_read(m, k), uv, p);
 }
 
-/// The value of read r, 1 for no read (a light without a texture; an empty
-/// slot, which apply_texture_values leaves alone).
-vec4 texture_read_value(TextureRead r) {
-  return r.texture == TEXTURE_NONE ? vec4(1.0) : evaluate_texture(r.texture, r.uv, r.point);
-}
-
 /// The first `count` texture reads of a ray's turn into value[k < count],
 /// in one loop over a single evaluate_texture, kept rolled: m's at s where
 /// the ray hit a surface (at_surface), else `light`, the texture of the

@@ -33,12 +33,17 @@ TextureRead texture_read(uint texture, vec2 uv, vec3 point) {
 /// No read: read_texture_rgb gives 1.
 TextureRead no_texture_read() { return texture_read(TEXTURE_NONE, vec2(0.0), vec3(0.0)); }
 
+/// The value of read r, 1 for no read (a light without a texture; an empty
+/// material slot, which apply_texture_values leaves alone).
+vec4 texture_read_value(TextureRead r) {
+  return r.texture == TEXTURE_NONE ? vec4(1.0) : evaluate_texture(r.texture, r.uv, r.point);
+}
+
 /// The rgb of read r; 1 for no read or with textures off (SPEC_TEXTURES,
 /// --no-textures).
 vec3 read_texture_rgb(TextureRead r) {
-  if (textures_enabled == 0u || globals.textures_on == 0u || r.texture == TEXTURE_NONE)
-    return vec3(1.0);
-  return evaluate_texture(r.texture, r.uv, r.point).rgb;
+  if (textures_enabled == 0u || globals.textures_on == 0u) return vec3(1.0);
+  return texture_read_value(r).rgb;
 }
 
 #endif
