@@ -65,7 +65,7 @@ fuzz: test-deps
 	       "the seeds were replayed by ctest's fuzz_replay.* tests"; exit 0; fi; \
 	set -e; \
 	$(CMAKE) -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) \
+	  -DCMAKE_CXX_COMPILER=clang++ $(LAUNCHER) \
 	  -DVKRAY_FUZZ=ON -DVKRAY_FUZZ_SECONDS=$(FUZZ_SECONDS) -DVKRAY_BUILD_BENCH=OFF >/dev/null; \
 	$(CMAKE) --build $(FUZZ_BUILD) --target vkray_fuzzers; \
 	cd $(FUZZ_BUILD) && ctest -L fuzz --output-on-failure -j $$(nproc)
