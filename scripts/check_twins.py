@@ -32,6 +32,7 @@ LIST = "--list" in sys.argv
 TWINS = {
     "shaders/lib/scene_types.glsl": None,          # chooses code (type tags), computes nothing
     "shaders/lib/scene_bindings.glsl": None,       # descriptor declarations only
+    "shaders/lib/scene_texels.glsl": None,         # reads the arrays through texel buffers; C++ indexes them
     "shaders/lib/texture_bindings.glsl": None,     # descriptor declarations only
     "shaders/lib/environment_bindings.glsl": None, # descriptor declarations only
     "shaders/lib/constants.glsl": None,            # constants, no functions

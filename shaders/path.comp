@@ -60,10 +60,10 @@ bool positive(vec3 c) { return any(greaterThan(c, vec3(0.0))); }
 
 /// The emitter entry of the surface a ray hit, EMITTER_NONE if it is not one.
 uint hit_emitter(Hit hit) {
-  uint first = instance_emitters[hit.instance];
+  uint first = load_instance_emitter(hit.instance);
   if (first == EMITTER_NONE) return first;
-  InstanceData inst = instances[hit.instance];
-  if (inst.type == INSTANCE_MESH) return first + (hit.primitive - meshes[inst.index].first_triangle);
+  InstanceData inst = load_instance(hit.instance);
+  if (inst.type == INSTANCE_MESH) return first + (hit.primitive - load_mesh(inst.index).first_triangle);
   return first;
 }
 
@@ -122,7 +122,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     MaterialData m;
     if (at_surface) {
       s = surface_at(ray, hit);
-      m = materials[s.material];
+      read_material(s.material, m);
     }
     bool path_goes_on = depth + 1u < max_depth || aovs_enabled != 0u;
     bool textured = textures_on();

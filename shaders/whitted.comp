@@ -70,7 +70,7 @@ vec3 local_shading(SurfaceHit surface, MaterialData m, vec3 view, float time, ui
   uint seed = globals.seed;
   uint dim_u = ray_dimension(key, DIM_LIGHT_U), dim_v = ray_dimension(key, DIM_LIGHT_V);
   for (uint i = 0u; i < light_count; ++i) {
-    LightData light = lights[i];
+    LightData light = load_light(i);
     uint count = light_sample_count(light, samples);
     bool soft = samples > 0u;
     vec3 sum = vec3(0.0);
@@ -128,7 +128,7 @@ vec3 integrate(Ray camera_ray, vec2 film_point, uint pixel_index, uint sample_in
     SurfaceHit surface = surface_at(task.ray, hit);
     bool entering = dot(surface.normal, d) < 0.0;
     face_forward(surface, d);
-    MaterialData m = materials[surface.material];
+    MaterialData m = load_material(surface.material);
     apply_textures(m, surface);
     apply_vertex_color(m, surface);
     uint type = m.material_type;

@@ -34,6 +34,13 @@ SceneGlobals with_addresses(SceneGlobals globals, const GpuScene::Addresses& a) 
   return globals;
 }
 
+/// `words` padded with zeros to whole 16-byte texels, so that a texel view
+/// (below) covers every one of them (each struct array is whole texels already).
+std::vector<uint32_t> whole_texels(std::vector<uint32_t> words) {
+  words.resize((words.size() + 3) / 4 * 4, 0u);
+  return words;
+}
+
 /// An R32G32B32A32_UINT view of `buffer`, at most `max_texels` texels of it;
 /// `whole` is cleared when that leaves part of the buffer out.
 Handle<VkBufferView> texel_view(Context& context, const Buffer& buffer, bool& whole) {
@@ -65,8 +72,8 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
       env_distribution_(Buffer::from_vector(context, "environment distribution",
                                             environment_buffer({scene.environment, scene.env_cdf}))),
       emitters_(Buffer::from_vector_with_device_address(context, "emitters", scene.emitters)),
-      instance_emitters_(
-          Buffer::from_vector_with_device_address(context, "instance emitters", scene.instance_emitters)),
+      instance_emitters_(Buffer::from_vector_with_device_address(
+          context, "instance emitters", whole_texels(scene.instance_emitters))),
       counters_(Buffer::with_device_address(context, "counters", COUNTER_WORDS * sizeof(uint32_t))),
       aov_film_(context, "aov film",
                 aovs ? size_t(scene.width()) * scene.height() * AOV_FILM_STRIDE * sizeof(glm::vec4)
@@ -85,6 +92,13 @@ GpuScene::GpuScene(Context& context, const SceneBuffers& scene, bool aovs)
   blas_view_ = texel_view(context, blas_, texel_views_whole_);
   tlas_view_ = texel_view(context, tlas_, texel_views_whole_);
   triangles_view_ = texel_view(context, triangles_, texel_views_whole_);
+  instances_view_ = texel_view(context, instances_, texel_views_whole_);
+  shapes_view_ = texel_view(context, shapes_, texel_views_whole_);
+  meshes_view_ = texel_view(context, meshes_, texel_views_whole_);
+  materials_view_ = texel_view(context, materials_, texel_views_whole_);
+  lights_view_ = texel_view(context, lights_, texel_views_whole_);
+  emitters_view_ = texel_view(context, emitters_, texel_views_whole_);
+  instance_emitters_view_ = texel_view(context, instance_emitters_, texel_views_whole_);
   film_.fill_zero();
   counters_.fill_zero();
   aov_film_.fill_zero();

@@ -33,10 +33,13 @@ public:
   Buffer& aov_film() { return aov_film_; }
   /// Uploads the globals again with `camera` in them (the viewer's moves).
   void set_camera(const CameraData& camera);
-  /// The texel buffer views for BINDING_BLAS_TEXELS, BINDING_TLAS_TEXELS and
-  /// BINDING_TRIANGLE_TEXELS, in that order (R32G32B32A32_UINT).
+  /// The texel buffer views for BINDING_BLAS_TEXELS .. BINDING_INSTANCE_EMITTER_TEXELS,
+  /// in that order (R32G32B32A32_UINT; lib/scene_texels.glsl).
   std::vector<VkBufferView> texel_views() const {
-    return {blas_view_.get(), tlas_view_.get(), triangles_view_.get()};
+    return {blas_view_.get(),      tlas_view_.get(),      triangles_view_.get(),
+            instances_view_.get(), shapes_view_.get(),    meshes_view_.get(),
+            materials_view_.get(), lights_view_.get(),    emitters_view_.get(),
+            instance_emitters_view_.get()};
   }
   /// Whether every view covers its whole array (SPEC_NODE_TEXELS): false when
   /// one has more texels than the device's maxTexelBufferElements, and the
@@ -52,7 +55,8 @@ private:
   Buffer blas_, triangles_, attributes_, colors_, texels_;
   SceneGlobals globals_data_; ///< what globals_ holds, device addresses included
   Buffer globals_;
-  Handle<VkBufferView> blas_view_, tlas_view_, triangles_view_;
+  Handle<VkBufferView> blas_view_, tlas_view_, triangles_view_, instances_view_, shapes_view_,
+      meshes_view_, materials_view_, lights_view_, emitters_view_, instance_emitters_view_;
   bool texel_views_whole_ = true;
 };
 

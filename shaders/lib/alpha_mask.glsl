@@ -27,14 +27,14 @@ layout(constant_id = SPEC_ALPHA_MASK) const uint alpha_mask_enabled = 0u;
 /// The alpha cutoff of a material: 0 when it is opaque (nothing is cut),
 /// negative for stochastic coverage (blend).
 float material_alpha_cutoff(uint material) {
-  return alpha_mask_enabled != 0u ? materials[material].alpha_cutoff : 0.0;
+  return alpha_mask_enabled != 0u ? load_material(material).alpha_cutoff : 0.0;
 }
 
 /// The alpha of triangle `triangle` of mesh `mesh`, drawn with `material`,
 /// at barycentrics b.
 float surface_alpha(uint material, uint mesh, uint triangle, vec2 b) {
-  float alpha = materials[material].alpha_factor * mesh_color(meshes[mesh], triangle, b).w;
-  uint index = materials[material].diffuse_texture;
+  float alpha = load_material(material).alpha_factor * mesh_color(load_mesh(mesh), triangle, b).w;
+  uint index = load_material(material).diffuse_texture;
   if (textures_enabled != 0u && globals.textures_on != 0u && index != TEXTURE_NONE) {
     TextureData t = textures[index];
     if (texture_kind(t) == TEXTURE_IMAGE)

@@ -23,16 +23,6 @@
 #include "lib/texture_read.glsl"
 #include "lib/transform.glsl"
 
-// by device address, as the arrays of lib/scene_bindings.glsl
-layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Emitters {
-  EmitterData items[];
-};
-layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer InstanceEmitters {
-  uint items[];
-};
-#define emitters (Emitters(globals.emitters_address).items)
-#define instance_emitters (InstanceEmitters(globals.instance_emitters_address).items)
-
 /// A point on an emitter seen from p.
 struct EmitterSample {
   vec3 position;
@@ -50,7 +40,7 @@ uint pick_emitter(float u) {
   uint lo = 0u, hi = globals.emitter_count - 1u;
   for (uint step = 0u; step < 32u && lo < hi; ++step) {
     uint mid = (lo + hi) / 2u;
-    if (u < emitters[mid].cdf) hi = mid;
+    if (u < load_emitter(mid).cdf) hi = mid;
     else lo = mid + 1u;
   }
   return lo;
@@ -87,7 +77,7 @@ vec4 emitter_sphere(InstanceData inst, ShapeData s) {
 /// rows).
 float emitter_area_pdf(EmitterData e, InstanceData inst, vec3 local_n) {
   if (e.by_area == 0u) return 1.0 / e.area;
-  float r = shapes[inst.index].p0.w;
+  float r = load_shape(inst.index).p0.w;
   vec3 w0 = inst.world_to_object[0].xyz, w1 = inst.world_to_object[1].xyz,
        w2 = inst.world_to_object[2].xyz;
   float det_inverse = abs(dot(w0, cross(w1, w2)));
@@ -106,7 +96,7 @@ TextureRead emitter_texture_read(EmitterData e, InstanceData inst, MaterialData 
   if (live_type(emitter_types, e.type) == EMITTER_TRIANGLE) {
     uv = triangle_uv(load_attributes(e.triangle), b);
   } else {
-    ShapeData shape = shapes[inst.index];
+    ShapeData shape = load_shape(inst.index);
     vec3 n;
     shape_surface(shape.type, shape.p0, shape.p1, shape.p2, q, n, uv);
   }
@@ -121,7 +111,7 @@ vec3 emitter_sample_radiance(EmitterSample s) {
 
 /// Samples emitter `index` from p with u in [0, 1)^2.
 EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
-  EmitterData e = emitters[index];
+  EmitterData e = load_emitter(index);
   EmitterSample s;
   s.delta = false;
   s.pdf = 0.0;
@@ -132,15 +122,15 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
   uint kind = live_type(emitter_types, e.type);
   if (kind == EMITTER_LIGHT) {
     // what arrives from a point of the light, as the Whitted integrator sees it
-    LightSample ls = sample_light(lights[e.index], p, u, true);
+    LightSample ls = sample_light(load_light(e.index), p, u, true);
     s.position = ls.position;
     s.radiance = ls.radiance;
     s.pdf = e.probability;
     s.delta = true;
     return s;
   }
-  InstanceData inst = instances[e.index];
-  MaterialData m = materials[inst.material];
+  InstanceData inst = load_instance(e.index);
+  MaterialData m = load_material(inst.material);
   vec3 local_p, local_n;
   vec2 b = vec2(0.0);
   float coverage = 1.0;
@@ -158,7 +148,7 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
     local_p = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
     local_n = cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz);
   } else {
-    ShapeData shape = shapes[inst.index];
+    ShapeData shape = load_shape(inst.index);
     uint type = live_type(shape_types, shape.type);
     if (type == SHAPE_SPHERE && e.by_area != 0u) {
       // an ellipsoid: uniform on the object sphere, converted below
@@ -209,10 +199,10 @@ EmitterSample sample_emitter(uint index, vec3 p, vec2 u) {
 /// The pdf per steradian at p with which sample_emitter would have picked
 /// the point q (normal nq) of emitter `index`: for MIS when a BSDF ray hits it.
 float emitter_pdf(uint index, vec3 p, vec3 q, vec3 nq) {
-  EmitterData e = emitters[index];
+  EmitterData e = load_emitter(index);
   if (live_type(emitter_types, e.type) == EMITTER_SHAPE) {
-    InstanceData inst = instances[e.index];
-    ShapeData shape = shapes[inst.index];
+    InstanceData inst = load_instance(e.index);
+    ShapeData shape = load_shape(inst.index);
     if (live_type(shape_types, shape.type) == SHAPE_SPHERE && e.by_area != 0u) {
       vec3 local_q = transform_point(inst.world_to_object[0], inst.world_to_object[1],
                                      inst.world_to_object[2], q);

@@ -32,7 +32,7 @@ layout(constant_id = SPEC_SINGLE_SIDED) const uint single_sided_enabled = 0u;
 
 /// One analytic shape in its object space (by its type tag).
 bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t) {
-  ShapeData s = shapes[index];
+  ShapeData s = load_shape(index);
   uint type = live_type(shape_types, s.type);
   t = 0.0;
   if (!type_present(shape_types, type)) return false;
@@ -52,11 +52,11 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
 /// The world-to-object rows of instance i at `time`: the stored rows, or
 /// for a moving instance its motion at that time (lib/motion.glsl).
 void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = instances[i].motion;
+  uint motion = load_instance(i).motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
-    r0 = instances[i].world_to_object[0];
-    r1 = instances[i].world_to_object[1];
-    r2 = instances[i].world_to_object[2];
+    r0 = load_instance(i).world_to_object[0];
+    r1 = load_instance(i).world_to_object[1];
+    r2 = load_instance(i).world_to_object[2];
   } else {
     motion_world_to_object(motions[motion], time, r0, r1, r2);
   }
@@ -64,11 +64,11 @@ void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out 
 
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = instances[i].motion;
+  uint motion = load_instance(i).motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
-    r0 = instances[i].object_to_world[0];
-    r1 = instances[i].object_to_world[1];
-    r2 = instances[i].object_to_world[2];
+    r0 = load_instance(i).object_to_world[0];
+    r1 = load_instance(i).object_to_world[1];
+    r2 = load_instance(i).object_to_world[2];
   } else {
     motion_object_to_world(motions[motion], time, r0, r1, r2);
   }
@@ -84,7 +84,7 @@ float hit_limit(uint i, Hit hit) {
 /// Instance i as one surface: its shape, or (bounds view) its mesh's box.
 bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   count_lanes(COUNTER_LANES_SHAPE);
-  InstanceData inst = instances[i];
+  InstanceData inst = load_instance(i);
   vec4 r0, r1, r2;
   instance_world_to_object(i, world.time, r0, r1, r2);
   float scale;
@@ -95,7 +95,7 @@ bool intersect_instance_shape(uint i, Ray world, float t_min, inout Hit hit) {
   if (inst.type == INSTANCE_SHAPE) {
     found = intersect_shape(inst.index, local, t_min * scale, t_max, t);
   } else {
-    MeshData m = meshes[inst.index];
+    MeshData m = load_mesh(inst.index);
     found = intersect_box(local, m.bounds_min.xyz, m.bounds_max.xyz, t_min * scale, t_max, t);
   }
   if (!found) return false;
@@ -114,7 +114,7 @@ bool back_face(TriangleData tri, vec3 direction) {
 /// Whether camera rays skip the back faces of `material` (glTF doubleSided
 /// false); always false when no material is single-sided (SPEC_SINGLE_SIDED).
 bool material_single_sided(uint material) {
-  return single_sided_enabled != 0u && materials[material].single_sided != 0u;
+  return single_sided_enabled != 0u && load_material(material).single_sided != 0u;
 }
 
 /// Triangles [first, first + count) of a mesh instance, against its local
@@ -124,7 +124,7 @@ bool material_single_sided(uint material) {
 bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
                          float t_min, bool any_hit, uint alpha_key, bool camera_ray, inout Hit hit) {
   bool found = false;
-  uint material = instances[instance].material;
+  uint material = load_instance(instance).material;
   float cutoff = material_alpha_cutoff(material);
   bool cull_back = camera_ray && material_single_sided(material);
   for (uint k = first; k < first + count; ++k) {
@@ -134,7 +134,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff != 0.0 && alpha_masked(material, cutoff, instances[instance].index, k, b, alpha_key))
+      if (cutoff != 0.0 && alpha_masked(material, cutoff, load_instance(instance).index, k, b, alpha_key))
         continue;
       if (cull_back && back_face(tri, local.direction)) continue;
       hit.t = t / scale;
@@ -230,7 +230,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
         uint count = side == 0 ? left_count : right_count;
         if (!hit_child || count == 0u) continue;
         uint first = side == 0 ? left : right;
-        if (meshes_present == 0u || instances[first].type == INSTANCE_SHAPE || mesh_bounds != 0u) {
+        if (meshes_present == 0u || load_instance(first).type == INSTANCE_SHAPE || mesh_bounds != 0u) {
           if (intersect_instance_shape(first, world, t_min, hit)) {
             found = true;
             if (any_hit) return true;
@@ -276,7 +276,7 @@ bool traverse_bvh(Ray world, float t_min, bool any_hit, uint alpha_key, bool cam
       inv_d = 1.0 / ray.direction;
       in_blas = true;
       blas_base = sp;
-      node = meshes[instances[instance].index].first_node;
+      node = load_mesh(load_instance(instance).index).first_node;
     } else {
       node = entry;
     }
@@ -289,7 +289,7 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, 
   bool found = false;
   uint count = globals.instance_count;
   for (uint i = 0u; i < count; ++i) {
-    InstanceData inst = instances[i];
+    InstanceData inst = load_instance(i);
     bool hit_now;
     if (meshes_present == 0u || inst.type == INSTANCE_SHAPE || mesh_bounds != 0u) {
       hit_now = intersect_instance_shape(i, world, t_min, hit);
@@ -298,7 +298,7 @@ bool traverse_brute_force(Ray world, float t_min, bool any_hit, uint alpha_key, 
       instance_world_to_object(i, world.time, r0, r1, r2);
       float scale;
       Ray local = transform_ray(r0, r1, r2, world, scale);
-      MeshData m = meshes[inst.index];
+      MeshData m = load_mesh(inst.index);
       hit_now = intersect_triangles(m.first_triangle, m.triangle_count, i, local, scale, t_min, any_hit, alpha_key, camera_ray,
                                     hit);
     }
@@ -325,7 +325,7 @@ bool intersect_unbounded(Ray world, float t_min, bool any_hit, inout Hit hit) {
     instance_world_to_object(i, world.time, r0, r1, r2);
     float scale;
     Ray local = transform_ray(r0, r1, r2, world, scale);
-    ShapeData s = shapes[instances[i].index];
+    ShapeData s = load_shape(load_instance(i).index);
     float t;
     if (!intersect_plane(local, s.p0.xyz, s.p1.xyz, t_min * scale, hit_limit(i, hit) * scale, t))
       continue;

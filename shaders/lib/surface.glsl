@@ -53,7 +53,7 @@ void triangle_derivatives(vec3 p0, vec3 p1, vec3 p2, vec2 uv0, vec2 uv1, vec2 uv
 }
 
 SurfaceHit surface_at(Ray ray, Hit hit) {
-  InstanceData inst = instances[hit.instance];
+  InstanceData inst = load_instance(hit.instance);
   SurfaceHit s;
   s.position = ray_at(ray, hit.t);
   s.material = inst.material;
@@ -65,11 +65,11 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
   vec3 n, shading;
   vec3 dpdu = vec3(0.0), dpdv = vec3(0.0);
   if (inst.type == INSTANCE_SHAPE) {
-    ShapeData shape = shapes[inst.index];
+    ShapeData shape = load_shape(inst.index);
     shape_surface(shape.type, shape.p0, shape.p1, shape.p2, p, n, s.uv, dpdu, dpdv);
     shading = n;
   } else if (mesh_bounds != 0u) {
-    MeshData m = meshes[inst.index];
+    MeshData m = load_mesh(inst.index);
     n = box_normal(m.bounds_min.xyz, m.bounds_max.xyz, p);
     s.uv = vec2(0.0);
     shading = n;
@@ -81,7 +81,7 @@ SurfaceHit surface_at(Ray ray, Hit hit) {
     vec2 b = triangle_barycentrics(p, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz);
     float b0 = 1.0 - b.x - b.y;
     shading = n;
-    MeshData mesh = meshes[inst.index];
+    MeshData mesh = load_mesh(inst.index);
     if (mesh.has_normals != 0u) {
       vec3 interpolated = b0 * a.n0.xyz + b.x * a.n1.xyz + b.y * a.n2.xyz;
       if (dot(interpolated, interpolated) > 0.0) shading = normalize(interpolated);

@@ -43,14 +43,23 @@ VKRAY_CONST uint BINDING_COUNTERS = 13u;  ///< uint[]: COUNTER_* totals the kern
 VKRAY_CONST uint BINDING_AOV_FILM = 14u;  ///< vec4[AOV_FILM_STRIDE per pixel]: AOV sums (SPEC_AOVS)
 VKRAY_CONST uint BINDING_COUNT = 15u;
 // The renderer's kernels (those that #define VKRAY_NODE_TEXELS) also read the
-// BVH nodes and the triangles through uniform texel buffers (R32G32B32A32_UINT
-// views of the same buffers) after the storage buffers: lavapipe fetches a
-// texel with one 16-byte load a lane, where a storage or device-address load
-// gathers each 4-byte component (bench/README.md, issue 13). SPEC_NODE_TEXELS.
+// BVH nodes, the triangles and the small arrays through uniform texel buffers
+// (R32G32B32A32_UINT views of the same buffers) after the storage buffers:
+// lavapipe fetches a texel with one 16-byte load a lane, where a storage or
+// device-address load gathers each 4-byte component, lane by lane on CPUs
+// without fast gathers (lib/scene_texels.glsl; bench/README.md, issue 13).
+// SPEC_NODE_TEXELS.
 VKRAY_CONST uint BINDING_BLAS_TEXELS = BINDING_COUNT;          ///< Bvh4Node[] blas, 7 texels a node
 VKRAY_CONST uint BINDING_TLAS_TEXELS = BINDING_COUNT + 1u;     ///< BvhNode[] tlas, 4 texels a node
 VKRAY_CONST uint BINDING_TRIANGLE_TEXELS = BINDING_COUNT + 2u; ///< TriangleData[] triangles, 3 texels each
-VKRAY_CONST uint TEXEL_BINDING_COUNT = 3u;
+VKRAY_CONST uint BINDING_INSTANCE_TEXELS = BINDING_COUNT + 3u; ///< InstanceData[] instances, 7 texels each
+VKRAY_CONST uint BINDING_SHAPE_TEXELS = BINDING_COUNT + 4u;    ///< ShapeData[] shapes, 4 texels each
+VKRAY_CONST uint BINDING_MESH_TEXELS = BINDING_COUNT + 5u;     ///< MeshData[] meshes, 4 texels each
+VKRAY_CONST uint BINDING_MATERIAL_TEXELS = BINDING_COUNT + 6u; ///< MaterialData[] materials, 12 texels each
+VKRAY_CONST uint BINDING_LIGHT_TEXELS = BINDING_COUNT + 7u;    ///< LightData[] lights, 6 texels each
+VKRAY_CONST uint BINDING_EMITTER_TEXELS = BINDING_COUNT + 8u;  ///< EmitterData[] emitters, 2 texels each
+VKRAY_CONST uint BINDING_INSTANCE_EMITTER_TEXELS = BINDING_COUNT + 9u; ///< uint[] instance_emitters, 4 a texel
+VKRAY_CONST uint TEXEL_BINDING_COUNT = 10u;
 // The arrays that grow with the triangle count are reached by buffer device
 // address (SceneGlobals.*_address), so a scene may pass the 128 MiB that one
 // storage buffer binding holds on lavapipe:
