@@ -54,18 +54,16 @@ def parse_functions(path):
 
 
 def find_base(instructions, ips):
-    """The load address at which the most of the hottest sampled addresses fall
-    on instruction starts."""
-    starts = {o for o, _, _ in instructions}
-    hot = [ip for ip, _ in ips.most_common(400)]
-    best = (0, None)
-    for anchor in hot[:3]:
-        for offset in starts:
-            base = anchor - offset
-            score = sum(1 for ip in hot if (ip - base) in starts)
-            if score > best[0]:
-                best = (score, base)
-    return best
+    """The load address at which the most of the 200 hottest sampled addresses
+    fall on instruction starts: the most common difference between one of
+    them and an instruction's offset. Returns (how many fall so, the base)."""
+    offsets = [o for o, _, _ in instructions]
+    hot = [ip for ip, _ in ips.most_common(200)]
+    votes = collections.Counter(ip - o for ip in hot for o in offsets)
+    if not votes:
+        return 0, None
+    base, score = votes.most_common(1)[0]
+    return score, base
 
 
 def kind(mnemonic, operands):
@@ -139,7 +137,7 @@ def main():
             samples[k] += count
     in_kernel = sum(samples)
     print(f"{name}: {len(instructions)} instructions, {instructions[-1][0] + 1} bytes, loaded at {base:#x} "
-          f"({score} of the 400 hottest addresses on its instruction starts)")
+          f"({score} of the 200 hottest addresses on its instruction starts)")
     print(f"samples: {total}, in it: {in_kernel} ({100 * in_kernel / max(total, 1):.1f}%)")
 
     kinds = collections.Counter()
