@@ -81,7 +81,9 @@ GpuRenderer::GpuRenderer(const SceneBuffers& scene, const RenderConfig& config,
     : context_(std::move(context)), width_(scene.width()), height_(scene.height()),
       region_(render_region(config)),
       aovs_(kernel_options(config).aovs), scene_(*context_, scene, aovs_),
-      pipeline_(*context_, pipeline_desc(scene, config, scene_.texel_views_whole())), timer_(*context_),
+      pipeline_(*context_,
+                pipeline_desc(scene, config, config.texel_buffers && scene_.texel_views_whole())),
+      timer_(*context_),
       film_(width_, height_, aovs_) {
   auto start = Clock::now();
   pipeline_.bind_buffers(scene_.bindings());

@@ -101,6 +101,10 @@ struct RenderConfig {
   /// the kernels count active SIMD lanes, nodes and triangles
   /// (SPEC_LANE_COUNTERS, lib/lane_counters.glsl): the benchmark's `lanes` part
   bool lane_counters = false;
+  /// the GPU kernels read the scene's arrays through texel buffers
+  /// (SPEC_NODE_TEXELS, lib/scene_texels.glsl); false: by device address, as
+  /// they do where an array outgrows maxTexelBufferElements (a test renders both)
+  bool texel_buffers = true;
   /// The switches given that change nothing here, each named with the reason
   /// (render/ineffective_switches.h); the command line prints them.
   std::vector<std::string> warnings;
