@@ -33,8 +33,9 @@ float material_alpha_cutoff(uint material) {
 /// The alpha of triangle `triangle` of mesh `mesh`, drawn with `material`,
 /// at barycentrics b.
 float surface_alpha(uint material, uint mesh, uint triangle, vec2 b) {
-  float alpha = load_material(material).alpha_factor * mesh_color(load_mesh(mesh), triangle, b).w;
-  uint index = load_material(material).diffuse_texture;
+  MaterialData m = load_material(material);
+  float alpha = m.alpha_factor * mesh_color(load_mesh(mesh), triangle, b).w;
+  uint index = m.diffuse_texture;
   if (textures_enabled != 0u && globals.textures_on != 0u && index != TEXTURE_NONE) {
     TextureData t = textures[index];
     if (texture_kind(t) == TEXTURE_IMAGE)

@@ -52,11 +52,12 @@ bool intersect_shape(uint index, Ray ray, float t_min, float t_max, out float t)
 /// The world-to-object rows of instance i at `time`: the stored rows, or
 /// for a moving instance its motion at that time (lib/motion.glsl).
 void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = load_instance(i).motion;
+  InstanceData inst = load_instance(i);
+  uint motion = inst.motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
-    r0 = load_instance(i).world_to_object[0];
-    r1 = load_instance(i).world_to_object[1];
-    r2 = load_instance(i).world_to_object[2];
+    r0 = inst.world_to_object[0];
+    r1 = inst.world_to_object[1];
+    r2 = inst.world_to_object[2];
   } else {
     motion_world_to_object(motions[motion], time, r0, r1, r2);
   }
@@ -64,11 +65,12 @@ void instance_world_to_object(uint i, float time, out vec4 r0, out vec4 r1, out 
 
 /// The object-to-world rows of instance i at `time` (for tangents).
 void instance_object_to_world(uint i, float time, out vec4 r0, out vec4 r1, out vec4 r2) {
-  uint motion = load_instance(i).motion;
+  InstanceData inst = load_instance(i);
+  uint motion = inst.motion;
   if (motion_enabled == 0u || motion == MOTION_NONE) {
-    r0 = load_instance(i).object_to_world[0];
-    r1 = load_instance(i).object_to_world[1];
-    r2 = load_instance(i).object_to_world[2];
+    r0 = inst.object_to_world[0];
+    r1 = inst.object_to_world[1];
+    r2 = inst.object_to_world[2];
   } else {
     motion_object_to_world(motions[motion], time, r0, r1, r2);
   }
@@ -124,7 +126,8 @@ bool material_single_sided(uint material) {
 bool intersect_triangles(uint first, uint count, uint instance, Ray local, float scale,
                          float t_min, bool any_hit, uint alpha_key, bool camera_ray, inout Hit hit) {
   bool found = false;
-  uint material = load_instance(instance).material;
+  InstanceData inst = load_instance(instance);
+  uint material = inst.material;
   float cutoff = material_alpha_cutoff(material);
   bool cull_back = camera_ray && material_single_sided(material);
   for (uint k = first; k < first + count; ++k) {
@@ -134,7 +137,7 @@ bool intersect_triangles(uint first, uint count, uint instance, Ray local, float
     vec2 b;
     if (intersect_triangle(local, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, t_min * scale,
                            hit_limit(instance, hit) * scale, t, b)) {
-      if (cutoff != 0.0 && alpha_masked(material, cutoff, load_instance(instance).index, k, b, alpha_key))
+      if (cutoff != 0.0 && alpha_masked(material, cutoff, inst.index, k, b, alpha_key))
         continue;
       if (cull_back && back_face(tri, local.direction)) continue;
       hit.t = t / scale;
